@@ -1,0 +1,38 @@
+//! # ene-fitness
+//!
+//! How ENE scores a genome: accuracy, cross-entropy losses, and WALS, the
+//! weighted accuracy-loss score it maximises (`acc·0.9 + 0.1²/loss` with the
+//! default weights), plus the confusion matrix and per-class
+//! precision/recall/F1 used to report a trained model.
+//!
+//! Scores are row-major `samples × classes` slices of `f32` (a model's
+//! probabilities), checked once into a [`Scored`] view together with each
+//! sample's target class index; every metric then trusts the shapes.
+//!
+//! ```
+//! use ene_fitness::{accuracy, categorical_crossentropy, wals, ConfusionMatrix, Scored, WalsWeights};
+//!
+//! let targets = [0, 1, 1];
+//! let proba = [0.8, 0.2, /**/ 0.3, 0.7, /**/ 0.6, 0.4];
+//! let scored = Scored::new(&targets, &proba, 2)?;
+//! let acc = accuracy(&scored);
+//! assert!((acc - 2.0 / 3.0).abs() < 1e-12);
+//! let loss = categorical_crossentropy(&scored);
+//! let fitness = wals(acc, loss, WalsWeights::default());
+//! assert!(fitness > 0.0);
+//! let cm = ConfusionMatrix::from_scores(&scored);
+//! assert_eq!(cm.count(1, 0), 1); // one sample of class 1 taken for class 0
+//! # Ok::<(), ene_fitness::FitnessError>(())
+//! ```
+
+mod confusion;
+mod error;
+mod metrics;
+mod scores;
+mod wals;
+
+pub use confusion::{ClassReport, ConfusionMatrix};
+pub use error::FitnessError;
+pub use metrics::{PROBA_CLIP, accuracy, binary_crossentropy, categorical_crossentropy};
+pub use scores::{Scored, argmax};
+pub use wals::{WalsWeights, wals};

@@ -1,0 +1,106 @@
+//! Applying one activation to a row-major batch: the inner loops.
+
+use crate::activation::{Activation, Kernel};
+use crate::error::ActivationError;
+use crate::fastmath;
+
+/// Checks that `input` is whole rows of `n_features` and `out` matches it.
+pub(crate) fn check(input: &[f32], n_features: usize, out: &[f32]) -> Result<(), ActivationError> {
+    if n_features == 0 || !input.len().is_multiple_of(n_features) {
+        return Err(ActivationError::RaggedBatch {
+            len: input.len(),
+            n_features,
+        });
+    }
+    if input.len() != out.len() {
+        return Err(ActivationError::OutputLength {
+            input: input.len(),
+            output: out.len(),
+        });
+    }
+    Ok(())
+}
+
+/// Writes (`ADD = false`) or adds (`ADD = true`) `act(input)` into `out`.
+/// Shapes must have passed [`check`].
+pub(crate) fn apply_unchecked<const ADD: bool>(
+    act: Activation,
+    input: &[f32],
+    n_features: usize,
+    out: &mut [f32],
+) {
+    act.dispatch(Slices::<ADD> {
+        input,
+        n_features,
+        out,
+    });
+}
+
+struct Slices<'a, const ADD: bool> {
+    input: &'a [f32],
+    n_features: usize,
+    out: &'a mut [f32],
+}
+
+impl<const ADD: bool> Kernel for Slices<'_, ADD> {
+    type Output = ();
+
+    #[inline(always)]
+    fn elementwise<F: Fn(f32) -> f32>(self, f: F) {
+        // One branch-free loop per formula: the compiler vectorises those
+        // whose formula is branch-free and call-free.
+        if ADD {
+            for (o, &x) in self.out.iter_mut().zip(self.input) {
+                *o += f(x);
+            }
+        } else {
+            for (o, &x) in self.out.iter_mut().zip(self.input) {
+                *o = f(x);
+            }
+        }
+    }
+
+    fn sglu(self) {
+        let rows = self.input.chunks_exact(self.n_features);
+        for (row, out) in rows.zip(self.out.chunks_exact_mut(self.n_features)) {
+            sglu_row::<ADD>(row, out);
+        }
+    }
+}
+
+/// `softmax(row)·row` for one sample, softmax shifted by the row's maximum.
+fn sglu_row<const ADD: bool>(row: &[f32], out: &mut [f32]) {
+    let max = row.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    let sum: f32 = row.iter().map(|&x| fastmath::exp(x - max)).sum();
+    let inv = 1.0 / sum;
+    for (o, &x) in out.iter_mut().zip(row) {
+        let v = fastmath::exp(x - max) * inv * x;
+        if ADD { *o += v } else { *o = v }
+    }
+}
+
+/// Replaces every row of `values` (row-major, `row_len` values per row) by
+/// its softmax, shifted by the row's maximum so no value overflows.
+///
+/// The exponentials run over the whole buffer in one branch-free loop, which
+/// vectorises even when rows are short (a handful of classes).
+///
+/// ```
+/// let mut rows = [1.0f32, 1.0, 0.0, 0.0];
+/// plan_activations::softmax_rows(&mut rows, 2);
+/// assert_eq!(rows, [0.5, 0.5, 0.5, 0.5]);
+/// ```
+pub fn softmax_rows(values: &mut [f32], row_len: usize) {
+    if row_len == 0 {
+        return;
+    }
+    for row in values.chunks_mut(row_len) {
+        let max = row.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+        row.iter_mut().for_each(|v| *v -= max);
+    }
+    values.iter_mut().for_each(|v| *v = fastmath::exp(*v));
+    for row in values.chunks_mut(row_len) {
+        let inv = 1.0 / row.iter().sum::<f32>();
+        row.iter_mut().for_each(|v| *v *= inv);
+    }
+}

@@ -1,0 +1,114 @@
+//! Branch-free `exp` and `tanh` for `f32` that the compiler can vectorise.
+//!
+//! The standard library's `f32::exp` and `f32::tanh` call libm one element at
+//! a time (about 15 ns per `tanh` on our machines), which would make the
+//! activation loops slower than numpy. These use the classic Cephes
+//! range reduction and minimax polynomials: a handful of multiply-adds and
+//! integer bit tricks, no branches and no calls, so a loop over a slice
+//! compiles to SIMD. Both are within a few ulp of the correctly rounded
+//! result over the range they are used on (tested against `f64`).
+
+// The coefficients are kept as published, digits beyond f32 included.
+#![allow(clippy::excessive_precision)]
+
+const LOG2E: f32 = std::f32::consts::LOG2_E;
+/// ln 2 split in a high part exact in few bits and a low correction.
+const LN2_HI: f32 = 0.693_359_4;
+const LN2_LO: f32 = -2.121_944_4e-4;
+/// Adding 1.5·2²³ rounds an `f32` of magnitude < 2²² to the nearest integer,
+/// and leaves that integer in the low mantissa bits.
+const ROUND_MAGIC: f32 = 12_582_912.0;
+/// Bounds that keep 2ⁿ a normal `f32`.
+const EXP_MIN: f32 = -87.0;
+const EXP_MAX: f32 = 88.0;
+
+/// `e^x` for `x` clamped to [−87, 88].
+///
+/// Outside that range the result saturates at e^−87 ≈ 1.6e−38 and
+/// e^88 ≈ 1.7e38 instead of reaching 0 or ∞; every caller in this crate
+/// only needs values that saturate (sigmoid, tanh, softmax of x − max).
+#[inline(always)]
+pub(crate) fn exp(x: f32) -> f32 {
+    let x = x.clamp(EXP_MIN, EXP_MAX);
+    let shifted = x * LOG2E + ROUND_MAGIC;
+    let n = shifted - ROUND_MAGIC;
+    let r = x - n * LN2_HI - n * LN2_LO;
+    let r2 = r * r;
+    let p = ((((1.987_569_1e-4 * r + 1.398_199_9e-3) * r + 8.333_452e-3) * r + 4.166_579_6e-2) * r
+        + 1.666_666_5e-1)
+        * r
+        + 5.000_000_1e-1;
+    let e_r = p * r2 + r + 1.0;
+    // The rounded integer n sits in the low mantissa bits of `shifted`.
+    let n_int = shifted.to_bits().wrapping_sub(ROUND_MAGIC.to_bits());
+    let two_n = f32::from_bits(n_int.wrapping_add(127) << 23);
+    e_r * two_n
+}
+
+/// `tanh x`: an odd polynomial near 0 (where `1 − 2/(e^2x + 1)` would lose
+/// digits to cancellation), the exponential form elsewhere.
+#[inline(always)]
+pub(crate) fn tanh(x: f32) -> f32 {
+    let a = x.abs();
+    let z = x * x;
+    let small =
+        ((((-5.704_988_7e-3 * z + 2.063_908_9e-2) * z - 5.373_971_6e-2) * z + 1.333_144_2e-1) * z
+            - 3.333_328_2e-1)
+            * z
+            * x
+            + x;
+    let large = (1.0 - 2.0 / (exp(2.0 * a) + 1.0)).copysign(x);
+    if a < 0.625 { small } else { large }
+}
+
+/// `1 / (1 + e^−x)`.
+#[inline(always)]
+pub(crate) fn sigmoid(x: f32) -> f32 {
+    1.0 / (1.0 + exp(-x))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ulps(a: f32, b: f64) -> f64 {
+        let b32 = b as f32;
+        (a as f64 - b).abs()
+            / (f32::EPSILON as f64 * (b32.abs() as f64).max(f32::MIN_POSITIVE as f64))
+    }
+
+    #[test]
+    fn exp_is_within_a_few_ulp() {
+        let mut worst: f64 = 0.0;
+        let mut x = -87.0f32;
+        while x < 88.0 {
+            worst = worst.max(ulps(exp(x), (x as f64).exp()));
+            x += 0.0137;
+        }
+        assert!(worst < 4.0, "exp worst error {worst} ulp");
+    }
+
+    #[test]
+    fn tanh_is_within_a_few_ulp() {
+        let mut worst: f64 = 0.0;
+        let mut x = -12.0f32;
+        while x < 12.0 {
+            // Relative to 1 for |x| large, relative to x near 0.
+            let r = (x as f64).tanh();
+            let err = (tanh(x) as f64 - r).abs() / (f32::EPSILON as f64 * r.abs().max(1e-30));
+            worst = worst.max(err);
+            x += 0.00731;
+        }
+        assert!(worst < 6.0, "tanh worst error {worst} ulp");
+        assert_eq!(tanh(0.0), 0.0);
+        assert_eq!(tanh(1e4), 1.0);
+        assert_eq!(tanh(-1e4), -1.0);
+    }
+
+    #[test]
+    fn sigmoid_saturates_without_nan() {
+        assert_eq!(sigmoid(1e4), 1.0);
+        assert!(sigmoid(-1e4) < 1e-30);
+        assert!((sigmoid(0.0) - 0.5).abs() < 1e-7);
+    }
+}

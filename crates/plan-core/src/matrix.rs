@@ -1,0 +1,177 @@
+//! A dense, row-major `f32` matrix with explicit shape.
+
+use faer::{MatMut, MatRef};
+use serde::{Deserialize, Serialize};
+
+use crate::error::CoreError;
+
+/// A dense row-major matrix: rows are samples (or classes), columns are
+/// features. Its shape is checked at construction, so every consumer can
+/// trust `data.len() == rows · cols`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "MatrixParts")]
+pub struct Matrix {
+    rows: usize,
+    cols: usize,
+    data: Vec<f32>,
+}
+
+#[derive(Deserialize)]
+struct MatrixParts {
+    rows: usize,
+    cols: usize,
+    data: Vec<f32>,
+}
+
+impl TryFrom<MatrixParts> for Matrix {
+    type Error = CoreError;
+    fn try_from(p: MatrixParts) -> Result<Self, CoreError> {
+        Matrix::new(p.rows, p.cols, p.data)
+    }
+}
+
+impl Matrix {
+    /// A matrix from row-major data; an error when `data.len() != rows·cols`.
+    pub fn new(rows: usize, cols: usize, data: Vec<f32>) -> Result<Self, CoreError> {
+        let expected = rows.checked_mul(cols).ok_or(CoreError::InvalidParameter {
+            name: "shape",
+            reason: format!("{rows} × {cols} overflows"),
+        })?;
+        if data.len() != expected {
+            return Err(CoreError::ShapeMismatch {
+                what: "matrix data",
+                expected,
+                found: data.len(),
+            });
+        }
+        Ok(Self { rows, cols, data })
+    }
+
+    /// A matrix of zeros.
+    pub fn zeros(rows: usize, cols: usize) -> Self {
+        Self {
+            rows,
+            cols,
+            data: vec![0.0; rows * cols],
+        }
+    }
+
+    /// A matrix from equal-length rows; an error when rows differ in length.
+    pub fn from_rows<R: AsRef<[f32]>>(rows: &[R]) -> Result<Self, CoreError> {
+        let cols = rows.first().map_or(0, |r| r.as_ref().len());
+        let mut data = Vec::with_capacity(rows.len() * cols);
+        for r in rows {
+            let r = r.as_ref();
+            if r.len() != cols {
+                return Err(CoreError::ShapeMismatch {
+                    what: "row length",
+                    expected: cols,
+                    found: r.len(),
+                });
+            }
+            data.extend_from_slice(r);
+        }
+        Ok(Self {
+            rows: rows.len(),
+            cols,
+            data,
+        })
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Number of columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// Row `i`, or `None` when out of range.
+    pub fn row(&self, i: usize) -> Option<&[f32]> {
+        (i < self.rows).then(|| &self.data[i * self.cols..(i + 1) * self.cols])
+    }
+
+    /// Iterates over the rows.
+    pub fn iter_rows(&self) -> impl ExactSizeIterator<Item = &[f32]> {
+        // `max(1)` keeps chunks_exact valid for a 0-column matrix (no rows then).
+        self.data.chunks_exact(self.cols.max(1))
+    }
+
+    /// The row-major values.
+    pub fn as_slice(&self) -> &[f32] {
+        &self.data
+    }
+
+    /// The row-major values, mutable.
+    pub fn as_mut_slice(&mut self) -> &mut [f32] {
+        &mut self.data
+    }
+
+    /// The row-major values, by value.
+    pub fn into_vec(self) -> Vec<f32> {
+        self.data
+    }
+
+    /// A faer view of the matrix.
+    pub fn as_faer(&self) -> MatRef<'_, f32> {
+        MatRef::from_row_major_slice(&self.data, self.rows, self.cols)
+    }
+
+    /// A mutable faer view of the matrix.
+    pub fn as_faer_mut(&mut self) -> MatMut<'_, f32> {
+        MatMut::from_row_major_slice_mut(&mut self.data, self.rows, self.cols)
+    }
+
+    /// The rows at `indices`, in that order.
+    pub fn select_rows(&self, indices: &[usize]) -> Result<Matrix, CoreError> {
+        let mut data = Vec::with_capacity(indices.len() * self.cols);
+        for &i in indices {
+            let row = self.row(i).ok_or(CoreError::ShapeMismatch {
+                what: "row index",
+                expected: self.rows,
+                found: i,
+            })?;
+            data.extend_from_slice(row);
+        }
+        Ok(Matrix {
+            rows: indices.len(),
+            cols: self.cols,
+            data,
+        })
+    }
+
+    /// The first non-finite value, as an error.
+    pub fn check_finite(&self) -> Result<(), CoreError> {
+        check_finite_rows(&self.data, self.cols, 0)
+    }
+
+    /// Largest absolute value (0 for an empty matrix).
+    pub fn max_abs(&self) -> f32 {
+        self.data.iter().fold(0.0f32, |m, v| m.max(v.abs()))
+    }
+}
+
+/// An error for the first NaN or infinity of row-major `values` whose first
+/// row is row `first_row` of a larger matrix.
+pub(crate) fn check_finite_rows(
+    values: &[f32],
+    cols: usize,
+    first_row: usize,
+) -> Result<(), CoreError> {
+    // A non-short-circuit OR over fixed chunks vectorises; only a chunk
+    // that holds a bad value is searched for its position.
+    const CHUNK: usize = 1024;
+    for (k, chunk) in values.chunks(CHUNK).enumerate() {
+        if chunk.iter().fold(false, |bad, v| bad | !v.is_finite()) {
+            let i = k * CHUNK + chunk.iter().position(|v| !v.is_finite()).unwrap_or(0);
+            return Err(CoreError::NonFinite {
+                row: first_row + i / cols.max(1),
+                col: i % cols.max(1),
+                value: values[i],
+            });
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,290 @@
+//! The PLAN model: fit by the cumulative rule, predict, update, reverse.
+
+use plan_activations::Potentiation;
+use serde::{Deserialize, Serialize};
+
+use crate::dataset::Dataset;
+use crate::error::CoreError;
+use crate::input::InputTransform;
+use crate::labels::{Classes, Label};
+use crate::matrix::Matrix;
+use crate::products::{self, Output};
+use crate::scaler::StandardScaler;
+
+/// Hyper-parameters of a cumulative PLAN fit, validated when fitting.
+///
+/// Defaults: the linear potentiation, standard scaling on, per-sample
+/// normalisation off.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanParams {
+    potentiation: Potentiation,
+    standardize: bool,
+    auto_normalize: bool,
+}
+
+impl Default for PlanParams {
+    fn default() -> Self {
+        Self {
+            potentiation: Potentiation::linear(),
+            standardize: true,
+            auto_normalize: false,
+        }
+    }
+}
+
+impl PlanParams {
+    /// The potentiation `A` applied to every (scaled) sample.
+    pub fn potentiation(mut self, potentiation: Potentiation) -> Self {
+        self.potentiation = potentiation;
+        self
+    }
+
+    /// Whether to fit a [`StandardScaler`] on the training data and apply it
+    /// before the potentiation (default true).
+    pub fn standardize(mut self, on: bool) -> Self {
+        self.standardize = on;
+        self
+    }
+
+    /// Whether to divide each sample's `A(x)` by its max-abs (default false).
+    /// The reference divides by the max-abs of the whole batch, which makes
+    /// a prediction depend on the other samples; we do it per sample.
+    pub fn auto_normalize(mut self, on: bool) -> Self {
+        self.auto_normalize = on;
+        self
+    }
+
+    /// Fits by the cumulative rule: `W_raw = Yᵀ · A(X)`, `W = W_raw / max|W_raw|`.
+    pub fn fit(&self, data: &Dataset) -> Result<PlanModel, CoreError> {
+        let present = data.class_counts().iter().filter(|&&n| n > 0).count();
+        if present < 2 {
+            let only = data
+                .targets()
+                .first()
+                .and_then(|&t| data.classes().label(t))
+                .cloned();
+            return Err(CoreError::SingleClass(only.unwrap_or(Label::Int(0))));
+        }
+        let scaler = if self.standardize {
+            Some(StandardScaler::fit(data.x())?)
+        } else {
+            None
+        };
+        let input = InputTransform::new(self.potentiation.clone(), scaler, self.auto_normalize);
+        let raw = products::class_sums(&input, data.x(), data.targets(), data.n_classes())?;
+        let raw = Matrix::new(data.n_classes(), data.n_features(), raw)?;
+        let mut model = PlanModel {
+            input,
+            weights: Matrix::zeros(raw.rows(), raw.cols()),
+            raw: Some(raw),
+            classes: data.classes().clone(),
+            feature_names: data.feature_names().map(<[String]>::to_vec),
+        };
+        model.renormalize();
+        Ok(model)
+    }
+}
+
+/// A trained PLAN classifier: one weight row per class, one weight per input
+/// feature, so `W[c][j]` says how much feature `j` (after potentiation)
+/// speaks for class `c`.
+///
+/// ```
+/// use plan_core::{Dataset, Matrix, PlanModel, Label};
+/// let x = Matrix::from_rows(&[[0.0, 1.0], [0.1, 0.9], [1.0, 0.0], [0.9, 0.2]])?;
+/// let data = Dataset::new(x.clone(), ["b", "b", "a", "a"])?;
+/// let model = PlanModel::params().fit(&data)?;
+/// assert_eq!(model.predict(&x)?, ["b", "b", "a", "a"].map(Label::from));
+/// # Ok::<(), plan_core::CoreError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanModel {
+    input: InputTransform,
+    weights: Matrix,
+    raw: Option<Matrix>,
+    classes: Classes,
+    feature_names: Option<Vec<String>>,
+}
+
+impl PlanModel {
+    /// Default hyper-parameters, to adjust and [`PlanParams::fit`].
+    pub fn params() -> PlanParams {
+        PlanParams::default()
+    }
+
+    /// A model from given weights (`n_classes × n_features`), e.g. an evolved
+    /// genome or an imported matrix. It has no raw sums, so it cannot be
+    /// [updated](PlanModel::update).
+    pub fn from_weights(
+        weights: Matrix,
+        input: InputTransform,
+        classes: Classes,
+    ) -> Result<Self, CoreError> {
+        if weights.rows() != classes.len() {
+            return Err(CoreError::ShapeMismatch {
+                what: "weight rows (one per class)",
+                expected: classes.len(),
+                found: weights.rows(),
+            });
+        }
+        if weights.cols() == 0 {
+            return Err(CoreError::Empty("no features"));
+        }
+        weights.check_finite()?;
+        input.check_features(weights.cols())?;
+        Ok(Self {
+            input,
+            weights,
+            raw: None,
+            classes,
+            feature_names: None,
+        })
+    }
+
+    /// Adds `data` to the raw class sums and renormalises. Because the raw
+    /// sums are kept, `fit(A)` then `update(B)` equals `fit(A ∪ B)` (with the
+    /// scaler of `A`: it is fitted once and then kept). Labels of `data` must
+    /// be classes of the model.
+    pub fn update(&mut self, data: &Dataset) -> Result<(), CoreError> {
+        self.check_features(data.n_features())?;
+        let raw = self.raw.as_mut().ok_or(CoreError::NotCumulative)?;
+        let map: Vec<usize> = data
+            .classes()
+            .labels()
+            .iter()
+            .map(|l| self.classes.index_of(l))
+            .collect::<Result<_, _>>()?;
+        let targets: Vec<usize> = data.targets().iter().map(|&t| map[t]).collect();
+        let add = products::class_sums(&self.input, data.x(), &targets, self.classes.len())?;
+        for (r, a) in raw.as_mut_slice().iter_mut().zip(add) {
+            *r += a;
+        }
+        self.renormalize();
+        Ok(())
+    }
+
+    /// `W = W_raw / max|W_raw|`, or zeros when every raw sum is 0.
+    fn renormalize(&mut self) {
+        if let Some(raw) = &self.raw {
+            let m = raw.max_abs();
+            let inv = if m > 0.0 { 1.0 / m } else { 0.0 };
+            for (w, r) in self.weights.as_mut_slice().iter_mut().zip(raw.as_slice()) {
+                *w = r * inv;
+            }
+        }
+    }
+
+    /// Class scores `A(x) · Wᵀ`, one row per sample (no bias term).
+    pub fn logits(&self, x: &Matrix) -> Result<Matrix, CoreError> {
+        self.check_features(x.cols())?;
+        products::scores(&self.input, x, &self.weights, Output::Logits)
+    }
+
+    /// Softmax of the logits: one probability row per sample.
+    pub fn predict_proba(&self, x: &Matrix) -> Result<Matrix, CoreError> {
+        self.check_features(x.cols())?;
+        products::scores(&self.input, x, &self.weights, Output::Probabilities)
+    }
+
+    /// The predicted class index of each sample (argmax of the logits, the
+    /// first on ties).
+    pub fn predict_indices(&self, x: &Matrix) -> Result<Vec<usize>, CoreError> {
+        let l = self.logits(x)?;
+        Ok(l.iter_rows().map(argmax).collect())
+    }
+
+    /// The predicted label of each sample.
+    pub fn predict(&self, x: &Matrix) -> Result<Vec<Label>, CoreError> {
+        Ok(self
+            .predict_indices(x)?
+            .into_iter()
+            .filter_map(|i| self.classes.label(i).cloned())
+            .collect())
+    }
+
+    /// "What does this output look like": `x̂ = p · W` for an output vector
+    /// `p` (one value per class), mapped back through the scaler to the
+    /// data's units. For a one-hot `p` it is that class's weight row.
+    pub fn reverse_predict(&self, p: &[f32]) -> Result<Vec<f32>, CoreError> {
+        if p.len() != self.n_classes() {
+            return Err(CoreError::ShapeMismatch {
+                what: "output vector (one value per class)",
+                expected: self.n_classes(),
+                found: p.len(),
+            });
+        }
+        let mut x = vec![0.0f32; self.n_features()];
+        for (&pc, row) in p.iter().zip(self.weights.iter_rows()) {
+            for (xi, &w) in x.iter_mut().zip(row) {
+                *xi += pc * w;
+            }
+        }
+        if let Some(s) = self.input.scaler() {
+            s.inverse_transform_row(&mut x);
+        }
+        Ok(x)
+    }
+
+    /// [`PlanModel::reverse_predict`] of the one-hot vector of `label`.
+    pub fn reverse_class(&self, label: &Label) -> Result<Vec<f32>, CoreError> {
+        let mut p = vec![0.0; self.n_classes()];
+        p[self.classes.index_of(label)?] = 1.0;
+        self.reverse_predict(&p)
+    }
+
+    /// The normalised weights, `n_classes × n_features`.
+    pub fn weights(&self) -> &Matrix {
+        &self.weights
+    }
+
+    /// The raw class sums `Yᵀ · A(X)`, for a cumulative fit.
+    pub fn raw_weights(&self) -> Option<&Matrix> {
+        self.raw.as_ref()
+    }
+
+    /// The input side: potentiation, scaler, normalisation.
+    pub fn input(&self) -> &InputTransform {
+        &self.input
+    }
+
+    /// The potentiation.
+    pub fn potentiation(&self) -> &Potentiation {
+        self.input.potentiation()
+    }
+
+    /// The classes, in weight-row order.
+    pub fn classes(&self) -> &Classes {
+        &self.classes
+    }
+
+    /// Names of the input features, when the training data had them.
+    pub fn feature_names(&self) -> Option<&[String]> {
+        self.feature_names.as_deref()
+    }
+
+    /// Number of classes.
+    pub fn n_classes(&self) -> usize {
+        self.classes.len()
+    }
+
+    /// Number of input features.
+    pub fn n_features(&self) -> usize {
+        self.weights.cols()
+    }
+
+    fn check_features(&self, found: usize) -> Result<(), CoreError> {
+        if found != self.n_features() {
+            return Err(CoreError::ShapeMismatch {
+                what: "features per sample",
+                expected: self.n_features(),
+                found,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Index of the largest value, the first one on ties (as numpy's `argmax`).
+fn argmax(row: &[f32]) -> usize {
+    (1..row.len()).fold(0, |best, i| if row[i] > row[best] { i } else { best })
+}

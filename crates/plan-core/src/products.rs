@@ -1,0 +1,110 @@
+//! The PLAN model's dense products, `Yᵀ · A(X)` and `A(X) · Wᵀ`, block by block.
+
+use faer::linalg::matmul::matmul;
+use faer::{Accum, MatMut, MatRef, Par};
+use rayon::prelude::*;
+
+use crate::error::CoreError;
+use crate::input::InputTransform;
+use crate::matrix::{Matrix, check_finite_rows};
+
+/// `Yᵀ · A(X)` as a `n_classes × n_features` matrix, for one-hot `Y` given
+/// by `targets`.
+///
+/// Blocks of samples are transformed and multiplied in parallel; their
+/// partial sums are added in block order, so the result is the same on any
+/// number of threads.
+pub(crate) fn class_sums(
+    transform: &InputTransform,
+    x: &Matrix,
+    targets: &[usize],
+    n_classes: usize,
+) -> Result<Vec<f32>, CoreError> {
+    let f = x.cols();
+    let block = InputTransform::block_rows(f);
+    let partials: Vec<Vec<f32>> = x
+        .as_slice()
+        .par_chunks(block * f)
+        .zip(targets.par_chunks(block))
+        .map_init(
+            || (Vec::new(), Vec::new(), Vec::new()),
+            |(scratch, buf, y), (raw, t)| {
+                let a = transform.apply_block(raw, f, scratch, buf)?;
+                let rows = t.len();
+                y.clear();
+                y.resize(rows * n_classes, 0.0f32);
+                for (r, &c) in t.iter().enumerate() {
+                    y[r * n_classes + c] = 1.0;
+                }
+                let mut part = vec![0.0f32; n_classes * f];
+                matmul(
+                    MatMut::from_row_major_slice_mut(&mut part, n_classes, f),
+                    Accum::Replace,
+                    MatRef::from_row_major_slice(y, rows, n_classes).transpose(),
+                    MatRef::from_row_major_slice(a, rows, f),
+                    1.0f32,
+                    Par::Seq,
+                );
+                Ok(part)
+            },
+        )
+        .collect::<Result<_, CoreError>>()?;
+    let mut sums = vec![0.0f32; n_classes * f];
+    for part in partials {
+        for (s, p) in sums.iter_mut().zip(part) {
+            *s += p;
+        }
+    }
+    Ok(sums)
+}
+
+/// What [`scores`] returns per sample.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Output {
+    /// `A(x) · Wᵀ`.
+    Logits,
+    /// The softmax of the logits.
+    Probabilities,
+}
+
+/// `A(X) · Wᵀ` (or its row softmax) as a `n_samples × n_classes` matrix.
+/// Rows are independent, so blocks run in parallel without changing any
+/// result; each block is checked for NaN/inf and finished (softmax) while
+/// it is in cache.
+pub(crate) fn scores(
+    transform: &InputTransform,
+    x: &Matrix,
+    weights: &Matrix,
+    output: Output,
+) -> Result<Matrix, CoreError> {
+    let f = x.cols();
+    let c = weights.rows();
+    let block = InputTransform::block_rows(f);
+    let mut out = Matrix::zeros(x.rows(), c);
+    let w = weights.as_faer();
+    out.as_mut_slice()
+        .par_chunks_mut(block * c)
+        .zip(x.as_slice().par_chunks(block * f))
+        .enumerate()
+        .try_for_each_init(
+            || (Vec::new(), Vec::new()),
+            |(scratch, buf), (k, (o, raw))| {
+                check_finite_rows(raw, f, k * block)?;
+                let a = transform.apply_block(raw, f, scratch, buf)?;
+                let rows = raw.len() / f;
+                matmul(
+                    MatMut::from_row_major_slice_mut(o, rows, c),
+                    Accum::Replace,
+                    MatRef::from_row_major_slice(a, rows, f),
+                    w.transpose(),
+                    1.0f32,
+                    Par::Seq,
+                );
+                if output == Output::Probabilities {
+                    plan_activations::softmax_rows(o, c);
+                }
+                Ok::<(), CoreError>(())
+            },
+        )?;
+    Ok(out)
+}

@@ -1,0 +1,98 @@
+//! The standard scaler, fitted on training data and stored in the model.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::CoreError;
+use crate::matrix::Matrix;
+
+/// Per-feature mean and population standard deviation of the training data;
+/// a feature with standard deviation 0 is divided by 1.
+///
+/// ```
+/// use plan_core::{Matrix, StandardScaler};
+/// let x = Matrix::from_rows(&[[1.0, 5.0], [3.0, 5.0]])?;
+/// let s = StandardScaler::fit(&x)?;
+/// let mut row = [3.0, 5.0];
+/// s.transform_row(&mut row);
+/// assert_eq!(row, [1.0, 0.0]);
+/// s.inverse_transform_row(&mut row);
+/// assert_eq!(row, [3.0, 5.0]);
+/// # Ok::<(), plan_core::CoreError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StandardScaler {
+    mean: Vec<f32>,
+    std: Vec<f32>,
+}
+
+impl StandardScaler {
+    /// Fits on the rows of `x` (accumulating in `f64`).
+    pub fn fit(x: &Matrix) -> Result<Self, CoreError> {
+        if x.rows() == 0 || x.cols() == 0 {
+            return Err(CoreError::Empty("no samples to fit a scaler on"));
+        }
+        x.check_finite()?;
+        let n = x.rows() as f64;
+        let mut sum = vec![0.0f64; x.cols()];
+        for row in x.iter_rows() {
+            for (s, &v) in sum.iter_mut().zip(row) {
+                *s += f64::from(v);
+            }
+        }
+        let mean: Vec<f64> = sum.iter().map(|s| s / n).collect();
+        let mut sq = vec![0.0f64; x.cols()];
+        for row in x.iter_rows() {
+            for ((s, &v), m) in sq.iter_mut().zip(row).zip(&mean) {
+                let d = f64::from(v) - m;
+                *s += d * d;
+            }
+        }
+        let std = sq
+            .iter()
+            .map(|s| {
+                let sd = (s / n).sqrt() as f32;
+                if sd > 0.0 && sd.is_finite() { sd } else { 1.0 }
+            })
+            .collect();
+        Ok(Self {
+            mean: mean.iter().map(|&m| m as f32).collect(),
+            std,
+        })
+    }
+
+    /// Number of features.
+    pub fn n_features(&self) -> usize {
+        self.mean.len()
+    }
+
+    /// Per-feature means.
+    pub fn mean(&self) -> &[f32] {
+        &self.mean
+    }
+
+    /// Per-feature standard deviations (1 where the data had none).
+    pub fn std(&self) -> &[f32] {
+        &self.std
+    }
+
+    /// Scales one row in place: `(x − mean) / std`.
+    pub fn transform_row(&self, row: &mut [f32]) {
+        for ((v, m), s) in row.iter_mut().zip(&self.mean).zip(&self.std) {
+            *v = (*v - m) / s;
+        }
+    }
+
+    /// Maps one scaled row back to the data's units: `x·std + mean`.
+    pub fn inverse_transform_row(&self, row: &mut [f32]) {
+        for ((v, m), s) in row.iter_mut().zip(&self.mean).zip(&self.std) {
+            *v = *v * s + m;
+        }
+    }
+
+    /// Scales a row-major batch in place (`n_features` values per row).
+    pub(crate) fn transform_batch(&self, batch: &mut [f32]) {
+        for row in batch.chunks_exact_mut(self.n_features()) {
+            self.transform_row(row);
+        }
+    }
+}

@@ -1,0 +1,93 @@
+//! Seeded train/test split and class balancing.
+
+use rand::SeedableRng;
+use rand::seq::SliceRandom;
+use rand_chacha::ChaCha8Rng;
+
+use crate::dataset::Dataset;
+use crate::error::CoreError;
+
+/// Splits into (train, test) with `test_fraction` of the samples in test,
+/// shuffled by `seed`. With `stratify`, each class is split on its own, so
+/// both parts keep the class proportions.
+///
+/// The test part gets `⌈n · test_fraction⌉` samples (per class when
+/// stratified), and each part at least one sample.
+///
+/// ```
+/// use plan_core::{train_test_split, Dataset, Matrix};
+/// let x = Matrix::new(10, 1, (0..10).map(|v| v as f32).collect())?;
+/// let data = Dataset::new(x, [0, 1, 0, 1, 0, 1, 0, 1, 0, 1])?;
+/// let (train, test) = train_test_split(&data, 0.2, 42, true)?;
+/// assert_eq!((train.n_samples(), test.n_samples()), (8, 2));
+/// assert_eq!(test.class_counts(), vec![1, 1]);
+/// # Ok::<(), plan_core::CoreError>(())
+/// ```
+pub fn train_test_split(
+    data: &Dataset,
+    test_fraction: f64,
+    seed: u64,
+    stratify: bool,
+) -> Result<(Dataset, Dataset), CoreError> {
+    if !(test_fraction > 0.0 && test_fraction < 1.0) {
+        return Err(CoreError::InvalidParameter {
+            name: "test_fraction",
+            reason: format!("must be in (0, 1), found {test_fraction}"),
+        });
+    }
+    if data.n_samples() < 2 {
+        return Err(CoreError::InvalidParameter {
+            name: "test_fraction",
+            reason: "a split needs at least two samples".into(),
+        });
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let groups: Vec<Vec<usize>> = if stratify {
+        indices_by_class(data)
+    } else {
+        vec![(0..data.n_samples()).collect()]
+    };
+    let (mut train, mut test) = (Vec::new(), Vec::new());
+    for mut group in groups {
+        group.shuffle(&mut rng);
+        let n_test = ((group.len() as f64 * test_fraction).ceil() as usize).min(group.len());
+        test.extend_from_slice(&group[..n_test]);
+        train.extend_from_slice(&group[n_test..]);
+    }
+    // Keep each part non-empty: move one sample if rounding emptied a side.
+    if train.is_empty() {
+        train.extend(test.pop());
+    }
+    if test.is_empty() {
+        test.extend(train.pop());
+    }
+    Ok((data.subset(&train)?, data.subset(&test)?))
+}
+
+/// Down-samples every class to the size of the smallest class present,
+/// choosing the samples kept by `seed` and keeping their original order
+/// (the reference's `auto_balancer`, used by the paper's heart script).
+pub fn balance(data: &Dataset, seed: u64) -> Result<Dataset, CoreError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let groups: Vec<Vec<usize>> = indices_by_class(data)
+        .into_iter()
+        .filter(|g| !g.is_empty())
+        .collect();
+    let smallest = groups.iter().map(Vec::len).min().unwrap_or(0);
+    let mut keep = Vec::with_capacity(smallest * groups.len());
+    for mut group in groups {
+        group.shuffle(&mut rng);
+        keep.extend_from_slice(&group[..smallest]);
+    }
+    keep.sort_unstable();
+    data.subset(&keep)
+}
+
+/// Sample indices of each class, in sample order.
+fn indices_by_class(data: &Dataset) -> Vec<Vec<usize>> {
+    let mut groups = vec![Vec::new(); data.n_classes()];
+    for (i, &t) in data.targets().iter().enumerate() {
+        groups[t].push(i);
+    }
+    groups
+}

@@ -1,0 +1,62 @@
+//! Project tasks, run as `cargo xtask <task>`.
+//!
+//! - `reproduce-paper`: runs the paper's experiments that exist so far and
+//!   writes a table (`report.md`) and `report.json`;
+//! - `check-report`: validates a `report.json` (CI runs it).
+
+mod experiment;
+mod report;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "cargo xtask", about = "Project tasks for PLAN + ENE")]
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Run the paper's experiments and report our numbers beside the paper's.
+    ReproducePaper(ReproduceArgs),
+    /// Check that a report.json is well formed and lists the given experiments.
+    CheckReport {
+        /// The report.json to check.
+        report: PathBuf,
+        /// Experiment ids that must be present.
+        ids: Vec<String>,
+    },
+}
+
+/// Options of `reproduce-paper`.
+#[derive(clap::Args)]
+pub(crate) struct ReproduceArgs {
+    /// Fewer seeds, for CI (3 instead of the default).
+    #[arg(long)]
+    pub(crate) quick: bool,
+    /// Where report.md and report.json go.
+    #[arg(long, default_value = "target/reproduce-paper")]
+    pub(crate) out: PathBuf,
+    /// Seeds per experiment (default 10, or 3 with --quick).
+    #[arg(long)]
+    pub(crate) seeds: Option<u64>,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.task {
+        Task::ReproducePaper(args) => experiment::reproduce_paper(&args),
+        Task::CheckReport { report, ids } => report::check(&report, &ids),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

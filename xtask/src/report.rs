@@ -1,0 +1,114 @@
+//! The report: one row per experiment, as a Markdown table and as JSON.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+/// Accuracy over the runs of one experiment.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(crate) struct AccuracySummary {
+    pub(crate) mean: f64,
+    pub(crate) min: f64,
+    pub(crate) max: f64,
+    pub(crate) runs: usize,
+}
+
+impl AccuracySummary {
+    pub(crate) fn of(values: &[f64]) -> Self {
+        let n = values.len().max(1) as f64;
+        Self {
+            mean: values.iter().sum::<f64>() / n,
+            min: values.iter().copied().fold(f64::INFINITY, f64::min),
+            max: values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            runs: values.len(),
+        }
+    }
+}
+
+/// One experiment's result.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(crate) struct Entry {
+    pub(crate) id: String,
+    pub(crate) dataset: String,
+    pub(crate) method: String,
+    /// The paper's figure, when it gives one.
+    pub(crate) paper: Option<f64>,
+    pub(crate) accuracy: AccuracySummary,
+    /// Mean seconds per run (fit and predict).
+    pub(crate) seconds: f64,
+    pub(crate) figures: Vec<String>,
+}
+
+/// The Markdown table of all entries.
+pub(crate) fn markdown(entries: &[Entry]) -> String {
+    let mut s = String::from(
+        "| experiment | dataset | method | paper | accuracy mean | min | max | runs | seconds/run |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
+    );
+    for e in entries {
+        let paper = e.paper.map_or("—".to_owned(), |p| format!("{p:.4}"));
+        let a = &e.accuracy;
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {:.4} | {:.4} | {:.4} | {} | {:.5} |",
+            e.id, e.dataset, e.method, paper, a.mean, a.min, a.max, a.runs, e.seconds
+        );
+    }
+    s
+}
+
+/// Writes `report.md` and `report.json` into `dir`, each atomically
+/// (a temporary file renamed into place).
+pub(crate) fn write(dir: &Path, entries: &[Entry]) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let json = serde_json::to_string_pretty(&Report {
+        experiments: entries.to_vec(),
+    })
+    .map_err(|e| e.to_string())?;
+    let md = format!("# reproduce-paper report\n\n{}", markdown(entries));
+    for (name, text) in [("report.json", json), ("report.md", md)] {
+        let path = dir.join(name);
+        let tmp = dir.join(format!(".{name}.tmp"));
+        std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+        std::fs::rename(&tmp, &path)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// The JSON document: `{"experiments": [...]}`.
+#[derive(Debug, Serialize, Deserialize)]
+struct Report {
+    experiments: Vec<Entry>,
+}
+
+/// Parses `path` as a report (every field of every entry must be present)
+/// and checks that each of `ids` is among its experiments.
+pub(crate) fn check(path: &Path, ids: &[String]) -> Result<(), String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let report: Report =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let missing: Vec<&String> = ids
+        .iter()
+        .filter(|id| !report.experiments.iter().any(|e| &e.id == *id))
+        .collect();
+    if !missing.is_empty() {
+        return Err(format!("{} lacks experiments {missing:?}", path.display()));
+    }
+    if let Some(bad) = report.experiments.iter().find(|e| e.accuracy.runs == 0) {
+        return Err(format!(
+            "{}: experiment {} has no runs",
+            path.display(),
+            bad.id
+        ));
+    }
+    println!(
+        "{}: {} experiments, all {} required present",
+        path.display(),
+        report.experiments.len(),
+        ids.len()
+    );
+    Ok(())
+}
