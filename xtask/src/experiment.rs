@@ -7,7 +7,7 @@
 use std::time::Instant;
 
 use ene_fitness::{Scored, accuracy};
-use plan_core::{PlanModel, train_test_split};
+use plan_core::{PlanModel, split_indices, train_test_split};
 use plan_fixtures::Fixture;
 
 use crate::ReproduceArgs;
@@ -60,4 +60,31 @@ fn plain_fit(fixture: Fixture, seeds: u64) -> Result<Entry, String> {
         seconds: seconds / seeds as f64,
         figures: Vec::new(),
     })
+}
+
+/// Writes, for every fixture, the train/test indices of the 80/20 stratified
+/// split of `seed` and our plain-fit test accuracy on it.
+pub(crate) fn export_splits(seed: u64, out: &std::path::Path) -> Result<(), String> {
+    let mut entries = Vec::new();
+    for fixture in Fixture::ALL {
+        let data = fixture.load().map_err(|e| e.to_string())?;
+        let (train_idx, test_idx) =
+            split_indices(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
+        let (train, test) = train_test_split(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
+        let model = PlanModel::params().fit(&train).map_err(|e| e.to_string())?;
+        let proba = model.predict_proba(test.x()).map_err(|e| e.to_string())?;
+        let scored = Scored::new(test.targets(), proba.as_slice(), test.n_classes())
+            .map_err(|e| e.to_string())?;
+        entries.push(serde_json::json!({
+            "dataset": fixture.name(),
+            "file": fixture.path(),
+            "train": train_idx,
+            "test": test_idx,
+            "accuracy": accuracy(&scored),
+        }));
+    }
+    let text = serde_json::to_string(&entries).map_err(|e| e.to_string())?;
+    std::fs::write(out, text).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    eprintln!("wrote {}", out.display());
+    Ok(())
 }

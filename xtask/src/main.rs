@@ -2,7 +2,9 @@
 //!
 //! - `reproduce-paper`: runs the paper's experiments that exist so far and
 //!   writes a table (`report.md`) and `report.json`;
-//! - `check-report`: validates a `report.json` (CI runs it).
+//! - `check-report`: validates a `report.json` (CI runs it);
+//! - `export-splits`: our splits and plain-fit accuracies, to compare with
+//!   the reference on identical data.
 
 mod experiment;
 mod report;
@@ -23,6 +25,16 @@ struct Cli {
 enum Task {
     /// Run the paper's experiments and report our numbers beside the paper's.
     ReproducePaper(ReproduceArgs),
+    /// Write the 80/20 stratified split of every fixture for `seed`, with our
+    /// plain-fit test accuracy, as JSON (for `fixtures/golden/compare_plain_fit.py`).
+    ExportSplits {
+        /// The split seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Where the JSON goes.
+        #[arg(long, default_value = "target/splits.json")]
+        out: PathBuf,
+    },
     /// Check that a report.json is well formed and lists the given experiments.
     CheckReport {
         /// The report.json to check.
@@ -51,6 +63,7 @@ fn main() -> ExitCode {
     let result = match cli.task {
         Task::ReproducePaper(args) => experiment::reproduce_paper(&args),
         Task::CheckReport { report, ids } => report::check(&report, &ids),
+        Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -66,4 +66,4 @@ pub use matrix::Matrix;
 pub use plan::{PlanModel, PlanParams};
 pub use plan_activations;
 pub use scaler::StandardScaler;
-pub use split::{balance, train_test_split};
+pub use split::{balance, split_indices, train_test_split};

@@ -29,6 +29,19 @@ pub fn train_test_split(
     seed: u64,
     stratify: bool,
 ) -> Result<(Dataset, Dataset), CoreError> {
+    let (train, test) = split_indices(data, test_fraction, seed, stratify)?;
+    Ok((data.subset(&train)?, data.subset(&test)?))
+}
+
+/// The sample indices of [`train_test_split`]'s (train, test) parts, for
+/// callers that keep their own copy of the data (or compare with another
+/// implementation on the same split).
+pub fn split_indices(
+    data: &Dataset,
+    test_fraction: f64,
+    seed: u64,
+    stratify: bool,
+) -> Result<(Vec<usize>, Vec<usize>), CoreError> {
     if !(test_fraction > 0.0 && test_fraction < 1.0) {
         return Err(CoreError::InvalidParameter {
             name: "test_fraction",
@@ -61,7 +74,7 @@ pub fn train_test_split(
     if test.is_empty() {
         test.extend(train.pop());
     }
-    Ok((data.subset(&train)?, data.subset(&test)?))
+    Ok((train, test))
 }
 
 /// Down-samples every class to the size of the smallest class present,
