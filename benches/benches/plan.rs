@@ -5,7 +5,7 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use plan_activations::Potentiation;
 use plan_benches::synthetic;
-use plan_core::PlanModel;
+use plan_core::{Classifier, PlanModel};
 use std::hint::black_box;
 
 fn plan(c: &mut Criterion) {

@@ -7,7 +7,7 @@
 use std::time::Instant;
 
 use ene_fitness::{Scored, accuracy};
-use plan_core::{PlanModel, split_indices, train_test_split};
+use plan_core::{Classifier, PlanModel, split_indices, train_test_split};
 use plan_fixtures::Fixture;
 
 use crate::ReproduceArgs;

@@ -17,13 +17,15 @@
 //! The crate also holds the data preparation the paper's experiments use:
 //! a checked [`Dataset`] with the user's own class [`Label`]s, a seeded
 //! (optionally stratified) [`train_test_split`], the class [`balance`]r and
-//! the [`StandardScaler`]. The dense products run on faer, in cache-sized
+//! the [`StandardScaler`]. It also holds the [`MlpModel`] (dense layers, an
+//! activation per hidden layer, softmax output) that ENE can evolve instead
+//! of PLAN; both implement [`Classifier`]. The dense products run on faer, in cache-sized
 //! blocks of samples, in parallel, with a result independent of the number
 //! of threads.
 //!
 //! ```
 //! use plan_activations::Potentiation;
-//! use plan_core::{balance, train_test_split, Dataset, Matrix, PlanModel};
+//! use plan_core::{balance, train_test_split, Classifier, Dataset, Matrix, PlanModel};
 //!
 //! // Two noisy clusters.
 //! let rows: Vec<[f32; 2]> = (0..40)
@@ -48,21 +50,25 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod classifier;
 mod dataset;
 mod error;
 mod input;
 mod labels;
 mod matrix;
+mod mlp;
 mod plan;
 mod products;
 mod scaler;
 mod split;
 
+pub use classifier::Classifier;
 pub use dataset::Dataset;
 pub use error::CoreError;
 pub use input::InputTransform;
 pub use labels::{Classes, Label};
 pub use matrix::Matrix;
+pub use mlp::MlpModel;
 pub use plan::{PlanModel, PlanParams};
 pub use plan_activations;
 pub use scaler::StandardScaler;

@@ -3,6 +3,7 @@
 use plan_activations::Potentiation;
 use serde::{Deserialize, Serialize};
 
+use crate::classifier::Classifier;
 use crate::dataset::Dataset;
 use crate::error::CoreError;
 use crate::input::InputTransform;
@@ -90,7 +91,7 @@ impl PlanParams {
 /// speaks for class `c`.
 ///
 /// ```
-/// use plan_core::{Dataset, Matrix, PlanModel, Label};
+/// use plan_core::{Classifier, Dataset, Matrix, PlanModel, Label};
 /// let x = Matrix::from_rows(&[[0.0, 1.0], [0.1, 0.9], [1.0, 0.0], [0.9, 0.2]])?;
 /// let data = Dataset::new(x.clone(), ["b", "b", "a", "a"])?;
 /// let model = PlanModel::params().fit(&data)?;
@@ -180,28 +181,6 @@ impl PlanModel {
         products::scores(&self.input, x, &self.weights, Output::Logits)
     }
 
-    /// Softmax of the logits: one probability row per sample.
-    pub fn predict_proba(&self, x: &Matrix) -> Result<Matrix, CoreError> {
-        self.check_features(x.cols())?;
-        products::scores(&self.input, x, &self.weights, Output::Probabilities)
-    }
-
-    /// The predicted class index of each sample (argmax of the logits, the
-    /// first on ties).
-    pub fn predict_indices(&self, x: &Matrix) -> Result<Vec<usize>, CoreError> {
-        let l = self.logits(x)?;
-        Ok(l.iter_rows().map(argmax).collect())
-    }
-
-    /// The predicted label of each sample.
-    pub fn predict(&self, x: &Matrix) -> Result<Vec<Label>, CoreError> {
-        Ok(self
-            .predict_indices(x)?
-            .into_iter()
-            .filter_map(|i| self.classes.label(i).cloned())
-            .collect())
-    }
-
     /// "What does this output look like": `x̂ = p · W` for an output vector
     /// `p` (one value per class), mapped back through the scaler to the
     /// data's units. For a one-hot `p` it is that class's weight row.
@@ -252,11 +231,6 @@ impl PlanModel {
         self.input.potentiation()
     }
 
-    /// The classes, in weight-row order.
-    pub fn classes(&self) -> &Classes {
-        &self.classes
-    }
-
     /// Names of the input features, when the training data had them.
     pub fn feature_names(&self) -> Option<&[String]> {
         self.feature_names.as_deref()
@@ -284,7 +258,13 @@ impl PlanModel {
     }
 }
 
-/// Index of the largest value, the first one on ties (as numpy's `argmax`).
-fn argmax(row: &[f32]) -> usize {
-    (1..row.len()).fold(0, |best, i| if row[i] > row[best] { i } else { best })
+impl Classifier for PlanModel {
+    fn predict_proba(&self, x: &Matrix) -> Result<Matrix, CoreError> {
+        self.check_features(x.cols())?;
+        products::scores(&self.input, x, &self.weights, Output::Probabilities)
+    }
+
+    fn classes(&self) -> &Classes {
+        &self.classes
+    }
 }

@@ -68,9 +68,6 @@ pub(crate) enum Output {
 }
 
 /// `A(X) · Wᵀ` (or its row softmax) as a `n_samples × n_classes` matrix.
-/// Rows are independent, so blocks run in parallel without changing any
-/// result; each block is checked for NaN/inf and finished (softmax) while
-/// it is in cache.
 pub(crate) fn scores(
     transform: &InputTransform,
     x: &Matrix,
@@ -79,32 +76,52 @@ pub(crate) fn scores(
 ) -> Result<Matrix, CoreError> {
     let f = x.cols();
     let c = weights.rows();
-    let block = InputTransform::block_rows(f);
-    let mut out = Matrix::zeros(x.rows(), c);
     let w = weights.as_faer();
+    map_row_blocks(
+        x,
+        c,
+        InputTransform::block_rows(f),
+        || (Vec::new(), Vec::new()),
+        |(scratch, buf), raw, o| {
+            let a = transform.apply_block(raw, f, scratch, buf)?;
+            let rows = raw.len() / f;
+            matmul(
+                MatMut::from_row_major_slice_mut(o, rows, c),
+                Accum::Replace,
+                MatRef::from_row_major_slice(a, rows, f),
+                w.transpose(),
+                1.0f32,
+                Par::Seq,
+            );
+            if output == Output::Probabilities {
+                plan_activations::softmax_rows(o, c);
+            }
+            Ok(())
+        },
+    )
+}
+
+/// Runs `block` on every block of `block_rows` samples of `x`, in parallel,
+/// writing `out_cols` values per sample into the returned matrix. Rows are
+/// independent, so the result does not depend on the number of threads.
+/// Each block is checked for NaN/inf first, while it is in cache; `init`
+/// makes the per-thread scratch state, reused across that thread's blocks.
+pub(crate) fn map_row_blocks<S>(
+    x: &Matrix,
+    out_cols: usize,
+    block_rows: usize,
+    init: impl Fn() -> S + Send + Sync,
+    block: impl Fn(&mut S, &[f32], &mut [f32]) -> Result<(), CoreError> + Send + Sync,
+) -> Result<Matrix, CoreError> {
+    let f = x.cols();
+    let mut out = Matrix::zeros(x.rows(), out_cols);
     out.as_mut_slice()
-        .par_chunks_mut(block * c)
-        .zip(x.as_slice().par_chunks(block * f))
+        .par_chunks_mut(block_rows * out_cols.max(1))
+        .zip(x.as_slice().par_chunks(block_rows * f.max(1)))
         .enumerate()
-        .try_for_each_init(
-            || (Vec::new(), Vec::new()),
-            |(scratch, buf), (k, (o, raw))| {
-                check_finite_rows(raw, f, k * block)?;
-                let a = transform.apply_block(raw, f, scratch, buf)?;
-                let rows = raw.len() / f;
-                matmul(
-                    MatMut::from_row_major_slice_mut(o, rows, c),
-                    Accum::Replace,
-                    MatRef::from_row_major_slice(a, rows, f),
-                    w.transpose(),
-                    1.0f32,
-                    Par::Seq,
-                );
-                if output == Output::Probabilities {
-                    plan_activations::softmax_rows(o, c);
-                }
-                Ok::<(), CoreError>(())
-            },
-        )?;
+        .try_for_each_init(init, |state, (k, (o, raw))| {
+            check_finite_rows(raw, f, k * block_rows)?;
+            block(state, raw, o)
+        })?;
     Ok(out)
 }

@@ -9,7 +9,7 @@
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use plan_core::{Dataset, InputTransform, Matrix, PlanModel};
+use plan_core::{Classifier, Dataset, InputTransform, Matrix, PlanModel};
 use serde::Deserialize;
 
 #[derive(Deserialize)]

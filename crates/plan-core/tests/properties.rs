@@ -5,7 +5,8 @@
 
 use plan_activations::{Activation, Potentiation};
 use plan_core::{
-    CoreError, Dataset, Label, Matrix, PlanModel, StandardScaler, balance, train_test_split,
+    Classifier, CoreError, Dataset, Label, Matrix, PlanModel, StandardScaler, balance,
+    train_test_split,
 };
 use proptest::prelude::*;
 

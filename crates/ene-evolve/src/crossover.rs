@@ -1,0 +1,181 @@
+//! Eugenic crossover: a two-point matrix block from the undominant parent,
+//! sized by its fitness, and activations taken from it.
+
+use std::ops::Range;
+
+use plan_core::Matrix;
+use rand::Rng;
+
+use crate::genome::{ActivationGenes, Genome};
+use crate::params::EvolverParams;
+use crate::random;
+use crate::selection::first_parent_dominates;
+
+/// Redraws of an oversized block before it is shrunk to fit.
+const MAX_REDRAWS: usize = 32;
+
+/// A half-open block of a matrix: `rows × cols`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Block {
+    /// Rows `r0..r1`.
+    pub rows: Range<usize>,
+    /// Columns `c0..c1`.
+    pub cols: Range<usize>,
+}
+
+impl Block {
+    /// Number of elements.
+    pub fn len(&self) -> usize {
+        self.rows.len() * self.cols.len()
+    }
+
+    /// Whether the block holds nothing.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Whether element (r, c) lies in the block.
+    pub fn contains(&self, r: usize, c: usize) -> bool {
+        self.rows.contains(&r) && self.cols.contains(&c)
+    }
+}
+
+/// Draws the block a `rows × cols` matrix takes from the undominant parent
+/// of normalised fitness `f_u`.
+///
+/// Cut points `r0 ∈ [0,R)`, `r1 ∈ (r0,R]` (and likewise columns); with
+/// probability `fitness_bias` they are scaled by `f_u` (`⌊r0·f_u⌋`,
+/// `⌈r1·f_u⌉`), so a weak parent passes on a small block and a parent of
+/// fitness 0 nothing. The block never holds more than `⌊R·C/2⌋` elements:
+/// an oversized draw is redrawn a few times, then shrunk. A 1×1 matrix
+/// takes no block.
+pub fn crossover_block(
+    rng: &mut impl Rng,
+    rows: usize,
+    cols: usize,
+    f_u: f64,
+    fitness_bias: f64,
+) -> Block {
+    let max = rows * cols / 2;
+    let empty = Block {
+        rows: 0..0,
+        cols: 0..0,
+    };
+    if max == 0 {
+        return empty;
+    }
+    let f_u = f_u.clamp(0.0, 1.0);
+    let mut block = empty;
+    for _ in 0..MAX_REDRAWS {
+        let scale = random::chance(rng, fitness_bias);
+        let r = cut(rng, rows, scale.then_some(f_u));
+        let c = cut(rng, cols, scale.then_some(f_u));
+        block = Block { rows: r, cols: c };
+        if block.len() <= max {
+            return block;
+        }
+    }
+    // Still too large after the redraws: shrink rows, then columns.
+    while block.len() > max && block.rows.len() > 1 {
+        block.rows.end -= 1;
+    }
+    while block.len() > max {
+        block.cols.end -= 1;
+    }
+    block
+}
+
+/// Cut points `lo ∈ [0,n)`, `hi ∈ (lo,n]`, scaled by `f_u` when given.
+fn cut(rng: &mut impl Rng, n: usize, f_u: Option<f64>) -> Range<usize> {
+    let lo = random::index(rng, n);
+    let hi = lo + 1 + random::index(rng, n - lo);
+    match f_u {
+        Some(f) => {
+            let lo = (lo as f64 * f).floor() as usize;
+            let hi = ((hi as f64 * f).ceil() as usize).min(n);
+            lo..hi.max(lo)
+        }
+        None => lo..hi,
+    }
+}
+
+/// `dominant` with `block` copied from `undominant` (same shapes).
+pub fn tpm_crossover(dominant: &Matrix, undominant: &Matrix, block: &Block) -> Matrix {
+    let mut child = dominant.clone();
+    let cols = child.cols();
+    let src = undominant.as_slice();
+    let dst = child.as_mut_slice();
+    for r in block.rows.clone() {
+        let span = r * cols + block.cols.start..r * cols + block.cols.end;
+        dst[span.clone()].copy_from_slice(&src[span]);
+    }
+    child
+}
+
+/// Eugenic crossover of two genomes of the same shape, with normalised
+/// fitness `nf_first` and `nf_second`.
+///
+/// The dominant parent (the first with probability `1 − bad_selection_prob`)
+/// gives the child its chromosomes; every weight matrix then takes a block
+/// from the undominant parent ([`crossover_block`]), unless `weight_evolve`
+/// is off; and activations of the undominant parent are appended (with
+/// probability `activation_selection_add_prob`, where genes may grow) or
+/// written over random positions (`activation_selection_change_prob`),
+/// `max(1, ⌈len / (threshold / f_u)⌉)` of them.
+pub fn crossover<G: Genome>(
+    first: &G,
+    second: &G,
+    nf_first: f64,
+    nf_second: f64,
+    params: &EvolverParams,
+    rng: &mut impl Rng,
+) -> G {
+    let (dominant, undominant, f_u) = if first_parent_dominates(rng, params.bad_selection_prob) {
+        (first, second, nf_second)
+    } else {
+        (second, first, nf_first)
+    };
+    let mut child = dominant.clone();
+    let und = undominant.chromosomes();
+    if params.weight_evolve {
+        let chromosomes = child.chromosomes_mut();
+        for (m, u) in chromosomes.matrices_mut().iter_mut().zip(und.matrices()) {
+            let block = crossover_block(rng, m.rows(), m.cols(), f_u, params.fitness_bias);
+            *m = tpm_crossover(m, u, &block);
+        }
+    }
+    take_activations(
+        child.chromosomes_mut().activations_mut(),
+        und.activations(),
+        f_u,
+        params,
+        rng,
+    );
+    child
+}
+
+fn take_activations(
+    genes: &mut ActivationGenes,
+    from: &ActivationGenes,
+    f_u: f64,
+    params: &EvolverParams,
+    rng: &mut impl Rng,
+) {
+    let donor = from.as_slice();
+    if donor.is_empty() || genes.is_empty() {
+        return;
+    }
+    let k = ((genes.len() as f64 / (params.activation_selection_threshold / f_u)).ceil() as usize)
+        .max(1);
+    if genes.can_grow() && random::chance(rng, params.activation_selection_add_prob) {
+        for _ in 0..k {
+            genes.push(donor[random::index(rng, donor.len())]);
+        }
+    }
+    if random::chance(rng, params.activation_selection_change_prob) {
+        for _ in 0..k {
+            let at = random::index(rng, genes.len());
+            genes.as_mut_slice()[at] = donor[random::index(rng, donor.len())];
+        }
+    }
+}

@@ -1,0 +1,214 @@
+//! The evolver: one call makes the next generation (SPEC §4), and an
+//! ask/tell loop for callers who own the evaluation.
+
+use rayon::prelude::*;
+
+use crate::crossover::crossover;
+use crate::error::EvolveError;
+use crate::genome::Genome;
+use crate::mutation::mutate;
+use crate::normalize::normalize_fitness;
+use crate::params::{EvolverParams, Policy};
+use crate::random::{self, Purpose};
+use crate::selection::select_second_parent;
+
+/// Makes generation after generation from a population and its fitness.
+///
+/// Every child and mutant draws from its own random stream, keyed by
+/// (seed, generation, index), and they are made in parallel: a run is the
+/// same, bit for bit, on any number of threads.
+#[derive(Debug, Clone)]
+pub struct Evolver {
+    params: EvolverParams,
+    seed: u64,
+    generation: u64,
+}
+
+impl Evolver {
+    /// An evolver with validated parameters and a seed.
+    pub fn new(params: EvolverParams, seed: u64) -> Self {
+        Self {
+            params,
+            seed,
+            generation: 0,
+        }
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &EvolverParams {
+        &self.params
+    }
+
+    /// Generations made so far.
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// The next population, of the same size: children of eugenic crossover
+    /// (first half) and mutated copies (second half); with
+    /// `save_best_genome`, the best genome unchanged in position 0.
+    pub fn next_generation<G: Genome>(
+        &mut self,
+        population: &[G],
+        fitness: &[f64],
+    ) -> Result<Vec<G>, EvolveError> {
+        check_population(population, fitness)?;
+        let nf = normalize_fitness(fitness)?;
+        // Ascending by fitness, ties by position: the first half is bad.
+        let mut order: Vec<usize> = (0..population.len()).collect();
+        order.sort_by(|&a, &b| fitness[a].total_cmp(&fitness[b]).then(a.cmp(&b)));
+        let half = population.len() / 2;
+        let (bad, good) = order.split_at(half);
+        let best = good[half - 1];
+        let (p, seed, generation) = (&self.params, self.seed, self.generation);
+
+        let children: Vec<G> = (0..half)
+            .into_par_iter()
+            .map(|i| {
+                let mut rng = random::stream(seed, generation, i, Purpose::Child);
+                let first = match p.policy {
+                    Policy::Aggressive => best,
+                    Policy::Explorer => good[i],
+                };
+                let second = select_second_parent(&mut rng, good, bad, p.bad_selection_prob);
+                crossover(
+                    &population[first],
+                    &population[second],
+                    nf[first],
+                    nf[second],
+                    p,
+                    &mut rng,
+                )
+            })
+            .collect();
+        let mutants: Vec<G> = (0..half)
+            .into_par_iter()
+            .map(|i| {
+                let mut rng = random::stream(seed, generation, i, Purpose::Mutant);
+                let source = if random::chance(&mut rng, p.bad_mutation_prob) {
+                    bad[i]
+                } else {
+                    good[i]
+                };
+                mutate(&population[source], nf[source], p, &mut rng)
+            })
+            .collect();
+
+        let mut next = children;
+        next.extend(mutants);
+        if p.save_best_genome {
+            next[0] = population[best].clone();
+        }
+        self.generation += 1;
+        Ok(next)
+    }
+}
+
+/// Checks a population and its fitness: non-empty, even, one finite value
+/// per genome, every genome of genome 0's shape.
+pub fn check_population<G: Genome>(population: &[G], fitness: &[f64]) -> Result<(), EvolveError> {
+    let first = population.first().ok_or(EvolveError::EmptyPopulation)?;
+    if !population.len().is_multiple_of(2) {
+        return Err(EvolveError::OddPopulation(population.len()));
+    }
+    if fitness.len() != population.len() {
+        return Err(EvolveError::FitnessLength {
+            expected: population.len(),
+            found: fitness.len(),
+        });
+    }
+    if let Some((index, &value)) = fitness.iter().enumerate().find(|(_, f)| !f.is_finite()) {
+        return Err(EvolveError::NonFiniteFitness { index, value });
+    }
+    for (index, g) in population.iter().enumerate().skip(1) {
+        if let Some(what) = first.chromosomes().shape_difference(g.chromosomes()) {
+            return Err(EvolveError::ShapeMismatch { index, what });
+        }
+    }
+    Ok(())
+}
+
+/// Scores every genome with `fitness`, in parallel; the result is in
+/// population order whatever the number of threads.
+pub fn evaluate_parallel<G: Genome>(
+    population: &[G],
+    fitness: impl Fn(&G) -> f64 + Sync,
+) -> Vec<f64> {
+    population.par_iter().map(&fitness).collect()
+}
+
+/// Ask/tell for callers who own the evaluation loop (control tasks,
+/// custom metrics): [`AskTell::ask`] gives the genomes to evaluate,
+/// [`AskTell::tell`] takes their fitness and moves to the next generation.
+///
+/// ```
+/// use ene_evolve::{AskTell, EvolverParams, PlanGenome};
+/// use rand::SeedableRng;
+///
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+/// let population: Vec<PlanGenome> = (0..8).map(|_| PlanGenome::random(2, 3, &mut rng)).collect();
+/// let mut search = AskTell::new(population, EvolverParams::default(), 7)?;
+/// for _ in 0..5 {
+///     // Fitness: how close the weights' sum is to 1.
+///     let fitness: Vec<f64> = search
+///         .ask()
+///         .iter()
+///         .map(|g| -(g.weights().as_slice().iter().sum::<f32>() as f64 - 1.0).abs())
+///         .collect();
+///     search.tell(&fitness)?;
+/// }
+/// let (_best, best_fitness) = search.best().expect("told at least once");
+/// assert!(best_fitness <= 0.0);
+/// # Ok::<(), ene_evolve::EvolveError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct AskTell<G: Genome> {
+    evolver: Evolver,
+    population: Vec<G>,
+    best: Option<(G, f64)>,
+}
+
+impl<G: Genome> AskTell<G> {
+    /// A search from a starting population (checked: non-empty, even, one
+    /// shape).
+    pub fn new(population: Vec<G>, params: EvolverParams, seed: u64) -> Result<Self, EvolveError> {
+        let zeros = vec![0.0; population.len()];
+        check_population(&population, &zeros)?;
+        Ok(Self {
+            evolver: Evolver::new(params, seed),
+            population,
+            best: None,
+        })
+    }
+
+    /// The genomes to evaluate now.
+    pub fn ask(&self) -> &[G] {
+        &self.population
+    }
+
+    /// Takes the fitness of [`AskTell::ask`]'s genomes (in that order) and
+    /// makes the next generation.
+    pub fn tell(&mut self, fitness: &[f64]) -> Result<(), EvolveError> {
+        check_population(&self.population, fitness)?;
+        if let Some((i, &f)) = fitness
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(&a.0)))
+            && self.best.as_ref().is_none_or(|(_, b)| f > *b)
+        {
+            self.best = Some((self.population[i].clone(), f));
+        }
+        self.population = self.evolver.next_generation(&self.population, fitness)?;
+        Ok(())
+    }
+
+    /// The best genome told so far and its fitness.
+    pub fn best(&self) -> Option<(&G, f64)> {
+        self.best.as_ref().map(|(g, f)| (g, *f))
+    }
+
+    /// Generations told so far.
+    pub fn generation(&self) -> u64 {
+        self.evolver.generation()
+    }
+}

@@ -1,0 +1,170 @@
+//! The `Genome` trait: what the eugenic operators see of a genome.
+
+use plan_activations::Activation;
+use plan_core::Matrix;
+use serde::{Deserialize, Serialize};
+
+use crate::error::EvolveError;
+
+/// The activation genes of a genome, and what mutation may do to them.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ActivationGenes {
+    /// A PLAN potentiation: genes may be added, deleted (never the last) and
+    /// changed.
+    Potentiation(Vec<Activation>),
+    /// One activation per MLP hidden layer: genes are only changed, so the
+    /// count never changes (it may be 0, for an MLP without hidden layer).
+    PerLayer(Vec<Activation>),
+}
+
+impl ActivationGenes {
+    /// The genes.
+    pub fn as_slice(&self) -> &[Activation] {
+        match self {
+            ActivationGenes::Potentiation(a) | ActivationGenes::PerLayer(a) => a,
+        }
+    }
+
+    /// The genes, to change in place (their count stays the same).
+    pub fn as_mut_slice(&mut self) -> &mut [Activation] {
+        match self {
+            ActivationGenes::Potentiation(a) | ActivationGenes::PerLayer(a) => a,
+        }
+    }
+
+    /// Whether genes may be added and deleted.
+    pub fn can_grow(&self) -> bool {
+        matches!(self, ActivationGenes::Potentiation(_))
+    }
+
+    /// Number of genes.
+    pub fn len(&self) -> usize {
+        self.as_slice().len()
+    }
+
+    /// Whether there are no genes.
+    pub fn is_empty(&self) -> bool {
+        self.as_slice().is_empty()
+    }
+
+    /// Appends a gene, when genes may be added (else nothing happens).
+    pub(crate) fn push(&mut self, a: Activation) {
+        if let ActivationGenes::Potentiation(v) = self {
+            v.push(a);
+        }
+    }
+
+    /// Removes gene `i`, when genes may be deleted and it is not the last.
+    pub(crate) fn remove(&mut self, i: usize) {
+        if let ActivationGenes::Potentiation(v) = self
+            && v.len() > 1
+            && i < v.len()
+        {
+            v.remove(i);
+        }
+    }
+}
+
+/// The chromosomes of a genome: its weight matrices and its activation
+/// genes. The operators of this crate read and write only these, so one
+/// crossover and one mutation serve every kind of genome.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Chromosomes {
+    matrices: Vec<Matrix>,
+    activations: ActivationGenes,
+}
+
+impl Chromosomes {
+    /// Chromosomes of at least one matrix, with a non-empty potentiation
+    /// when the genes are one.
+    pub fn new(matrices: Vec<Matrix>, activations: ActivationGenes) -> Result<Self, EvolveError> {
+        if matrices.is_empty() {
+            return Err(EvolveError::InvalidParameter {
+                name: "matrices",
+                reason: "a genome needs at least one weight matrix".into(),
+            });
+        }
+        if activations.can_grow() && activations.is_empty() {
+            return Err(EvolveError::InvalidParameter {
+                name: "activations",
+                reason: "a potentiation needs at least one activation".into(),
+            });
+        }
+        Ok(Self {
+            matrices,
+            activations,
+        })
+    }
+
+    /// Chromosomes whose invariants the caller guarantees (a model's parts).
+    pub(crate) fn from_valid(matrices: Vec<Matrix>, activations: ActivationGenes) -> Self {
+        Self {
+            matrices,
+            activations,
+        }
+    }
+
+    /// The weight matrices (PLAN: one, classes × features; MLP: one per
+    /// layer).
+    pub fn matrices(&self) -> &[Matrix] {
+        &self.matrices
+    }
+
+    /// The activation genes.
+    pub fn activations(&self) -> &ActivationGenes {
+        &self.activations
+    }
+
+    /// The weight matrices, to change in place (shapes must stay).
+    pub(crate) fn matrices_mut(&mut self) -> &mut [Matrix] {
+        &mut self.matrices
+    }
+
+    /// The activation genes, to change in place.
+    pub(crate) fn activations_mut(&mut self) -> &mut ActivationGenes {
+        &mut self.activations
+    }
+
+    /// Why `other` cannot be crossed with `self`, if it cannot: a different
+    /// number or shape of matrices, or a different kind of genes (or, for
+    /// per-layer genes, a different count).
+    pub fn shape_difference(&self, other: &Chromosomes) -> Option<String> {
+        if self.matrices.len() != other.matrices.len() {
+            return Some(format!(
+                "{} vs {} matrices",
+                other.matrices.len(),
+                self.matrices.len()
+            ));
+        }
+        for (i, (a, b)) in self.matrices.iter().zip(&other.matrices).enumerate() {
+            if (a.rows(), a.cols()) != (b.rows(), b.cols()) {
+                return Some(format!(
+                    "matrix {i} is {}×{}, expected {}×{}",
+                    b.rows(),
+                    b.cols(),
+                    a.rows(),
+                    a.cols()
+                ));
+            }
+        }
+        match (&self.activations, &other.activations) {
+            (ActivationGenes::Potentiation(_), ActivationGenes::Potentiation(_)) => None,
+            (ActivationGenes::PerLayer(a), ActivationGenes::PerLayer(b)) if a.len() == b.len() => {
+                None
+            }
+            _ => Some("activation genes of another kind or count".into()),
+        }
+    }
+}
+
+/// A genome ENE can evolve: anything that exposes [`Chromosomes`].
+///
+/// The operators change chromosomes only through this crate's own methods,
+/// which keep their invariants (shapes, a non-empty potentiation, a fixed
+/// per-layer count), so any type holding a [`Chromosomes`] can be evolved.
+pub trait Genome: Clone + Send + Sync {
+    /// The chromosomes.
+    fn chromosomes(&self) -> &Chromosomes;
+    /// The chromosomes, for the operators to change.
+    fn chromosomes_mut(&mut self) -> &mut Chromosomes;
+}

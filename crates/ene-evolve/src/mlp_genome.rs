@@ -1,0 +1,102 @@
+//! The MLP genome: one matrix per layer and one activation per hidden layer.
+
+use plan_activations::Activation;
+use plan_core::{Classes, Matrix, MlpModel, StandardScaler};
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::error::EvolveError;
+use crate::genome::{ActivationGenes, Chromosomes, Genome};
+use crate::random;
+
+/// An MLP as ENE sees it: its layers' weight matrices (units × inputs) and
+/// one activation per hidden layer, which mutation may change but never
+/// add or delete.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MlpGenome {
+    chromosomes: Chromosomes,
+}
+
+impl MlpGenome {
+    /// Random weights from U(−1, 1) for layers of `sizes` (features, hidden
+    /// units…, classes) and, for each hidden layer, the given activation or
+    /// a random pool activation.
+    pub fn random(
+        sizes: &[usize],
+        activations: Option<&[Activation]>,
+        rng: &mut impl Rng,
+    ) -> Result<Self, EvolveError> {
+        if sizes.len() < 2 || sizes.contains(&0) {
+            return Err(EvolveError::InvalidParameter {
+                name: "sizes",
+                reason: format!("need features and classes, all positive; found {sizes:?}"),
+            });
+        }
+        let hidden = sizes.len() - 2;
+        let activations = match activations {
+            Some(a) if a.len() == hidden => a.to_vec(),
+            Some(a) => {
+                return Err(EvolveError::InvalidParameter {
+                    name: "activations",
+                    reason: format!("{} given for {hidden} hidden layers", a.len()),
+                });
+            }
+            None => (0..hidden).map(|_| random::activation(rng)).collect(),
+        };
+        let matrices = sizes
+            .windows(2)
+            .map(|w| {
+                let data = (0..w[0] * w[1]).map(|_| random::weight(rng)).collect();
+                Matrix::new(w[1], w[0], data)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self {
+            chromosomes: Chromosomes::new(matrices, ActivationGenes::PerLayer(activations))?,
+        })
+    }
+
+    /// The genome of an MLP model.
+    pub fn from_model(model: &MlpModel) -> Self {
+        Self {
+            chromosomes: Chromosomes::from_valid(
+                model.layers().to_vec(),
+                ActivationGenes::PerLayer(model.activations().to_vec()),
+            ),
+        }
+    }
+
+    /// The MLP model this genome stands for, with the given input scaler and
+    /// classes.
+    pub fn to_model(
+        &self,
+        scaler: Option<StandardScaler>,
+        classes: Classes,
+    ) -> Result<MlpModel, EvolveError> {
+        Ok(MlpModel::new(
+            self.layers().to_vec(),
+            self.activations().to_vec(),
+            scaler,
+            classes,
+        )?)
+    }
+
+    /// The layers' weights, input layer first.
+    pub fn layers(&self) -> &[Matrix] {
+        self.chromosomes.matrices()
+    }
+
+    /// The activation of each hidden layer.
+    pub fn activations(&self) -> &[Activation] {
+        self.chromosomes.activations().as_slice()
+    }
+}
+
+impl Genome for MlpGenome {
+    fn chromosomes(&self) -> &Chromosomes {
+        &self.chromosomes
+    }
+
+    fn chromosomes_mut(&mut self) -> &mut Chromosomes {
+        &mut self.chromosomes
+    }
+}

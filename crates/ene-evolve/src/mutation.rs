@@ -1,0 +1,79 @@
+//! Eugenic mutation: the weaker the genome, the more it changes.
+
+use plan_core::Matrix;
+use rand::Rng;
+
+use crate::genome::{ActivationGenes, Genome};
+use crate::params::EvolverParams;
+use crate::random;
+
+/// Number of weights mutated in a `len`-element matrix of a genome of
+/// normalised fitness `nf`: `min(⌊threshold / (nf + ε)⌋, len)`.
+pub fn weight_mutations(threshold: f64, nf: f64, len: usize) -> usize {
+    let n = (threshold / (nf + f64::EPSILON)).floor();
+    if n >= len as f64 { len } else { n as usize }
+}
+
+/// Gives [`weight_mutations`] uniformly drawn positions of `matrix` new
+/// values from U(−1, 1). Positions are drawn with replacement, so at most
+/// that many elements change. Returns the number of draws.
+pub fn mutate_weights(matrix: &mut Matrix, nf: f64, threshold: f64, rng: &mut impl Rng) -> usize {
+    let data = matrix.as_mut_slice();
+    let n = weight_mutations(threshold, nf, data.len());
+    for _ in 0..n {
+        let at = random::index(rng, data.len());
+        data[at] = random::weight(rng);
+    }
+    n
+}
+
+/// `max(1, ⌈len / (threshold / (nf + ε))⌉)` rounds; in each, with their
+/// probabilities: delete a random activation (never the last), append a
+/// random pool activation, change a random one. Per-layer genes (MLP) are
+/// only changed.
+pub fn mutate_activations(
+    genes: &mut ActivationGenes,
+    nf: f64,
+    params: &EvolverParams,
+    rng: &mut impl Rng,
+) {
+    if genes.is_empty() {
+        return;
+    }
+    let rounds =
+        (genes.len() as f64 / (params.activation_mutate_threshold / (nf + f64::EPSILON))).ceil();
+    let rounds = (rounds as usize).max(1);
+    for _ in 0..rounds {
+        if genes.can_grow() {
+            if random::chance(rng, params.activation_delete_prob) {
+                let at = random::index(rng, genes.len());
+                genes.remove(at);
+            }
+            if random::chance(rng, params.activation_add_prob) {
+                genes.push(random::activation(rng));
+            }
+        }
+        if random::chance(rng, params.activation_change_prob) {
+            let at = random::index(rng, genes.len());
+            genes.as_mut_slice()[at] = random::activation(rng);
+        }
+    }
+}
+
+/// A mutated copy of `genome` (normalised fitness `nf`): its weights with
+/// probability `weight_mutate_prob` (when `weight_evolve` is on), its
+/// activations with probability `activation_mutate_prob`. The genome
+/// itself is left alone, so parents stay intact for later crossovers.
+pub fn mutate<G: Genome>(genome: &G, nf: f64, params: &EvolverParams, rng: &mut impl Rng) -> G {
+    let mut m = genome.clone();
+    let c = m.chromosomes_mut();
+    if params.weight_evolve && random::chance(rng, params.weight_mutate_prob) {
+        for matrix in c.matrices_mut() {
+            mutate_weights(matrix, nf, params.weight_mutate_threshold, rng);
+        }
+    }
+    if random::chance(rng, params.activation_mutate_prob) {
+        mutate_activations(c.activations_mut(), nf, params, rng);
+    }
+    m
+}

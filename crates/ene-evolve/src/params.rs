@@ -1,0 +1,270 @@
+//! The evolver's hyper-parameters: a builder with the paper's defaults,
+//! validated when built.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::EvolveError;
+
+/// How the first parent of each child is chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Policy {
+    /// Always the best genome (the default).
+    #[default]
+    Aggressive,
+    /// The i-th genome of the good half, for child i.
+    Explorer,
+}
+
+/// Presets of the two selection probabilities (the paper's and the
+/// reference's values).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Strategy {
+    /// bad_selection_prob 0.25, bad_mutation_prob 0.70.
+    NormalSelective,
+    /// bad_selection_prob 0.50, bad_mutation_prob 0.60.
+    LessSelective,
+    /// bad_selection_prob 0.10, bad_mutation_prob 0.85 (the default).
+    #[default]
+    MoreSelective,
+}
+
+impl Strategy {
+    /// (bad_selection_prob, bad_mutation_prob).
+    pub fn probabilities(self) -> (f64, f64) {
+        match self {
+            Strategy::NormalSelective => (0.25, 0.70),
+            Strategy::LessSelective => (0.50, 0.60),
+            Strategy::MoreSelective => (0.10, 0.85),
+        }
+    }
+}
+
+/// Validated evolver parameters. Build with [`EvolverParams::builder`];
+/// every field has the reference's default.
+///
+/// ```
+/// use ene_evolve::{EvolverParams, Policy, Strategy};
+/// let p = EvolverParams::builder()
+///     .strategy(Strategy::NormalSelective)
+///     .bad_mutation_prob(0.5) // explicit values override the strategy's
+///     .policy(Policy::Explorer)
+///     .build()?;
+/// assert_eq!((p.bad_selection_prob(), p.bad_mutation_prob()), (0.25, 0.5));
+/// assert!(EvolverParams::builder().fitness_bias(1.5).build().is_err());
+/// # Ok::<(), ene_evolve::EvolveError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EvolverParams {
+    pub(crate) policy: Policy,
+    pub(crate) bad_selection_prob: f64,
+    pub(crate) bad_mutation_prob: f64,
+    pub(crate) fitness_bias: f64,
+    pub(crate) weight_mutate_prob: f64,
+    pub(crate) weight_mutate_threshold: f64,
+    pub(crate) activation_mutate_prob: f64,
+    pub(crate) activation_add_prob: f64,
+    pub(crate) activation_delete_prob: f64,
+    pub(crate) activation_change_prob: f64,
+    pub(crate) activation_mutate_threshold: f64,
+    pub(crate) activation_selection_add_prob: f64,
+    pub(crate) activation_selection_change_prob: f64,
+    pub(crate) activation_selection_threshold: f64,
+    pub(crate) weight_evolve: bool,
+    pub(crate) save_best_genome: bool,
+}
+
+impl Default for EvolverParams {
+    fn default() -> Self {
+        let (bad_selection_prob, bad_mutation_prob) = Strategy::default().probabilities();
+        Self {
+            policy: Policy::Aggressive,
+            bad_selection_prob,
+            bad_mutation_prob,
+            fitness_bias: 1.0,
+            weight_mutate_prob: 1.0,
+            weight_mutate_threshold: 16.0,
+            activation_mutate_prob: 0.5,
+            activation_add_prob: 0.5,
+            activation_delete_prob: 0.5,
+            activation_change_prob: 0.5,
+            activation_mutate_threshold: 20.0,
+            activation_selection_add_prob: 0.5,
+            activation_selection_change_prob: 0.5,
+            activation_selection_threshold: 20.0,
+            weight_evolve: true,
+            save_best_genome: true,
+        }
+    }
+}
+
+macro_rules! getters {
+    ($($(#[$doc:meta])* $name:ident: $t:ty;)*) => {
+        impl EvolverParams {
+            $($(#[$doc])* pub fn $name(&self) -> $t { self.$name })*
+        }
+    };
+}
+
+getters! {
+    /// Choice of the first parent.
+    policy: Policy;
+    /// Probability that the second parent comes from the bad half.
+    bad_selection_prob: f64;
+    /// Probability that a mutant is a copy of a bad genome.
+    bad_mutation_prob: f64;
+    /// Probability that the crossover block is scaled by the undominant
+    /// parent's normalised fitness.
+    fitness_bias: f64;
+    /// Probability of mutating weights.
+    weight_mutate_prob: f64;
+    /// Weight mutations: `threshold / normalised fitness` elements.
+    weight_mutate_threshold: f64;
+    /// Probability of mutating activations.
+    activation_mutate_prob: f64;
+    /// Per mutation round: probability of appending an activation.
+    activation_add_prob: f64;
+    /// Per mutation round: probability of deleting an activation.
+    activation_delete_prob: f64;
+    /// Per mutation round: probability of changing an activation.
+    activation_change_prob: f64;
+    /// Activation mutation rounds: `len / (threshold / normalised fitness)`.
+    activation_mutate_threshold: f64;
+    /// Crossover: probability of appending undominant activations.
+    activation_selection_add_prob: f64;
+    /// Crossover: probability of overwriting with undominant activations.
+    activation_selection_change_prob: f64;
+    /// Crossover: activations taken: `len / (threshold / undominant fitness)`.
+    activation_selection_threshold: f64;
+    /// Whether weights evolve (else only activations do).
+    weight_evolve: bool;
+    /// Whether the best genome is carried unchanged into position 0.
+    save_best_genome: bool;
+}
+
+impl EvolverParams {
+    /// A builder starting from the defaults.
+    pub fn builder() -> EvolverParamsBuilder {
+        EvolverParamsBuilder::default()
+    }
+}
+
+/// Builder of [`EvolverParams`]; [`EvolverParamsBuilder::build`] validates.
+#[derive(Debug, Clone, Default)]
+pub struct EvolverParamsBuilder {
+    params: EvolverParams,
+    strategy: Strategy,
+    bad_selection_prob: Option<f64>,
+    bad_mutation_prob: Option<f64>,
+}
+
+macro_rules! setters {
+    ($($(#[$doc:meta])* $name:ident: $t:ty;)*) => {
+        impl EvolverParamsBuilder {
+            $($(#[$doc])* pub fn $name(mut self, value: $t) -> Self {
+                self.params.$name = value;
+                self
+            })*
+        }
+    };
+}
+
+setters! {
+    /// Choice of the first parent (default aggressive).
+    policy: Policy;
+    /// Crossover block scaling probability (default 1).
+    fitness_bias: f64;
+    /// Probability of mutating weights (default 1).
+    weight_mutate_prob: f64;
+    /// Weight mutation threshold (default 16).
+    weight_mutate_threshold: f64;
+    /// Probability of mutating activations (default 0.5).
+    activation_mutate_prob: f64;
+    /// Per-round add probability (default 0.5).
+    activation_add_prob: f64;
+    /// Per-round delete probability (default 0.5).
+    activation_delete_prob: f64;
+    /// Per-round change probability (default 0.5).
+    activation_change_prob: f64;
+    /// Activation mutation threshold (default 20).
+    activation_mutate_threshold: f64;
+    /// Crossover add probability (default 0.5).
+    activation_selection_add_prob: f64;
+    /// Crossover change probability (default 0.5).
+    activation_selection_change_prob: f64;
+    /// Crossover activation threshold (default 20).
+    activation_selection_threshold: f64;
+    /// Evolve weights (default true).
+    weight_evolve: bool;
+    /// Keep the best genome in position 0 (default true).
+    save_best_genome: bool;
+}
+
+impl EvolverParamsBuilder {
+    /// Sets both selection probabilities from a preset (default
+    /// more-selective); explicit probabilities override it.
+    pub fn strategy(mut self, strategy: Strategy) -> Self {
+        self.strategy = strategy;
+        self
+    }
+
+    /// Probability that the second parent is a bad genome.
+    pub fn bad_selection_prob(mut self, p: f64) -> Self {
+        self.bad_selection_prob = Some(p);
+        self
+    }
+
+    /// Probability that a mutant is a copy of a bad genome.
+    pub fn bad_mutation_prob(mut self, p: f64) -> Self {
+        self.bad_mutation_prob = Some(p);
+        self
+    }
+
+    /// Validates and returns the parameters: every probability in [0, 1],
+    /// every threshold finite and positive. Nothing is clamped.
+    pub fn build(self) -> Result<EvolverParams, EvolveError> {
+        let (sel, mutp) = self.strategy.probabilities();
+        let mut p = self.params;
+        p.bad_selection_prob = self.bad_selection_prob.unwrap_or(sel);
+        p.bad_mutation_prob = self.bad_mutation_prob.unwrap_or(mutp);
+        let probabilities = [
+            ("bad_selection_prob", p.bad_selection_prob),
+            ("bad_mutation_prob", p.bad_mutation_prob),
+            ("fitness_bias", p.fitness_bias),
+            ("weight_mutate_prob", p.weight_mutate_prob),
+            ("activation_mutate_prob", p.activation_mutate_prob),
+            ("activation_add_prob", p.activation_add_prob),
+            ("activation_delete_prob", p.activation_delete_prob),
+            ("activation_change_prob", p.activation_change_prob),
+            (
+                "activation_selection_add_prob",
+                p.activation_selection_add_prob,
+            ),
+            (
+                "activation_selection_change_prob",
+                p.activation_selection_change_prob,
+            ),
+        ];
+        for (name, value) in probabilities {
+            if !(0.0..=1.0).contains(&value) {
+                return Err(EvolveError::Probability { name, value });
+            }
+        }
+        let thresholds = [
+            ("weight_mutate_threshold", p.weight_mutate_threshold),
+            ("activation_mutate_threshold", p.activation_mutate_threshold),
+            (
+                "activation_selection_threshold",
+                p.activation_selection_threshold,
+            ),
+        ];
+        for (name, value) in thresholds {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(EvolveError::InvalidParameter {
+                    name,
+                    reason: format!("must be finite and positive, found {value}"),
+                });
+            }
+        }
+        Ok(p)
+    }
+}

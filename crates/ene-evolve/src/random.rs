@@ -1,0 +1,44 @@
+//! Seeded random streams and the draws the operators make.
+
+use plan_activations::Activation;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// What a stream is for, so streams of one generation never coincide.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Purpose {
+    Child = 1,
+    Mutant = 2,
+}
+
+/// The random stream of one (seed, generation, index, purpose): a ChaCha
+/// key made of the four numbers. Each child and mutant has its own stream,
+/// so a generation is the same whichever thread makes which genome.
+pub(crate) fn stream(seed: u64, generation: u64, index: usize, purpose: Purpose) -> ChaCha8Rng {
+    let mut key = [0u8; 32];
+    key[..8].copy_from_slice(&seed.to_le_bytes());
+    key[8..16].copy_from_slice(&generation.to_le_bytes());
+    key[16..24].copy_from_slice(&(index as u64).to_le_bytes());
+    key[24..].copy_from_slice(&(purpose as u64).to_le_bytes());
+    ChaCha8Rng::from_seed(key)
+}
+
+/// True with probability `p` (`p` in [0, 1]; 0 never, 1 always).
+pub(crate) fn chance(rng: &mut impl Rng, p: f64) -> bool {
+    rng.random::<f64>() < p
+}
+
+/// A uniform index in `0..n` (every index reachable, the last included).
+pub(crate) fn index(rng: &mut impl Rng, n: usize) -> usize {
+    rng.random_range(0..n)
+}
+
+/// A uniform weight in [−1, 1).
+pub(crate) fn weight(rng: &mut impl Rng) -> f32 {
+    rng.random_range(-1.0f32..1.0)
+}
+
+/// A uniform activation of the pool.
+pub(crate) fn activation(rng: &mut impl Rng) -> Activation {
+    Activation::ALL[index(rng, Activation::ALL.len())]
+}

@@ -1,0 +1,234 @@
+//! Invariants of a whole generation, determinism and parameter errors.
+
+// Test helpers may unwrap: a failure is the test failing.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use ene_evolve::{
+    AskTell, EvolveError, Evolver, EvolverParams, Genome, MlpGenome, PlanGenome, Policy, Strategy,
+};
+use plan_core::Matrix;
+use proptest::prelude::*;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+fn population(p: usize, rows: usize, cols: usize, seed: u64) -> Vec<PlanGenome> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..p)
+        .map(|_| PlanGenome::random(rows, cols, &mut rng))
+        .collect()
+}
+
+fn fitness_of(pop: &[PlanGenome]) -> Vec<f64> {
+    pop.iter()
+        .map(|g| f64::from(g.weights().as_slice().iter().sum::<f32>()))
+        .collect()
+}
+
+fn shape(g: &PlanGenome) -> (usize, usize) {
+    (g.weights().rows(), g.weights().cols())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn size_and_shapes_are_preserved_and_the_best_is_kept(
+        half in 1usize..12, rows in 1usize..5, cols in 1usize..7, seed in any::<u64>(),
+        explorer in any::<bool>(), strategy in prop::sample::select(vec![Strategy::NormalSelective, Strategy::LessSelective, Strategy::MoreSelective]),
+    ) {
+        let pop = population(half * 2, rows, cols, seed);
+        let fit = fitness_of(&pop);
+        let policy = if explorer { Policy::Explorer } else { Policy::Aggressive };
+        let params = EvolverParams::builder().policy(policy).strategy(strategy).build().unwrap();
+        let mut ev = Evolver::new(params, seed);
+        let next = ev.next_generation(&pop, &fit).unwrap();
+        prop_assert_eq!(next.len(), pop.len());
+        prop_assert!(next.iter().all(|g| shape(g) == (rows, cols)));
+        prop_assert!(next.iter().all(|g| !g.potentiation().activations().is_empty()));
+        // Best: the highest fitness, the last one on ties (ascending sort).
+        let best = (0..pop.len()).max_by(|&a, &b| fit[a].total_cmp(&fit[b]).then(a.cmp(&b))).unwrap();
+        prop_assert_eq!(&next[0], &pop[best]);
+        prop_assert_eq!(ev.generation(), 1);
+    }
+
+    #[test]
+    fn without_weight_evolution_no_weight_changes(half in 1usize..10, seed in any::<u64>()) {
+        let pop = population(half * 2, 3, 4, seed);
+        let fit = fitness_of(&pop);
+        let params = EvolverParams::builder().weight_evolve(false).activation_mutate_prob(1.0).build().unwrap();
+        let next = Evolver::new(params, seed).next_generation(&pop, &fit).unwrap();
+        for g in &next {
+            prop_assert!(pop.iter().any(|p| p.weights().as_slice().iter().map(|v| v.to_bits()).eq(g.weights().as_slice().iter().map(|v| v.to_bits()))));
+        }
+    }
+}
+
+#[test]
+fn mutants_come_from_the_bad_half_at_the_configured_rate() {
+    // No mutation and no crossover change: a mutant is an exact copy of its
+    // source, whose half we can tell by its weights.
+    let p_bad = 0.7;
+    let params = EvolverParams::builder()
+        .bad_mutation_prob(p_bad)
+        .weight_mutate_prob(0.0)
+        .activation_mutate_prob(0.0)
+        .build()
+        .unwrap();
+    let pop: Vec<PlanGenome> = (0..40)
+        .map(|i| {
+            PlanGenome::new(
+                Matrix::new(1, 1, vec![i as f32]).unwrap(),
+                &plan_activations::Potentiation::linear(),
+            )
+            .unwrap()
+        })
+        .collect();
+    let fit: Vec<f64> = (0..40).map(f64::from).collect();
+    let (mut bad, mut total) = (0usize, 0usize);
+    for seed in 0..100 {
+        let next = Evolver::new(params.clone(), seed)
+            .next_generation(&pop, &fit)
+            .unwrap();
+        for g in &next[20..] {
+            total += 1;
+            if g.weights().as_slice()[0] < 20.0 {
+                bad += 1;
+            }
+        }
+    }
+    let share = bad as f64 / total as f64;
+    let sd = (p_bad * (1.0 - p_bad) / total as f64).sqrt();
+    assert!(
+        (share - p_bad).abs() <= 4.0 * sd,
+        "share {share} vs {p_bad} (4σ = {})",
+        4.0 * sd
+    );
+}
+
+#[test]
+fn a_run_is_the_same_on_one_and_two_threads() {
+    let run = || {
+        let mut pop = population(26, 10, 8, 5);
+        let mut ev = Evolver::new(EvolverParams::default(), 11);
+        for _ in 0..10 {
+            let fit = fitness_of(&pop);
+            pop = ev.next_generation(&pop, &fit).unwrap();
+        }
+        pop
+    };
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(run);
+    let two = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap()
+        .install(run);
+    assert_eq!(one, two);
+    // And a different seed gives a different run.
+    let mut ev = Evolver::new(EvolverParams::default(), 12);
+    let pop = population(26, 10, 8, 5);
+    assert_ne!(ev.next_generation(&pop, &fitness_of(&pop)).unwrap(), run());
+}
+
+#[test]
+fn mlp_genomes_use_the_same_evolver() {
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let pop: Vec<MlpGenome> = (0..10)
+        .map(|_| MlpGenome::random(&[3, 4, 2], None, &mut rng).unwrap())
+        .collect();
+    let fit: Vec<f64> = pop
+        .iter()
+        .map(|g| f64::from(g.layers()[1].as_slice()[0]))
+        .collect();
+    let next = Evolver::new(EvolverParams::default(), 1)
+        .next_generation(&pop, &fit)
+        .unwrap();
+    assert_eq!(next.len(), 10);
+    assert!(
+        next.iter()
+            .all(|g| g.activations().len() == 1 && g.layers().len() == 2)
+    );
+}
+
+#[test]
+fn ask_tell_tracks_the_best() {
+    let pop = population(10, 2, 2, 0);
+    let mut search = AskTell::new(pop, EvolverParams::default(), 0).unwrap();
+    let mut best_seen = f64::MIN;
+    for _ in 0..5 {
+        let fit = fitness_of(search.ask());
+        best_seen = fit.iter().copied().fold(best_seen, f64::max);
+        search.tell(&fit).unwrap();
+    }
+    let (g, f) = search.best().unwrap();
+    assert_eq!(f, best_seen);
+    assert_eq!(fitness_of(std::slice::from_ref(g))[0], f);
+    assert_eq!(search.generation(), 5);
+}
+
+#[test]
+fn bad_parameters_and_populations_are_typed_errors() {
+    for (name, built) in [
+        (
+            "bad_selection_prob",
+            EvolverParams::builder().bad_selection_prob(1.1).build(),
+        ),
+        (
+            "bad_mutation_prob",
+            EvolverParams::builder().bad_mutation_prob(-0.1).build(),
+        ),
+        (
+            "fitness_bias",
+            EvolverParams::builder().fitness_bias(f64::NAN).build(),
+        ),
+        (
+            "activation_add_prob",
+            EvolverParams::builder().activation_add_prob(2.0).build(),
+        ),
+    ] {
+        match built {
+            Err(EvolveError::Probability { name: n, .. }) => assert_eq!(n, name),
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+    assert!(matches!(
+        EvolverParams::builder()
+            .weight_mutate_threshold(0.0)
+            .build(),
+        Err(EvolveError::InvalidParameter { .. })
+    ));
+    let mut ev = Evolver::new(EvolverParams::default(), 0);
+    let pop = population(4, 2, 2, 0);
+    assert_eq!(
+        ev.next_generation(&pop[..3], &[0.0; 3]),
+        Err(EvolveError::OddPopulation(3))
+    );
+    assert_eq!(
+        ev.next_generation::<PlanGenome>(&[], &[]),
+        Err(EvolveError::EmptyPopulation)
+    );
+    assert!(matches!(
+        ev.next_generation(&pop, &[0.0; 3]),
+        Err(EvolveError::FitnessLength { .. })
+    ));
+    assert!(matches!(
+        ev.next_generation(&pop, &[0.0, f64::INFINITY, 0.0, 0.0]),
+        Err(EvolveError::NonFiniteFitness { index: 1, .. })
+    ));
+    let mut mixed = pop.clone();
+    mixed[2] = population(1, 3, 2, 1).remove(0);
+    assert!(matches!(
+        ev.next_generation(&mixed, &[0.0; 4]),
+        Err(EvolveError::ShapeMismatch { index: 2, .. })
+    ));
+    assert_eq!(ev.generation(), 0, "failed calls do not advance");
+    assert!(
+        pop[0]
+            .chromosomes()
+            .shape_difference(mixed[2].chromosomes())
+            .is_some()
+    );
+}

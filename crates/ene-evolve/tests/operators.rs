@@ -1,0 +1,218 @@
+//! Invariants of the eugenic operators (SPEC §4), one property each.
+
+// Test helpers may unwrap: a failure is the test failing.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use ene_evolve::{
+    ActivationGenes, EvolverParams, Genome, MlpGenome, PlanGenome, crossover, crossover_block,
+    mutate, mutate_activations, mutate_weights, normalize_fitness, tpm_crossover, weight_mutations,
+};
+use plan_activations::{Activation, Potentiation};
+use plan_core::Matrix;
+use proptest::prelude::*;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+/// A matrix whose every element is distinct and tagged by `tag`.
+fn tagged(rows: usize, cols: usize, tag: f32) -> Matrix {
+    Matrix::new(
+        rows,
+        cols,
+        (0..rows * cols).map(|i| tag + i as f32 * 1e-3).collect(),
+    )
+    .unwrap()
+}
+
+/// Whether the marked cells form one (possibly empty) rectangle of at most
+/// ⌊R·C/2⌋ cells.
+fn is_small_block(marked: &[bool], rows: usize, cols: usize) -> bool {
+    let cells: Vec<(usize, usize)> = (0..rows * cols)
+        .filter(|&i| marked[i])
+        .map(|i| (i / cols, i % cols))
+        .collect();
+    let Some(&(r0, c0)) = cells.first() else {
+        return true;
+    };
+    let r1 = cells.iter().map(|c| c.0).max().unwrap_or(r0);
+    let c_min = cells.iter().map(|c| c.1).min().unwrap_or(c0);
+    let c1 = cells.iter().map(|c| c.1).max().unwrap_or(c0);
+    let area = (r1 - r0 + 1) * (c1 - c_min + 1);
+    area == cells.len() && area <= rows * cols / 2
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn crossover_block_lies_inside_and_holds_at_most_half(
+        rows in 1usize..12, cols in 1usize..12, f_u in 0.0f64..=1.0, bias in 0.0f64..=1.0, seed in any::<u64>(),
+    ) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let b = crossover_block(&mut rng, rows, cols, f_u, bias);
+        prop_assert!(b.rows.start <= b.rows.end && b.rows.end <= rows);
+        prop_assert!(b.cols.start <= b.cols.end && b.cols.end <= cols);
+        prop_assert!(b.len() <= rows * cols / 2, "{b:?} in {rows}×{cols}");
+        let dom = tagged(rows, cols, 1.0);
+        let und = tagged(rows, cols, -1.0);
+        let child = tpm_crossover(&dom, &und, &b);
+        for r in 0..rows {
+            for c in 0..cols {
+                let (got, d, u) = (child.row(r).unwrap()[c], dom.row(r).unwrap()[c], und.row(r).unwrap()[c]);
+                if b.contains(r, c) { prop_assert_eq!(got, u) } else { prop_assert_eq!(got, d) }
+            }
+        }
+    }
+
+    #[test]
+    fn an_undominant_parent_of_fitness_zero_passes_on_nothing(
+        rows in 1usize..12, cols in 1usize..12, seed in any::<u64>(),
+    ) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        prop_assert!(crossover_block(&mut rng, rows, cols, 0.0, 1.0).is_empty());
+    }
+
+    #[test]
+    fn genome_crossover_takes_every_weight_from_a_parent(
+        rows in 1usize..8, cols in 1usize..8, nf1 in 0.0f64..=1.0, nf2 in 0.0f64..=1.0, seed in any::<u64>(),
+    ) {
+        let a = PlanGenome::new(tagged(rows, cols, 1.0), &Potentiation::linear()).unwrap();
+        let b = PlanGenome::new(tagged(rows, cols, -1.0), &"tanh+relu".parse().unwrap()).unwrap();
+        let child = crossover(&a, &b, nf1, nf2, &EvolverParams::default(), &mut ChaCha8Rng::seed_from_u64(seed));
+        let (w, wa, wb) = (child.weights().as_slice(), a.weights().as_slice(), b.weights().as_slice());
+        prop_assert!(w.iter().zip(wa).zip(wb).all(|((x, y), z)| x == y || x == z));
+        // One parent's weights form a single rectangle of at most half the
+        // matrix: the block of the undominant parent.
+        let from_b: Vec<bool> = w.iter().zip(wb).map(|(x, z)| x == z).collect();
+        let from_a: Vec<bool> = from_b.iter().map(|b| !b).collect();
+        prop_assert!(is_small_block(&from_b, rows, cols) || is_small_block(&from_a, rows, cols));
+        prop_assert!(!child.potentiation().activations().is_empty());
+    }
+
+    #[test]
+    fn weight_mutation_changes_at_most_n_elements_within_bounds(
+        rows in 1usize..10, cols in 1usize..10, nf in 0.0f64..=1.0, threshold in 1.0f64..40.0, seed in any::<u64>(),
+    ) {
+        let before = tagged(rows, cols, 5.0); // outside [−1, 1], so changes are visible
+        let mut m = before.clone();
+        let n = mutate_weights(&mut m, nf, threshold, &mut ChaCha8Rng::seed_from_u64(seed));
+        prop_assert_eq!(n, weight_mutations(threshold, nf, rows * cols));
+        prop_assert_eq!(n, ((threshold / (nf + f64::EPSILON)).floor() as usize).min(rows * cols));
+        let changed: Vec<f32> = m.as_slice().iter().zip(before.as_slice()).filter(|(a, b)| a != b).map(|(a, _)| *a).collect();
+        prop_assert!(changed.len() <= n);
+        prop_assert!(changed.iter().all(|v| (-1.0..=1.0).contains(v)));
+    }
+
+    #[test]
+    fn activation_mutation_never_empties_a_potentiation(
+        start in prop::collection::vec(prop::sample::select(Activation::ALL.to_vec()), 1..4),
+        nf in 0.0f64..=1.0, seed in any::<u64>(),
+    ) {
+        let p = EvolverParams::builder().activation_delete_prob(1.0).activation_add_prob(0.0).build().unwrap();
+        let mut genes = ActivationGenes::Potentiation(start);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        for _ in 0..50 {
+            mutate_activations(&mut genes, nf, &p, &mut rng);
+            prop_assert!(!genes.is_empty());
+        }
+        prop_assert_eq!(genes.len(), 1);
+    }
+
+    #[test]
+    fn mlp_activation_counts_never_change(nf in 0.0f64..=1.0, seed in any::<u64>(), nf2 in 0.0f64..=1.0) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let a = MlpGenome::random(&[4, 5, 3, 2], None, &mut rng).unwrap();
+        let b = MlpGenome::random(&[4, 5, 3, 2], None, &mut rng).unwrap();
+        let p = EvolverParams::builder()
+            .activation_mutate_prob(1.0).activation_add_prob(1.0).activation_delete_prob(1.0)
+            .activation_selection_add_prob(1.0).build().unwrap();
+        let m = mutate(&a, nf, &p, &mut rng);
+        let c = crossover(&a, &b, nf, nf2, &p, &mut rng);
+        prop_assert_eq!(m.activations().len(), 2);
+        prop_assert_eq!(c.activations().len(), 2);
+        for (g, orig) in [(&m, &a), (&c, &a)] {
+            let shapes: Vec<_> = g.layers().iter().map(|l| (l.rows(), l.cols())).collect();
+            let want: Vec<_> = orig.layers().iter().map(|l| (l.rows(), l.cols())).collect();
+            prop_assert_eq!(shapes, want);
+        }
+    }
+
+    #[test]
+    fn normalised_fitness_keeps_order_in_the_unit_interval(f in prop::collection::vec(-100.0f64..100.0, 1..30)) {
+        let nf = normalize_fitness(&f).unwrap();
+        prop_assert!(nf.iter().all(|v| (0.0..=1.0).contains(v)));
+        for i in 0..f.len() {
+            for j in 0..f.len() {
+                if f[i] < f[j] { prop_assert!(nf[i] <= nf[j]); }
+            }
+        }
+    }
+}
+
+#[test]
+fn mutation_leaves_the_parent_alone() {
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let g = PlanGenome::random(3, 4, &mut rng);
+    let copy = g.clone();
+    let p = EvolverParams::builder()
+        .activation_mutate_prob(1.0)
+        .build()
+        .unwrap();
+    let m = mutate(&g, 0.0, &p, &mut rng);
+    assert_eq!(g, copy);
+    assert_ne!(m.weights(), g.weights());
+}
+
+#[test]
+fn one_by_one_matrices_take_no_block_and_thin_ones_work() {
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    assert!(crossover_block(&mut rng, 1, 1, 1.0, 0.0).is_empty());
+    for _ in 0..1000 {
+        let b = crossover_block(&mut rng, 1, 9, 1.0, 0.0);
+        assert!(b.len() <= 4 && b.rows == (0..1));
+        let b = crossover_block(&mut rng, 9, 1, 1.0, 0.0);
+        assert!(b.len() <= 4 && b.cols == (0..1));
+    }
+    // A one-output policy (1 × F), the reference's endless loop.
+    let a = PlanGenome::random(1, 6, &mut rng);
+    let b = PlanGenome::random(1, 6, &mut rng);
+    let c = crossover(&a, &b, 1.0, 1.0, &EvolverParams::default(), &mut rng);
+    assert_eq!((c.weights().rows(), c.weights().cols()), (1, 6));
+}
+
+#[test]
+fn equal_fitness_normalises_to_one_half() {
+    assert_eq!(normalize_fitness(&[0.7; 4]).unwrap(), vec![0.5; 4]);
+    assert_eq!(normalize_fitness(&[0.0; 2]).unwrap(), vec![0.5; 2]);
+    assert!(normalize_fitness(&[]).is_err());
+    assert!(normalize_fitness(&[1.0, f64::NAN]).is_err());
+}
+
+#[test]
+fn genomes_round_trip_through_their_models() {
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    let classes = plan_core::Classes::new(vec![0.into(), 1.into(), 2.into()]).unwrap();
+    let g = PlanGenome::random(3, 5, &mut rng);
+    let model = g.to_model(None, classes.clone()).unwrap();
+    assert_eq!(PlanGenome::from_model(&model), g);
+    let m = MlpGenome::random(&[5, 4, 3], None, &mut rng).unwrap();
+    let model = m.to_model(None, classes).unwrap();
+    assert_eq!(MlpGenome::from_model(&model), m);
+    assert!(MlpGenome::random(&[5], None, &mut rng).is_err());
+    assert!(MlpGenome::random(&[5, 0, 3], None, &mut rng).is_err());
+    assert!(MlpGenome::random(&[5, 4, 3], Some(&[]), &mut rng).is_err());
+    assert_eq!(m.chromosomes().matrices().len(), 2);
+}
+
+#[test]
+fn fit_start_is_the_cumulative_fit() {
+    let data = plan_fixtures::Fixture::Iris.load().unwrap();
+    let pot: Potentiation = "tanh+sin_plus".parse().unwrap();
+    let g = PlanGenome::fit_start(&data, &pot).unwrap();
+    let model = plan_core::PlanModel::params()
+        .potentiation(pot.clone())
+        .standardize(false)
+        .fit(&data)
+        .unwrap();
+    assert_eq!(g.weights(), model.weights());
+    assert_eq!(g.potentiation(), pot);
+}
