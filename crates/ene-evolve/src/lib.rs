@@ -59,6 +59,7 @@ mod params;
 mod plan_genome;
 mod random;
 mod selection;
+mod train;
 
 pub use crossover::{Block, crossover, crossover_block, tpm_crossover};
 pub use error::EvolveError;
@@ -70,3 +71,7 @@ pub use normalize::normalize_fitness;
 pub use params::{EvolverParams, EvolverParamsBuilder, Policy, Strategy};
 pub use plan_genome::PlanGenome;
 pub use selection::{first_parent_dominates, select_second_parent};
+pub use train::{
+    FIT_START_POPULATION, GenerationRecord, MlpShape, Mode, Observer, Silent, StopReason,
+    TrainParams, TrainParamsBuilder, Trained, train_mlp, train_plan,
+};

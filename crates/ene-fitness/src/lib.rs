@@ -33,6 +33,8 @@ mod wals;
 
 pub use confusion::{ClassReport, ConfusionMatrix};
 pub use error::FitnessError;
-pub use metrics::{PROBA_CLIP, accuracy, binary_crossentropy, categorical_crossentropy};
+pub use metrics::{
+    PROBA_CLIP, accuracy, accuracy_and_crossentropy, binary_crossentropy, categorical_crossentropy,
+};
 pub use scores::{Scored, argmax};
 pub use wals::{WalsWeights, wals};

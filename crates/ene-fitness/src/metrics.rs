@@ -28,6 +28,25 @@ pub fn categorical_crossentropy(proba: &Scored<'_>) -> f64 {
     total / proba.len() as f64
 }
 
+/// [`accuracy`] and [`categorical_crossentropy`] in one pass over the
+/// scores (what ENE computes for every genome of every generation).
+///
+/// ```
+/// use ene_fitness::{accuracy, accuracy_and_crossentropy, categorical_crossentropy, Scored};
+/// let s = Scored::new(&[0, 1], &[0.9, 0.1, 0.6, 0.4], 2)?;
+/// assert_eq!(accuracy_and_crossentropy(&s), (accuracy(&s), categorical_crossentropy(&s)));
+/// # Ok::<(), ene_fitness::FitnessError>(())
+/// ```
+pub fn accuracy_and_crossentropy(proba: &Scored<'_>) -> (f64, f64) {
+    let (mut hits, mut total) = (0usize, 0.0f64);
+    for (row, &t) in proba.rows().zip(proba.targets()) {
+        hits += usize::from(crate::scores::argmax(row) == t);
+        total -= clip(f64::from(row[t])).ln();
+    }
+    let n = proba.len() as f64;
+    (hits as f64 / n, total / n)
+}
+
 /// Binary cross-entropy of element-wise targets in {0, 1} (or soft targets
 /// in [0, 1]) against predictions, both `rows × cols` row-major: the mean
 /// over rows of the mean over columns of

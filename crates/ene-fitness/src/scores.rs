@@ -37,11 +37,14 @@ impl<'a> Scored<'a> {
                 n_classes,
             });
         }
-        if let Some((position, &v)) = scores.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        // A non-short-circuit OR vectorises; the position is searched only
+        // when there is something to find.
+        if scores.iter().fold(false, |bad, v| bad | !v.is_finite()) {
+            let position = scores.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(FitnessError::NonFinite {
                 what: "scores",
                 position,
-                value: f64::from(v),
+                value: f64::from(scores[position]),
             });
         }
         Ok(Self {

@@ -143,6 +143,18 @@ impl Activation {
         }
     }
 
+    /// The activation's position in [`Activation::ALL`] (0..25), for tables
+    /// indexed by activation.
+    ///
+    /// ```
+    /// use plan_activations::Activation;
+    /// assert!(Activation::ALL.iter().enumerate().all(|(i, a)| a.index() == i));
+    /// ```
+    pub const fn index(self) -> usize {
+        // Variants are declared in the order of `ALL`.
+        self as usize
+    }
+
     /// Whether the activation treats every element on its own (all but
     /// `sglu`).
     pub const fn is_elementwise(self) -> bool {

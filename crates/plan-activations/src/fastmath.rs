@@ -21,14 +21,19 @@ const ROUND_MAGIC: f32 = 12_582_912.0;
 /// Bounds that keep 2ⁿ a normal `f32`.
 const EXP_MIN: f32 = -87.0;
 const EXP_MAX: f32 = 88.0;
+/// Below this, `exp` returns exactly 0.
+const EXP_FLUSH: f32 = -80.0;
 
-/// `e^x` for `x` clamped to [−87, 88].
+/// `e^x`, saturating at e^88 ≈ 1.7e38 above and exactly 0 below −80.
 ///
-/// Outside that range the result saturates at e^−87 ≈ 1.6e−38 and
-/// e^88 ≈ 1.7e38 instead of reaching 0 or ∞; every caller in this crate
-/// only needs values that saturate (sigmoid, tanh, softmax of x − max).
+/// The flush to 0 is there for speed: a softmax term e^−87 divided by its
+/// row sum would be a denormal, and every later operation on a denormal
+/// costs a microcode assist (measured: cross-entropy on such probabilities
+/// ran an order of magnitude slower). e^−80 ≈ 1.8e−35, and no caller needs
+/// values that small (sigmoid, tanh, softmax of x − max).
 #[inline(always)]
 pub(crate) fn exp(x: f32) -> f32 {
+    let flush = x < EXP_FLUSH;
     let x = x.clamp(EXP_MIN, EXP_MAX);
     let shifted = x * LOG2E + ROUND_MAGIC;
     let n = shifted - ROUND_MAGIC;
@@ -42,7 +47,7 @@ pub(crate) fn exp(x: f32) -> f32 {
     // The rounded integer n sits in the low mantissa bits of `shifted`.
     let n_int = shifted.to_bits().wrapping_sub(ROUND_MAGIC.to_bits());
     let two_n = f32::from_bits(n_int.wrapping_add(127) << 23);
-    e_r * two_n
+    if flush { 0.0 } else { e_r * two_n }
 }
 
 /// `tanh x`: an odd polynomial near 0 (where `1 − 2/(e^2x + 1)` would lose
@@ -80,7 +85,7 @@ mod tests {
     #[test]
     fn exp_is_within_a_few_ulp() {
         let mut worst: f64 = 0.0;
-        let mut x = -87.0f32;
+        let mut x = -80.0f32;
         while x < 88.0 {
             worst = worst.max(ulps(exp(x), (x as f64).exp()));
             x += 0.0137;
@@ -107,6 +112,8 @@ mod tests {
 
     #[test]
     fn sigmoid_saturates_without_nan() {
+        assert_eq!(exp(-80.5), 0.0);
+        assert_eq!(exp(f32::NEG_INFINITY), 0.0);
         assert_eq!(sigmoid(1e4), 1.0);
         assert!(sigmoid(-1e4) < 1e-30);
         assert!((sigmoid(0.0) - 0.5).abs() < 1e-7);

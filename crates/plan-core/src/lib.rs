@@ -53,6 +53,7 @@
 mod classifier;
 mod dataset;
 mod error;
+pub mod gemm;
 mod input;
 mod labels;
 mod matrix;

@@ -1,13 +1,12 @@
 //! A multi-layer perceptron: the model ENE evolves when PLAN's single layer
 //! is not the point of the experiment.
 
-use faer::linalg::matmul::matmul;
-use faer::{Accum, MatMut, MatRef, Par};
 use plan_activations::Activation;
 use serde::{Deserialize, Serialize};
 
 use crate::classifier::Classifier;
 use crate::error::CoreError;
+use crate::gemm;
 use crate::input::InputTransform;
 use crate::labels::Classes;
 use crate::matrix::Matrix;
@@ -156,13 +155,13 @@ impl MlpModel {
                         z.resize(rows * units, 0.0);
                         &mut z[..]
                     };
-                    matmul(
-                        MatMut::from_row_major_slice_mut(dst, rows, units),
-                        Accum::Replace,
-                        MatRef::from_row_major_slice(&h[..rows * width], rows, width),
-                        layer.as_faer().transpose(),
-                        1.0f32,
-                        Par::Seq,
+                    gemm::matmul_nt(
+                        dst,
+                        &h[..rows * width],
+                        layer.as_slice(),
+                        rows,
+                        width,
+                        units,
                     );
                     if let Some(act) = self.activations.get(l) {
                         h.resize(rows * units, 0.0);

@@ -142,6 +142,14 @@ impl PlanModel {
         })
     }
 
+    /// Names the input features (for reports and explanations); an error
+    /// when the count differs from the model's features.
+    pub fn with_feature_names(mut self, names: Vec<String>) -> Result<Self, CoreError> {
+        self.check_features(names.len())?;
+        self.feature_names = Some(names);
+        Ok(self)
+    }
+
     /// Adds `data` to the raw class sums and renormalises. Because the raw
     /// sums are kept, `fit(A)` then `update(B)` equals `fit(A ∪ B)` (with the
     /// scaler of `A`: it is fitted once and then kept). Labels of `data` must

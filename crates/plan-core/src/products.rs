@@ -1,10 +1,9 @@
 //! The PLAN model's dense products, `Yᵀ · A(X)` and `A(X) · Wᵀ`, block by block.
 
-use faer::linalg::matmul::matmul;
-use faer::{Accum, MatMut, MatRef, Par};
 use rayon::prelude::*;
 
 use crate::error::CoreError;
+use crate::gemm;
 use crate::input::InputTransform;
 use crate::matrix::{Matrix, check_finite_rows};
 
@@ -37,14 +36,7 @@ pub(crate) fn class_sums(
                     y[r * n_classes + c] = 1.0;
                 }
                 let mut part = vec![0.0f32; n_classes * f];
-                matmul(
-                    MatMut::from_row_major_slice_mut(&mut part, n_classes, f),
-                    Accum::Replace,
-                    MatRef::from_row_major_slice(y, rows, n_classes).transpose(),
-                    MatRef::from_row_major_slice(a, rows, f),
-                    1.0f32,
-                    Par::Seq,
-                );
+                gemm::matmul_tn(&mut part, y, a, rows, n_classes, f);
                 Ok(part)
             },
         )
@@ -76,7 +68,7 @@ pub(crate) fn scores(
 ) -> Result<Matrix, CoreError> {
     let f = x.cols();
     let c = weights.rows();
-    let w = weights.as_faer();
+    let w = weights.as_slice();
     map_row_blocks(
         x,
         c,
@@ -85,14 +77,7 @@ pub(crate) fn scores(
         |(scratch, buf), raw, o| {
             let a = transform.apply_block(raw, f, scratch, buf)?;
             let rows = raw.len() / f;
-            matmul(
-                MatMut::from_row_major_slice_mut(o, rows, c),
-                Accum::Replace,
-                MatRef::from_row_major_slice(a, rows, f),
-                w.transpose(),
-                1.0f32,
-                Par::Seq,
-            );
+            gemm::matmul_nt(o, a, w, rows, f, c);
             if output == Output::Probabilities {
                 plan_activations::softmax_rows(o, c);
             }

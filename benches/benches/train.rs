@@ -1,0 +1,63 @@
+//! Whole training runs, the workloads of the paper's speed claims:
+//! heart disease (216×13, 2 classes, pop 100, 100 generations,
+//! weights-fit-start) and digits (1438×64, 10 classes, pop 26, 20
+//! generations).
+//!
+//! Heart disease is read from `$PLAN_DATA_DIR/heart-splits/heart-0.2-train.csv`
+//! (the reference's exact split; default `../shared/datasets`); without it
+//! a synthetic set of the same size stands in, and the bench says so.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use ene_evolve::{Mode, Silent, TrainParams, train_plan};
+use plan_benches::synthetic;
+use plan_core::{Dataset, train_test_split};
+use plan_fixtures::Fixture;
+use std::hint::black_box;
+use std::path::PathBuf;
+
+fn heart() -> Dataset {
+    let dir = std::env::var_os("PLAN_DATA_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/datasets"));
+    let path = dir.join("heart-splits/heart-0.2-train.csv");
+    match plan_fixtures::load_labelled_csv(&path, "target") {
+        Ok(d) => d,
+        Err(e) => {
+            eprintln!("heart data not found ({e}); timing a synthetic 216×13 set instead");
+            synthetic(216, 13, 2)
+        }
+    }
+}
+
+fn train(c: &mut Criterion) {
+    let mut group = c.benchmark_group("train");
+    group.sample_size(10);
+    let heart = heart();
+    let params = TrainParams::builder()
+        .mode(Mode::WeightsFitStart)
+        .population(100)
+        .generations(100)
+        .build();
+    if let Ok(params) = params {
+        group.bench_function("heart_216x13_pop100_gen100", |b| {
+            b.iter(|| train_plan(black_box(&heart), &params, &mut Silent));
+        });
+    }
+    let digits = Fixture::Digits
+        .load()
+        .ok()
+        .and_then(|d| train_test_split(&d, 0.2, 0, true).ok());
+    let params = TrainParams::builder()
+        .population(26)
+        .generations(20)
+        .build();
+    if let (Some((train, _)), Ok(params)) = (digits, params) {
+        group.bench_function("digits_1438x64_pop26_gen20", |b| {
+            b.iter(|| train_plan(black_box(&train), &params, &mut Silent));
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, train);
+criterion_main!(benches);

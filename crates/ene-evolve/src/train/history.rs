@@ -1,0 +1,72 @@
+//! What happened in each generation, and who is told about it.
+
+use serde::{Deserialize, Serialize};
+
+/// One generation of a training run. Accuracy and loss are those of the
+/// generation's best genome on the scoring data (the batch, or the
+/// validation part when one is held out).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GenerationRecord {
+    /// 0-based generation.
+    pub generation: usize,
+    /// Best fitness of the generation.
+    pub best_fitness: f64,
+    /// Mean fitness of the generation.
+    pub mean_fitness: f64,
+    /// Accuracy of the generation's best genome.
+    pub accuracy: f64,
+    /// Categorical cross-entropy of the generation's best genome.
+    pub loss: f64,
+    /// Activations in the best genome's potentiation (hidden layers for an
+    /// MLP).
+    pub potentiation_len: usize,
+    /// Seconds since training started.
+    pub elapsed_seconds: f64,
+}
+
+/// Called once per generation with its record: draw a progress bar, log,
+/// or collect. The library itself prints nothing.
+pub trait Observer {
+    /// A generation has been scored.
+    fn on_generation(&mut self, record: &GenerationRecord);
+}
+
+impl<F: FnMut(&GenerationRecord)> Observer for F {
+    fn on_generation(&mut self, record: &GenerationRecord) {
+        self(record)
+    }
+}
+
+/// An observer that does nothing.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Silent;
+
+impl Observer for Silent {
+    fn on_generation(&mut self, _: &GenerationRecord) {}
+}
+
+/// Why a run stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum StopReason {
+    /// The generation limit.
+    Generations,
+    /// The target accuracy was reached.
+    TargetAccuracy,
+    /// The target loss was reached.
+    TargetLoss,
+    /// Early stop: the best accuracy did not improve.
+    NoImprovement,
+    /// The plain cumulative fit has no generations to run.
+    CumulativeFit,
+}
+
+/// A trained model, its per-generation history, and why the run stopped.
+#[derive(Debug, Clone)]
+pub struct Trained<M> {
+    /// The model of the best genome found.
+    pub model: M,
+    /// One record per generation run.
+    pub history: Vec<GenerationRecord>,
+    /// Why the run stopped.
+    pub stop: StopReason,
+}

@@ -1,0 +1,225 @@
+//! Training PLAN models with ENE, in every mode of the paper.
+
+use plan_activations::{Activation, Potentiation};
+use plan_core::{
+    Classifier, Dataset, InputTransform, Matrix, PlanModel, StandardScaler, train_test_split,
+};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::error::EvolveError;
+use crate::genome::Genome;
+use crate::plan_genome::PlanGenome;
+use crate::random;
+use crate::train::history::{GenerationRecord, Observer, StopReason, Trained};
+use crate::train::params::{Mode, TrainParams};
+use crate::train::plan_scoring::{ClassSums, PlanScorer};
+use crate::train::run;
+
+/// Trains a PLAN model on `data` as `params` say, telling `observer` about
+/// every generation.
+///
+/// The scaler (when on) is fitted on `data` and stored in the model; with a
+/// validation fraction, fitness is scored on a held-out stratified part and
+/// `activations`-mode weights are fitted on the rest.
+///
+/// ```
+/// use ene_evolve::{train_plan, Mode, Silent, TrainParams};
+/// use plan_core::Classifier;
+///
+/// let data = plan_fixtures::Fixture::Iris.load()?;
+/// let params = TrainParams::builder().mode(Mode::Activations).generations(5).seed(1).build()?;
+/// let trained = train_plan(&data, &params, &mut Silent)?;
+/// assert_eq!(trained.history.len(), 5);
+/// let predicted = trained.model.predict(data.x())?;
+/// assert_eq!(predicted.len(), 150);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn train_plan(
+    data: &Dataset,
+    params: &TrainParams,
+    observer: &mut dyn Observer,
+) -> Result<Trained<PlanModel>, EvolveError> {
+    if params.mode == Mode::Cumulative {
+        return cumulative(data, params, observer);
+    }
+    let prepared = Prepared::new(data, params)?;
+    let (c, f) = (data.n_classes(), data.n_features());
+    let sums = ClassSums::new(&prepared.fit, params.validation_fraction.is_some());
+    let refit = params.mode == Mode::Activations;
+    let mut scorer = PlanScorer::new(
+        &prepared.score,
+        sums,
+        refit,
+        params.wals,
+        params.length_penalty,
+    );
+    let population = match &params.start {
+        Some(start) => check_start(start, c, f)?,
+        None => initial_population(params, &mut scorer, c, f)?,
+    };
+    let result = run::run(
+        population,
+        prepared.score.targets(),
+        params,
+        &mut scorer,
+        observer,
+    )?;
+    let weights = if refit {
+        let mut w = Vec::new();
+        scorer.fit_weights(result.best.chromosomes().activations().as_slice(), &mut w);
+        Matrix::new(c, f, w)?
+    } else {
+        result.best.weights().clone()
+    };
+    let model = prepared.model(weights, result.best.potentiation())?;
+    Ok(Trained {
+        model,
+        history: result.history,
+        stop: result.stop,
+    })
+}
+
+/// The data as the genomes see it: scaled, split into fit and score parts.
+struct Prepared {
+    scaler: Option<StandardScaler>,
+    fit: Dataset,
+    score: Dataset,
+    source: Dataset,
+}
+
+impl Prepared {
+    fn new(data: &Dataset, params: &TrainParams) -> Result<Self, EvolveError> {
+        if data.class_counts().iter().filter(|&&n| n > 0).count() < 2 {
+            return Err(
+                plan_core::CoreError::SingleClass(data.classes().labels()[0].clone()).into(),
+            );
+        }
+        let scaler = params
+            .standardize
+            .then(|| StandardScaler::fit(data.x()))
+            .transpose()?;
+        let scaled = match &scaler {
+            Some(s) => {
+                let mut x = data.x().clone();
+                for row in x.as_mut_slice().chunks_exact_mut(data.n_features()) {
+                    s.transform_row(row);
+                }
+                Dataset::from_indices(x, data.targets().to_vec(), data.classes().clone())?
+            }
+            None => data.clone(),
+        };
+        let (fit, score) = match params.validation_fraction {
+            Some(v) => train_test_split(&scaled, v, params.seed, true)?,
+            None => (scaled.clone(), scaled),
+        };
+        Ok(Self {
+            scaler,
+            fit,
+            score,
+            source: data.clone(),
+        })
+    }
+
+    /// The model of trained weights, with the scaler, classes and names.
+    fn model(&self, weights: Matrix, potentiation: Potentiation) -> Result<PlanModel, EvolveError> {
+        let input = InputTransform::new(potentiation, self.scaler.clone(), false);
+        let model = PlanModel::from_weights(weights, input, self.source.classes().clone())?;
+        Ok(match self.source.feature_names() {
+            Some(names) => model.with_feature_names(names.to_vec())?,
+            None => model,
+        })
+    }
+}
+
+/// Generation 0 of a mode: one cumulative fit per pool activation (then
+/// random pool activations up to the population size) for a fit start,
+/// random genomes otherwise.
+fn initial_population(
+    params: &TrainParams,
+    scorer: &mut PlanScorer,
+    c: usize,
+    f: usize,
+) -> Result<Vec<PlanGenome>, EvolveError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
+    if !params.mode.fit_start() {
+        return Ok((0..params.population)
+            .map(|_| PlanGenome::random(c, f, &mut rng))
+            .collect());
+    }
+    let pool = Activation::ALL.len();
+    let activations: Vec<Activation> = (0..params.population)
+        .map(|i| {
+            if i < pool {
+                Activation::ALL[i]
+            } else {
+                random::activation(&mut rng)
+            }
+        })
+        .collect();
+    scorer.ensure_sums(&[true; Activation::ALL.len()])?;
+    activations
+        .into_iter()
+        .map(|a| {
+            let mut w = Vec::new();
+            scorer.fit_weights(&[a], &mut w);
+            PlanGenome::new(Matrix::new(c, f, w)?, &Potentiation::single(a))
+        })
+        .collect()
+}
+
+fn check_start(start: &[PlanGenome], c: usize, f: usize) -> Result<Vec<PlanGenome>, EvolveError> {
+    for (index, g) in start.iter().enumerate() {
+        let w = g.weights();
+        if (w.rows(), w.cols()) != (c, f) {
+            return Err(EvolveError::ShapeMismatch {
+                index,
+                what: format!(
+                    "weights are {}×{}, the data needs {c}×{f}",
+                    w.rows(),
+                    w.cols()
+                ),
+            });
+        }
+    }
+    Ok(start.to_vec())
+}
+
+/// The plain fit, reported as one generation.
+fn cumulative(
+    data: &Dataset,
+    params: &TrainParams,
+    observer: &mut dyn Observer,
+) -> Result<Trained<PlanModel>, EvolveError> {
+    let start = std::time::Instant::now();
+    let model = PlanModel::params()
+        .potentiation(params.potentiation.clone())
+        .standardize(params.standardize)
+        .fit(data)?;
+    let proba = model.predict_proba(data.x())?;
+    let scored = ene_fitness::Scored::new(data.targets(), proba.as_slice(), data.n_classes())
+        .map_err(|e| EvolveError::InvalidParameter {
+            name: "data",
+            reason: e.to_string(),
+        })?;
+    let (accuracy, loss) = (
+        ene_fitness::accuracy(&scored),
+        ene_fitness::categorical_crossentropy(&scored),
+    );
+    let fitness = ene_fitness::wals(accuracy, loss, params.wals);
+    let record = GenerationRecord {
+        generation: 0,
+        best_fitness: fitness,
+        mean_fitness: fitness,
+        accuracy,
+        loss,
+        potentiation_len: params.potentiation.len(),
+        elapsed_seconds: start.elapsed().as_secs_f64(),
+    };
+    observer.on_generation(&record);
+    Ok(Trained {
+        model,
+        history: vec![record],
+        stop: StopReason::CumulativeFit,
+    })
+}

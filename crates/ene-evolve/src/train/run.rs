@@ -1,0 +1,135 @@
+//! The generation loop shared by every trainer: draw the batch, score the
+//! population in parallel, record, check the stop rules, evolve.
+
+use std::time::Instant;
+
+use rand::SeedableRng;
+use rand::seq::SliceRandom;
+use rand_chacha::ChaCha8Rng;
+
+use crate::error::EvolveError;
+use crate::evolver::Evolver;
+use crate::genome::Genome;
+use crate::train::history::{GenerationRecord, Observer, StopReason};
+use crate::train::params::TrainParams;
+
+/// A genome's score on the scoring data.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Score {
+    /// WALS, less the length penalty.
+    pub(crate) fitness: f64,
+    pub(crate) accuracy: f64,
+    pub(crate) loss: f64,
+}
+
+/// Scores a whole population on the rows given (all rows when `None`).
+pub(crate) trait PopulationScorer<G> {
+    fn score(
+        &mut self,
+        population: &[G],
+        rows: Option<&[usize]>,
+    ) -> Result<Vec<Score>, EvolveError>;
+    /// The length reported in the history (potentiation or hidden layers).
+    fn genome_len(&self, genome: &G) -> usize;
+}
+
+/// The outcome of [`run`]: the best genome seen and its score.
+pub(crate) struct RunResult<G> {
+    pub(crate) best: G,
+    pub(crate) history: Vec<GenerationRecord>,
+    pub(crate) stop: StopReason,
+}
+
+/// Runs the generations of `params` from `population`, scoring with
+/// `scorer` on the samples whose classes are `targets`.
+pub(crate) fn run<G: Genome>(
+    mut population: Vec<G>,
+    targets: &[usize],
+    params: &TrainParams,
+    scorer: &mut impl PopulationScorer<G>,
+    observer: &mut dyn Observer,
+) -> Result<RunResult<G>, EvolveError> {
+    let start = Instant::now();
+    let mut evolver = Evolver::new(params.evolver.clone(), params.seed);
+    let mut history = Vec::with_capacity(params.generations);
+    let mut best: Option<(G, f64)> = None;
+    let mut stop = StopReason::Generations;
+    for generation in 0..params.generations {
+        let rows = params
+            .batch_fraction
+            .map(|f| stratified_batch(targets, f, params.seed, generation as u64));
+        let scores = scorer.score(&population, rows.as_deref())?;
+        let fitness: Vec<f64> = scores.iter().map(|s| s.fitness).collect();
+        // Best of the generation: highest fitness, the first on ties.
+        let top = (0..scores.len())
+            .reduce(|b, i| {
+                if scores[i].fitness > scores[b].fitness {
+                    i
+                } else {
+                    b
+                }
+            })
+            .ok_or(EvolveError::EmptyPopulation)?;
+        let record = GenerationRecord {
+            generation,
+            best_fitness: scores[top].fitness,
+            mean_fitness: fitness.iter().sum::<f64>() / fitness.len() as f64,
+            accuracy: scores[top].accuracy,
+            loss: scores[top].loss,
+            potentiation_len: scorer.genome_len(&population[top]),
+            elapsed_seconds: start.elapsed().as_secs_f64(),
+        };
+        if best.as_ref().is_none_or(|(_, f)| record.best_fitness > *f) {
+            best = Some((population[top].clone(), record.best_fitness));
+        }
+        observer.on_generation(&record);
+        let previous_accuracy = history.last().map(|r: &GenerationRecord| r.accuracy);
+        history.push(record);
+        let record = &history[history.len() - 1];
+        if params.target_accuracy.is_some_and(|t| record.accuracy >= t) {
+            stop = StopReason::TargetAccuracy;
+            break;
+        }
+        if params.target_loss.is_some_and(|t| record.loss <= t) {
+            stop = StopReason::TargetLoss;
+            break;
+        }
+        if params.early_stop && previous_accuracy.is_some_and(|p| record.accuracy <= p) {
+            stop = StopReason::NoImprovement;
+            break;
+        }
+        if generation + 1 < params.generations {
+            population = evolver.next_generation(&population, &fitness)?;
+        }
+    }
+    let (best, _) = best.ok_or(EvolveError::EmptyPopulation)?;
+    Ok(RunResult {
+        best,
+        history,
+        stop,
+    })
+}
+
+/// A stratified random fraction of the samples: `⌈n_c · fraction⌉` of each
+/// class `c`, drawn by (seed, generation), in sample order.
+pub(crate) fn stratified_batch(
+    targets: &[usize],
+    fraction: f64,
+    seed: u64,
+    generation: u64,
+) -> Vec<usize> {
+    let n_classes = targets.iter().max().map_or(0, |m| m + 1);
+    let mut by_class = vec![Vec::new(); n_classes];
+    for (i, &t) in targets.iter().enumerate() {
+        by_class[t].push(i);
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ generation.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    let mut rows = Vec::new();
+    for mut group in by_class {
+        group.shuffle(&mut rng);
+        let take = ((group.len() as f64 * fraction).ceil() as usize).min(group.len());
+        rows.extend_from_slice(&group[..take]);
+    }
+    rows.sort_unstable();
+    rows
+}

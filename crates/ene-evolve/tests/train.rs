@@ -1,0 +1,343 @@
+//! The training drivers: every mode against the plain fit, stop rules,
+//! history, determinism and parameter errors.
+
+// Test helpers may unwrap: a failure is the test failing.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use ene_evolve::{
+    EvolveError, GenerationRecord, MlpShape, Mode, PlanGenome, Silent, StopReason, TrainParams,
+    train_mlp, train_plan,
+};
+use plan_activations::Activation;
+use plan_core::{Classifier, Dataset, Matrix, train_test_split};
+use plan_fixtures::Fixture;
+
+fn test_accuracy(model: &impl Classifier, test: &Dataset) -> f64 {
+    let p = model.predict_indices(test.x()).unwrap();
+    p.iter().zip(test.targets()).filter(|(a, b)| a == b).count() as f64 / test.n_samples() as f64
+}
+
+/// Mean test accuracy of `mode` over `seeds` 80/20 splits.
+fn mean_accuracy(data: &Dataset, mode: Mode, seeds: u64) -> f64 {
+    let total: f64 = (0..seeds)
+        .map(|seed| {
+            let (train, test) = train_test_split(data, 0.2, seed, true).unwrap();
+            let params = TrainParams::builder()
+                .mode(mode)
+                .generations(30)
+                .seed(seed)
+                .build()
+                .unwrap();
+            test_accuracy(
+                &train_plan(&train, &params, &mut Silent).unwrap().model,
+                &test,
+            )
+        })
+        .sum();
+    total / seeds as f64
+}
+
+#[test]
+fn evolved_modes_beat_or_match_the_plain_fit_on_iris_and_wine() {
+    // Measured over 10 seeds (50 generations): on iris weights and
+    // weights-fit-start beat the plain fit and activations ties it; on wine
+    // activations and weights-fit-start beat it and weights falls 0.005
+    // short. The assertions below are those facts, at 5 seeds.
+    let iris = Fixture::Iris.load().unwrap();
+    let wine = Fixture::Wine.load().unwrap();
+    let seeds = 5;
+    let plain_iris = mean_accuracy(&iris, Mode::Cumulative, seeds);
+    let plain_wine = mean_accuracy(&wine, Mode::Cumulative, seeds);
+    assert!(mean_accuracy(&iris, Mode::WeightsFitStart, seeds) > plain_iris);
+    assert!(mean_accuracy(&iris, Mode::Weights, seeds) > plain_iris);
+    assert!(mean_accuracy(&iris, Mode::Activations, seeds) >= plain_iris);
+    assert!(mean_accuracy(&wine, Mode::WeightsFitStart, seeds) > plain_wine);
+    assert!(mean_accuracy(&wine, Mode::Activations, seeds) > plain_wine);
+    assert!(mean_accuracy(&wine, Mode::Weights, seeds) > plain_wine - 0.05);
+}
+
+#[test]
+fn history_has_one_record_per_generation_and_the_observer_sees_each() {
+    let data = Fixture::Iris.load().unwrap();
+    let params = TrainParams::builder()
+        .mode(Mode::Weights)
+        .generations(7)
+        .seed(3)
+        .build()
+        .unwrap();
+    let mut seen: Vec<GenerationRecord> = Vec::new();
+    let mut observer = |r: &GenerationRecord| seen.push(r.clone());
+    let trained = train_plan(&data, &params, &mut observer).unwrap();
+    assert_eq!(trained.history.len(), 7);
+    assert_eq!(trained.stop, StopReason::Generations);
+    assert_eq!(seen, trained.history);
+    for (i, r) in trained.history.iter().enumerate() {
+        assert_eq!(r.generation, i);
+        assert!(r.best_fitness >= r.mean_fitness);
+        assert!((0.0..=1.0).contains(&r.accuracy) && r.loss >= 0.0 && r.potentiation_len >= 1);
+    }
+    assert!(
+        trained
+            .history
+            .windows(2)
+            .all(|w| w[0].elapsed_seconds <= w[1].elapsed_seconds)
+    );
+    // The best genome is kept, so on a fixed scoring set the best fitness
+    // never falls.
+    assert!(
+        trained
+            .history
+            .windows(2)
+            .all(|w| w[1].best_fitness >= w[0].best_fitness)
+    );
+}
+
+#[test]
+fn a_reached_target_stops_the_run() {
+    let data = Fixture::Iris.load().unwrap();
+    let params = TrainParams::builder()
+        .target_accuracy(0.5)
+        .seed(1)
+        .build()
+        .unwrap();
+    let trained = train_plan(&data, &params, &mut Silent).unwrap();
+    assert_eq!(trained.stop, StopReason::TargetAccuracy);
+    assert_eq!(trained.history.len(), 1);
+    assert!(trained.history[0].accuracy >= 0.5);
+    let params = TrainParams::builder()
+        .target_loss(10.0)
+        .seed(1)
+        .build()
+        .unwrap();
+    assert_eq!(
+        train_plan(&data, &params, &mut Silent).unwrap().stop,
+        StopReason::TargetLoss
+    );
+    let params = TrainParams::builder()
+        .mode(Mode::Activations)
+        .early_stop(true)
+        .generations(50)
+        .build()
+        .unwrap();
+    let trained = train_plan(&data, &params, &mut Silent).unwrap();
+    assert_eq!(trained.stop, StopReason::NoImprovement);
+    let h = &trained.history;
+    assert!(h.len() < 50 && h[h.len() - 1].accuracy <= h[h.len() - 2].accuracy);
+}
+
+#[test]
+fn the_same_seed_gives_the_same_model_on_any_thread_count() {
+    let data = Fixture::Wine.load().unwrap();
+    let run = |seed| {
+        let params = TrainParams::builder()
+            .generations(10)
+            .batch_fraction(0.5)
+            .seed(seed)
+            .build()
+            .unwrap();
+        let t = train_plan(&data, &params, &mut Silent).unwrap();
+        (
+            t.model,
+            t.history.iter().map(|r| r.best_fitness).collect::<Vec<_>>(),
+        )
+    };
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| run(4));
+    let two = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap()
+        .install(|| run(4));
+    assert_eq!(one, two);
+    assert_ne!(one.1, run(5).1, "another seed, another run");
+}
+
+#[test]
+fn cumulative_mode_is_the_plain_fit() {
+    let data = Fixture::Iris.load().unwrap();
+    let pot = "tanh+linear".parse().unwrap();
+    let params = TrainParams::builder()
+        .mode(Mode::Cumulative)
+        .potentiation(pot)
+        .build()
+        .unwrap();
+    let trained = train_plan(&data, &params, &mut Silent).unwrap();
+    let plain = plan_core::PlanModel::params()
+        .potentiation("tanh+linear".parse().unwrap())
+        .fit(&data)
+        .unwrap();
+    assert_eq!(trained.model, plain);
+    assert_eq!(
+        (trained.history.len(), trained.stop),
+        (1, StopReason::CumulativeFit)
+    );
+}
+
+#[test]
+fn a_fit_start_tries_every_pool_activation() {
+    // Generation 0 holds one genome per pool activation, each fitted with
+    // its own potentiation: resuming from it for one generation must score
+    // exactly as a fresh fit start.
+    let data = Fixture::Iris.load().unwrap();
+    let params = TrainParams::builder()
+        .generations(1)
+        .seed(2)
+        .build()
+        .unwrap();
+    let fresh = train_plan(&data, &params, &mut Silent).unwrap();
+    let scaled = {
+        let s = plan_core::StandardScaler::fit(data.x()).unwrap();
+        let mut x = data.x().clone();
+        x.as_mut_slice()
+            .chunks_mut(4)
+            .for_each(|r| s.transform_row(r));
+        Dataset::from_indices(x, data.targets().to_vec(), data.classes().clone()).unwrap()
+    };
+    let mut start: Vec<PlanGenome> = Activation::ALL
+        .iter()
+        .map(|&a| {
+            PlanGenome::fit_start(&scaled, &plan_activations::Potentiation::single(a)).unwrap()
+        })
+        .collect();
+    start.push(start[0].clone());
+    let distinct: std::collections::BTreeSet<String> =
+        start.iter().map(|g| g.potentiation().to_string()).collect();
+    assert_eq!(distinct.len(), 25);
+    let resumed = TrainParams::builder()
+        .generations(1)
+        .start_population(start)
+        .build()
+        .unwrap();
+    let resumed = train_plan(&data, &resumed, &mut Silent).unwrap();
+    assert_eq!(
+        resumed.history[0].best_fitness,
+        fresh.history[0].best_fitness
+    );
+}
+
+#[test]
+fn guards_against_overfitting_shorten_potentiations() {
+    let data = Fixture::Wine.load().unwrap();
+    let lengths = |penalty: f64| -> usize {
+        (0..3)
+            .map(|seed| {
+                let params = TrainParams::builder()
+                    .mode(Mode::Activations)
+                    .generations(30)
+                    .length_penalty(penalty)
+                    .validation_fraction(0.25)
+                    .seed(seed)
+                    .build()
+                    .unwrap();
+                train_plan(&data, &params, &mut Silent)
+                    .unwrap()
+                    .model
+                    .potentiation()
+                    .len()
+            })
+            .sum()
+    };
+    let (free, penalised) = (lengths(0.0), lengths(0.05));
+    assert!(penalised <= free, "penalised {penalised} vs free {free}");
+    assert_eq!(
+        penalised, 3,
+        "a strong penalty keeps one activation per run"
+    );
+}
+
+#[test]
+fn mlps_train_with_the_same_evolver() {
+    let data = Fixture::Iris.load().unwrap();
+    let (train, test) = train_test_split(&data, 0.2, 0, true).unwrap();
+    let params = TrainParams::builder()
+        .mode(Mode::Weights)
+        .generations(40)
+        .seed(0)
+        .build()
+        .unwrap();
+    let shape = MlpShape {
+        hidden: vec![8],
+        activations: Some(vec![Activation::Tanh]),
+    };
+    let trained = train_mlp(&train, &shape, &params, &mut Silent).unwrap();
+    assert_eq!(trained.history.len(), 40);
+    assert_eq!(trained.model.layers().len(), 2);
+    assert!(
+        test_accuracy(&trained.model, &test) > 0.6,
+        "well above chance (1/3)"
+    );
+}
+
+#[test]
+fn bad_parameters_are_typed_errors() {
+    let b = TrainParams::builder;
+    assert!(matches!(
+        b().population(27).build(),
+        Err(EvolveError::OddPopulation(27))
+    ));
+    assert!(matches!(
+        b().population(20).build(),
+        Err(EvolveError::InvalidParameter {
+            name: "population",
+            ..
+        })
+    ));
+    assert!(b().mode(Mode::Weights).population(20).build().is_ok());
+    assert!(matches!(
+        b().generations(0).build(),
+        Err(EvolveError::InvalidParameter {
+            name: "generations",
+            ..
+        })
+    ));
+    assert!(matches!(
+        b().batch_fraction(0.0).build(),
+        Err(EvolveError::InvalidParameter {
+            name: "batch_fraction",
+            ..
+        })
+    ));
+    assert!(b().batch_fraction(1.0).build().is_ok());
+    assert!(matches!(
+        b().validation_fraction(1.0).build(),
+        Err(EvolveError::InvalidParameter { .. })
+    ));
+    assert!(matches!(
+        b().target_accuracy(1.5).build(),
+        Err(EvolveError::Probability { .. })
+    ));
+    assert!(matches!(
+        b().target_loss(-1.0).build(),
+        Err(EvolveError::InvalidParameter { .. })
+    ));
+    assert!(matches!(
+        b().length_penalty(f64::NAN).build(),
+        Err(EvolveError::InvalidParameter { .. })
+    ));
+    assert!(matches!(
+        b().impacts(-1.0, 0.1).build(),
+        Err(EvolveError::InvalidParameter { .. })
+    ));
+    assert!("nope".parse::<Mode>().is_err());
+    assert_eq!(
+        "weights-fit-start".parse::<Mode>().unwrap(),
+        Mode::WeightsFitStart
+    );
+
+    let data = Fixture::Iris.load().unwrap();
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(0);
+    let wrong = vec![
+        PlanGenome::random(2, 4, &mut rng),
+        PlanGenome::random(2, 4, &mut rng),
+    ];
+    let params = b().start_population(wrong).build().unwrap();
+    assert!(matches!(
+        train_plan(&data, &params, &mut Silent),
+        Err(EvolveError::ShapeMismatch { index: 0, .. })
+    ));
+    let one_class = Dataset::new(Matrix::new(2, 1, vec![0.0, 1.0]).unwrap(), [1, 1]).unwrap();
+    assert!(train_plan(&one_class, &b().build().unwrap(), &mut Silent).is_err());
+}

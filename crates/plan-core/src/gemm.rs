@@ -1,0 +1,61 @@
+//! The two dense products PLAN needs, on row-major slices, through faer.
+//!
+//! Every faer call of the workspace goes through here, for one reason
+//! beyond shapes: faer's AVX-512 kernels return with the upper halves of the
+//! vector registers dirty. Until something clears them, every legacy-SSE
+//! instruction that follows (our baseline-compiled activation loops,
+//! softmax, the loss, libm's `ln`) pays an AVX→SSE transition penalty. We
+//! measured ENE training on heart disease 3.7× slower because of it
+//! (224 ms → 60 ms per run once cleared). So each product ends with
+//! `vzeroupper`, the instruction made for this.
+
+use faer::linalg::matmul::matmul;
+use faer::{Accum, MatMut, MatRef, Par};
+
+/// `dst = lhs · rhsᵀ`: `lhs` is m×k, `rhs` is n×k (both row-major, so
+/// both are read by rows) and `dst` is m×n. For logits, `rhs` is the weight
+/// matrix (classes × features).
+///
+/// Panics only if the slices do not have the stated shapes, which callers
+/// inside this workspace check beforehand.
+pub fn matmul_nt(dst: &mut [f32], lhs: &[f32], rhs: &[f32], m: usize, k: usize, n: usize) {
+    matmul(
+        MatMut::from_row_major_slice_mut(dst, m, n),
+        Accum::Replace,
+        MatRef::from_row_major_slice(lhs, m, k),
+        MatRef::from_row_major_slice(rhs, n, k).transpose(),
+        1.0f32,
+        Par::Seq,
+    );
+    clear_upper_simd_state();
+}
+
+/// `dst = lhsᵀ · rhs`: `lhs` is k×m, `rhs` is k×n (row-major), `dst` is
+/// m×n. For the cumulative rule, `lhs` is the one-hot targets and `rhs`
+/// the potentiated samples.
+pub fn matmul_tn(dst: &mut [f32], lhs: &[f32], rhs: &[f32], k: usize, m: usize, n: usize) {
+    matmul(
+        MatMut::from_row_major_slice_mut(dst, m, n),
+        Accum::Replace,
+        MatRef::from_row_major_slice(lhs, k, m).transpose(),
+        MatRef::from_row_major_slice(rhs, k, n),
+        1.0f32,
+        Par::Seq,
+    );
+    clear_upper_simd_state();
+}
+
+/// Clears the upper halves of the vector registers where the CPU has AVX.
+#[cfg(target_arch = "x86_64")]
+#[allow(unsafe_code)]
+fn clear_upper_simd_state() {
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: `vzeroupper` needs AVX, which was just detected; it only
+        // zeroes bits 128 and up of the vector registers, which no live
+        // value of this (baseline-compiled) function uses.
+        unsafe { std::arch::x86_64::_mm256_zeroupper() }
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+fn clear_upper_simd_state() {}
