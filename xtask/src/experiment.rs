@@ -1,17 +1,96 @@
-//! The experiments of `reproduce-paper`.
-//!
-//! At this stage: the plain cumulative PLAN fit (linear potentiation,
-//! standard scaler) on the shipped fixtures, 80/20 stratified split, one
-//! split per seed.
+//! The experiments of `reproduce-paper`: every training method on the
+//! shipped fixtures (80/20 stratified split per seed) and on the paper's
+//! heart-disease splits (the reference's exact split, when the data
+//! directory has it).
 
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use ene_fitness::{Scored, accuracy};
-use plan_core::{Classifier, PlanModel, split_indices, train_test_split};
+use ene_evolve::{MlpShape, Mode, Silent, TrainParams, train_mlp, train_plan};
+use plan_activations::Activation;
+use plan_core::{Classifier, Dataset, split_indices, train_test_split};
 use plan_fixtures::Fixture;
 
 use crate::ReproduceArgs;
 use crate::report::{self, AccuracySummary, Entry};
+
+/// A training method of the comparison.
+#[derive(Debug, Clone, Copy)]
+enum Method {
+    Plan(Mode),
+    Mlp,
+}
+
+impl Method {
+    const ALL: [Method; 5] = [
+        Method::Plan(Mode::Cumulative),
+        Method::Plan(Mode::Activations),
+        Method::Plan(Mode::Weights),
+        Method::Plan(Mode::WeightsFitStart),
+        Method::Mlp,
+    ];
+
+    fn id(self) -> String {
+        match self {
+            Method::Plan(m) => format!("plan-{}", m.name()),
+            Method::Mlp => "ene-mlp".into(),
+        }
+    }
+
+    fn describe(self, population: usize, generations: usize) -> String {
+        match self {
+            Method::Plan(Mode::Cumulative) => "PLAN cumulative fit (linear)".into(),
+            Method::Plan(m) => format!(
+                "PLAN + ENE {} (pop {population}, {generations} gen)",
+                m.name()
+            ),
+            Method::Mlp => {
+                format!("ENE + MLP, 16 tanh hidden (pop {population}, {generations} gen)")
+            }
+        }
+    }
+
+    /// Trains on `train` and returns the test accuracy on `test`.
+    fn run(
+        self,
+        train: &Dataset,
+        test: &Dataset,
+        population: usize,
+        generations: usize,
+        seed: u64,
+    ) -> Result<f64, String> {
+        let mode = match self {
+            Method::Plan(m) => m,
+            Method::Mlp => Mode::Weights,
+        };
+        let params = TrainParams::builder()
+            .mode(mode)
+            .population(population)
+            .generations(generations)
+            .seed(seed)
+            .build()
+            .map_err(|e| e.to_string())?;
+        let predicted = match self {
+            Method::Plan(_) => train_plan(train, &params, &mut Silent)
+                .and_then(|t| Ok(t.model.predict_indices(test.x())?)),
+            Method::Mlp => {
+                let shape = MlpShape {
+                    hidden: vec![16],
+                    activations: Some(vec![Activation::Tanh]),
+                };
+                train_mlp(train, &shape, &params, &mut Silent)
+                    .and_then(|t| Ok(t.model.predict_indices(test.x())?))
+            }
+        }
+        .map_err(|e| e.to_string())?;
+        let hits = predicted
+            .iter()
+            .zip(test.targets())
+            .filter(|(p, t)| p == t)
+            .count();
+        Ok(hits as f64 / test.n_samples() as f64)
+    }
+}
 
 /// Runs every experiment, prints a progress line for each and the table,
 /// and writes the report files.
@@ -20,13 +99,13 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     if seeds == 0 {
         return Err("--seeds must be at least 1".into());
     }
-    let mut entries = Vec::new();
+    let data_dir = args
+        .data_dir
+        .clone()
+        .or_else(|| std::env::var_os("PLAN_DATA_DIR").map(PathBuf::from));
+    let mut entries = heart_disease(data_dir.as_deref(), seeds)?;
     for fixture in Fixture::ALL {
-        eprintln!(
-            "[reproduce-paper] {}: plain PLAN fit, {seeds} seeds",
-            fixture.name()
-        );
-        entries.push(plain_fit(fixture, seeds)?);
+        entries.extend(fixture_experiments(fixture, seeds)?);
     }
     print!("{}", report::markdown(&entries));
     report::write(&args.out, &entries)?;
@@ -37,50 +116,138 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     Ok(())
 }
 
-fn plain_fit(fixture: Fixture, seeds: u64) -> Result<Entry, String> {
+fn progress(id: &str, seeds: u64) {
+    eprintln!("[reproduce-paper] {id}: {seeds} seeds");
+}
+
+/// Mean seconds and accuracies of `seeds` runs of `run(seed)`.
+fn repeat(
+    seeds: u64,
+    mut run: impl FnMut(u64) -> Result<f64, String>,
+) -> Result<(AccuracySummary, f64), String> {
+    let start = Instant::now();
+    let accs = (0..seeds).map(&mut run).collect::<Result<Vec<_>, _>>()?;
+    Ok((
+        AccuracySummary::of(&accs),
+        start.elapsed().as_secs_f64() / seeds as f64,
+    ))
+}
+
+fn fixture_experiments(fixture: Fixture, seeds: u64) -> Result<Vec<Entry>, String> {
     let data = fixture.load().map_err(|e| e.to_string())?;
-    let mut accs = Vec::new();
-    let mut seconds = 0.0;
-    for seed in 0..seeds {
-        let (train, test) = train_test_split(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
-        let start = Instant::now();
-        let model = PlanModel::params().fit(&train).map_err(|e| e.to_string())?;
-        let proba = model.predict_proba(test.x()).map_err(|e| e.to_string())?;
-        seconds += start.elapsed().as_secs_f64();
-        let scored = Scored::new(test.targets(), proba.as_slice(), test.n_classes())
-            .map_err(|e| e.to_string())?;
-        accs.push(accuracy(&scored));
+    // Digits is 1797 × 64 with 10 classes: fewer generations keep the full
+    // run within minutes.
+    let (population, generations) = if fixture == Fixture::Digits {
+        (26, 20)
+    } else {
+        (26, 50)
+    };
+    Method::ALL
+        .into_iter()
+        .map(|method| {
+            let id = format!("{}-{}", fixture.name(), method.id());
+            progress(&id, seeds);
+            let (accuracy, seconds) = repeat(seeds, |seed| {
+                let (train, test) =
+                    train_test_split(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
+                method.run(&train, &test, population, generations, seed)
+            })?;
+            Ok(Entry {
+                id,
+                dataset: fixture.name().into(),
+                method: method.describe(population, generations),
+                paper: None,
+                accuracy,
+                seconds,
+                figures: Vec::new(),
+                note: None,
+            })
+        })
+        .collect()
+}
+
+/// The paper's heart-disease table (SPEC §7): PLAN in every mode and ENE +
+/// MLP on the reference's exact 20 % and 90 % test splits, beside the
+/// paper's figures.
+fn heart_disease(data_dir: Option<&Path>, seeds: u64) -> Result<Vec<Entry>, String> {
+    // (split, paper's PLAN figure, the paper's range, paper's MLP figure)
+    let splits = [
+        ("0.2", 0.95, "0.8833–0.9500", 0.93),
+        ("0.9", 0.8235, "0.8235", 0.4596),
+    ];
+    let mut entries = Vec::new();
+    for (split, paper_plan, plan_range, paper_mlp) in splits {
+        let loaded = data_dir
+            .ok_or_else(|| "no data directory given".to_owned())
+            .and_then(|dir| {
+                let path = |part: &str| dir.join(format!("heart-splits/heart-{split}-{part}.csv"));
+                let load = |p: PathBuf| {
+                    plan_fixtures::load_labelled_csv(&p, "target").map_err(|e| e.to_string())
+                };
+                Ok((load(path("train"))?, load(path("test"))?))
+            });
+        for method in Method::ALL {
+            let id = format!("heart-{split}-{}", method.id());
+            let paper = match method {
+                Method::Plan(Mode::WeightsFitStart) => Some(paper_plan),
+                Method::Mlp => Some(paper_mlp),
+                _ => None,
+            };
+            let (population, generations) = (100, 100);
+            let mut entry = Entry {
+                id: id.clone(),
+                dataset: format!(
+                    "heart disease, {}% test",
+                    if split == "0.2" { 20 } else { 90 }
+                ),
+                method: method.describe(population, generations),
+                paper,
+                accuracy: AccuracySummary::of(&[]),
+                seconds: 0.0,
+                figures: Vec::new(),
+                note: None,
+            };
+            match &loaded {
+                Ok((train, test)) => {
+                    progress(&id, seeds);
+                    let (accuracy, seconds) = repeat(seeds, |seed| {
+                        method.run(train, test, population, generations, seed)
+                    })?;
+                    entry.accuracy = accuracy;
+                    entry.seconds = seconds;
+                    if matches!(method, Method::Plan(Mode::WeightsFitStart)) {
+                        entry.note = Some(format!("paper's PLAN figure: {plan_range}"));
+                    }
+                }
+                Err(why) => {
+                    entry.note = Some(format!(
+                        "skipped: {why}. Point --data-dir or PLAN_DATA_DIR at a folder with heart-splits/ \
+                         (UCI Heart Disease, Cleveland, split as the reference's script does)"
+                    ));
+                }
+            }
+            entries.push(entry);
+        }
     }
-    Ok(Entry {
-        id: format!("{}-plan-cumulative", fixture.name()),
-        dataset: fixture.name().into(),
-        method: "PLAN cumulative fit (linear)".into(),
-        paper: None,
-        accuracy: AccuracySummary::of(&accs),
-        seconds: seconds / seeds as f64,
-        figures: Vec::new(),
-    })
+    Ok(entries)
 }
 
 /// Writes, for every fixture, the train/test indices of the 80/20 stratified
 /// split of `seed` and our plain-fit test accuracy on it.
-pub(crate) fn export_splits(seed: u64, out: &std::path::Path) -> Result<(), String> {
+pub(crate) fn export_splits(seed: u64, out: &Path) -> Result<(), String> {
     let mut entries = Vec::new();
     for fixture in Fixture::ALL {
         let data = fixture.load().map_err(|e| e.to_string())?;
         let (train_idx, test_idx) =
             split_indices(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
         let (train, test) = train_test_split(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
-        let model = PlanModel::params().fit(&train).map_err(|e| e.to_string())?;
-        let proba = model.predict_proba(test.x()).map_err(|e| e.to_string())?;
-        let scored = Scored::new(test.targets(), proba.as_slice(), test.n_classes())
-            .map_err(|e| e.to_string())?;
+        let accuracy = Method::Plan(Mode::Cumulative).run(&train, &test, 2, 1, seed)?;
         entries.push(serde_json::json!({
             "dataset": fixture.name(),
             "file": fixture.path(),
             "train": train_idx,
             "test": test_idx,
-            "accuracy": accuracy(&scored),
+            "accuracy": accuracy,
         }));
     }
     let text = serde_json::to_string(&entries).map_err(|e| e.to_string())?;

@@ -56,6 +56,10 @@ pub(crate) struct ReproduceArgs {
     /// Seeds per experiment (default 10, or 3 with --quick).
     #[arg(long)]
     pub(crate) seeds: Option<u64>,
+    /// Directory holding heart-splits/ (default: $PLAN_DATA_DIR; without
+    /// either, the heart-disease rows are reported as skipped).
+    #[arg(long)]
+    pub(crate) data_dir: Option<PathBuf>,
 }
 
 fn main() -> ExitCode {

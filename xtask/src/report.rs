@@ -15,10 +15,18 @@ pub(crate) struct AccuracySummary {
 }
 
 impl AccuracySummary {
+    /// Mean, min and max of `values` (all 0 when there are none).
     pub(crate) fn of(values: &[f64]) -> Self {
-        let n = values.len().max(1) as f64;
+        if values.is_empty() {
+            return Self {
+                mean: 0.0,
+                min: 0.0,
+                max: 0.0,
+                runs: 0,
+            };
+        }
         Self {
-            mean: values.iter().sum::<f64>() / n,
+            mean: values.iter().sum::<f64>() / values.len() as f64,
             min: values.iter().copied().fold(f64::INFINITY, f64::min),
             max: values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
             runs: values.len(),
@@ -38,21 +46,32 @@ pub(crate) struct Entry {
     /// Mean seconds per run (fit and predict).
     pub(crate) seconds: f64,
     pub(crate) figures: Vec<String>,
+    /// Why a row has no runs, or a remark on it.
+    pub(crate) note: Option<String>,
 }
 
 /// The Markdown table of all entries.
 pub(crate) fn markdown(entries: &[Entry]) -> String {
     let mut s = String::from(
-        "| experiment | dataset | method | paper | accuracy mean | min | max | runs | seconds/run |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
+        "| experiment | dataset | method | paper | accuracy mean | min | max | runs | seconds/run | note |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
     );
     for e in entries {
         let paper = e.paper.map_or("—".to_owned(), |p| format!("{p:.4}"));
         let a = &e.accuracy;
+        let note = e.note.as_deref().unwrap_or("");
+        if a.runs == 0 {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {paper} | — | — | — | 0 | — | {note} |",
+                e.id, e.dataset, e.method
+            );
+            continue;
+        }
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {:.4} | {:.4} | {:.4} | {} | {:.5} |",
-            e.id, e.dataset, e.method, paper, a.mean, a.min, a.max, a.runs, e.seconds
+            "| {} | {} | {} | {} | {:.4} | {:.4} | {:.4} | {} | {:.4} | {} |",
+            e.id, e.dataset, e.method, paper, a.mean, a.min, a.max, a.runs, e.seconds, note
         );
     }
     s

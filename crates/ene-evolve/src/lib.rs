@@ -18,6 +18,12 @@
 //!   [`evaluate_parallel`] scores a population with rayon.
 //! - [`EvolverParams`] is a validated builder with the paper's defaults and
 //!   strategies.
+//! - [`train_plan`] trains a PLAN model in every mode of the paper
+//!   ([`Mode`]: cumulative, activations, weights, weights-fit-start) and
+//!   [`train_mlp`] an MLP, from a validated [`TrainParams`], telling an
+//!   [`Observer`] about each generation and returning the model with its
+//!   history ([`Trained`]). `docs/TRAINING.md` explains the modes, the
+//!   overfitting guards and what was measured.
 //!
 //! Randomness is seeded `rand_chacha`; every child and mutant of a
 //! generation has its own stream, keyed by (seed, generation, index), so a
@@ -71,6 +77,17 @@ pub use normalize::normalize_fitness;
 pub use params::{EvolverParams, EvolverParamsBuilder, Policy, Strategy};
 pub use plan_genome::PlanGenome;
 pub use selection::{first_parent_dominates, select_second_parent};
+
+/// The README's examples, compiled and run as doctests (this is the top
+/// crate they use).
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeExamples;
+
+/// The training guide's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/TRAINING.md")]
+struct TrainingGuideExample;
 pub use train::{
     FIT_START_POPULATION, GenerationRecord, MlpShape, Mode, Observer, Silent, StopReason,
     TrainParams, TrainParamsBuilder, Trained, train_mlp, train_plan,

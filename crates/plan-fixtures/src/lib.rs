@@ -24,11 +24,6 @@ use plan_core::{Classes, Dataset, Label, Matrix};
 
 pub use error::FixtureError;
 
-/// The README's library example, compiled and run as a doctest.
-#[cfg(doctest)]
-#[doc = include_str!("../../../README.md")]
-struct ReadmeExample;
-
 /// One of the shipped data sets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Fixture {
