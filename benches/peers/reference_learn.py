@@ -9,6 +9,8 @@ by `cargo xtask export-splits --seed 0 --out target/splits.json`.
 The settings are the paper's: pop 100, 100 generations, fit start for
 heart disease; pop 26, 20 generations for digits.
 """
+import contextlib
+import io
 import json
 import os
 import random
@@ -43,8 +45,9 @@ def run(x, y, xt, yt, pop, gens, seeds):
         np.random.seed(s)
         random.seed(s)
         t = time.perf_counter()
-        model = nn.learn(x, oh, genetic_optimizer=lambda *a, **k: ene.evolver(*a, **k),
-                         iter=gens, pop_size=pop, fit_start=True)
+        with contextlib.redirect_stdout(io.StringIO()):  # it prints every model it trains
+            model = nn.learn(x, oh, genetic_optimizer=lambda *a, **k: ene.evolver(*a, **k),
+                             iter=gens, pop_size=pop, fit_start=True)
         secs.append(time.perf_counter() - t)
         accs.append(float(nn.evaluate(xt, oht, model)[model_ops.get_acc()]))
     return accs, secs

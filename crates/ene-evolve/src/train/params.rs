@@ -134,6 +134,7 @@ pub struct TrainParamsBuilder {
     validation_fraction: Option<f64>,
     length_penalty: f64,
     start: Option<Vec<PlanGenome>>,
+    start_genome: Option<PlanGenome>,
 }
 
 impl Default for TrainParamsBuilder {
@@ -155,6 +156,7 @@ impl Default for TrainParamsBuilder {
             validation_fraction: None,
             length_penalty: 0.0,
             start: None,
+            start_genome: None,
         }
     }
 }
@@ -262,8 +264,27 @@ impl TrainParamsBuilder {
         self
     }
 
+    /// Resume from one genome (a trained model's, say): generation 0 is
+    /// `population` copies of it, which the evolver then varies. Like
+    /// [`TrainParamsBuilder::start_population`], it replaces the mode's
+    /// generation 0.
+    pub fn start_genome(mut self, genome: PlanGenome) -> Self {
+        self.start_genome = Some(genome);
+        self
+    }
+
     /// Validates and returns the parameters.
-    pub fn build(self) -> Result<TrainParams, EvolveError> {
+    pub fn build(mut self) -> Result<TrainParams, EvolveError> {
+        if let Some(g) = self.start_genome.take() {
+            if self.start.is_some() {
+                return Err(EvolveError::InvalidParameter {
+                    name: "start_genome",
+                    reason: "give a start genome or a start population, not both".into(),
+                });
+            }
+            let n = self.population.unwrap_or(FIT_START_POPULATION);
+            self.start = Some(vec![g; n]);
+        }
         let wals = WalsWeights::new(self.acc_impact, self.loss_impact).map_err(|e| {
             EvolveError::InvalidParameter {
                 name: "impacts",
