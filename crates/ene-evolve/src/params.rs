@@ -97,48 +97,73 @@ impl Default for EvolverParams {
     }
 }
 
-macro_rules! getters {
+/// Each field here gets a getter on [`EvolverParams`] and a setter on
+/// [`EvolverParamsBuilder`], documented once.
+macro_rules! fields {
     ($($(#[$doc:meta])* $name:ident: $t:ty;)*) => {
         impl EvolverParams {
             $($(#[$doc])* pub fn $name(&self) -> $t { self.$name })*
         }
+        impl EvolverParamsBuilder {
+            $($(#[$doc])* pub fn $name(mut self, value: $t) -> Self {
+                self.params.$name = value;
+                self
+            })*
+        }
     };
 }
 
-getters! {
-    /// Choice of the first parent.
+fields! {
+    /// Choice of the first parent (default aggressive).
     policy: Policy;
-    /// Probability that the second parent comes from the bad half.
-    bad_selection_prob: f64;
-    /// Probability that a mutant is a copy of a bad genome.
-    bad_mutation_prob: f64;
     /// Probability that the crossover block is scaled by the undominant
-    /// parent's normalised fitness.
+    /// parent's normalised fitness (default 1).
     fitness_bias: f64;
-    /// Probability of mutating weights.
+    /// Probability of mutating weights (default 1).
     weight_mutate_prob: f64;
-    /// Weight mutations: `threshold / normalised fitness` elements.
+    /// Weight mutations: `threshold / normalised fitness` elements
+    /// (default 16).
     weight_mutate_threshold: f64;
-    /// Probability of mutating activations.
+    /// Probability of mutating activations (default 0.5).
     activation_mutate_prob: f64;
-    /// Per mutation round: probability of appending an activation.
+    /// Per mutation round: probability of appending an activation
+    /// (default 0.5).
     activation_add_prob: f64;
-    /// Per mutation round: probability of deleting an activation.
+    /// Per mutation round: probability of deleting an activation
+    /// (default 0.5).
     activation_delete_prob: f64;
-    /// Per mutation round: probability of changing an activation.
+    /// Per mutation round: probability of changing an activation
+    /// (default 0.5).
     activation_change_prob: f64;
-    /// Activation mutation rounds: `len / (threshold / normalised fitness)`.
+    /// Activation mutation rounds: `len / (threshold / normalised fitness)`
+    /// (default 20).
     activation_mutate_threshold: f64;
-    /// Crossover: probability of appending undominant activations.
+    /// Crossover: probability of appending undominant activations
+    /// (default 0.5).
     activation_selection_add_prob: f64;
-    /// Crossover: probability of overwriting with undominant activations.
+    /// Crossover: probability of overwriting with undominant activations
+    /// (default 0.5).
     activation_selection_change_prob: f64;
-    /// Crossover: activations taken: `len / (threshold / undominant fitness)`.
+    /// Crossover: activations taken: `len / (threshold / undominant
+    /// fitness)` (default 20).
     activation_selection_threshold: f64;
-    /// Whether weights evolve (else only activations do).
+    /// Whether weights evolve, else only activations do (default true).
     weight_evolve: bool;
-    /// Whether the best genome is carried unchanged into position 0.
+    /// Whether the best genome is carried unchanged into position 0
+    /// (default true).
     save_best_genome: bool;
+}
+
+impl EvolverParams {
+    /// Probability that the second parent comes from the bad half.
+    pub fn bad_selection_prob(&self) -> f64 {
+        self.bad_selection_prob
+    }
+
+    /// Probability that a mutant is a copy of a bad genome.
+    pub fn bad_mutation_prob(&self) -> f64 {
+        self.bad_mutation_prob
+    }
 }
 
 impl EvolverParams {
@@ -155,48 +180,6 @@ pub struct EvolverParamsBuilder {
     strategy: Strategy,
     bad_selection_prob: Option<f64>,
     bad_mutation_prob: Option<f64>,
-}
-
-macro_rules! setters {
-    ($($(#[$doc:meta])* $name:ident: $t:ty;)*) => {
-        impl EvolverParamsBuilder {
-            $($(#[$doc])* pub fn $name(mut self, value: $t) -> Self {
-                self.params.$name = value;
-                self
-            })*
-        }
-    };
-}
-
-setters! {
-    /// Choice of the first parent (default aggressive).
-    policy: Policy;
-    /// Crossover block scaling probability (default 1).
-    fitness_bias: f64;
-    /// Probability of mutating weights (default 1).
-    weight_mutate_prob: f64;
-    /// Weight mutation threshold (default 16).
-    weight_mutate_threshold: f64;
-    /// Probability of mutating activations (default 0.5).
-    activation_mutate_prob: f64;
-    /// Per-round add probability (default 0.5).
-    activation_add_prob: f64;
-    /// Per-round delete probability (default 0.5).
-    activation_delete_prob: f64;
-    /// Per-round change probability (default 0.5).
-    activation_change_prob: f64;
-    /// Activation mutation threshold (default 20).
-    activation_mutate_threshold: f64;
-    /// Crossover add probability (default 0.5).
-    activation_selection_add_prob: f64;
-    /// Crossover change probability (default 0.5).
-    activation_selection_change_prob: f64;
-    /// Crossover activation threshold (default 20).
-    activation_selection_threshold: f64;
-    /// Evolve weights (default true).
-    weight_evolve: bool;
-    /// Keep the best genome in position 0 (default true).
-    save_best_genome: bool;
 }
 
 impl EvolverParamsBuilder {

@@ -221,17 +221,39 @@ fn a_fit_start_tries_every_pool_activation() {
 #[test]
 fn training_resumes_from_a_start_genome() {
     let data = Fixture::Wine.load().unwrap();
-    let first = TrainParams::builder().generations(10).seed(1).build().unwrap();
+    let first = TrainParams::builder()
+        .generations(10)
+        .seed(1)
+        .build()
+        .unwrap();
     let first = train_plan(&data, &first, &mut Silent).unwrap();
     let genome = PlanGenome::from_model(&first.model);
     // Resuming keeps the scaler semantics: the model's genome lives in the
     // scaled space, and the resumed run scales the same data the same way.
-    let resumed = TrainParams::builder().generations(5).start_genome(genome.clone()).population(10).build().unwrap();
+    let resumed = TrainParams::builder()
+        .generations(5)
+        .start_genome(genome.clone())
+        .population(10)
+        .build()
+        .unwrap();
     assert_eq!(resumed.population(), 10);
     let resumed = train_plan(&data, &resumed, &mut Silent).unwrap();
-    let best_before = first.history.iter().map(|r| r.best_fitness).fold(f64::MIN, f64::max);
-    assert!(resumed.history[0].best_fitness >= best_before - 1e-9, "the start genome is scored as before");
-    assert!(TrainParams::builder().start_genome(genome.clone()).start_population(vec![genome; 2]).build().is_err());
+    let best_before = first
+        .history
+        .iter()
+        .map(|r| r.best_fitness)
+        .fold(f64::MIN, f64::max);
+    assert!(
+        resumed.history[0].best_fitness >= best_before - 1e-9,
+        "the start genome is scored as before"
+    );
+    assert!(
+        TrainParams::builder()
+            .start_genome(genome.clone())
+            .start_population(vec![genome; 2])
+            .build()
+            .is_err()
+    );
 }
 
 #[test]

@@ -191,9 +191,7 @@ impl Activation {
         n_features: usize,
         out: &mut [f32],
     ) -> Result<(), ActivationError> {
-        crate::batch::check(input, n_features, out)?;
-        crate::batch::apply_unchecked::<false>(self, input, n_features, out);
-        Ok(())
+        crate::batch::apply_checked::<false>(self, input, n_features, out)
     }
 
     /// Adds the activation of a row-major batch to `out` (same shapes as
@@ -204,9 +202,7 @@ impl Activation {
         n_features: usize,
         out: &mut [f32],
     ) -> Result<(), ActivationError> {
-        crate::batch::check(input, n_features, out)?;
-        crate::batch::apply_unchecked::<true>(self, input, n_features, out);
-        Ok(())
+        crate::batch::apply_checked::<true>(self, input, n_features, out)
     }
 
     /// Runs `kernel` with this activation's formula.

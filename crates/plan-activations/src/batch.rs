@@ -21,6 +21,18 @@ pub(crate) fn check(input: &[f32], n_features: usize, out: &[f32]) -> Result<(),
     Ok(())
 }
 
+/// [`check`], then [`apply_unchecked`].
+pub(crate) fn apply_checked<const ADD: bool>(
+    act: Activation,
+    input: &[f32],
+    n_features: usize,
+    out: &mut [f32],
+) -> Result<(), ActivationError> {
+    check(input, n_features, out)?;
+    apply_unchecked::<ADD>(act, input, n_features, out);
+    Ok(())
+}
+
 /// Writes (`ADD = false`) or adds (`ADD = true`) `act(input)` into `out`.
 /// Shapes must have passed [`check`].
 pub(crate) fn apply_unchecked<const ADD: bool>(

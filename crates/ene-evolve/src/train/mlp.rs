@@ -1,6 +1,5 @@
 //! Training MLPs with ENE (random start, the same evolver).
 
-use ene_fitness::{Scored, accuracy_and_crossentropy, wals};
 use plan_activations::Activation;
 use plan_core::{Classes, Classifier, Dataset, Matrix, MlpModel, StandardScaler};
 use rand::SeedableRng;
@@ -106,18 +105,12 @@ fn score_mlp(
     params: &TrainParams,
 ) -> Result<Score, EvolveError> {
     let proba = g.to_model(None, classes.clone())?.predict_proba(x)?;
-    let Ok(scored) = Scored::new(targets, proba.as_slice(), classes.len()) else {
-        return Ok(Score {
-            fitness: 0.0,
-            accuracy: 0.0,
-            loss: f64::MAX,
-        });
-    };
-    let (accuracy, loss) = accuracy_and_crossentropy(&scored);
-    Ok(Score {
-        fitness: wals(accuracy, loss, params.wals)
-            - params.length_penalty * g.activations().len() as f64,
-        accuracy,
-        loss,
-    })
+    Ok(Score::from_proba(
+        targets,
+        proba.as_slice(),
+        classes.len(),
+        params.wals,
+        params.length_penalty,
+        g.activations().len(),
+    ))
 }

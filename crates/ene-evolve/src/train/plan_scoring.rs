@@ -3,7 +3,7 @@
 //! class sum `Yᵀ·actₖ(X)`, from which any potentiation's cumulative fit
 //! follows in O(k·C·F).
 
-use ene_fitness::{Scored, WalsWeights, accuracy_and_crossentropy, wals};
+use ene_fitness::WalsWeights;
 use plan_activations::Activation;
 use plan_core::Dataset;
 use rayon::prelude::*;
@@ -246,20 +246,14 @@ impl PlanScorer {
         buf.logits.resize(n * c, 0.0);
         plan_core::gemm::matmul_nt(&mut buf.logits, a, w, n, f, c);
         plan_activations::softmax_rows(&mut buf.logits, c);
-        // A genome whose scores overflowed scores as the worst possible.
-        let Ok(scored) = Scored::new(&buf.targets, &buf.logits, c) else {
-            return Ok(Score {
-                fitness: 0.0,
-                accuracy: 0.0,
-                loss: f64::MAX,
-            });
-        };
-        let (accuracy, loss) = accuracy_and_crossentropy(&scored);
-        Ok(Score {
-            fitness: wals(accuracy, loss, self.wals) - self.length_penalty * genes.len() as f64,
-            accuracy,
-            loss,
-        })
+        Ok(Score::from_proba(
+            &buf.targets,
+            &buf.logits,
+            c,
+            self.wals,
+            self.length_penalty,
+            genes.len(),
+        ))
     }
 }
 

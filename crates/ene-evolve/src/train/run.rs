@@ -3,6 +3,8 @@
 
 use std::time::Instant;
 
+use ene_fitness::{Scored, WalsWeights, accuracy_and_crossentropy, wals};
+
 use rand::SeedableRng;
 use rand::seq::SliceRandom;
 use rand_chacha::ChaCha8Rng;
@@ -20,6 +22,34 @@ pub(crate) struct Score {
     pub(crate) fitness: f64,
     pub(crate) accuracy: f64,
     pub(crate) loss: f64,
+}
+
+impl Score {
+    /// The score of probabilities `proba` (samples × classes) against
+    /// `targets`: WALS less `length_penalty × len`. Probabilities that
+    /// overflowed score as the worst possible genome.
+    pub(crate) fn from_proba(
+        targets: &[usize],
+        proba: &[f32],
+        n_classes: usize,
+        weights: WalsWeights,
+        length_penalty: f64,
+        len: usize,
+    ) -> Score {
+        let Ok(scored) = Scored::new(targets, proba, n_classes) else {
+            return Score {
+                fitness: 0.0,
+                accuracy: 0.0,
+                loss: f64::MAX,
+            };
+        };
+        let (accuracy, loss) = accuracy_and_crossentropy(&scored);
+        Score {
+            fitness: wals(accuracy, loss, weights) - length_penalty * len as f64,
+            accuracy,
+            loss,
+        }
+    }
 }
 
 /// Scores a whole population on the rows given (all rows when `None`).
