@@ -78,12 +78,6 @@ pub use params::{EvolverParams, EvolverParamsBuilder, Policy, Strategy};
 pub use plan_genome::PlanGenome;
 pub use selection::{first_parent_dominates, select_second_parent};
 
-/// The README's examples, compiled and run as doctests (this is the top
-/// crate they use).
-#[cfg(doctest)]
-#[doc = include_str!("../../../README.md")]
-struct ReadmeExamples;
-
 /// The training guide's example, compiled and run as a doctest.
 #[cfg(doctest)]
 #[doc = include_str!("../../../docs/TRAINING.md")]

@@ -11,8 +11,9 @@ use crate::error::CoreError;
 /// Integers sort before texts, and each kind sorts naturally, so the class
 /// order of a model is stable and readable (`0, 1, 2` or `"benign",
 /// "malignant"`).
+// Externally tagged (not `untagged`): compact binary formats such as the
+// model files' bincode cannot decode untagged enums.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(untagged)]
 pub enum Label {
     /// An integer label.
     Int(i64),

@@ -88,6 +88,16 @@ impl Matrix {
         self.cols
     }
 
+    /// Number of values, `rows · cols`.
+    pub fn len(&self) -> usize {
+        self.data.len()
+    }
+
+    /// Whether the matrix holds no values.
+    pub fn is_empty(&self) -> bool {
+        self.data.is_empty()
+    }
+
     /// Row `i`, or `None` when out of range.
     pub fn row(&self, i: usize) -> Option<&[f32]> {
         (i < self.rows).then(|| &self.data[i * self.cols..(i + 1) * self.cols])

@@ -113,6 +113,60 @@ impl PlanModel {
         PlanParams::default()
     }
 
+    /// A cumulative model that has seen no data yet: zero raw sums for
+    /// `classes` × `n_features`, ready for [`PlanModel::update`] chunk by
+    /// chunk (a fit of data larger than memory). The scaler, if any, must
+    /// already be known (e.g. from a streaming first pass).
+    pub fn empty(
+        input: InputTransform,
+        classes: Classes,
+        n_features: usize,
+    ) -> Result<Self, CoreError> {
+        if n_features == 0 {
+            return Err(CoreError::Empty("no features"));
+        }
+        if classes.len() < 2 {
+            let only = classes.labels().first().cloned().unwrap_or(Label::Int(0));
+            return Err(CoreError::SingleClass(only));
+        }
+        input.check_features(n_features)?;
+        let zeros = Matrix::zeros(classes.len(), n_features);
+        Ok(Self {
+            input,
+            weights: zeros.clone(),
+            raw: Some(zeros),
+            classes,
+            feature_names: None,
+        })
+    }
+
+    /// Checks a model that did not come from this crate's constructors
+    /// (e.g. decoded from a file): weight, raw-sum and scaler shapes agree
+    /// with the classes and features, and every weight is finite.
+    pub fn validate(&self) -> Result<(), CoreError> {
+        if self.weights.rows() != self.classes.len() || self.weights.cols() == 0 {
+            return Err(CoreError::ShapeMismatch {
+                what: "weight rows (one per class)",
+                expected: self.classes.len(),
+                found: self.weights.rows(),
+            });
+        }
+        if let Some(raw) = &self.raw
+            && (raw.rows(), raw.cols()) != (self.weights.rows(), self.weights.cols())
+        {
+            return Err(CoreError::ShapeMismatch {
+                what: "raw sums (the weights' shape)",
+                expected: self.weights.len(),
+                found: raw.len(),
+            });
+        }
+        if let Some(names) = &self.feature_names {
+            self.check_features(names.len())?;
+        }
+        self.weights.check_finite()?;
+        self.input.check_features(self.n_features())
+    }
+
     /// A model from given weights (`n_classes × n_features`), e.g. an evolved
     /// genome or an imported matrix. It has no raw sums, so it cannot be
     /// [updated](PlanModel::update).

@@ -60,6 +60,31 @@ impl StandardScaler {
         })
     }
 
+    /// A scaler of known per-feature means and standard deviations (e.g. from
+    /// a streaming pass over a file); every value finite, every deviation
+    /// positive.
+    pub fn from_parts(mean: Vec<f32>, std: Vec<f32>) -> Result<Self, CoreError> {
+        if mean.len() != std.len() {
+            return Err(CoreError::ShapeMismatch {
+                what: "scaler deviations (one per mean)",
+                expected: mean.len(),
+                found: std.len(),
+            });
+        }
+        if mean.is_empty() {
+            return Err(CoreError::Empty("a scaler needs at least one feature"));
+        }
+        let bad =
+            mean.iter().any(|m| !m.is_finite()) || std.iter().any(|s| !(s.is_finite() && *s > 0.0));
+        if bad {
+            return Err(CoreError::InvalidParameter {
+                name: "scaler",
+                reason: "means must be finite and deviations finite and positive".into(),
+            });
+        }
+        Ok(Self { mean, std })
+    }
+
     /// Number of features.
     pub fn n_features(&self) -> usize {
         self.mean.len()
