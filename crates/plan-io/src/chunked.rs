@@ -12,7 +12,9 @@ use crate::error::CsvError;
 /// Fits a cumulative PLAN model on a CSV file in two streaming passes with
 /// memory bounded by `chunk_rows`: the first types the columns and gathers
 /// imputation values, the scaler's mean and variance (Welford) and the
-/// classes; the second adds each chunk's `Yᵀ·A(X)` to the raw sums. PLAN's
+/// classes; the second adds each chunk's `Yᵀ·A(X)` to the raw sums. (A file
+/// with text columns is read once more in between, to count categories
+/// for the scaler.) PLAN's
 /// fit is a sum over samples, so the result equals the in-memory fit (up to
 /// floating-point summation order).
 ///
@@ -42,7 +44,7 @@ pub fn fit_csv_chunked(
         source,
     };
     let scan = scan(path, options)?;
-    let input = InputTransform::new(potentiation.clone(), Some(scan.scaler().clone()), false);
+    let input = InputTransform::new(potentiation.clone(), Some(scan.scaler()?), false);
     let n_features = scan.preprocessing().n_features();
     let mut model =
         PlanModel::empty(input, scan.classes().clone(), n_features).map_err(data_err)?;

@@ -97,7 +97,10 @@ pub(crate) struct Scan {
     target: usize,
     has_header: bool,
     preprocessing: Preprocessing,
-    scaler: StandardScaler,
+    /// Per-feature scaler means and deviations; one-hot features are
+    /// filled in by [`Scan::scaler`].
+    mean: Vec<f32>,
+    std: Vec<f32>,
     classes: Classes,
     rows: u64,
 }
@@ -274,33 +277,25 @@ pub(crate) fn scan(path: &Path, options: &CsvOptions) -> Result<Scan, CsvError> 
         target: names[target].clone(),
         missing: options.missing.clone(),
     };
-    let mut scan = Scan {
+    Ok(Scan {
         path: path.to_owned(),
         names,
         target,
         has_header,
         preprocessing,
-        scaler: StandardScaler::from_parts(vec![0.0], vec![1.0]).map_err(|source| {
-            CsvError::Data {
-                path: path.to_owned(),
-                source,
-            }
-        })?,
+        mean,
+        std,
         classes,
         rows,
-    };
-    scan.scaler = scan.category_stats(mean, std)?;
-    Ok(scan)
+    })
 }
 
 impl Scan {
-    /// Fills in the one-hot columns' scaler statistics, which need a count
-    /// per category: a short second look at the text columns.
-    fn category_stats(
-        &self,
-        mut mean: Vec<f32>,
-        mut std: Vec<f32>,
-    ) -> Result<StandardScaler, CsvError> {
+    /// The standard scaler of the encoded features. One-hot features need a
+    /// count per category (mean p, variance p(1−p)): with text columns this
+    /// reads the file once more.
+    pub(crate) fn scaler(&self) -> Result<StandardScaler, CsvError> {
+        let (mut mean, mut std) = (self.mean.clone(), self.std.clone());
         let categorical = self
             .preprocessing
             .columns
@@ -337,10 +332,6 @@ impl Scan {
 
     pub(crate) fn preprocessing(&self) -> &Preprocessing {
         &self.preprocessing
-    }
-
-    pub(crate) fn scaler(&self) -> &StandardScaler {
-        &self.scaler
     }
 
     pub(crate) fn classes(&self) -> &Classes {
