@@ -63,6 +63,13 @@ impl Preprocessing {
         &self.columns
     }
 
+    /// The same encoding with the labels read from column `target` (e.g. a
+    /// test file whose label column has another name).
+    pub fn with_target(mut self, target: &str) -> Self {
+        target.clone_into(&mut self.target);
+        self
+    }
+
     /// The target column's name.
     pub fn target(&self) -> &str {
         &self.target

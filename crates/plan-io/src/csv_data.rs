@@ -464,6 +464,23 @@ pub fn read_csv(path: &Path, options: &CsvOptions) -> Result<(Dataset, Preproces
 /// match says which are missing or extra. A category never seen in
 /// training is an error naming its line and column.
 pub fn read_features(path: &Path, preprocessing: &Preprocessing) -> Result<Matrix, CsvError> {
+    read_rows(path, preprocessing, false).map(|(x, _)| x)
+}
+
+/// [`read_features`], and the labels of the target column, which must be
+/// present (for evaluating a model on a labelled file).
+pub fn read_labelled(
+    path: &Path,
+    preprocessing: &Preprocessing,
+) -> Result<(Matrix, Vec<Label>), CsvError> {
+    read_rows(path, preprocessing, true)
+}
+
+fn read_rows(
+    path: &Path,
+    preprocessing: &Preprocessing,
+    labels: bool,
+) -> Result<(Matrix, Vec<Label>), CsvError> {
     let mut r = reader(path, true)?;
     let header: Vec<String> = r
         .headers()
@@ -476,11 +493,15 @@ pub fn read_features(path: &Path, preprocessing: &Preprocessing) -> Result<Matri
         .iter()
         .map(ColumnEncoding::name)
         .collect();
-    let missing: Vec<String> = wanted
+    let target = header.iter().position(|h| h == preprocessing.target());
+    let mut missing: Vec<String> = wanted
         .iter()
         .filter(|w| !header.iter().any(|h| h == *w))
         .map(|w| (*w).to_owned())
         .collect();
+    if labels && target.is_none() {
+        missing.push(preprocessing.target().to_owned());
+    }
     let extra: Vec<String> = header
         .iter()
         .filter(|h| h.as_str() != preprocessing.target() && !wanted.contains(&h.as_str()))
@@ -497,7 +518,7 @@ pub fn read_features(path: &Path, preprocessing: &Preprocessing) -> Result<Matri
         .iter()
         .filter_map(|w| header.iter().position(|h| h == w))
         .collect();
-    let (mut x, mut rows) = (Vec::new(), 0);
+    let (mut x, mut y, mut rows) = (Vec::new(), Vec::new(), 0);
     for record in r.records() {
         let record = record.map_err(|e| csv_err(path, &e))?;
         let line = line_of(&record);
@@ -517,10 +538,13 @@ pub fn read_features(path: &Path, preprocessing: &Preprocessing) -> Result<Matri
             .map_err(|(k, why)| {
                 field_error(path, line, order[k], &header, record.get(order[k]), why)
             })?;
+        if let (true, Some(t)) = (labels, target) {
+            y.push(Label::parse(record.get(t).unwrap_or_default()));
+        }
         rows += 1;
     }
     if rows == 0 {
         return Err(CsvError::HeaderOnly(path.to_owned()));
     }
-    matrix(path, rows, preprocessing.n_features(), x)
+    Ok((matrix(path, rows, preprocessing.n_features(), x)?, y))
 }

@@ -60,7 +60,7 @@ mod summary;
 
 pub use chunked::fit_csv_chunked;
 pub use columns::{ColumnEncoding, Preprocessing};
-pub use csv_data::{CsvOptions, Target, UCI_HEART_COLUMNS, read_csv, read_features};
+pub use csv_data::{CsvOptions, Target, UCI_HEART_COLUMNS, read_csv, read_features, read_labelled};
 pub use error::{CsvError, ModelFileError};
 pub use model_file::{FORMAT_VERSION, MAGIC, ModelFile, SavedModel, TrainingMetadata};
 pub use npy::{export_npy, import_npy, npy_bytes, read_npy};

@@ -1,0 +1,54 @@
+//! `plan explain`.
+
+use plan_io::summary;
+
+use crate::cli::ExplainArgs;
+use crate::error::CliError;
+use crate::plot;
+
+pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
+    let file = plan_io::ModelFile::load(&a.model)?;
+    let model = super::plan_model(&file, &a.model)?;
+    let s = summary(model, a.top);
+    println!(
+        "potentiation: {}  ({} classes × {} features)",
+        s.potentiation, s.n_classes, s.n_features
+    );
+    for (label, top) in s.labels.iter().zip(&s.top_features) {
+        println!("\nclass {label}: strongest features");
+        for fw in top {
+            println!("  {:>+8.4}  {}", fw.weight, fw.feature);
+        }
+    }
+    if let Some(png) = &a.png {
+        match &a.image {
+            Some(shape) => {
+                let (w, h) = parse_shape(shape)?;
+                if w * h != s.n_features {
+                    return Err(CliError(format!(
+                        "--image {shape}: {w}×{h} = {} pixels, the model has {} features",
+                        w * h,
+                        s.n_features
+                    )));
+                }
+                plot::class_images(model, &s.labels, w, h, png)?;
+            }
+            None => plot::heatmap(model, &s.labels, &s.features, png)?,
+        }
+        println!("\nwrote {}", png.display());
+    }
+    Ok(())
+}
+
+fn parse_shape(s: &str) -> Result<(usize, usize), CliError> {
+    let bad = || CliError(format!("--image {s}: expected WIDTHxHEIGHT, e.g. 8x8"));
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (usize, usize) = (
+        w.trim().parse().map_err(|_| bad())?,
+        h.trim().parse().map_err(|_| bad())?,
+    );
+    if w == 0 || h == 0 {
+        return Err(bad());
+    }
+    Ok((w, h))
+}

@@ -1,0 +1,74 @@
+//! `plan inspect`.
+
+use plan_io::{ModelFile, SavedModel};
+
+use crate::cli::InspectArgs;
+use crate::error::CliError;
+
+pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
+    let file = ModelFile::load(&a.model)?;
+    let (kind, shape, activations, features) = match &file.model {
+        SavedModel::Plan(m) => (
+            "PLAN",
+            vec![m.n_classes(), m.n_features()],
+            m.potentiation().to_string(),
+            m.feature_names().map(<[String]>::to_vec),
+        ),
+        SavedModel::Mlp(m) => {
+            let mut shape = vec![m.n_features()];
+            shape.extend(m.layers().iter().map(plan_core::Matrix::rows));
+            let acts: Vec<&str> = m.activations().iter().map(|a| a.name()).collect();
+            ("MLP", shape, acts.join(","), None)
+        }
+    };
+    let features = features.or_else(|| {
+        file.preprocessing
+            .as_ref()
+            .map(plan_io::Preprocessing::feature_names)
+    });
+    let labels: Vec<String> = super::classes(&file)
+        .labels()
+        .iter()
+        .map(ToString::to_string)
+        .collect();
+    let meta = &file.metadata;
+    if a.json {
+        let out = serde_json::json!({
+            "kind": kind, "shape": shape, "activations": activations, "labels": labels,
+            "features": features, "metadata": {
+                "mode": meta.mode, "generations": meta.generations, "seed": meta.seed,
+                "final": meta.final_record, "crate_version": meta.crate_version,
+            },
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(());
+    }
+    println!("kind:         {kind}");
+    println!(
+        "shape:        {}",
+        shape
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+            .join(" × ")
+    );
+    println!("activations:  {activations}");
+    println!("labels:       {}", labels.join(", "));
+    if let Some(f) = features {
+        println!("features:     {}", f.join(", "));
+    }
+    println!(
+        "trained:      mode {}, {} generations, seed {}",
+        meta.mode.as_deref().unwrap_or("unknown"),
+        meta.generations,
+        meta.seed.map_or("none".into(), |s| s.to_string())
+    );
+    if let Some(r) = &meta.final_record {
+        println!(
+            "final:        accuracy {:.4}, loss {:.4}, fitness {:.4}",
+            r.accuracy, r.loss, r.best_fitness
+        );
+    }
+    println!("written by:   plan-io {}", meta.crate_version);
+    Ok(())
+}

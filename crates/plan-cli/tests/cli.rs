@@ -1,0 +1,235 @@
+//! The `plan` binary end to end: fit, predict, evaluate, explain, reverse,
+//! inspect, and its error messages.
+
+// Test helpers may unwrap: a failure is the test failing.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn plan(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_plan"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    assert!(
+        o.status.success(),
+        "failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+/// Iris as CSV files with a header and text labels, in a fresh folder.
+fn iris_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("plan-cli-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let data = plan_fixtures::Fixture::Iris.load().unwrap();
+    let (train, test) = plan_core::train_test_split(&data, 0.2, 0, true).unwrap();
+    for (name, part) in [("train.csv", &train), ("test.csv", &test)] {
+        let mut text = String::from("sepal_length,sepal_width,petal_length,petal_width,species\n");
+        for (row, &t) in part.x().iter_rows().zip(part.targets()) {
+            let values: Vec<String> = row.iter().map(ToString::to_string).collect();
+            text.push_str(&format!(
+                "{},{}\n",
+                values.join(","),
+                part.classes().labels()[t]
+            ));
+        }
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    dir
+}
+
+#[test]
+fn fit_evaluate_predict_explain_reverse_and_inspect() {
+    let dir = iris_dir("flow");
+    let out = stdout(&plan(
+        &[
+            "fit",
+            "--data",
+            "train.csv",
+            "--target",
+            "species",
+            "--out",
+            "iris.plan",
+            "--test",
+            "test.csv",
+            "--generations",
+            "20",
+            "--seed",
+            "3",
+        ],
+        &dir,
+    ));
+    assert!(out.contains("test accuracy:"), "{out}");
+
+    let json: serde_json::Value = serde_json::from_str(&stdout(&plan(
+        &[
+            "evaluate",
+            "--model",
+            "iris.plan",
+            "--data",
+            "test.csv",
+            "--json",
+        ],
+        &dir,
+    )))
+    .unwrap();
+    assert_eq!(json["n"], 30);
+    assert_eq!(
+        json["classes"],
+        serde_json::json!(["setosa", "versicolor", "virginica"])
+    );
+    assert!(json["accuracy"].as_f64().unwrap() > 0.7);
+    let confusion: Vec<Vec<u64>> = serde_json::from_value(json["confusion"].clone()).unwrap();
+    assert_eq!(confusion.iter().flatten().sum::<u64>(), 30);
+    let table = stdout(&plan(
+        &["evaluate", "--model", "iris.plan", "--data", "test.csv"],
+        &dir,
+    ));
+    assert!(table.contains("precision") && table.contains("confusion"));
+
+    let preds = stdout(&plan(
+        &["predict", "--model", "iris.plan", "--data", "test.csv"],
+        &dir,
+    ));
+    let lines: Vec<&str> = preds.lines().collect();
+    assert_eq!(lines[0], "predicted,p_setosa,p_versicolor,p_virginica");
+    assert_eq!(lines.len(), 31);
+    let first: Vec<&str> = lines[1].split(',').collect();
+    let total: f64 = first[1..].iter().map(|p| p.parse::<f64>().unwrap()).sum();
+    assert!((total - 1.0).abs() < 1e-4);
+
+    let explain = stdout(&plan(
+        &[
+            "explain",
+            "--model",
+            "iris.plan",
+            "--top",
+            "2",
+            "--png",
+            "w.png",
+        ],
+        &dir,
+    ));
+    assert!(explain.contains("class setosa: strongest features"));
+    assert_eq!(
+        &std::fs::read(dir.join("w.png")).unwrap()[..8],
+        b"\x89PNG\r\n\x1a\n"
+    );
+    let reverse = stdout(&plan(
+        &["reverse", "--model", "iris.plan", "--class", "virginica"],
+        &dir,
+    ));
+    assert!(reverse.contains("petal_length"));
+    let inspect: serde_json::Value =
+        serde_json::from_str(&stdout(&plan(&["inspect", "iris.plan", "--json"], &dir))).unwrap();
+    assert_eq!(inspect["kind"], "PLAN");
+    assert_eq!(inspect["shape"], serde_json::json!([3, 4]));
+    assert_eq!(inspect["metadata"]["generations"], 20);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn class_images_need_a_matching_shape() {
+    let dir = iris_dir("image");
+    stdout(&plan(
+        &[
+            "fit",
+            "--data",
+            "train.csv",
+            "--target",
+            "species",
+            "--out",
+            "m.plan",
+            "--mode",
+            "cumulative",
+            "--quiet",
+        ],
+        &dir,
+    ));
+    stdout(&plan(
+        &[
+            "explain", "--model", "m.plan", "--png", "c.png", "--image", "2x2",
+        ],
+        &dir,
+    ));
+    assert!(dir.join("c.png").exists());
+    let bad = plan(
+        &[
+            "explain", "--model", "m.plan", "--png", "c.png", "--image", "3x3",
+        ],
+        &dir,
+    );
+    assert!(!bad.status.success());
+    assert!(
+        String::from_utf8_lossy(&bad.stderr).contains("3×3 = 9 pixels, the model has 4 features")
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn errors_are_one_line_and_a_failure_code() {
+    let dir = iris_dir("errors");
+    stdout(&plan(
+        &[
+            "fit",
+            "--data",
+            "train.csv",
+            "--target",
+            "species",
+            "--out",
+            "m.plan",
+            "--mode",
+            "cumulative",
+            "--quiet",
+        ],
+        &dir,
+    ));
+    std::fs::write(dir.join("other.csv"), "a,b\n1,2\n").unwrap();
+    std::fs::write(dir.join("junk.plan"), "not a model").unwrap();
+    let cases: [(&[&str], &str); 5] = [
+        (
+            &["predict", "--model", "absent.plan", "--data", "test.csv"],
+            "absent.plan",
+        ),
+        (
+            &["predict", "--model", "m.plan", "--data", "other.csv"],
+            "missing [\"sepal_length\"",
+        ),
+        (
+            &[
+                "fit",
+                "--data",
+                "train.csv",
+                "--target",
+                "nope",
+                "--out",
+                "x.plan",
+            ],
+            "no target column `nope`",
+        ),
+        (&["inspect", "junk.plan"], "not a PLAN model file"),
+        (
+            &["reverse", "--model", "m.plan", "--class", "rose"],
+            "classes: setosa, versicolor, virginica",
+        ),
+    ];
+    for (args, expect) in cases {
+        let o = plan(args, &dir);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(
+            err.starts_with("plan: error: ") && err.contains(expect),
+            "{args:?}: {err}"
+        );
+        assert!(!err.contains("panicked"));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
