@@ -135,24 +135,27 @@ fn fit_evaluate_predict_explain_reverse_and_inspect() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `m.plan`: a quiet cumulative fit of `train.csv`.
+fn fit_cumulative(dir: &Path) {
+    let args = [
+        "fit",
+        "--data",
+        "train.csv",
+        "--target",
+        "species",
+        "--out",
+        "m.plan",
+        "--mode",
+        "cumulative",
+        "--quiet",
+    ];
+    stdout(&plan(&args, dir));
+}
+
 #[test]
 fn class_images_need_a_matching_shape() {
     let dir = iris_dir("image");
-    stdout(&plan(
-        &[
-            "fit",
-            "--data",
-            "train.csv",
-            "--target",
-            "species",
-            "--out",
-            "m.plan",
-            "--mode",
-            "cumulative",
-            "--quiet",
-        ],
-        &dir,
-    ));
+    fit_cumulative(&dir);
     stdout(&plan(
         &[
             "explain", "--model", "m.plan", "--png", "c.png", "--image", "2x2",
@@ -176,21 +179,7 @@ fn class_images_need_a_matching_shape() {
 #[test]
 fn errors_are_one_line_and_a_failure_code() {
     let dir = iris_dir("errors");
-    stdout(&plan(
-        &[
-            "fit",
-            "--data",
-            "train.csv",
-            "--target",
-            "species",
-            "--out",
-            "m.plan",
-            "--mode",
-            "cumulative",
-            "--quiet",
-        ],
-        &dir,
-    ));
+    fit_cumulative(&dir);
     std::fs::write(dir.join("other.csv"), "a,b\n1,2\n").unwrap();
     std::fs::write(dir.join("junk.plan"), "not a model").unwrap();
     let cases: [(&[&str], &str); 5] = [
