@@ -11,34 +11,42 @@ use plan_activations::Activation;
 use plan_core::{Classifier, Dataset, split_indices, train_test_split};
 use plan_fixtures::Fixture;
 
-use crate::ReproduceArgs;
 use crate::report::{self, AccuracySummary, Entry};
+use crate::{ReproduceArgs, baselines, figures, toy_data};
 
 /// A training method of the comparison.
 #[derive(Debug, Clone, Copy)]
 enum Method {
     Plan(Mode),
     Mlp,
+    LogisticRegression,
+    RandomForest,
 }
 
 impl Method {
-    const ALL: [Method; 5] = [
+    const ALL: [Method; 7] = [
         Method::Plan(Mode::Cumulative),
         Method::Plan(Mode::Activations),
         Method::Plan(Mode::Weights),
         Method::Plan(Mode::WeightsFitStart),
         Method::Mlp,
+        Method::LogisticRegression,
+        Method::RandomForest,
     ];
 
     fn id(self) -> String {
         match self {
             Method::Plan(m) => format!("plan-{}", m.name()),
             Method::Mlp => "ene-mlp".into(),
+            Method::LogisticRegression => "logistic-regression".into(),
+            Method::RandomForest => "random-forest".into(),
         }
     }
 
     fn describe(self, population: usize, generations: usize) -> String {
         match self {
+            Method::LogisticRegression => "logistic regression (smartcore, scaled)".into(),
+            Method::RandomForest => "random forest, 100 trees (smartcore, scaled)".into(),
             Method::Plan(Mode::Cumulative) => "PLAN cumulative fit (linear)".into(),
             Method::Plan(m) => format!(
                 "PLAN + ENE {} (pop {population}, {generations} gen)",
@@ -62,6 +70,8 @@ impl Method {
         let mode = match self {
             Method::Plan(m) => m,
             Method::Mlp => Mode::Weights,
+            Method::LogisticRegression => return baselines::logistic_regression(train, test),
+            Method::RandomForest => return baselines::random_forest(train, test, seed),
         };
         let params = TrainParams::builder()
             .mode(mode)
@@ -73,7 +83,7 @@ impl Method {
         let predicted = match self {
             Method::Plan(_) => train_plan(train, &params, &mut Silent)
                 .and_then(|t| Ok(t.model.predict_indices(test.x())?)),
-            Method::Mlp => {
+            _ => {
                 let shape = MlpShape {
                     hidden: vec![16],
                     activations: Some(vec![Activation::Tanh]),
@@ -103,9 +113,42 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
         .data_dir
         .clone()
         .or_else(|| std::env::var_os("PLAN_DATA_DIR").map(PathBuf::from));
-    let mut entries = heart_disease(data_dir.as_deref(), seeds)?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    let mut entries = heart_disease(data_dir.as_deref(), seeds, &args.out)?;
     for fixture in Fixture::ALL {
         entries.extend(fixture_experiments(fixture, seeds)?);
+    }
+    eprintln!("[reproduce-paper] figure: digits class images");
+    let digits = figures::digits_classes(&args.out)?;
+    attach(&mut entries, "digits-plan-cumulative", &digits);
+    let generations = if args.quick { 15 } else { 40 };
+    eprintln!("[reproduce-paper] figure: decision boundaries on the 2-D sets");
+    let boundaries = figures::decision_boundaries(&args.out, generations)?;
+    for set in toy_data::SETS {
+        for method in [
+            Method::Plan(Mode::Cumulative),
+            Method::Plan(Mode::Activations),
+        ] {
+            let id = format!("{set}-{}", method.id());
+            progress(&id, seeds);
+            let (accuracy, seconds) = repeat(seeds, |seed| {
+                let data = toy_data::make(set, 400, seed)?;
+                let (train, test) =
+                    train_test_split(&data, 0.3, seed, true).map_err(|e| e.to_string())?;
+                method.run(&train, &test, 26, generations, seed)
+            })?;
+            entries.push(Entry {
+                id,
+                dataset: format!("{set} (generated, 400 points, 30 % test)"),
+                method: method.describe(26, generations),
+                paper: None,
+                accuracy,
+                seconds,
+                figures: vec![boundaries.clone()],
+                note: None,
+            });
+        }
     }
     print!("{}", report::markdown(&entries));
     report::write(&args.out, &entries)?;
@@ -114,6 +157,13 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
         args.out.display()
     );
     Ok(())
+}
+
+/// Adds `figure` to the entry `id`.
+fn attach(entries: &mut [Entry], id: &str, figure: &str) {
+    if let Some(e) = entries.iter_mut().find(|e| e.id == id) {
+        e.figures.push(figure.to_owned());
+    }
 }
 
 fn progress(id: &str, seeds: u64) {
@@ -169,14 +219,14 @@ fn fixture_experiments(fixture: Fixture, seeds: u64) -> Result<Vec<Entry>, Strin
 /// The paper's heart-disease table (SPEC §7): PLAN in every mode and ENE +
 /// MLP on the reference's exact 20 % and 90 % test splits, beside the
 /// paper's figures.
-fn heart_disease(data_dir: Option<&Path>, seeds: u64) -> Result<Vec<Entry>, String> {
-    // (split, paper's PLAN figure, the paper's range, paper's MLP figure)
+fn heart_disease(data_dir: Option<&Path>, seeds: u64, out: &Path) -> Result<Vec<Entry>, String> {
+    // (split, the paper's PLAN figure and range, then its MLP, LR, RF and XGBoost figures)
     let splits = [
-        ("0.2", 0.95, "0.8833–0.9500", 0.93),
-        ("0.9", 0.8235, "0.8235", 0.4596),
+        ("0.2", 0.95, "0.8833–0.9500", 0.93, 0.8833, 0.9000, 0.8833),
+        ("0.9", 0.8235, "0.8235", 0.4596, 0.7353, 0.7757, 0.7647),
     ];
     let mut entries = Vec::new();
-    for (split, paper_plan, plan_range, paper_mlp) in splits {
+    for (split, paper_plan, plan_range, paper_mlp, paper_lr, paper_rf, paper_xgb) in splits {
         let loaded = data_dir
             .ok_or_else(|| "no data directory given".to_owned())
             .and_then(|dir| {
@@ -191,6 +241,8 @@ fn heart_disease(data_dir: Option<&Path>, seeds: u64) -> Result<Vec<Entry>, Stri
             let paper = match method {
                 Method::Plan(Mode::WeightsFitStart) => Some(paper_plan),
                 Method::Mlp => Some(paper_mlp),
+                Method::LogisticRegression => Some(paper_lr),
+                Method::RandomForest => Some(paper_rf),
                 _ => None,
             };
             let (population, generations) = (100, 100);
@@ -217,6 +269,10 @@ fn heart_disease(data_dir: Option<&Path>, seeds: u64) -> Result<Vec<Entry>, Stri
                     entry.seconds = seconds;
                     if matches!(method, Method::Plan(Mode::WeightsFitStart)) {
                         entry.note = Some(format!("paper's PLAN figure: {plan_range}"));
+                        if split == "0.2" {
+                            eprintln!("[reproduce-paper] figure: heart-disease training history");
+                            entry.figures.push(figures::heart_history(train, out)?);
+                        }
                     }
                 }
                 Err(why) => {
@@ -228,6 +284,16 @@ fn heart_disease(data_dir: Option<&Path>, seeds: u64) -> Result<Vec<Entry>, Stri
             }
             entries.push(entry);
         }
+        entries.push(Entry {
+            id: format!("heart-{split}-xgboost"),
+            dataset: format!("heart disease, {}% test", if split == "0.2" { 20 } else { 90 }),
+            method: "XGBoost (the paper's row)".into(),
+            paper: Some(paper_xgb),
+            accuracy: AccuracySummary::of(&[]),
+            seconds: 0.0,
+            figures: Vec::new(),
+            note: Some("paper only: no XGBoost here; the random forest row is the tree-ensemble baseline we run".into()),
+        });
     }
     Ok(entries)
 }

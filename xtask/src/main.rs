@@ -6,8 +6,11 @@
 //! - `export-splits`: our splits and plain-fit accuracies, to compare with
 //!   the reference on identical data.
 
+mod baselines;
 mod experiment;
+mod figures;
 mod report;
+mod toy_data;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -85,7 +85,19 @@ pub(crate) fn write(dir: &Path, entries: &[Entry]) -> Result<(), String> {
         experiments: entries.to_vec(),
     })
     .map_err(|e| e.to_string())?;
-    let md = format!("# reproduce-paper report\n\n{}", markdown(entries));
+    let mut md = format!("# reproduce-paper report\n\n{}", markdown(entries));
+    let mut figures: Vec<&str> = entries
+        .iter()
+        .flat_map(|e| e.figures.iter().map(String::as_str))
+        .collect();
+    figures.sort_unstable();
+    figures.dedup();
+    if !figures.is_empty() {
+        md.push_str("\n## Figures\n\n");
+        for f in figures {
+            let _ = writeln!(md, "![{f}]({f})\n");
+        }
+    }
     for (name, text) in [("report.json", json), ("report.md", md)] {
         let path = dir.join(name);
         let tmp = dir.join(format!(".{name}.tmp"));
@@ -116,12 +128,38 @@ pub(crate) fn check(path: &Path, ids: &[String]) -> Result<(), String> {
     if !missing.is_empty() {
         return Err(format!("{} lacks experiments {missing:?}", path.display()));
     }
-    if let Some(bad) = report.experiments.iter().find(|e| e.accuracy.runs == 0) {
+    let dir = path.parent().unwrap_or_else(|| Path::new("."));
+    for e in &report.experiments {
+        if let Some(f) = e.figures.iter().find(|f| !dir.join(f).is_file()) {
+            return Err(format!(
+                "{}: experiment {} lists figure {f}, which is not there",
+                path.display(),
+                e.id
+            ));
+        }
+    }
+    // A row without runs must say why (data not found, paper-only row).
+    if let Some(bad) = report
+        .experiments
+        .iter()
+        .find(|e| e.accuracy.runs == 0 && e.note.is_none())
+    {
         return Err(format!(
-            "{}: experiment {} has no runs",
+            "{}: experiment {} has no runs and no note",
             path.display(),
             bad.id
         ));
+    }
+    let skipped = report
+        .experiments
+        .iter()
+        .filter(|e| e.accuracy.runs == 0)
+        .count();
+    if skipped > 0 {
+        println!(
+            "{}: {skipped} experiments without runs (see their notes)",
+            path.display()
+        );
     }
     println!(
         "{}: {} experiments, all {} required present",

@@ -31,7 +31,8 @@ from_error!(
     plan_activations::ActivationError,
     std::io::Error,
     csv::Error,
-    serde_json::Error
+    serde_json::Error,
+    plan_plot::PlotError
 );
 
 impl From<String> for CliError {

@@ -12,7 +12,6 @@
 mod cli;
 mod commands;
 mod error;
-mod plot;
 mod progress;
 
 use std::process::ExitCode;

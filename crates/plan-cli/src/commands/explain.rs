@@ -4,7 +4,6 @@ use plan_io::summary;
 
 use crate::cli::ExplainArgs;
 use crate::error::CliError;
-use crate::plot;
 
 pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
     let file = plan_io::ModelFile::load(&a.model)?;
@@ -31,9 +30,9 @@ pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
                         s.n_features
                     )));
                 }
-                plot::class_images(model, &s.labels, w, h, png)?;
+                plan_plot::class_images(model, &s.labels, w, h, png)?;
             }
-            None => plot::heatmap(model, &s.labels, &s.features, png)?,
+            None => plan_plot::heatmap(model, &s.labels, &s.features, png)?,
         }
         println!("\nwrote {}", png.display());
     }

@@ -2,23 +2,12 @@
 //! each class's weight row drawn as an image (the paper's digits figure).
 
 use std::path::Path;
-use std::sync::Once;
 
 use plan_core::PlanModel;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{FontStyle, register_font};
 
-use crate::error::CliError;
-
-/// Registers the shipped DejaVu Sans as plotters' sans-serif font once, so
-/// text renders without system fonts.
-fn fonts() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        let _ = register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
-    });
-}
+use crate::{PlotError, fonts, plot_err};
 
 /// Blue for negative weights, white for 0, red for positive (|w| ≤ 1).
 fn diverging(w: f32) -> RGBColor {
@@ -31,18 +20,14 @@ fn diverging(w: f32) -> RGBColor {
     }
 }
 
-fn plot_err(path: &Path, e: impl std::fmt::Display) -> CliError {
-    CliError(format!("{}: cannot draw: {e}", path.display()))
-}
-
 /// A heatmap of the weights, one row per class (class 0 on top), one
 /// column per feature, each label centred on its row or column.
-pub(crate) fn heatmap(
+pub fn heatmap(
     model: &PlanModel,
     labels: &[String],
     features: &[String],
     path: &Path,
-) -> Result<(), CliError> {
+) -> Result<(), PlotError> {
     fonts();
     let (c, f) = (model.n_classes(), model.n_features());
     let cell = (800 / f.max(1)).clamp(14, 60) as i32;
@@ -93,13 +78,13 @@ pub(crate) fn heatmap(
 
 /// Each class's weight row as a `w × h` image, side by side: what each
 /// class "looks like" to the model.
-pub(crate) fn class_images(
+pub fn class_images(
     model: &PlanModel,
     labels: &[String],
     w: usize,
     h: usize,
     path: &Path,
-) -> Result<(), CliError> {
+) -> Result<(), PlotError> {
     fonts();
     let c = model.n_classes();
     let per_row = c.min(5);

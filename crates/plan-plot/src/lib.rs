@@ -1,0 +1,53 @@
+//! # plan-plot
+//!
+//! Pictures where people would rather look than read, as PNG files drawn
+//! with plotters and the DejaVu Sans font shipped by the `dejavu` crate (so
+//! text renders on machines without system fonts):
+//!
+//! - [`heatmap`]: a PLAN model's weights, classes × features;
+//! - [`class_images`]: each class's weight row as a W×H image (what each
+//!   digit "looks like", the paper's figure);
+//! - [`decision_boundaries`]: panels of 2-D data sets with the regions each
+//!   model predicts;
+//! - [`history`]: best/mean fitness, accuracy and loss per generation.
+//!
+//! The `plan explain` command and `cargo xtask reproduce-paper` share them.
+
+mod boundaries;
+mod history;
+mod weights;
+
+use std::path::Path;
+use std::sync::Once;
+
+use plotters::style::{FontStyle, register_font};
+use thiserror::Error;
+
+pub use boundaries::{Panel, decision_boundaries};
+pub use history::history;
+pub use weights::{class_images, heatmap};
+
+/// A picture that could not be drawn or written.
+#[derive(Debug, Error)]
+#[error("{path}: cannot draw: {reason}")]
+pub struct PlotError {
+    /// The PNG file.
+    pub path: String,
+    /// Why.
+    pub reason: String,
+}
+
+fn plot_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
+    PlotError {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    }
+}
+
+/// Registers the shipped DejaVu Sans as plotters' sans-serif font once.
+fn fonts() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let _ = register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
+    });
+}

@@ -1,0 +1,50 @@
+//! Every picture is written as a PNG, and a bad path is an error.
+
+// Test helpers may unwrap: a failure is the test failing.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use ene_evolve::{Mode, Silent, TrainParams, train_plan};
+use plan_core::{Dataset, Matrix, PlanModel};
+use plan_plot::{Panel, class_images, decision_boundaries, heatmap, history};
+
+fn is_png(path: &std::path::Path) -> bool {
+    std::fs::read(path).is_ok_and(|b| b.starts_with(b"\x89PNG\r\n\x1a\n"))
+}
+
+#[test]
+fn every_picture_is_a_png() {
+    let dir = std::env::temp_dir().join(format!("plan-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let x: Vec<f32> = (0..80)
+        .map(|i| ((i * 37) % 17) as f32 / 4.0 - 2.0)
+        .collect();
+    let labels: Vec<i64> = (0..40)
+        .map(|i| i64::from(x[2 * i] + x[2 * i + 1] > 0.0))
+        .collect();
+    let data = Dataset::new(Matrix::new(40, 2, x).unwrap(), labels).unwrap();
+    let model = PlanModel::params().fit(&data).unwrap();
+    let names = ["negative".to_owned(), "positive".to_owned()];
+    let features = ["x".to_owned(), "y".to_owned()];
+
+    heatmap(&model, &names, &features, &dir.join("h.png")).unwrap();
+    class_images(&model, &names, 2, 1, &dir.join("c.png")).unwrap();
+    let panel = Panel {
+        title: "linear".into(),
+        model: &model,
+        data: &data,
+    };
+    decision_boundaries(&[panel], 1, "test", &dir.join("d.png")).unwrap();
+    let params = TrainParams::builder()
+        .mode(Mode::Weights)
+        .generations(4)
+        .build()
+        .unwrap();
+    let trained = train_plan(&data, &params, &mut Silent).unwrap();
+    history(&trained.history, "test run", &dir.join("r.png")).unwrap();
+    for f in ["h.png", "c.png", "d.png", "r.png"] {
+        assert!(is_png(&dir.join(f)), "{f}");
+    }
+    let err = heatmap(&model, &names, &features, &dir.join("no/such/dir/h.png")).unwrap_err();
+    assert!(err.to_string().contains("cannot draw"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

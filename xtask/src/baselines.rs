@@ -1,0 +1,59 @@
+//! The paper's baselines, from smartcore: logistic regression and a random
+//! forest, on standard-scaled features (as the paper's script scales them).
+
+use plan_core::{Dataset, Matrix, StandardScaler};
+use smartcore::ensemble::random_forest_classifier::{
+    RandomForestClassifier, RandomForestClassifierParameters,
+};
+use smartcore::linalg::basic::matrix::DenseMatrix;
+use smartcore::linear::logistic_regression::{LogisticRegression, LogisticRegressionParameters};
+
+fn dense(x: &Matrix, scaler: &StandardScaler) -> Result<DenseMatrix<f64>, String> {
+    let mut values = Vec::with_capacity(x.len());
+    for row in x.iter_rows() {
+        let mut r = row.to_vec();
+        scaler.transform_row(&mut r);
+        values.extend(r.into_iter().map(f64::from));
+    }
+    DenseMatrix::new(x.rows(), x.cols(), values, false).map_err(|e| e.to_string())
+}
+
+fn labels(d: &Dataset) -> Vec<i32> {
+    d.targets().iter().map(|&t| t as i32).collect()
+}
+
+fn accuracy(predicted: &[i32], test: &Dataset) -> f64 {
+    let hits = predicted
+        .iter()
+        .zip(test.targets())
+        .filter(|(p, t)| **p as usize == **t)
+        .count();
+    hits as f64 / test.n_samples() as f64
+}
+
+/// Test accuracy of L2 logistic regression (smartcore's defaults).
+pub(crate) fn logistic_regression(train: &Dataset, test: &Dataset) -> Result<f64, String> {
+    let scaler = StandardScaler::fit(train.x()).map_err(|e| e.to_string())?;
+    let (xtr, xte) = (dense(train.x(), &scaler)?, dense(test.x(), &scaler)?);
+    let model = LogisticRegression::fit(
+        &xtr,
+        &labels(train),
+        LogisticRegressionParameters::default(),
+    )
+    .map_err(|e| e.to_string())?;
+    let predicted: Vec<i32> = model.predict(&xte).map_err(|e| e.to_string())?;
+    Ok(accuracy(&predicted, test))
+}
+
+/// Test accuracy of a seeded random forest of 100 trees.
+pub(crate) fn random_forest(train: &Dataset, test: &Dataset, seed: u64) -> Result<f64, String> {
+    let scaler = StandardScaler::fit(train.x()).map_err(|e| e.to_string())?;
+    let (xtr, xte) = (dense(train.x(), &scaler)?, dense(test.x(), &scaler)?);
+    let params = RandomForestClassifierParameters::default()
+        .with_n_trees(100)
+        .with_seed(seed);
+    let model =
+        RandomForestClassifier::fit(&xtr, &labels(train), params).map_err(|e| e.to_string())?;
+    let predicted: Vec<i32> = model.predict(&xte).map_err(|e| e.to_string())?;
+    Ok(accuracy(&predicted, test))
+}
