@@ -267,6 +267,16 @@ fn heart_disease(data_dir: Option<&Path>, seeds: u64, out: &Path) -> Result<Vec<
                     })?;
                     entry.accuracy = accuracy;
                     entry.seconds = seconds;
+                    if matches!(method, Method::Mlp) {
+                        entry.note = Some(format!(
+                            "paper's figure is its Keras MLP (gradient-trained){}",
+                            if split == "0.2" {
+                                ", range 0.8333–0.9300"
+                            } else {
+                                ""
+                            }
+                        ));
+                    }
                     if matches!(method, Method::Plan(Mode::WeightsFitStart)) {
                         entry.note = Some(format!("paper's PLAN figure: {plan_range}"));
                         if split == "0.2" {
