@@ -3,12 +3,15 @@
 //! - `reproduce-paper`: runs the paper's experiments that exist so far and
 //!   writes a table (`report.md`) and `report.json`;
 //! - `check-report`: validates a `report.json` (CI runs it);
+//! - `bench-peers`: the same workloads through the reference and ours,
+//!   A/B, with the machine's limit beside each (see docs/PERFORMANCE.md);
 //! - `export-splits`: our splits and plain-fit accuracies, to compare with
 //!   the reference on identical data.
 
 mod baselines;
 mod experiment;
 mod figures;
+mod peers;
 mod report;
 mod toy_data;
 
@@ -38,6 +41,8 @@ enum Task {
         #[arg(long, default_value = "target/splits.json")]
         out: PathBuf,
     },
+    /// Time the same workloads through the reference (in a venv it creates) and ours, side by side.
+    BenchPeers(peers::PeerArgs),
     /// Check that a report.json is well formed and lists the given experiments.
     CheckReport {
         /// The report.json to check.
@@ -71,6 +76,7 @@ fn main() -> ExitCode {
         Task::ReproducePaper(args) => experiment::reproduce_paper(&args),
         Task::CheckReport { report, ids } => report::check(&report, &ids),
         Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
+        Task::BenchPeers(args) => peers::bench_peers(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,349 @@
+//! `cargo xtask bench-peers`: the same workloads through the reference
+//! implementation (in a virtual environment this task creates) and through
+//! ours, alternating A/B, with the machine's limit for each workload.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use ene_evolve::{Evolver, EvolverParams, Mode, PlanGenome, Silent, TrainParams, train_plan};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, Par};
+use plan_core::{Classifier, Dataset, PlanModel, train_test_split};
+use rand::SeedableRng;
+use serde::Serialize;
+
+/// Options of `bench-peers`.
+#[derive(clap::Args)]
+pub(crate) struct PeerArgs {
+    /// Rounds of A/B alternation per workload.
+    #[arg(long, default_value_t = 3)]
+    rounds: usize,
+    /// Timed runs per side and round.
+    #[arg(long, default_value_t = 5)]
+    reps: usize,
+    /// Skip the 10⁶-row workloads.
+    #[arg(long)]
+    quick: bool,
+    /// Directory holding heart-splits/ (default: $PLAN_DATA_DIR).
+    #[arg(long)]
+    data_dir: Option<PathBuf>,
+    /// The Python 3 used to create the virtual environment.
+    #[arg(long, default_value = "python3")]
+    python: String,
+}
+
+const VENV: &str = "target/peer-venv";
+const SPLITS: &str = "target/splits.json";
+
+#[derive(Serialize)]
+struct Row {
+    workload: String,
+    ours_median_s: f64,
+    reference_median_s: f64,
+    ratio: f64,
+    floor_s: f64,
+    ours_over_floor: f64,
+}
+
+#[derive(Serialize)]
+struct Machine {
+    threads: usize,
+    copy_gb_per_s: f64,
+    gemm_gflop_per_s: f64,
+}
+
+/// A workload: its name (as `workloads.py` knows it), our run, and the
+/// bytes and flops its floor counts.
+struct Workload {
+    name: String,
+    run: Box<dyn FnMut() -> Result<(), String>>,
+    bytes: f64,
+    flops: f64,
+}
+
+pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
+    let python = venv(&args.python)?;
+    crate::experiment::export_splits(0, Path::new(SPLITS))?;
+    let data_dir = args
+        .data_dir
+        .clone()
+        .or_else(|| std::env::var_os("PLAN_DATA_DIR").map(PathBuf::from));
+    let machine = measure_machine();
+    eprintln!(
+        "[bench-peers] machine: {} threads, copy {:.1} GB/s, faer GEMM {:.1} GFLOP/s",
+        machine.threads, machine.copy_gb_per_s, machine.gemm_gflop_per_s
+    );
+    let mut rows = Vec::new();
+    for mut w in workloads(args.quick, data_dir.as_deref())? {
+        eprintln!("[bench-peers] {}", w.name);
+        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+        for _ in 0..args.rounds {
+            (w.run)()?; // warm-up
+            for _ in 0..args.reps {
+                let t = Instant::now();
+                (w.run)()?;
+                ours.push(t.elapsed().as_secs_f64());
+            }
+            theirs.extend(reference(&python, &w.name, args.reps, data_dir.as_deref())?);
+        }
+        let (o, r) = (median(&mut ours), median(&mut theirs));
+        let floor = (w.bytes / (machine.copy_gb_per_s * 1e9))
+            .max(w.flops / (machine.gemm_gflop_per_s * 1e9));
+        rows.push(Row {
+            workload: w.name,
+            ours_median_s: o,
+            reference_median_s: r,
+            ratio: r / o,
+            floor_s: floor,
+            ours_over_floor: o / floor,
+        });
+    }
+    println!(
+        "| workload | reference | ours | ratio | floor | ours / floor |\n|---|---|---|---|---|---|"
+    );
+    for r in &rows {
+        println!(
+            "| {} | {} | {} | {:.1}× | {} | {:.1}× |",
+            r.workload,
+            seconds(r.reference_median_s),
+            seconds(r.ours_median_s),
+            r.ratio,
+            seconds(r.floor_s),
+            r.ours_over_floor
+        );
+    }
+    let json =
+        serde_json::to_string_pretty(&serde_json::json!({ "machine": machine, "workloads": rows }))
+            .map_err(|e| e.to_string())?;
+    std::fs::write("target/bench-peers.json", json)
+        .map_err(|e| format!("cannot write target/bench-peers.json: {e}"))?;
+    eprintln!("[bench-peers] wrote target/bench-peers.json");
+    Ok(())
+}
+
+fn seconds(s: f64) -> String {
+    if s >= 1.0 {
+        format!("{s:.2} s")
+    } else if s >= 1e-3 {
+        format!("{:.2} ms", s * 1e3)
+    } else {
+        format!("{:.1} µs", s * 1e6)
+    }
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
+/// The virtual environment with the reference, created on first use.
+fn venv(python: &str) -> Result<PathBuf, String> {
+    let bin = Path::new(VENV).join("bin/python");
+    let ready = Path::new(VENV).join(".ready");
+    if ready.exists() {
+        return Ok(bin);
+    }
+    let run = |cmd: &mut Command, what: &str| -> Result<(), String> {
+        let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
+        if status.success() {
+            Ok(())
+        } else {
+            Err(format!("{what} failed ({status})"))
+        }
+    };
+    eprintln!("[bench-peers] creating {VENV} with the reference implementation");
+    run(
+        Command::new(python).args(["-m", "venv", VENV]),
+        &format!("bench-peers needs Python 3 with pip: `{python} -m venv`"),
+    )?;
+    let pip = Path::new(VENV).join("bin/pip");
+    if !pip.exists() {
+        return Err(format!(
+            "bench-peers needs Python 3 with pip: {} has no pip",
+            VENV
+        ));
+    }
+    run(
+        Command::new(&pip).args(["install", "-q", "-r", "benches/peers/requirements.txt"]),
+        "pip install of the reference's dependencies",
+    )?;
+    run(
+        Command::new(&pip).args(["install", "-q", "--no-deps", "pyerualjetwork==6.0.8"]),
+        "pip install pyerualjetwork==6.0.8",
+    )?;
+    std::fs::write(&ready, "").map_err(|e| e.to_string())?;
+    Ok(bin)
+}
+
+/// The reference's timings of `name`, `reps` runs.
+fn reference(
+    python: &Path,
+    name: &str,
+    reps: usize,
+    data_dir: Option<&Path>,
+) -> Result<Vec<f64>, String> {
+    let dir = data_dir
+        .map(|d| d.display().to_string())
+        .unwrap_or_default();
+    let out = Command::new(python)
+        .args([
+            "benches/peers/workloads.py",
+            name,
+            &reps.to_string(),
+            &dir,
+            SPLITS,
+        ])
+        .output()
+        .map_err(|e| format!("running the reference: {e}"))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    serde_json::from_str(text.trim()).map_err(|_| {
+        format!(
+            "the reference's {name} printed {text:?} (exit {})",
+            out.status
+        )
+    })
+}
+
+/// Copy bandwidth and GEMM rate, measured now.
+fn measure_machine() -> Machine {
+    let n = 16 << 20; // 64 MB of f32
+    let src = vec![1.0f32; n];
+    let mut dst = vec![0.0f32; n];
+    let best = |f: &mut dyn FnMut()| {
+        (0..5)
+            .map(|_| {
+                let t = Instant::now();
+                f();
+                t.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let copy = best(&mut || dst.copy_from_slice(std::hint::black_box(&src)));
+    let m = 1024;
+    let (a, b) = (
+        Mat::<f32>::from_fn(m, m, |i, j| (i + j) as f32 * 1e-3),
+        Mat::<f32>::from_fn(m, m, |i, j| (i * j % 7) as f32),
+    );
+    let mut c = Mat::<f32>::zeros(m, m);
+    let gemm = best(&mut || {
+        matmul(
+            c.as_mut(),
+            Accum::Replace,
+            a.as_ref(),
+            b.as_ref(),
+            1.0,
+            Par::rayon(0),
+        )
+    });
+    Machine {
+        threads: rayon::current_num_threads(),
+        copy_gb_per_s: 2.0 * (n * 4) as f64 / copy / 1e9,
+        gemm_gflop_per_s: 2.0 * (m * m * m) as f64 / gemm / 1e9,
+    }
+}
+
+fn workloads(quick: bool, data_dir: Option<&Path>) -> Result<Vec<Workload>, String> {
+    let mut list = Vec::new();
+    let sizes: &[usize] = if quick {
+        &[1_000, 10_000, 100_000]
+    } else {
+        &[1_000, 10_000, 100_000, 1_000_000]
+    };
+    for &n in sizes {
+        let data = plan_benches::synthetic(n, 64, 10);
+        let (f, c) = (64.0, 10.0);
+        for (tag, pot) in [("linear", "linear"), ("tsr", "tanh+sigmoid+relu")] {
+            let params = PlanModel::params()
+                .potentiation(pot.parse().map_err(|e| format!("{e}"))?)
+                .standardize(false);
+            let model = params.fit(&data).map_err(|e| e.to_string())?;
+            let (d1, p1) = (data.clone(), params.clone());
+            list.push(Workload {
+                name: format!("fit-{tag}-{n}"),
+                run: Box::new(move || p1.fit(&d1).map(|_| ()).map_err(|e| e.to_string())),
+                bytes: n as f64 * f * 4.0,
+                flops: 2.0 * n as f64 * f * c,
+            });
+            let d2 = data.clone();
+            list.push(Workload {
+                name: format!("predict-{tag}-{n}"),
+                run: Box::new(move || {
+                    model
+                        .predict_proba(d2.x())
+                        .map(|_| ())
+                        .map_err(|e| e.to_string())
+                }),
+                bytes: n as f64 * (f + c) * 4.0,
+                flops: 2.0 * n as f64 * f * c,
+            });
+        }
+    }
+    for p in [26usize, 100, 1000] {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(p as u64);
+        let population: Vec<PlanGenome> = (0..p)
+            .map(|_| PlanGenome::random(10, 64, &mut rng))
+            .collect();
+        let fitness: Vec<f64> = (0..p).map(|i| (i * 7919 % p) as f64 / p as f64).collect();
+        let mut evolver = Evolver::new(EvolverParams::default(), 1);
+        list.push(Workload {
+            name: format!("evolver-{p}"),
+            run: Box::new(move || {
+                evolver
+                    .next_generation(&population, &fitness)
+                    .map(|_| ())
+                    .map_err(|e| e.to_string())
+            }),
+            bytes: p as f64 * 640.0 * 4.0 * 2.0,
+            flops: 0.0,
+        });
+    }
+    let heart = data_dir.and_then(|d| {
+        plan_fixtures::load_labelled_csv(&d.join("heart-splits/heart-0.2-train.csv"), "target").ok()
+    });
+    if let Some(heart) = heart {
+        list.push(training("learn-heart", heart, 100, 100)?);
+    } else {
+        eprintln!(
+            "[bench-peers] no heart-splits/ (set --data-dir or PLAN_DATA_DIR): skipping learn-heart"
+        );
+    }
+    let digits = plan_fixtures::Fixture::Digits
+        .load()
+        .map_err(|e| e.to_string())?;
+    let (train, _) = train_test_split(&digits, 0.2, 0, true).map_err(|e| e.to_string())?;
+    list.push(training("learn-digits", train, 26, 20)?);
+    Ok(list)
+}
+
+/// A weights-fit-start training run; its floor is one logits product per
+/// genome per generation.
+fn training(
+    name: &str,
+    data: Dataset,
+    population: usize,
+    generations: usize,
+) -> Result<Workload, String> {
+    let params = TrainParams::builder()
+        .mode(Mode::WeightsFitStart)
+        .population(population)
+        .generations(generations)
+        .build()
+        .map_err(|e| e.to_string())?;
+    let (n, f, c) = (
+        data.n_samples() as f64,
+        data.n_features() as f64,
+        data.n_classes() as f64,
+    );
+    let work = (population * generations) as f64;
+    Ok(Workload {
+        name: name.into(),
+        bytes: work * n * f * 4.0,
+        flops: work * 2.0 * n * f * c,
+        run: Box::new(move || {
+            train_plan(&data, &params, &mut Silent)
+                .map(|_| ())
+                .map_err(|e| e.to_string())
+        }),
+    })
+}
