@@ -8,7 +8,7 @@
 //! steps); flags must match exactly.
 
 // Test helpers may unwrap: a failure is the test failing.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
 use ene_control::{Action, Environment};
