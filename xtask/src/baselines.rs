@@ -9,12 +9,8 @@ use smartcore::linalg::basic::matrix::DenseMatrix;
 use smartcore::linear::logistic_regression::{LogisticRegression, LogisticRegressionParameters};
 
 fn dense(x: &Matrix, scaler: &StandardScaler) -> Result<DenseMatrix<f64>, String> {
-    let mut values = Vec::with_capacity(x.len());
-    for row in x.iter_rows() {
-        let mut r = row.to_vec();
-        scaler.transform_row(&mut r);
-        values.extend(r.into_iter().map(f64::from));
-    }
+    let scaled = scaler.transform(x).map_err(|e| e.to_string())?;
+    let values = scaled.as_slice().iter().map(|&v| f64::from(v)).collect();
     DenseMatrix::new(x.rows(), x.cols(), values, false).map_err(|e| e.to_string())
 }
 

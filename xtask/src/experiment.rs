@@ -316,7 +316,11 @@ pub(crate) fn export_splits(seed: u64, out: &Path) -> Result<(), String> {
         let data = fixture.load().map_err(|e| e.to_string())?;
         let (train_idx, test_idx) =
             split_indices(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
-        let (train, test) = train_test_split(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
+        let (train, test) = (data.subset(&train_idx), data.subset(&test_idx));
+        let (train, test) = (
+            train.map_err(|e| e.to_string())?,
+            test.map_err(|e| e.to_string())?,
+        );
         let accuracy = Method::Plan(Mode::Cumulative).run(&train, &test, 2, 1, seed)?;
         entries.push(serde_json::json!({
             "dataset": fixture.name(),

@@ -188,14 +188,13 @@ fn a_fit_start_tries_every_pool_activation() {
         .build()
         .unwrap();
     let fresh = train_plan(&data, &params, &mut Silent).unwrap();
-    let scaled = {
-        let s = plan_core::StandardScaler::fit(data.x()).unwrap();
-        let mut x = data.x().clone();
-        x.as_mut_slice()
-            .chunks_mut(4)
-            .for_each(|r| s.transform_row(r));
-        Dataset::from_indices(x, data.targets().to_vec(), data.classes().clone()).unwrap()
-    };
+    let scaler = plan_core::StandardScaler::fit(data.x()).unwrap();
+    let scaled = Dataset::from_indices(
+        scaler.transform(data.x()).unwrap(),
+        data.targets().to_vec(),
+        data.classes().clone(),
+    )
+    .unwrap();
     let mut start: Vec<PlanGenome> = Activation::ALL
         .iter()
         .map(|&a| {
@@ -378,4 +377,13 @@ fn bad_parameters_are_typed_errors() {
     ));
     let one_class = Dataset::new(Matrix::new(2, 1, vec![0.0, 1.0]).unwrap(), [1, 1]).unwrap();
     assert!(train_plan(&one_class, &b().build().unwrap(), &mut Silent).is_err());
+    let mlp = MlpShape {
+        hidden: vec![2],
+        activations: None,
+    };
+    let weights = b().mode(Mode::Weights).build().unwrap();
+    assert!(
+        train_mlp(&one_class, &mlp, &weights, &mut Silent).is_err(),
+        "both trainers refuse one class"
+    );
 }

@@ -114,6 +114,21 @@ impl StandardScaler {
         }
     }
 
+    /// A scaled copy of `x` (one row per sample); an error when `x` has
+    /// another number of features.
+    pub fn transform(&self, x: &Matrix) -> Result<Matrix, CoreError> {
+        if x.cols() != self.n_features() {
+            return Err(CoreError::ShapeMismatch {
+                what: "features per sample",
+                expected: self.n_features(),
+                found: x.cols(),
+            });
+        }
+        let mut out = x.clone();
+        self.transform_batch(out.as_mut_slice());
+        Ok(out)
+    }
+
     /// Scales a row-major batch in place (`n_features` values per row).
     pub(crate) fn transform_batch(&self, batch: &mut [f32]) {
         for row in batch.chunks_exact_mut(self.n_features()) {

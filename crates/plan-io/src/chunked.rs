@@ -39,21 +39,18 @@ pub fn fit_csv_chunked(
     if chunk_rows == 0 {
         return Err(CsvError::Options("chunk_rows must be at least 1".into()));
     }
-    let data_err = |source| CsvError::Data {
-        path: path.to_owned(),
-        source,
-    };
     let scan = scan(path, options)?;
     let input = InputTransform::new(potentiation.clone(), Some(scan.scaler()?), false);
     let n_features = scan.preprocessing().n_features();
-    let mut model =
-        PlanModel::empty(input, scan.classes().clone(), n_features).map_err(data_err)?;
+    let mut model = PlanModel::empty(input, scan.classes().clone(), n_features)
+        .map_err(CsvError::data(path))?;
     scan.for_each_chunk(chunk_rows, |x, t| {
-        let chunk = Dataset::from_indices(x, t, scan.classes().clone()).map_err(data_err)?;
-        model.update(&chunk).map_err(data_err)
+        let chunk =
+            Dataset::from_indices(x, t, scan.classes().clone()).map_err(CsvError::data(path))?;
+        model.update(&chunk).map_err(CsvError::data(path))
     })?;
     let model = model
         .with_feature_names(scan.preprocessing().feature_names())
-        .map_err(data_err)?;
+        .map_err(CsvError::data(path))?;
     Ok((model, scan.preprocessing().clone()))
 }

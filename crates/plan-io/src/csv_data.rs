@@ -214,10 +214,7 @@ pub(crate) fn scan(path: &Path, options: &CsvOptions) -> Result<Scan, CsvError> 
             CsvError::Empty(path.to_owned())
         });
     }
-    let classes = Classes::new(labels.into_iter().collect()).map_err(|source| CsvError::Data {
-        path: path.to_owned(),
-        source,
-    })?;
+    let classes = Classes::new(labels.into_iter().collect()).map_err(CsvError::data(path))?;
     if classes.len() < 2 {
         let only = classes.labels().first().cloned().unwrap_or(Label::Int(0));
         return Err(CsvError::Data {
@@ -324,10 +321,7 @@ impl Scan {
                 k += col.width();
             }
         }
-        StandardScaler::from_parts(mean, std).map_err(|source| CsvError::Data {
-            path: self.path.clone(),
-            source,
-        })
+        StandardScaler::from_parts(mean, std).map_err(CsvError::data(&self.path))
     }
 
     pub(crate) fn preprocessing(&self) -> &Preprocessing {
@@ -371,10 +365,7 @@ impl Scan {
             t.push(
                 self.classes
                     .index_of(&label)
-                    .map_err(|source| CsvError::Data {
-                        path: self.path.clone(),
-                        source,
-                    })?,
+                    .map_err(CsvError::data(&self.path))?,
             );
             if t.len() == chunk_rows {
                 let rows = t.len();
@@ -397,10 +388,7 @@ impl Scan {
 }
 
 fn matrix(path: &Path, rows: usize, cols: usize, data: Vec<f32>) -> Result<Matrix, CsvError> {
-    Matrix::new(rows, cols, data).map_err(|source| CsvError::Data {
-        path: path.to_owned(),
-        source,
-    })
+    Matrix::new(rows, cols, data).map_err(CsvError::data(path))
 }
 
 fn field_error(
@@ -451,10 +439,7 @@ pub fn read_csv(path: &Path, options: &CsvOptions) -> Result<(Dataset, Preproces
     let (x, t) = all.ok_or_else(|| CsvError::HeaderOnly(path.to_owned()))?;
     let data = Dataset::from_indices(x, t, scan.classes().clone())
         .and_then(|d| d.with_feature_names(scan.preprocessing().feature_names()))
-        .map_err(|source| CsvError::Data {
-            path: path.to_owned(),
-            source,
-        })?;
+        .map_err(CsvError::data(path))?;
     Ok((data, scan.preprocessing().clone()))
 }
 

@@ -190,3 +190,14 @@ pub enum CsvError {
     #[error("{0}")]
     Options(String),
 }
+
+impl CsvError {
+    /// A function that wraps a model-level error as [`CsvError::Data`] of
+    /// the file `path`, for `map_err`.
+    pub(crate) fn data(path: &std::path::Path) -> impl FnOnce(CoreError) -> CsvError + '_ {
+        move |source| CsvError::Data {
+            path: path.to_owned(),
+            source,
+        }
+    }
+}

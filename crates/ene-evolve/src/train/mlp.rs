@@ -1,7 +1,7 @@
 //! Training MLPs with ENE (random start, the same evolver).
 
 use plan_activations::Activation;
-use plan_core::{Classes, Classifier, Dataset, Matrix, MlpModel, StandardScaler};
+use plan_core::{Classes, Classifier, Dataset, Matrix, MlpModel};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -10,6 +10,7 @@ use crate::error::EvolveError;
 use crate::mlp_genome::MlpGenome;
 use crate::train::history::{Observer, Trained};
 use crate::train::params::TrainParams;
+use crate::train::prepared::Prepared;
 use crate::train::run::{self, PopulationScorer, Score};
 
 /// The hidden layers of an MLP to train: units per layer and, optionally,
@@ -32,21 +33,7 @@ pub fn train_mlp(
     params: &TrainParams,
     observer: &mut dyn Observer,
 ) -> Result<Trained<MlpModel>, EvolveError> {
-    let scaler = params
-        .standardize
-        .then(|| StandardScaler::fit(data.x()))
-        .transpose()?;
-    let mut x = data.x().clone();
-    if let Some(s) = &scaler {
-        for row in x.as_mut_slice().chunks_exact_mut(data.n_features()) {
-            s.transform_row(row);
-        }
-    }
-    let scaled = Dataset::from_indices(x, data.targets().to_vec(), data.classes().clone())?;
-    let score = match params.validation_fraction {
-        Some(v) => plan_core::train_test_split(&scaled, v, params.seed, true)?.1,
-        None => scaled,
-    };
+    let prepared = Prepared::new(data, params)?;
     let mut sizes = vec![data.n_features()];
     sizes.extend(&shape.hidden);
     sizes.push(data.n_classes());
@@ -55,11 +42,19 @@ pub fn train_mlp(
         .map(|_| MlpGenome::random(&sizes, shape.activations.as_deref(), &mut rng))
         .collect::<Result<Vec<_>, _>>()?;
     let mut scorer = MlpScorer {
-        data: &score,
+        data: &prepared.score,
         params,
     };
-    let result = run::run(population, score.targets(), params, &mut scorer, observer)?;
-    let model = result.best.to_model(scaler, data.classes().clone())?;
+    let result = run::run(
+        population,
+        prepared.score.targets(),
+        params,
+        &mut scorer,
+        observer,
+    )?;
+    let model = result
+        .best
+        .to_model(prepared.scaler, data.classes().clone())?;
     Ok(Trained {
         model,
         history: result.history,

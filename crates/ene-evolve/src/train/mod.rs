@@ -5,6 +5,7 @@ mod mlp;
 mod params;
 mod plan;
 mod plan_scoring;
+mod prepared;
 mod run;
 
 pub use history::{GenerationRecord, Observer, Silent, StopReason, Trained};

@@ -1,9 +1,7 @@
 //! Training PLAN models with ENE, in every mode of the paper.
 
 use plan_activations::{Activation, Potentiation};
-use plan_core::{
-    Classifier, Dataset, InputTransform, Matrix, PlanModel, StandardScaler, train_test_split,
-};
+use plan_core::{Classifier, Dataset, Matrix, PlanModel};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -14,6 +12,7 @@ use crate::random;
 use crate::train::history::{GenerationRecord, Observer, StopReason, Trained};
 use crate::train::params::{Mode, TrainParams};
 use crate::train::plan_scoring::{ClassSums, PlanScorer};
+use crate::train::prepared::Prepared;
 use crate::train::run;
 
 /// Trains a PLAN model on `data` as `params` say, telling `observer` about
@@ -72,64 +71,12 @@ pub fn train_plan(
     } else {
         result.best.weights().clone()
     };
-    let model = prepared.model(weights, result.best.potentiation())?;
+    let model = prepared.plan_model(weights, result.best.potentiation())?;
     Ok(Trained {
         model,
         history: result.history,
         stop: result.stop,
     })
-}
-
-/// The data as the genomes see it: scaled, split into fit and score parts.
-struct Prepared {
-    scaler: Option<StandardScaler>,
-    fit: Dataset,
-    score: Dataset,
-    source: Dataset,
-}
-
-impl Prepared {
-    fn new(data: &Dataset, params: &TrainParams) -> Result<Self, EvolveError> {
-        if data.class_counts().iter().filter(|&&n| n > 0).count() < 2 {
-            return Err(
-                plan_core::CoreError::SingleClass(data.classes().labels()[0].clone()).into(),
-            );
-        }
-        let scaler = params
-            .standardize
-            .then(|| StandardScaler::fit(data.x()))
-            .transpose()?;
-        let scaled = match &scaler {
-            Some(s) => {
-                let mut x = data.x().clone();
-                for row in x.as_mut_slice().chunks_exact_mut(data.n_features()) {
-                    s.transform_row(row);
-                }
-                Dataset::from_indices(x, data.targets().to_vec(), data.classes().clone())?
-            }
-            None => data.clone(),
-        };
-        let (fit, score) = match params.validation_fraction {
-            Some(v) => train_test_split(&scaled, v, params.seed, true)?,
-            None => (scaled.clone(), scaled),
-        };
-        Ok(Self {
-            scaler,
-            fit,
-            score,
-            source: data.clone(),
-        })
-    }
-
-    /// The model of trained weights, with the scaler, classes and names.
-    fn model(&self, weights: Matrix, potentiation: Potentiation) -> Result<PlanModel, EvolveError> {
-        let input = InputTransform::new(potentiation, self.scaler.clone(), false);
-        let model = PlanModel::from_weights(weights, input, self.source.classes().clone())?;
-        Ok(match self.source.feature_names() {
-            Some(names) => model.with_feature_names(names.to_vec())?,
-            None => model,
-        })
-    }
 }
 
 /// Generation 0 of a mode: one cumulative fit per pool activation (then
