@@ -3,7 +3,7 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
-use ene_control::{Environment, PlanPolicy};
+use ene_control::{Controller, Environment};
 use ene_evolve::PlanGenome;
 use rand::SeedableRng;
 use rayon::prelude::*;
@@ -20,12 +20,12 @@ fn steps<E: Environment>(mut env: E, seed: u64) -> f64 {
         env.observation_dim(),
         &mut rng,
     );
-    let mut policy = PlanPolicy::new(&genome, env.action_space());
+    let mut actor = Controller::new(genome).actor(&env);
     let mut obs = vec![0.0f32; env.observation_dim()];
     env.reset(seed, &mut obs);
     let mut total = 0.0;
     for i in 0..STEPS {
-        let s = env.step(policy.act(&obs), &mut obs);
+        let s = env.step(actor.act(&obs), &mut obs);
         total += s.reward;
         if s.terminated || s.truncated {
             env.reset(seed + i as u64, &mut obs);

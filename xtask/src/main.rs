@@ -9,9 +9,11 @@
 //!   the reference on identical data.
 
 mod baselines;
+mod control;
 mod experiment;
 mod figures;
 mod peers;
+mod peers_control;
 mod report;
 mod toy_data;
 

@@ -13,6 +13,8 @@ use plan_core::{Classifier, Dataset, PlanModel, train_test_split};
 use rand::SeedableRng;
 use serde::Serialize;
 
+use crate::peers_control;
+
 /// Options of `bench-peers`.
 #[derive(clap::Args)]
 pub(crate) struct PeerArgs {
@@ -31,6 +33,16 @@ pub(crate) struct PeerArgs {
     /// The Python 3 used to create the virtual environment.
     #[arg(long, default_value = "python3")]
     python: String,
+    /// Seeds per control case (ENE on our environments against the
+    /// reference's ENE on gymnasium); 0 skips the control cases.
+    #[arg(long, default_value_t = 3)]
+    control_seeds: u64,
+    /// Seconds after which a reference control run stops unsolved.
+    #[arg(long, default_value_t = 300.0)]
+    control_budget: f64,
+    /// Run only the control cases.
+    #[arg(long)]
+    control_only: bool,
 }
 
 const VENV: &str = "target/peer-venv";
@@ -75,7 +87,12 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
         machine.threads, machine.copy_gb_per_s, machine.gemm_gflop_per_s
     );
     let mut rows = Vec::new();
-    for mut w in workloads(args.quick, data_dir.as_deref())? {
+    let list = if args.control_only {
+        Vec::new()
+    } else {
+        workloads(args.quick, data_dir.as_deref())?
+    };
+    for mut w in list {
         eprintln!("[bench-peers] {}", w.name);
         let (mut ours, mut theirs) = (Vec::new(), Vec::new());
         for _ in 0..args.rounds {
@@ -113,9 +130,16 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
             r.ours_over_floor
         );
     }
-    let json =
-        serde_json::to_string_pretty(&serde_json::json!({ "machine": machine, "workloads": rows }))
-            .map_err(|e| e.to_string())?;
+    let control = if args.control_seeds > 0 {
+        peers_control::compare(&python, args.control_seeds, args.control_budget)?
+    } else {
+        Vec::new()
+    };
+    peers_control::print(&control);
+    let json = serde_json::to_string_pretty(
+        &serde_json::json!({ "machine": machine, "workloads": rows, "control": control }),
+    )
+    .map_err(|e| e.to_string())?;
     std::fs::write("target/bench-peers.json", json)
         .map_err(|e| format!("cannot write target/bench-peers.json: {e}"))?;
     eprintln!("[bench-peers] wrote target/bench-peers.json");
@@ -140,7 +164,8 @@ fn median(v: &mut [f64]) -> f64 {
 /// The virtual environment with the reference, created on first use.
 fn venv(python: &str) -> Result<PathBuf, String> {
     let bin = Path::new(VENV).join("bin/python");
-    let ready = Path::new(VENV).join(".ready");
+    // Bumped when the venv's contents change (gymnasium came later).
+    let ready = Path::new(VENV).join(".ready-2");
     if ready.exists() {
         return Ok(bin);
     }
@@ -171,6 +196,10 @@ fn venv(python: &str) -> Result<PathBuf, String> {
     run(
         Command::new(&pip).args(["install", "-q", "--no-deps", "pyerualjetwork==6.0.8"]),
         "pip install pyerualjetwork==6.0.8",
+    )?;
+    run(
+        Command::new(&pip).args(["install", "-q", "gymnasium==1.0.0"]),
+        "pip install gymnasium==1.0.0 (for the control cases)",
     )?;
     std::fs::write(&ready, "").map_err(|e| e.to_string())?;
     Ok(bin)

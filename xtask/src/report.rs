@@ -5,6 +5,8 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use crate::control::ControlEntry;
+
 /// Accuracy over the runs of one experiment.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub(crate) struct AccuracySummary {
@@ -79,16 +81,23 @@ pub(crate) fn markdown(entries: &[Entry]) -> String {
 
 /// Writes `report.md` and `report.json` into `dir`, each atomically
 /// (a temporary file renamed into place).
-pub(crate) fn write(dir: &Path, entries: &[Entry]) -> Result<(), String> {
+pub(crate) fn write(dir: &Path, entries: &[Entry], control: &[ControlEntry]) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let json = serde_json::to_string_pretty(&Report {
         experiments: entries.to_vec(),
+        control: control.to_vec(),
     })
     .map_err(|e| e.to_string())?;
-    let mut md = format!("# reproduce-paper report\n\n{}", markdown(entries));
+    let mut md = format!(
+        "# reproduce-paper report\n\n{}\n## Control\n\n{}",
+        markdown(entries),
+        control_markdown(control)
+    );
     let mut figures: Vec<&str> = entries
         .iter()
-        .flat_map(|e| e.figures.iter().map(String::as_str))
+        .flat_map(|e| e.figures.iter())
+        .chain(control.iter().flat_map(|e| e.figures.iter()))
+        .map(String::as_str)
         .collect();
     figures.sort_unstable();
     figures.dedup();
@@ -108,10 +117,62 @@ pub(crate) fn write(dir: &Path, entries: &[Entry]) -> Result<(), String> {
     Ok(())
 }
 
-/// The JSON document: `{"experiments": [...]}`.
+/// The JSON document: `{"experiments": [...], "control": [...]}`.
 #[derive(Debug, Serialize, Deserialize)]
 struct Report {
     experiments: Vec<Entry>,
+    control: Vec<ControlEntry>,
+}
+
+/// The median of `values`, if there are any.
+fn median(mut values: Vec<f64>) -> Option<f64> {
+    values.sort_by(f64::total_cmp);
+    let n = values.len();
+    (n > 0).then(|| (values[(n - 1) / 2] + values[n / 2]) / 2.0)
+}
+
+/// The Markdown table of the control runs: how many solved, and when.
+pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
+    let mut s = String::from(
+        "Solved: the best genome of a generation reaches the threshold as its mean return over \
+         10 held-out episodes. Generation and seconds are medians over the solved runs; seconds \
+         are wall-clock, all threads, held-out evaluations included.\n\n\
+         | experiment | environment | method | budget | threshold | solved | generation | seconds | best held-out return (mean) | note |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for e in control {
+        let solved: Vec<_> = e
+            .runs
+            .iter()
+            .filter(|r| r.solved_generation.is_some())
+            .collect();
+        let show =
+            |v: Option<f64>, digits: usize| v.map_or("—".to_owned(), |v| format!("{v:.digits$}"));
+        let generation = median(
+            solved
+                .iter()
+                .filter_map(|r| r.solved_generation.map(|g| g as f64))
+                .collect(),
+        );
+        let seconds = median(solved.iter().filter_map(|r| r.solved_seconds).collect());
+        let best = e.runs.iter().map(|r| r.best_held_out).sum::<f64>() / e.runs.len().max(1) as f64;
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {}/{} | {} | {} | {:.1} | {} |",
+            e.id,
+            e.environment,
+            e.method,
+            e.budget,
+            e.threshold,
+            solved.len(),
+            e.runs.len(),
+            show(generation, 0),
+            show(seconds, 3),
+            best,
+            e.note.as_deref().unwrap_or("")
+        );
+    }
+    s
 }
 
 /// Parses `path` as a report (every field of every entry must be present)
@@ -123,20 +184,34 @@ pub(crate) fn check(path: &Path, ids: &[String]) -> Result<(), String> {
         serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     let missing: Vec<&String> = ids
         .iter()
-        .filter(|id| !report.experiments.iter().any(|e| &e.id == *id))
+        .filter(|id| {
+            !report.experiments.iter().any(|e| &e.id == *id)
+                && !report.control.iter().any(|e| &e.id == *id)
+        })
         .collect();
     if !missing.is_empty() {
         return Err(format!("{} lacks experiments {missing:?}", path.display()));
     }
     let dir = path.parent().unwrap_or_else(|| Path::new("."));
-    for e in &report.experiments {
-        if let Some(f) = e.figures.iter().find(|f| !dir.join(f).is_file()) {
+    let listed = report
+        .experiments
+        .iter()
+        .map(|e| (&e.id, &e.figures))
+        .chain(report.control.iter().map(|e| (&e.id, &e.figures)));
+    for (id, figures) in listed {
+        if let Some(f) = figures.iter().find(|f| !dir.join(f).is_file()) {
             return Err(format!(
-                "{}: experiment {} lists figure {f}, which is not there",
-                path.display(),
-                e.id
+                "{}: experiment {id} lists figure {f}, which is not there",
+                path.display()
             ));
         }
+    }
+    if let Some(bad) = report.control.iter().find(|e| e.runs.is_empty()) {
+        return Err(format!(
+            "{}: control experiment {} has no runs",
+            path.display(),
+            bad.id
+        ));
     }
     // A row without runs must say why (data not found, paper-only row).
     if let Some(bad) = report
@@ -164,7 +239,7 @@ pub(crate) fn check(path: &Path, ids: &[String]) -> Result<(), String> {
     println!(
         "{}: {} experiments, all {} required present",
         path.display(),
-        report.experiments.len(),
+        report.experiments.len() + report.control.len(),
         ids.len()
     );
     Ok(())

@@ -1,10 +1,11 @@
-//! Trains a PLAN policy for CartPole-v1 with ENE and prints each
-//! generation's best return.
+//! Trains a PLAN policy for CartPole-v1 with ENE, printing each
+//! generation's best return, until its best genome solves the task (475
+//! over 10 held-out episodes).
 //!
 //!     cargo run --release -p ene-control --example cartpole
 
 use ene_control::envs::CartPole;
-use ene_control::{ControlParams, evaluate, train_control};
+use ene_control::{ControlParams, train_control};
 use ene_evolve::GenerationRecord;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -13,7 +14,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         generations: 50,
         episodes: 3,
         seed: 0,
-        target_return: Some(500.0),
+        target_return: Some(475.0),
+        held_out: (1000..1010).collect(),
         ..ControlParams::default()
     };
     let mut show = |r: &GenerationRecord| {
@@ -23,11 +25,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     };
     let result = train_control(&CartPole::new(), &params, &mut show)?;
-    let held_out: Vec<u64> = (1000..1010).collect();
-    println!(
-        "policy: potentiation {}, mean return on 10 held-out episodes {:.1} (solved at 475)",
-        result.best.potentiation(),
-        evaluate(&CartPole::new(), &result.best, &held_out)
-    );
+    match result.solved_at {
+        Some(g) => println!(
+            "solved at generation {g}: potentiation {}, mean return {:.1} on 10 held-out episodes",
+            result.best.genome.potentiation(),
+            result.best.evaluate(&CartPole::new(), &params.held_out)
+        ),
+        None => println!("not solved in {} generations", params.generations),
+    }
     Ok(())
 }

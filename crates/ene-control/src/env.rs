@@ -64,6 +64,9 @@ pub trait Environment: Send {
     /// Starts an episode from a given internal state (gymnasium's
     /// `env.unwrapped.state`) and writes the first observation.
     fn reset_to(&mut self, state: &[f64], obs: &mut [f32]);
+    /// The internal state (gymnasium's `env.unwrapped.state`): what
+    /// [`Environment::reset_to`] takes.
+    fn state(&self) -> Vec<f64>;
     /// Applies `action`, writes the next observation.
     fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step;
 }

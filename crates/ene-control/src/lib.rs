@@ -9,34 +9,65 @@
 //! - [`envs`]: CartPole-v1, Acrobot-v1, MountainCarContinuous-v0 and
 //!   Pendulum-v1, with gymnasium's dynamics, rewards, limits and episode
 //!   lengths, replayed against gymnasium's own trajectories in the tests.
-//! - [`PlanPolicy`]: a PLAN genome as a policy, `W·A(obs)`, argmax for
-//!   discrete actions, `tanh` scaled to the bounds for continuous ones.
-//! - [`train_control`]: the ENE evolver (ask/tell) on mean episode returns,
-//!   every genome of a generation on the same episode seeds, rollouts in
-//!   parallel, the same history and observer as classification.
+//! - Policies (SPEC §6): a [`PolicyGenome`] computes raw outputs —
+//!   [`PlanPolicy`] `W·A(obs)`, [`MlpPolicy`] the MLP's output layer — and
+//!   an [`Actor`] maps them to actions: argmax for discrete actions, `tanh`
+//!   scaled to the bounds for continuous ones, after an optional running
+//!   [`ObsNormalizer`].
+//! - [`train_control`] (PLAN), [`train_control_mlp`] and the general
+//!   [`train_population`]: the ENE evolver (ask/tell) on mean episode
+//!   returns, every genome of a generation on the same episode seeds,
+//!   rollouts in parallel, the same history and observer as
+//!   classification, and optional held-out seeds on which "solved" is
+//!   judged.
 //!
 //! ```
 //! use ene_control::envs::CartPole;
-//! use ene_control::{evaluate, train_control, ControlParams};
+//! use ene_control::{train_control, ControlParams};
 //!
-//! let params = ControlParams { population: 20, generations: 30, seed: 0, target_return: Some(500.0), ..ControlParams::default() };
+//! let params = ControlParams {
+//!     population: 20,
+//!     generations: 30,
+//!     seed: 0,
+//!     target_return: Some(475.0),            // CartPole-v1's threshold…
+//!     held_out: (1000..1010).collect(),      // …over 10 unseen episodes
+//!     ..ControlParams::default()
+//! };
 //! let result = train_control(&CartPole::new(), &params, &mut ene_evolve::Silent)?;
-//! let held_out: Vec<u64> = (1000..1010).collect();
-//! assert!(evaluate(&CartPole::new(), &result.best, &held_out) >= 475.0); // solved
-//! # Ok::<(), ene_evolve::EvolveError>(())
+//! assert!(result.solved_at.is_some());
+//! assert!(result.best.evaluate(&CartPole::new(), &params.held_out) >= 475.0);
+//! # Ok::<(), ene_control::ControlError>(())
 //! ```
 //!
-//! What is not here yet: an MLP policy and running observation
-//! normalisation. Measured so far: PLAN genomes solve CartPole-v1, Acrobot-v1
-//! and MountainCarContinuous-v0 in seconds, but not Pendulum-v1. Its swing-up
-//! needs a torque that depends on products of observations, which a sum of
-//! per-feature activations cannot express.
+//! What a PLAN policy cannot do: Pendulum-v1's swing-up needs a torque
+//! that pushes with the motion at the bottom and against it at the top, a
+//! product of observations that a sum of per-feature activations cannot
+//! express (docs/CONTROL.md has the measurements); an MLP policy solves it.
 
+mod controller;
 mod env;
 pub mod envs;
+mod error;
+mod features;
+mod mlp_policy;
+mod normalize;
+mod plan_policy;
 mod policy;
 mod trainer;
 
+pub use controller::{Controller, episode_return};
 pub use env::{Action, ActionSpace, Environment, Step};
-pub use policy::PlanPolicy;
-pub use trainer::{ControlParams, ControlResult, episode_return, evaluate, train_control};
+pub use error::ControlError;
+pub use features::ObsFeatures;
+pub use mlp_policy::MlpPolicy;
+pub use normalize::{ObsNormalizer, ObsStats};
+pub use plan_policy::PlanPolicy;
+pub use policy::{Actor, Policy, PolicyGenome};
+/// The control guide's example, compiled as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/CONTROL.md")]
+struct ControlGuideExample;
+
+pub use trainer::{
+    ControlParams, ControlResult, train_control, train_control_mlp, train_population,
+};

@@ -1,60 +1,91 @@
-//! Policies from genomes (SPEC §6).
+//! Policies from genomes (SPEC §6): a genome computes raw outputs from an
+//! observation; [`Actor`] turns them into an action of the task's space.
 
-use ene_evolve::PlanGenome;
-use plan_activations::Potentiation;
-use plan_core::Matrix;
+use ene_evolve::Genome;
 
 use crate::env::{Action, ActionSpace};
+use crate::features::ObsFeatures;
+use crate::normalize::ObsNormalizer;
 
-/// A PLAN policy: `W · A(obs)`, then argmax for discrete actions, or
-/// `tanh` scaled to the action bounds for continuous ones. Its buffers are
-/// allocated once, so acting allocates nothing.
-#[derive(Debug, Clone)]
-pub struct PlanPolicy {
-    weights: Matrix,
-    potentiation: Potentiation,
-    space: ActionSpace,
-    potentiated: Vec<f32>,
-    out: Vec<f32>,
+/// Raw outputs of a policy for one observation, from buffers allocated
+/// once, so acting allocates nothing.
+pub trait Policy: Send {
+    /// The outputs (one per discrete action, or one per continuous action
+    /// value) for `obs`.
+    fn outputs(&mut self, obs: &[f32]) -> &mut [f32];
 }
 
-impl PlanPolicy {
-    /// The policy of `genome` (outputs × observation features) for `space`.
-    pub fn new(genome: &PlanGenome, space: ActionSpace) -> Self {
-        let weights = genome.weights().clone();
-        let (outputs, features) = (weights.rows(), weights.cols());
+/// A genome that can act: ENE trains any genome that implements this.
+pub trait PolicyGenome: Genome {
+    /// The policy the genome stands for.
+    type Policy: Policy;
+    /// Builds the policy (allocating its buffers).
+    fn policy(&self) -> Self::Policy;
+    /// Values per observation the policy reads.
+    fn inputs(&self) -> usize;
+    /// Values the policy outputs.
+    fn outputs(&self) -> usize;
+}
+
+/// A policy acting in an action space: the observation goes through the
+/// optional normaliser, then becomes the policy's inputs
+/// ([`ObsFeatures`]); the outputs become an action: argmax for discrete
+/// actions, `tanh` scaled to the bounds for continuous ones.
+#[derive(Debug, Clone)]
+pub struct Actor<P> {
+    policy: P,
+    space: ActionSpace,
+    normalizer: Option<ObsNormalizer>,
+    features: ObsFeatures,
+    normalized: Vec<f32>,
+    inputs: Vec<f32>,
+}
+
+impl<P: Policy> Actor<P> {
+    /// `policy` acting in `space`, reading observations through
+    /// `normalizer` if there is one, as `features`.
+    pub fn new(
+        policy: P,
+        space: ActionSpace,
+        normalizer: Option<ObsNormalizer>,
+        features: ObsFeatures,
+    ) -> Self {
         Self {
-            weights,
-            potentiation: genome.potentiation(),
+            policy,
             space,
-            potentiated: vec![0.0; features],
-            out: vec![0.0; outputs],
+            normalizer,
+            features,
+            normalized: Vec::new(),
+            inputs: Vec::new(),
         }
     }
 
     /// The action for observation `obs`.
     pub fn act(&mut self, obs: &[f32]) -> Action<'_> {
-        if self
-            .potentiation
-            .transform(obs, obs.len().max(1), &mut self.potentiated)
-            .is_err()
-        {
-            self.potentiated.iter_mut().for_each(|v| *v = 0.0);
-        }
-        for (o, row) in self.out.iter_mut().zip(self.weights.iter_rows()) {
-            *o = row.iter().zip(&self.potentiated).map(|(w, a)| w * a).sum();
-        }
+        let obs = match &self.normalizer {
+            Some(n) => {
+                self.normalized.resize(obs.len(), 0.0);
+                n.apply(obs, &mut self.normalized);
+                &self.normalized[..]
+            }
+            None => obs,
+        };
+        let out = match self.features {
+            ObsFeatures::Raw => self.policy.outputs(obs),
+            features => {
+                features.expand(obs, &mut self.inputs);
+                self.policy.outputs(&self.inputs)
+            }
+        };
         match &self.space {
             ActionSpace::Discrete(_) => {
-                let best = (1..self.out.len())
-                    .fold(0, |b, i| if self.out[i] > self.out[b] { i } else { b });
-                Action::Discrete(best)
+                Action::Discrete((1..out.len()).fold(0, |b, i| if out[i] > out[b] { i } else { b }))
             }
             ActionSpace::Continuous { low, high } => {
-                for ((o, lo), hi) in self.out.iter_mut().zip(low).zip(high) {
+                for ((o, lo), hi) in out.iter_mut().zip(low).zip(high) {
                     *o = lo + (o.tanh() + 1.0) * 0.5 * (hi - lo);
                 }
-                Action::Continuous(&self.out)
+                Action::Continuous(out)
             }
         }
     }

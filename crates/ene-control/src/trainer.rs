@@ -2,13 +2,18 @@
 
 use std::time::Instant;
 
-use ene_evolve::{AskTell, EvolveError, EvolverParams, GenerationRecord, Observer, PlanGenome};
+use ene_evolve::{AskTell, EvolverParams, GenerationRecord, MlpGenome, Observer, PlanGenome};
+use plan_activations::Activation;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
+use crate::controller::{Controller, episode_return};
 use crate::env::Environment;
-use crate::policy::PlanPolicy;
+use crate::error::ControlError;
+use crate::features::ObsFeatures;
+use crate::normalize::{ObsNormalizer, ObsStats};
+use crate::policy::{Actor, PolicyGenome};
 
 /// Parameters of a control run.
 #[derive(Debug, Clone)]
@@ -18,12 +23,22 @@ pub struct ControlParams {
     /// Generation limit.
     pub generations: usize,
     /// Episodes per genome per generation (the same seeds for every genome
-    /// of a generation).
+    /// of a generation, new seeds each generation).
     pub episodes: usize,
     /// Seed of the run.
     pub seed: u64,
-    /// Stop when the best genome's mean return reaches this.
+    /// Stop when this return is reached: by the generation's best genome on
+    /// the `held_out` seeds if there are any, else by its training return.
     pub target_return: Option<f64>,
+    /// Episode seeds on which each generation's best genome is evaluated
+    /// (its held-out return), never used for training. Empty: none.
+    pub held_out: Vec<u64>,
+    /// Normalise observations with running statistics (frozen within a
+    /// generation).
+    pub normalize_observations: bool,
+    /// What the policies read: the observation, or it and its pairwise
+    /// products (which PLAN needs for Pendulum-v1's swing-up).
+    pub features: ObsFeatures,
     /// Evolver parameters.
     pub evolver: EvolverParams,
 }
@@ -36,6 +51,9 @@ impl Default for ControlParams {
             episodes: 3,
             seed: 0,
             target_return: None,
+            held_out: Vec::new(),
+            normalize_observations: false,
+            features: ObsFeatures::Raw,
             evolver: EvolverParams::default(),
         }
     }
@@ -43,45 +61,20 @@ impl Default for ControlParams {
 
 /// The outcome of a control run.
 #[derive(Debug, Clone)]
-pub struct ControlResult {
-    /// The genome of the best mean return seen.
-    pub best: PlanGenome,
-    /// Its mean return, on the episodes it was scored on.
+pub struct ControlResult<G> {
+    /// The best controller: by held-out return if there were held-out
+    /// seeds, else by training return.
+    pub best: Controller<G>,
+    /// The best controller's mean return on the episodes it was trained on.
     pub best_return: f64,
     /// One record per generation: fitness is the mean episode return
     /// (accuracy and loss do not apply to control and are 0).
     pub history: Vec<GenerationRecord>,
-}
-
-/// The return of one episode of `policy` from `seed`.
-pub fn episode_return<E: Environment>(
-    env: &mut E,
-    policy: &mut PlanPolicy,
-    seed: u64,
-    obs: &mut [f32],
-) -> f64 {
-    env.reset(seed, obs);
-    let mut total = 0.0;
-    for _ in 0..env.max_steps() {
-        let step = env.step(policy.act(obs), obs);
-        total += step.reward;
-        if step.terminated || step.truncated {
-            break;
-        }
-    }
-    total
-}
-
-/// The mean return of `genome` over episodes started from `seeds`.
-pub fn evaluate<E: Environment + Clone>(env: &E, genome: &PlanGenome, seeds: &[u64]) -> f64 {
-    let mut env = env.clone();
-    let mut policy = PlanPolicy::new(genome, env.action_space());
-    let mut obs = vec![0.0f32; env.observation_dim()];
-    let total: f64 = seeds
-        .iter()
-        .map(|&s| episode_return(&mut env, &mut policy, s, &mut obs))
-        .sum();
-    total / seeds.len().max(1) as f64
+    /// Per generation, the held-out return of its best genome (empty
+    /// without held-out seeds).
+    pub held_out_returns: Vec<f64>,
+    /// The first generation that reached the target return.
+    pub solved_at: Option<usize>,
 }
 
 /// Episode seeds of a generation, the same for every genome.
@@ -91,57 +84,178 @@ fn seeds(run: u64, generation: u64, episodes: usize) -> Vec<u64> {
         .collect()
 }
 
-/// Evolves PLAN policies (one weight row per action output, one column per
-/// observation value) for `env`. Rollouts of a generation run in parallel;
-/// the run is the same for a seed on any number of threads.
-pub fn train_control<E: Environment + Clone + Sync>(
+fn check<E: Environment, G: PolicyGenome>(
     env: &E,
     params: &ControlParams,
+    population: &[G],
+) -> Result<(), ControlError> {
+    let invalid = |name, reason: &str| {
+        Err(ControlError::InvalidParameter {
+            name,
+            reason: reason.to_string(),
+        })
+    };
+    if params.episodes == 0 {
+        return invalid("episodes", "at least one episode per genome is needed");
+    }
+    if params.generations == 0 {
+        return invalid("generations", "at least one generation is needed");
+    }
+    if params.target_return.is_some_and(|t| !t.is_finite()) {
+        return invalid("target_return", "must be finite");
+    }
+    if let Some(g) = population.first() {
+        let shapes = [
+            (
+                "inputs",
+                params.features.dim(env.observation_dim()),
+                g.inputs(),
+            ),
+            ("outputs", env.action_space().outputs(), g.outputs()),
+        ];
+        for (what, expected, found) in shapes {
+            if expected != found {
+                return Err(ControlError::ShapeMismatch {
+                    what,
+                    task: env.name(),
+                    expected,
+                    found,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Evolves `population` for `env`: the general entry point, for any
+/// [`PolicyGenome`]. Rollouts of a generation run in parallel; the run is
+/// the same for a seed on any number of threads.
+pub fn train_population<E, G>(
+    env: &E,
+    params: &ControlParams,
+    population: Vec<G>,
     observer: &mut dyn Observer,
-) -> Result<ControlResult, EvolveError> {
+) -> Result<ControlResult<G>, ControlError>
+where
+    E: Environment + Clone + Sync,
+    G: PolicyGenome,
+{
+    check(env, params, &population)?;
     let start = Instant::now();
-    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
-    let (outputs, features) = (env.action_space().outputs(), env.observation_dim());
-    let population: Vec<PlanGenome> = (0..params.population)
-        .map(|_| PlanGenome::random(outputs, features, &mut rng))
-        .collect();
+    let dim = env.observation_dim();
     let mut search = AskTell::new(population, params.evolver.clone(), params.seed)?;
-    let mut history = Vec::new();
+    let mut stats = ObsStats::new(dim);
+    let mut normalizer: Option<ObsNormalizer> = None;
+    let mut best: Option<(Controller<G>, f64, f64)> = None;
+    let (mut history, mut held_out_returns, mut solved_at) = (Vec::new(), Vec::new(), None);
     for generation in 0..params.generations {
         let s = seeds(params.seed, generation as u64, params.episodes);
-        let returns: Vec<f64> = search
+        let scored: Vec<(f64, Option<ObsStats>)> = search
             .ask()
             .par_iter()
-            .map(|g| evaluate(env, g, &s))
+            .map(|g| {
+                let mut env = env.clone();
+                let mut actor = Actor::new(
+                    g.policy(),
+                    env.action_space(),
+                    normalizer.clone(),
+                    params.features,
+                );
+                let mut obs = vec![0.0f32; dim];
+                let mut seen = params.normalize_observations.then(|| ObsStats::new(dim));
+                let total: f64 = s
+                    .iter()
+                    .map(|&seed| {
+                        episode_return(&mut env, &mut actor, seed, &mut obs, seen.as_mut())
+                    })
+                    .sum();
+                (total / s.len() as f64, seen)
+            })
             .collect();
-        let (best, best_i) =
-            returns.iter().enumerate().fold(
-                (f64::MIN, 0),
-                |(b, bi), (i, &r)| if r > b { (r, i) } else { (b, bi) },
-            );
+        let returns: Vec<f64> = scored.iter().map(|(r, _)| *r).collect();
+        let best_i = (1..returns.len()).fold(0, |b, i| if returns[i] > returns[b] { i } else { b });
+        let candidate = Controller {
+            genome: search.ask()[best_i].clone(),
+            normalizer: normalizer.clone(),
+            features: params.features,
+        };
+        let held_out =
+            (!params.held_out.is_empty()).then(|| candidate.evaluate(env, &params.held_out));
         let record = GenerationRecord {
             generation,
-            best_fitness: best,
+            best_fitness: returns[best_i],
             mean_fitness: returns.iter().sum::<f64>() / returns.len() as f64,
             accuracy: 0.0,
             loss: 0.0,
-            potentiation_len: search.ask()[best_i].potentiation().len(),
+            potentiation_len: candidate.genome.chromosomes().activations().len(),
             elapsed_seconds: start.elapsed().as_secs_f64(),
         };
         observer.on_generation(&record);
         history.push(record);
-        search.tell(&returns)?;
-        if params.target_return.is_some_and(|t| best >= t) {
+        let judged = held_out.unwrap_or(returns[best_i]);
+        held_out_returns.extend(held_out);
+        if best.as_ref().is_none_or(|(_, _, b)| judged > *b) {
+            best = Some((candidate, returns[best_i], judged));
+        }
+        if params.target_return.is_some_and(|t| judged >= t) {
+            solved_at = Some(generation);
             break;
         }
+        search.tell(&returns)?;
+        if params.normalize_observations {
+            // In genome order, whatever thread ran each rollout.
+            scored
+                .iter()
+                .filter_map(|(_, s)| s.as_ref())
+                .for_each(|s| stats.merge(s));
+            normalizer = Some(stats.normalizer());
+        }
     }
-    let (best, best_return) = search
-        .best()
-        .map(|(g, f)| (g.clone(), f))
-        .ok_or(EvolveError::EmptyPopulation)?;
+    let (best, best_return, _) = best.ok_or(ene_evolve::EvolveError::EmptyPopulation)?;
     Ok(ControlResult {
         best,
         best_return,
         history,
+        held_out_returns,
+        solved_at,
     })
+}
+
+/// Evolves PLAN policies (one weight row per action output, one column per
+/// input: observation value, or product with `ObsFeatures::Quadratic`)
+/// for `env`, from a random population.
+pub fn train_control<E: Environment + Clone + Sync>(
+    env: &E,
+    params: &ControlParams,
+    observer: &mut dyn Observer,
+) -> Result<ControlResult<PlanGenome>, ControlError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
+    let outputs = env.action_space().outputs();
+    let inputs = params.features.dim(env.observation_dim());
+    let population = (0..params.population)
+        .map(|_| PlanGenome::random(outputs, inputs, &mut rng))
+        .collect();
+    train_population(env, params, population, observer)
+}
+
+/// Evolves MLP policies with `hidden` units per hidden layer for `env`,
+/// from random U(−1, 1) weights; each hidden layer starts with
+/// `activation` (a random pool activation if `None`), which mutation may
+/// change.
+pub fn train_control_mlp<E: Environment + Clone + Sync>(
+    env: &E,
+    hidden: &[usize],
+    activation: Option<Activation>,
+    params: &ControlParams,
+    observer: &mut dyn Observer,
+) -> Result<ControlResult<MlpGenome>, ControlError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
+    let mut sizes = vec![params.features.dim(env.observation_dim())];
+    sizes.extend(hidden);
+    sizes.push(env.action_space().outputs());
+    let activations = activation.map(|a| vec![a; hidden.len()]);
+    let population = (0..params.population)
+        .map(|_| MlpGenome::random(&sizes, activations.as_deref(), &mut rng))
+        .collect::<Result<Vec<_>, _>>()?;
+    train_population(env, params, population, observer)
 }

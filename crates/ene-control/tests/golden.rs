@@ -112,6 +112,26 @@ fn reset_draws_start_states_from_gymnasiums_ranges() {
         Acrobot::new().reset(seed, &mut obs);
         assert!(obs[4].abs() <= 0.1 && obs[5].abs() <= 0.1);
     }
+    // reset_to(state()) starts the same episode again.
+    for mut e in [
+        "CartPole-v1",
+        "Acrobot-v1",
+        "MountainCarContinuous-v0",
+        "Pendulum-v1",
+    ]
+    .map(env)
+    {
+        let (mut a, mut b) = (
+            vec![0.0f32; e.observation_dim()],
+            vec![0.0f32; e.observation_dim()],
+        );
+        e.reset(11, &mut a);
+        let start = e.state();
+        e.reset(12, &mut b);
+        assert_ne!(a, b);
+        e.reset_to(&start, &mut b);
+        assert_eq!((a, start.clone()), (b, e.state()), "{}", e.name());
+    }
     let (mut a, mut b) = ([0.0f32; 4], [0.0f32; 4]);
     CartPole::new().reset(7, &mut a);
     CartPole::new().reset(7, &mut b);

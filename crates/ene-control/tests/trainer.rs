@@ -1,15 +1,22 @@
-//! The control trainer: it solves CartPole with PLAN genomes, and a run is
-//! the same for a seed on any number of threads.
+//! The control trainer: it solves CartPole with PLAN genomes and Pendulum
+//! with MLP genomes, a run is the same for a seed on any number of
+//! threads, and bad parameters are typed errors.
 
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use ene_control::envs::{Acrobot, CartPole, Pendulum};
+use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
 use ene_control::{
-    Action, ActionSpace, ControlParams, Environment, PlanPolicy, evaluate, train_control,
+    Action, ActionSpace, ControlError, ControlParams, Controller, Environment, ObsFeatures,
+    train_control, train_control_mlp, train_population,
 };
-use ene_evolve::{GenerationRecord, PlanGenome, Silent};
+use ene_evolve::{EvolveError, GenerationRecord, MlpGenome, PlanGenome, Silent};
+use plan_activations::Activation;
 use rand::SeedableRng;
+
+fn held_out() -> Vec<u64> {
+    (1000..1010).collect()
+}
 
 #[test]
 fn plan_genomes_solve_cartpole() {
@@ -18,18 +25,83 @@ fn plan_genomes_solve_cartpole() {
         generations: 30,
         episodes: 3,
         seed: 0,
-        target_return: Some(500.0),
+        target_return: Some(475.0),
+        held_out: held_out(),
         ..Default::default()
     };
     let mut records: Vec<GenerationRecord> = Vec::new();
     let mut observer = |r: &GenerationRecord| records.push(r.clone());
     let result = train_control(&CartPole::new(), &params, &mut observer).unwrap();
-    assert_eq!(result.best_return, 500.0);
-    assert!(result.history.len() < 30, "stopped at the target");
+    let solved = result.solved_at.expect("solved within 30 generations");
+    assert_eq!(result.history.len(), solved + 1, "stopped at the target");
     assert_eq!(records, result.history);
-    // Solved: CartPole-v1's threshold is 475 over held-out episodes.
-    let held_out: Vec<u64> = (1000..1010).collect();
-    assert!(evaluate(&CartPole::new(), &result.best, &held_out) >= 475.0);
+    assert_eq!(result.held_out_returns.len(), result.history.len());
+    // CartPole-v1's threshold: 475 over held-out episodes.
+    assert!(result.best.evaluate(&CartPole::new(), &held_out()) >= 475.0);
+    assert!(result.best.normalizer.is_none());
+}
+
+#[test]
+fn mlp_genomes_with_normalised_observations_solve_pendulum() {
+    let params = ControlParams {
+        population: 50,
+        generations: 100,
+        episodes: 3,
+        seed: 0,
+        target_return: Some(-200.0),
+        held_out: held_out(),
+        normalize_observations: true,
+        ..Default::default()
+    };
+    let env = Pendulum::new();
+    let result =
+        train_control_mlp(&env, &[16], Some(Activation::Tanh), &params, &mut Silent).unwrap();
+    assert!(
+        result.solved_at.is_some(),
+        "held-out returns {:?}",
+        result.held_out_returns
+    );
+    // The controller carries the normaliser it was scored with: evaluating
+    // it again gives the held-out return that judged it.
+    let again = result.best.evaluate(&env, &held_out());
+    assert!(again >= -200.0);
+    assert_eq!(
+        again,
+        result
+            .held_out_returns
+            .iter()
+            .copied()
+            .fold(f64::MIN, f64::max)
+    );
+    assert!(result.best.normalizer.is_some());
+}
+
+#[test]
+fn quadratic_features_widen_the_policy_and_travel_with_the_controller() {
+    let params = ControlParams {
+        population: 20,
+        generations: 30,
+        seed: 1,
+        target_return: Some(475.0),
+        held_out: held_out(),
+        features: ObsFeatures::Quadratic,
+        ..Default::default()
+    };
+    let result = train_control(&CartPole::new(), &params, &mut Silent).unwrap();
+    // 4 values and their 10 products.
+    assert_eq!(result.best.genome.weights().cols(), 14);
+    assert_eq!(result.best.features, ObsFeatures::Quadratic);
+    assert!(result.solved_at.is_some());
+    assert!(result.best.evaluate(&CartPole::new(), &held_out()) >= 475.0);
+    // The same genome read as raw observations is a different policy.
+    let raw = Controller {
+        features: ObsFeatures::Raw,
+        ..result.best.clone()
+    };
+    assert_ne!(
+        raw.evaluate(&CartPole::new(), &held_out()),
+        result.best.evaluate(&CartPole::new(), &held_out())
+    );
 }
 
 #[test]
@@ -39,42 +111,109 @@ fn a_run_is_the_same_on_one_and_two_threads() {
         generations: 5,
         episodes: 2,
         seed: 3,
+        normalize_observations: true,
+        held_out: vec![7, 8],
         ..Default::default()
     };
     let run = || {
         let r = train_control(&Acrobot::new(), &params, &mut Silent).unwrap();
+        let m = train_control_mlp(
+            &MountainCarContinuous::new(),
+            &[4],
+            None,
+            &params,
+            &mut Silent,
+        )
+        .unwrap();
+        let fitness = |h: &[GenerationRecord]| h.iter().map(|h| h.best_fitness).collect::<Vec<_>>();
         (
             r.best,
-            r.history.iter().map(|h| h.best_fitness).collect::<Vec<_>>(),
+            fitness(&r.history),
+            m.best,
+            fitness(&m.history),
+            m.held_out_returns,
         )
     };
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(run);
-    let two = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .unwrap()
-        .install(run);
-    assert_eq!(one, two);
+    let on = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(run)
+    };
+    assert_eq!(on(1), on(2));
 }
 
 #[test]
 fn policies_respect_the_action_space() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-    let genome = PlanGenome::random(1, 3, &mut rng);
-    let space = Pendulum::new().action_space();
-    let mut policy = PlanPolicy::new(&genome, space);
+    let pendulum = Pendulum::new();
+    let plan = Controller::new(PlanGenome::random(1, 3, &mut rng));
+    let mlp = Controller::new(MlpGenome::random(&[3, 5, 1], None, &mut rng).unwrap());
+    let (mut a, mut b) = (plan.actor(&pendulum), mlp.actor(&pendulum));
     for i in 0..50 {
         let obs = [(i as f32).cos(), (i as f32).sin(), i as f32 - 25.0];
-        match policy.act(&obs) {
-            Action::Continuous(a) => assert!(a.len() == 1 && (-2.0..=2.0).contains(&a[0])),
-            Action::Discrete(_) => panic!("Pendulum is continuous"),
+        for action in [a.act(&obs), b.act(&obs)] {
+            match action {
+                Action::Continuous(u) => assert!(u.len() == 1 && (-2.0..=2.0).contains(&u[0])),
+                Action::Discrete(_) => panic!("Pendulum is continuous"),
+            }
         }
     }
-    let genome = PlanGenome::random(3, 6, &mut rng);
-    let mut policy = PlanPolicy::new(&genome, ActionSpace::Discrete(3));
-    assert!(matches!(policy.act(&[0.1; 6]), Action::Discrete(a) if a < 3));
+    let cartpole = CartPole::new();
+    assert_eq!(cartpole.action_space(), ActionSpace::Discrete(2));
+    let mlp = Controller::new(MlpGenome::random(&[4, 3, 2], None, &mut rng).unwrap());
+    let mut actor = mlp.actor(&cartpole);
+    assert!(matches!(actor.act(&[0.1; 4]), Action::Discrete(a) if a < 2));
+}
+
+#[test]
+fn bad_parameters_are_typed_errors() {
+    let env = CartPole::new();
+    let base = ControlParams {
+        population: 4,
+        generations: 2,
+        ..Default::default()
+    };
+    let run = |p: ControlParams| train_control(&env, &p, &mut Silent).map(|_| ());
+    let invalid = |r: Result<(), ControlError>, name: &str| match r {
+        Err(ControlError::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
+        other => panic!("expected an invalid {name}, got {other:?}"),
+    };
+    invalid(
+        run(ControlParams {
+            episodes: 0,
+            ..base.clone()
+        }),
+        "episodes",
+    );
+    invalid(
+        run(ControlParams {
+            generations: 0,
+            ..base.clone()
+        }),
+        "generations",
+    );
+    invalid(
+        run(ControlParams {
+            target_return: Some(f64::NAN),
+            ..base.clone()
+        }),
+        "target_return",
+    );
+    assert_eq!(
+        run(ControlParams {
+            population: 5,
+            ..base.clone()
+        }),
+        Err(ControlError::Evolve(EvolveError::OddPopulation(5)))
+    );
+    // A Pendulum-shaped genome for CartPole.
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+    let wrong: Vec<PlanGenome> = (0..4).map(|_| PlanGenome::random(1, 3, &mut rng)).collect();
+    let err = train_population(&env, &base, wrong, &mut Silent).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "the policy has 3 inputs, but CartPole-v1 needs 4"
+    );
 }

@@ -116,3 +116,98 @@ pub fn softmax_rows(values: &mut [f32], row_len: usize) {
         row.iter_mut().for_each(|v| *v *= inv);
     }
 }
+
+/// Correct predictions and summed categorical cross-entropy of row-major
+/// `logits` (rows of `row_len` class scores) against class `targets`,
+/// straight from the logits: `−ln softmax(z)ₜ = ln Σⱼ e^(zⱼ − m) − (zₜ − m)`
+/// with `m` the row's maximum, each term clipped as `−ln p` of `p` clipped
+/// to [1e−7, 1 − 1e−7] would be. A prediction is the row's first maximum.
+///
+/// No probabilities are formed: `logits` is overwritten with scratch
+/// values. `None` if a logit is not finite or a target is out of range.
+///
+/// ```
+/// // Two samples, two classes: the first is right with p = e/(e + 1).
+/// let mut z = [1.0f32, 0.0, 0.0, 0.0];
+/// let (hits, loss) = plan_activations::crossentropy_from_logits(&mut z, 2, &[0, 1]).unwrap();
+/// assert_eq!(hits, 1);
+/// let want = (1.0 + (-1.0f64).exp()).ln() + 2f64.ln();
+/// assert!((loss - want).abs() < 1e-6);
+/// ```
+pub fn crossentropy_from_logits(
+    logits: &mut [f32],
+    row_len: usize,
+    targets: &[usize],
+) -> Option<(usize, f64)> {
+    // Rows per chunk: the chunk's sums and target terms live on the stack,
+    // so the `exp` and `ln` loops run over contiguous arrays and vectorise.
+    const ROWS: usize = 64;
+    let lo = -(1.0f64 - 1e-7).ln();
+    let hi = -(1e-7f64).ln();
+    if row_len == 0
+        || logits.len() != targets.len() * row_len
+        || !logits.iter().all(|v| v.is_finite())
+        || targets.iter().any(|&t| t >= row_len)
+    {
+        return None;
+    }
+    if row_len == 2 {
+        return Some(binary_crossentropy_from_logits(logits, targets, lo, hi));
+    }
+    let (mut hits, mut loss) = (0usize, 0.0f64);
+    for (chunk, t) in logits.chunks_mut(ROWS * row_len).zip(targets.chunks(ROWS)) {
+        let mut target_term = [0.0f32; ROWS];
+        let mut sums = [1.0f32; ROWS];
+        for ((row, &t), tt) in chunk.chunks_exact_mut(row_len).zip(t).zip(&mut target_term) {
+            let best = (1..row.len()).fold(0, |b, i| if row[i] > row[b] { i } else { b });
+            hits += usize::from(best == t);
+            let max = row[best];
+            *tt = row[t] - max;
+            row.iter_mut().for_each(|v| *v -= max);
+        }
+        chunk.iter_mut().for_each(|v| *v = fastmath::exp(*v));
+        for (row, s) in chunk.chunks_exact(row_len).zip(&mut sums) {
+            *s = row.iter().sum();
+        }
+        // Each sum is at least 1 (the maximum's own term): ln is safe.
+        sums.iter_mut().for_each(|s| *s = fastmath::ln(*s));
+        loss += sums
+            .iter()
+            .zip(&target_term)
+            .take(t.len())
+            .map(|(&l, &tt)| f64::from(l - tt).clamp(lo, hi))
+            .sum::<f64>();
+    }
+    Some((hits, loss))
+}
+
+/// [`crossentropy_from_logits`] for two classes, without per-row loops:
+/// with `d = z_other − z_target`, `−ln p = max(d, 0) + ln(1 + e^−|d|)`, and
+/// the prediction is right when `d < 0` (or `d = 0` and the target is class
+/// 0, the first maximum).
+fn binary_crossentropy_from_logits(
+    logits: &[f32],
+    targets: &[usize],
+    lo: f64,
+    hi: f64,
+) -> (usize, f64) {
+    const ROWS: usize = 64;
+    let (mut hits, mut loss) = (0usize, 0.0f64);
+    for (z, t) in logits.chunks(2 * ROWS).zip(targets.chunks(ROWS)) {
+        let mut d = [0.0f32; ROWS];
+        for ((d, z), &t) in d.iter_mut().zip(z.chunks_exact(2)).zip(t) {
+            *d = if t == 0 { z[1] - z[0] } else { z[0] - z[1] };
+            hits += usize::from(*d < 0.0 || (*d == 0.0 && t == 0));
+        }
+        let mut l = [0.0f32; ROWS];
+        for (l, &d) in l.iter_mut().zip(&d) {
+            *l = d.max(0.0) + fastmath::ln(1.0 + fastmath::exp(-d.abs()));
+        }
+        loss += l
+            .iter()
+            .take(t.len())
+            .map(|&l| f64::from(l).clamp(lo, hi))
+            .sum::<f64>();
+    }
+    (hits, loss)
+}

@@ -1,4 +1,5 @@
-//! Branch-free `exp` and `tanh` for `f32` that the compiler can vectorise.
+//! Branch-free `exp`, `tanh` and `ln` for `f32` that the compiler can
+//! vectorise.
 //!
 //! The standard library's `f32::exp` and `f32::tanh` call libm one element at
 //! a time (about 15 ns per `tanh` on our machines), which would make the
@@ -72,6 +73,23 @@ pub(crate) fn sigmoid(x: f32) -> f32 {
     1.0 / (1.0 + exp(-x))
 }
 
+/// `ln x` for positive normal `x`: `x = m·2ᵉ` with `m` in [√½, √2), then
+/// `ln m = 2·atanh((m − 1)/(m + 1))` as an odd polynomial. Used where the
+/// argument is known to be at least 1 (a softmax row sum), so zero,
+/// negative and subnormal inputs are not handled.
+#[inline(always)]
+pub(crate) fn ln(x: f32) -> f32 {
+    let bits = x.to_bits();
+    let mantissa = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    let big = mantissa > std::f32::consts::SQRT_2;
+    let m = if big { mantissa * 0.5 } else { mantissa };
+    let e = ((bits >> 23) as i32 - 127 + i32::from(big)) as f32;
+    let s = (m - 1.0) / (m + 1.0);
+    let z = s * s;
+    let p = (((2.0 / 9.0 * z + 2.0 / 7.0) * z + 0.4) * z + 2.0 / 3.0) * z * s + 2.0 * s;
+    e * LN2_HI + (p + e * LN2_LO)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -108,6 +126,18 @@ mod tests {
         assert_eq!(tanh(0.0), 0.0);
         assert_eq!(tanh(1e4), 1.0);
         assert_eq!(tanh(-1e4), -1.0);
+    }
+
+    #[test]
+    fn ln_is_within_a_few_ulp() {
+        let mut worst: f64 = 0.0;
+        let mut x = 1e-30f32;
+        while x < 1e30 {
+            worst = worst.max(ulps(ln(x), (x as f64).ln()));
+            x *= 1.000_731;
+        }
+        assert!(worst < 4.0, "ln worst error {worst} ulp");
+        assert_eq!(ln(1.0), 0.0);
     }
 
     #[test]

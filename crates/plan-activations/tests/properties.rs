@@ -3,7 +3,9 @@
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use plan_activations::{Activation, ActivationError, Potentiation};
+use plan_activations::{
+    Activation, ActivationError, Potentiation, crossentropy_from_logits, softmax_rows,
+};
 use proptest::prelude::*;
 
 fn any_activation() -> impl Strategy<Value = Activation> {
@@ -55,6 +57,41 @@ proptest! {
             pot.transform(row, features, &mut alone).unwrap();
             prop_assert_eq!(&alone[..], out);
         }
+    }
+
+    #[test]
+    fn crossentropy_from_logits_equals_the_softmax_route(
+        classes in 1usize..6,
+        rows in 1usize..150,
+        seed in any::<u64>(),
+        scale in 0.1f32..40.0,
+    ) {
+        // Deterministic pseudo-random logits and targets from the seed.
+        let mut state = seed | 1;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let logits: Vec<f32> = (0..rows * classes)
+            .map(|_| ((next() % 20_001) as f32 / 10_000.0 - 1.0) * scale)
+            .collect();
+        let targets: Vec<usize> = (0..rows).map(|_| (next() % classes as u64) as usize).collect();
+        let mut proba = logits.clone();
+        softmax_rows(&mut proba, classes);
+        let (mut hits, mut loss) = (0usize, 0.0f64);
+        for (p, &t) in proba.chunks(classes).zip(&targets) {
+            let first_max = (0..classes).fold(0, |b, i| if p[i] > p[b] { i } else { b });
+            hits += usize::from(first_max == t);
+            loss -= f64::from(p[t]).clamp(1e-7, 1.0 - 1e-7).ln();
+        }
+        let mut scratch = logits.clone();
+        let (h, l) = crossentropy_from_logits(&mut scratch, classes, &targets).unwrap();
+        // Equal logits may round to unequal probabilities and back: allow
+        // a tie or two to go the other way.
+        prop_assert!(h.abs_diff(hits) <= 2, "hits {h} vs {hits}");
+        prop_assert!((l - loss).abs() <= 1e-5 * loss.max(1.0), "loss {l} vs {loss}");
     }
 
     #[test]
@@ -116,6 +153,30 @@ fn empty_potentiations_are_refused() {
     pot.push(Activation::Tanh);
     assert_eq!(pot.remove(0), Some(Activation::Linear));
     assert_eq!(pot.activations(), &[Activation::Tanh]);
+}
+
+#[test]
+fn crossentropy_from_logits_refuses_what_it_cannot_score() {
+    let mut z = [1.0f32, f32::NAN];
+    assert_eq!(crossentropy_from_logits(&mut z, 2, &[0]), None);
+    let mut z = [1.0f32, 0.0];
+    assert_eq!(
+        crossentropy_from_logits(&mut z, 2, &[2]),
+        None,
+        "target out of range"
+    );
+    assert_eq!(
+        crossentropy_from_logits(&mut z, 3, &[0]),
+        None,
+        "ragged rows"
+    );
+    assert_eq!(crossentropy_from_logits(&mut z, 0, &[]), None);
+    // A certain, right prediction costs the clip's floor, a certain wrong
+    // one its ceiling.
+    let mut z = [100.0f32, -100.0, 100.0, -100.0];
+    let (hits, loss) = crossentropy_from_logits(&mut z, 2, &[0, 1]).unwrap();
+    assert_eq!(hits, 1);
+    assert!((loss - (-(1.0f64 - 1e-7).ln() - (1e-7f64).ln())).abs() < 1e-9);
 }
 
 #[test]

@@ -9,12 +9,15 @@
 //!   digit "looks like", the paper's figure);
 //! - [`decision_boundaries`]: panels of 2-D data sets with the regions each
 //!   model predicts;
-//! - [`history`]: best/mean fitness, accuracy and loss per generation.
+//! - [`history`]: best/mean fitness, accuracy and loss per generation;
+//! - [`line_panels`]: any grid of line charts, e.g. control returns
+//!   against wall-clock seconds.
 //!
 //! The `plan explain` command and `cargo xtask reproduce-paper` share them.
 
 mod boundaries;
 mod history;
+mod lines;
 mod weights;
 
 use std::path::Path;
@@ -25,6 +28,7 @@ use thiserror::Error;
 
 pub use boundaries::{Panel, decision_boundaries};
 pub use history::history;
+pub use lines::{LinePanel, Series, line_panels};
 pub use weights::{class_images, heatmap};
 
 /// A picture that could not be drawn or written.

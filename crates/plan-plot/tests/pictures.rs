@@ -5,7 +5,9 @@
 
 use ene_evolve::{Mode, Silent, TrainParams, train_plan};
 use plan_core::{Dataset, Matrix, PlanModel};
-use plan_plot::{Panel, class_images, decision_boundaries, heatmap, history};
+use plan_plot::{
+    LinePanel, Panel, Series, class_images, decision_boundaries, heatmap, history, line_panels,
+};
 
 fn is_png(path: &std::path::Path) -> bool {
     std::fs::read(path).is_ok_and(|b| b.starts_with(b"\x89PNG\r\n\x1a\n"))
@@ -41,7 +43,38 @@ fn every_picture_is_a_png() {
         .unwrap();
     let trained = train_plan(&data, &params, &mut Silent).unwrap();
     history(&trained.history, "test run", &dir.join("r.png")).unwrap();
-    for f in ["h.png", "c.png", "d.png", "r.png"] {
+    // Three line charts in two columns; a one-point line and an empty
+    // panel must draw too.
+    let line = |name: &str, points: Vec<(f64, f64)>| Series {
+        name: name.into(),
+        points,
+        colour: 0,
+    };
+    let panels = [
+        LinePanel {
+            caption: "returns".into(),
+            x_label: "seconds".into(),
+            series: vec![
+                line("a", vec![(0.0, -3.0), (1.5, 2.0)]),
+                line("a", vec![(0.2, 1.0)]),
+            ],
+            reference: Some(("threshold".into(), 1.0)),
+        },
+        LinePanel {
+            series: vec![line("one point", vec![(2.0, 2.0)])],
+            ..LinePanel::default()
+        },
+        LinePanel::default(),
+    ];
+    line_panels("lines", &panels, 2, &dir.join("l.png")).unwrap();
+    let png = std::fs::read(dir.join("l.png")).unwrap();
+    let be = |i: usize| u32::from_be_bytes(png[i..i + 4].try_into().unwrap());
+    assert_eq!(
+        (be(16), be(20)),
+        (1000, 2 * 420 + 30),
+        "IHDR width × height"
+    );
+    for f in ["h.png", "c.png", "d.png", "r.png", "l.png"] {
         assert!(is_png(&dir.join(f)), "{f}");
     }
     let err = heatmap(&model, &names, &features, &dir.join("no/such/dir/h.png")).unwrap_err();

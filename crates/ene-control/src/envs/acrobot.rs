@@ -109,6 +109,9 @@ impl Environment for Acrobot {
         self.steps = 0;
         self.observe(obs);
     }
+    fn state(&self) -> Vec<f64> {
+        self.state.to_vec()
+    }
     fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step {
         let torque = match action {
             Action::Discrete(i) => TORQUES[i.min(2)],

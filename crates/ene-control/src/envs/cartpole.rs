@@ -64,6 +64,9 @@ impl Environment for CartPole {
         self.done = false;
         self.observe(obs);
     }
+    fn state(&self) -> Vec<f64> {
+        self.state.to_vec()
+    }
     fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step {
         let [x, x_dot, theta, theta_dot] = self.state;
         let force = match action {

@@ -61,6 +61,9 @@ impl Environment for MountainCarContinuous {
         self.steps = 0;
         self.observe(obs);
     }
+    fn state(&self) -> Vec<f64> {
+        vec![f64::from(self.position), f64::from(self.velocity)]
+    }
     fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step {
         let a = match action {
             Action::Continuous(a) => a.first().copied().unwrap_or(0.0),

@@ -69,6 +69,9 @@ impl Environment for Pendulum {
         self.steps = 0;
         self.observe(obs);
     }
+    fn state(&self) -> Vec<f64> {
+        vec![self.th, self.thdot]
+    }
     fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step {
         let u = match action {
             Action::Continuous(a) => f64::from(a.first().copied().unwrap_or(0.0)),

@@ -1,7 +1,7 @@
 //! Training MLPs with ENE (random start, the same evolver).
 
 use plan_activations::Activation;
-use plan_core::{Classes, Classifier, Dataset, Matrix, MlpModel};
+use plan_core::{Classes, Dataset, Matrix, MlpModel};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -99,10 +99,10 @@ fn score_mlp(
     classes: &Classes,
     params: &TrainParams,
 ) -> Result<Score, EvolveError> {
-    let proba = g.to_model(None, classes.clone())?.predict_proba(x)?;
-    Ok(Score::from_proba(
+    let mut logits = g.to_model(None, classes.clone())?.logits(x)?;
+    Ok(Score::from_logits(
         targets,
-        proba.as_slice(),
+        logits.as_mut_slice(),
         classes.len(),
         params.wals,
         params.length_penalty,

@@ -245,10 +245,9 @@ impl PlanScorer {
         buf.logits.clear();
         buf.logits.resize(n * c, 0.0);
         plan_core::gemm::matmul_nt(&mut buf.logits, a, w, n, f, c);
-        plan_activations::softmax_rows(&mut buf.logits, c);
-        Ok(Score::from_proba(
+        Ok(Score::from_logits(
             &buf.targets,
-            &buf.logits,
+            &mut buf.logits,
             c,
             self.wals,
             self.length_penalty,

@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use ene_fitness::{Scored, WalsWeights, accuracy_and_crossentropy, wals};
+use ene_fitness::{WalsWeights, wals};
 
 use rand::SeedableRng;
 use rand::seq::SliceRandom;
@@ -25,25 +25,31 @@ pub(crate) struct Score {
 }
 
 impl Score {
-    /// The score of probabilities `proba` (samples × classes) against
-    /// `targets`: WALS less `length_penalty × len`. Probabilities that
-    /// overflowed score as the worst possible genome.
-    pub(crate) fn from_proba(
+    /// The score of `logits` (samples × classes, overwritten as scratch)
+    /// against `targets`: WALS less `length_penalty × len`, with accuracy
+    /// and cross-entropy computed straight from the logits (no
+    /// probabilities formed). Logits that overflowed score as the worst
+    /// possible genome.
+    pub(crate) fn from_logits(
         targets: &[usize],
-        proba: &[f32],
+        logits: &mut [f32],
         n_classes: usize,
         weights: WalsWeights,
         length_penalty: f64,
         len: usize,
     ) -> Score {
-        let Ok(scored) = Scored::new(targets, proba, n_classes) else {
+        let scored = (!targets.is_empty())
+            .then(|| plan_activations::crossentropy_from_logits(logits, n_classes, targets))
+            .flatten();
+        let Some((hits, total)) = scored else {
             return Score {
                 fitness: 0.0,
                 accuracy: 0.0,
                 loss: f64::MAX,
             };
         };
-        let (accuracy, loss) = accuracy_and_crossentropy(&scored);
+        let n = targets.len() as f64;
+        let (accuracy, loss) = (hits as f64 / n, total / n);
         Score {
             fitness: wals(accuracy, loss, weights) - length_penalty * len as f64,
             accuracy,

@@ -1,0 +1,78 @@
+//! A trained controller, and rolling out episodes.
+
+use serde::{Deserialize, Serialize};
+
+use crate::env::Environment;
+use crate::features::ObsFeatures;
+use crate::normalize::{ObsNormalizer, ObsStats};
+use crate::policy::{Actor, Policy, PolicyGenome};
+
+/// What training produces: a policy genome, the observation normaliser it
+/// was scored with (`None` when training did not normalise) and the
+/// features it reads.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Controller<G> {
+    /// The policy genome.
+    pub genome: G,
+    /// The frozen observation normaliser the genome expects.
+    pub normalizer: Option<ObsNormalizer>,
+    /// The inputs the genome reads.
+    pub features: ObsFeatures,
+}
+
+impl<G: PolicyGenome> Controller<G> {
+    /// A controller that reads raw observations.
+    pub fn new(genome: G) -> Self {
+        Self {
+            genome,
+            normalizer: None,
+            features: ObsFeatures::Raw,
+        }
+    }
+
+    /// The controller acting in `env`'s action space.
+    pub fn actor<E: Environment>(&self, env: &E) -> Actor<G::Policy> {
+        Actor::new(
+            self.genome.policy(),
+            env.action_space(),
+            self.normalizer.clone(),
+            self.features,
+        )
+    }
+
+    /// Its mean return over episodes of `env` started from `seeds`.
+    pub fn evaluate<E: Environment + Clone>(&self, env: &E, seeds: &[u64]) -> f64 {
+        let mut env = env.clone();
+        let mut actor = self.actor(&env);
+        let mut obs = vec![0.0f32; env.observation_dim()];
+        let total: f64 = seeds
+            .iter()
+            .map(|&s| episode_return(&mut env, &mut actor, s, &mut obs, None))
+            .sum();
+        total / seeds.len().max(1) as f64
+    }
+}
+
+/// The return of one episode of `actor` in `env` from `seed`; if `stats`
+/// is given, every observation the actor saw is counted into it.
+pub fn episode_return<E: Environment, P: Policy>(
+    env: &mut E,
+    actor: &mut Actor<P>,
+    seed: u64,
+    obs: &mut [f32],
+    mut stats: Option<&mut ObsStats>,
+) -> f64 {
+    env.reset(seed, obs);
+    let mut total = 0.0;
+    for _ in 0..env.max_steps() {
+        if let Some(s) = stats.as_deref_mut() {
+            s.push(obs);
+        }
+        let step = env.step(actor.act(obs), obs);
+        total += step.reward;
+        if step.terminated || step.truncated {
+            break;
+        }
+    }
+    total
+}

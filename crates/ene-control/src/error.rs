@@ -1,0 +1,32 @@
+//! Errors of this crate.
+
+use ene_evolve::EvolveError;
+use thiserror::Error;
+
+/// Bad control-training parameters or genomes that do not fit the task.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ControlError {
+    /// A parameter outside its range.
+    #[error("invalid parameter {name}: {reason}")]
+    InvalidParameter {
+        /// Parameter name.
+        name: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// A genome's inputs or outputs differ from the task's.
+    #[error("the policy has {found} {what}, but {task} needs {expected}")]
+    ShapeMismatch {
+        /// `inputs` or `outputs`.
+        what: &'static str,
+        /// The task.
+        task: &'static str,
+        /// What the task needs.
+        expected: usize,
+        /// What the genome has.
+        found: usize,
+    },
+    /// An error of the evolver (odd population, non-finite return, …).
+    #[error(transparent)]
+    Evolve(#[from] EvolveError),
+}

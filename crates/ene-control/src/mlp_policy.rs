@@ -1,0 +1,74 @@
+//! The MLP policy: the MLP's output layer, computed one observation at a
+//! time.
+
+use ene_evolve::MlpGenome;
+use plan_activations::Activation;
+use plan_core::Matrix;
+
+use crate::policy::{Policy, PolicyGenome};
+
+/// An MLP genome as a policy: each layer `act(W · h)`, the output layer
+/// left linear.
+#[derive(Debug, Clone)]
+pub struct MlpPolicy {
+    layers: Vec<Matrix>,
+    activations: Vec<Activation>,
+    // Two buffers, swapped layer by layer.
+    a: Vec<f32>,
+    b: Vec<f32>,
+}
+
+impl MlpPolicy {
+    /// The policy of `genome`.
+    pub fn new(genome: &MlpGenome) -> Self {
+        let widest = genome
+            .layers()
+            .iter()
+            .map(|l| l.rows().max(l.cols()))
+            .max()
+            .unwrap_or(0);
+        Self {
+            layers: genome.layers().to_vec(),
+            activations: genome.activations().to_vec(),
+            a: vec![0.0; widest],
+            b: vec![0.0; widest],
+        }
+    }
+}
+
+impl Policy for MlpPolicy {
+    fn outputs(&mut self, obs: &[f32]) -> &mut [f32] {
+        let mut width = obs.len().min(self.a.len());
+        self.a[..width].copy_from_slice(&obs[..width]);
+        for (l, layer) in self.layers.iter().enumerate() {
+            let units = layer.rows();
+            for (o, row) in self.b.iter_mut().zip(layer.iter_rows()) {
+                *o = row.iter().zip(&self.a[..width]).map(|(w, x)| w * x).sum();
+            }
+            if let Some(&act) = self.activations.get(l) {
+                let (z, h) = (&self.b[..units], &mut self.a[..units]);
+                // One sample of `units` values: the shapes always agree.
+                if act.apply(z, units.max(1), h).is_err() {
+                    h.iter_mut().for_each(|v| *v = 0.0);
+                }
+            } else {
+                std::mem::swap(&mut self.a, &mut self.b);
+            }
+            width = units;
+        }
+        &mut self.a[..width]
+    }
+}
+
+impl PolicyGenome for MlpGenome {
+    type Policy = MlpPolicy;
+    fn policy(&self) -> MlpPolicy {
+        MlpPolicy::new(self)
+    }
+    fn inputs(&self) -> usize {
+        self.layers().first().map_or(0, Matrix::cols)
+    }
+    fn outputs(&self) -> usize {
+        self.layers().last().map_or(0, Matrix::rows)
+    }
+}

@@ -1,0 +1,132 @@
+//! Panels of line charts: training histories, returns against seconds.
+
+use std::path::Path;
+
+use plotters::prelude::*;
+
+use crate::{PlotError, fonts, plot_err};
+
+/// Colours of [`Series::colour`], by index.
+const PALETTE: [RGBColor; 6] = [RED, BLUE, GREEN, MAGENTA, CYAN, BLACK];
+
+/// One line of a panel.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// The legend text; lines that share a name share one legend entry.
+    pub name: String,
+    /// The (x, y) points, in drawing order.
+    pub points: Vec<(f64, f64)>,
+    /// Index into a fixed palette (red, blue, green, magenta, cyan, black).
+    pub colour: usize,
+}
+
+/// One chart of [`line_panels`].
+#[derive(Debug, Clone, Default)]
+pub struct LinePanel {
+    /// The chart's caption.
+    pub caption: String,
+    /// The x axis' description.
+    pub x_label: String,
+    /// The lines.
+    pub series: Vec<Series>,
+    /// A horizontal reference line (a threshold), with its legend text.
+    pub reference: Option<(String, f64)>,
+}
+
+/// Draws `panels` in a grid of `columns` columns under `title` into the
+/// PNG file `path`, each chart scaled to its own data.
+pub fn line_panels(
+    title: &str,
+    panels: &[LinePanel],
+    columns: usize,
+    path: &Path,
+) -> Result<(), PlotError> {
+    fonts();
+    let columns = columns.clamp(1, panels.len().max(1));
+    let rows = panels.len().div_ceil(columns).max(1);
+    let size = (500 * columns as u32, 420 * rows as u32 + 30);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| plot_err(path, e))?;
+    let root = root
+        .titled(title, ("sans-serif", 18))
+        .map_err(|e| plot_err(path, e))?;
+    for (panel, area) in panels.iter().zip(root.split_evenly((rows, columns))) {
+        draw_panel(panel, &area, path)?;
+    }
+    root.present().map_err(|e| plot_err(path, e))
+}
+
+fn draw_panel<DB: DrawingBackend>(
+    panel: &LinePanel,
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    path: &Path,
+) -> Result<(), PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    let points = || panel.series.iter().flat_map(|s| s.points.iter());
+    let bounds = |f: fn(&(f64, f64)) -> f64, extra: Option<f64>| {
+        points()
+            .map(f)
+            .chain(extra)
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            })
+    };
+    let (x0, x1) = bounds(|p| p.0, None);
+    let (y0, y1) = bounds(|p| p.1, panel.reference.as_ref().map(|r| r.1));
+    // No points (bounds still infinite) or a single x: a unit range.
+    let (x0, x1) = match (x0 < x1, x0.is_finite()) {
+        (true, _) => (x0, x1),
+        (false, true) => (x0 - 0.5, x0 + 0.5),
+        (false, false) => (0.0, 1.0),
+    };
+    let (y0, y1) = if y0.is_finite() { (y0, y1) } else { (0.0, 1.0) };
+    let pad = ((y1 - y0) * 0.1).max(1e-3);
+    let mut chart = ChartBuilder::on(area)
+        .caption(&panel.caption, ("sans-serif", 15))
+        .margin(12)
+        .x_label_area_size(32)
+        .y_label_area_size(56)
+        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
+        .map_err(|e| plot_err(path, e))?;
+    chart
+        .configure_mesh()
+        .x_desc(panel.x_label.as_str())
+        .label_style(("sans-serif", 12))
+        .draw()
+        .map_err(|e| plot_err(path, e))?;
+    let mut named = Vec::new();
+    for s in &panel.series {
+        let colour = PALETTE[s.colour % PALETTE.len()];
+        let drawn = chart
+            .draw_series(LineSeries::new(
+                s.points.iter().copied(),
+                colour.stroke_width(2),
+            ))
+            .map_err(|e| plot_err(path, e))?;
+        if !named.contains(&&s.name) {
+            named.push(&s.name);
+            drawn.label(s.name.as_str()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2))
+            });
+        }
+    }
+    if let Some((name, y)) = &panel.reference {
+        let grey = RGBColor(120, 120, 120);
+        chart
+            .draw_series(LineSeries::new([(x0, *y), (x1, *y)], grey.stroke_width(1)))
+            .map_err(|e| plot_err(path, e))?
+            .label(name.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], grey));
+    }
+    chart
+        .configure_series_labels()
+        .label_font(("sans-serif", 12))
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+        .map_err(|e| plot_err(path, e))
+}

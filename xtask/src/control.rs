@@ -1,0 +1,276 @@
+//! The control section of `reproduce-paper`: ENE with PLAN and MLP genomes
+//! on the native classic-control tasks, the generation and wall-clock
+//! second at which each run first solved its task, and a
+//! return-versus-seconds figure (the paper's figure 9 is of this kind).
+
+use std::path::Path;
+
+use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
+use ene_control::{ControlParams, Environment, train_control, train_control_mlp};
+use ene_evolve::{GenerationRecord, Silent};
+use plan_activations::Activation;
+use plan_plot::{LinePanel, Series, line_panels};
+use serde::{Deserialize, Serialize};
+
+/// Held-out episode seeds on which "solved" is judged: never trained on.
+pub(crate) const HELD_OUT: std::ops::Range<u64> = 1_000_000..1_000_010;
+
+/// One task and its budget.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Task {
+    pub(crate) env: &'static str,
+    /// gymnasium's solved threshold, over 10 held-out episodes.
+    pub(crate) threshold: f64,
+    pub(crate) population: usize,
+    pub(crate) episodes: usize,
+    pub(crate) generations: usize,
+}
+
+pub(crate) const TASKS: [Task; 4] = [
+    Task {
+        env: "CartPole-v1",
+        threshold: 475.0,
+        population: 50,
+        episodes: 3,
+        generations: 100,
+    },
+    Task {
+        env: "Acrobot-v1",
+        threshold: -100.0,
+        population: 50,
+        episodes: 3,
+        generations: 100,
+    },
+    Task {
+        env: "MountainCarContinuous-v0",
+        threshold: 90.0,
+        population: 50,
+        episodes: 3,
+        generations: 100,
+    },
+    // Ten episodes a genome: with three, selection chases lucky start states.
+    Task {
+        env: "Pendulum-v1",
+        threshold: -200.0,
+        population: 100,
+        episodes: 10,
+        generations: 300,
+    },
+];
+
+/// The genome kind of a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum PolicyKind {
+    Plan,
+    Mlp,
+}
+
+impl PolicyKind {
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            PolicyKind::Plan => "plan",
+            PolicyKind::Mlp => "mlp",
+        }
+    }
+
+    fn describe(self) -> &'static str {
+        match self {
+            PolicyKind::Plan => "ENE + PLAN policy (no hidden layer)",
+            PolicyKind::Mlp => "ENE + MLP policy (16 tanh hidden)",
+        }
+    }
+}
+
+/// One run's outcome.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(crate) struct ControlRun {
+    /// (The reference's script does not print it.)
+    #[serde(default)]
+    pub(crate) seed: u64,
+    pub(crate) generations: usize,
+    pub(crate) seconds: f64,
+    pub(crate) solved_generation: Option<usize>,
+    pub(crate) solved_seconds: Option<f64>,
+    pub(crate) best_held_out: f64,
+    /// (seconds, held-out return of the generation's best genome).
+    #[serde(skip)]
+    pub(crate) curve: Vec<(f64, f64)>,
+}
+
+/// One row of the control table.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(crate) struct ControlEntry {
+    pub(crate) id: String,
+    pub(crate) environment: String,
+    pub(crate) method: String,
+    pub(crate) threshold: f64,
+    pub(crate) budget: String,
+    pub(crate) runs: Vec<ControlRun>,
+    pub(crate) figures: Vec<String>,
+    pub(crate) note: Option<String>,
+}
+
+/// Runs `$body` with `$env` bound to the native environment named `$name`.
+macro_rules! on_env {
+    ($name:expr, |$env:ident| $body:expr) => {
+        match $name {
+            "CartPole-v1" => {
+                let $env = CartPole::new();
+                $body
+            }
+            "Acrobot-v1" => {
+                let $env = Acrobot::new();
+                $body
+            }
+            "MountainCarContinuous-v0" => {
+                let $env = MountainCarContinuous::new();
+                $body
+            }
+            "Pendulum-v1" => {
+                let $env = Pendulum::new();
+                $body
+            }
+            other => Err(format!("no native environment {other}")),
+        }
+    };
+}
+
+/// Trains `policy` for `task` from `seed` with observation normalisation,
+/// judging "solved" on the held-out seeds each generation.
+pub(crate) fn run(task: &Task, policy: PolicyKind, seed: u64) -> Result<ControlRun, String> {
+    let params = ControlParams {
+        population: task.population,
+        generations: task.generations,
+        episodes: task.episodes,
+        seed,
+        target_return: Some(task.threshold),
+        held_out: HELD_OUT.collect(),
+        normalize_observations: true,
+        ..ControlParams::default()
+    };
+    on_env!(task.env, |env| train(env, policy, &params))
+}
+
+/// The start states of the held-out episodes of `env` (so that the
+/// reference can be judged on the very same episodes).
+pub(crate) fn held_out_states(env: &str) -> Result<Vec<Vec<f64>>, String> {
+    on_env!(env, |env| {
+        let mut env = env;
+        let mut obs = vec![0.0f32; env.observation_dim()];
+        Ok(HELD_OUT
+            .map(|seed| {
+                env.reset(seed, &mut obs);
+                env.state()
+            })
+            .collect())
+    })
+}
+
+fn train<E: Environment + Clone + Sync>(
+    env: E,
+    policy: PolicyKind,
+    params: &ControlParams,
+) -> Result<ControlRun, String> {
+    let (history, held_out, solved): (Vec<GenerationRecord>, Vec<f64>, Option<usize>) =
+        match policy {
+            PolicyKind::Plan => train_control(&env, params, &mut Silent)
+                .map(|r| (r.history, r.held_out_returns, r.solved_at)),
+            PolicyKind::Mlp => {
+                train_control_mlp(&env, &[16], Some(Activation::Tanh), params, &mut Silent)
+                    .map(|r| (r.history, r.held_out_returns, r.solved_at))
+            }
+        }
+        .map_err(|e| e.to_string())?;
+    let curve: Vec<(f64, f64)> = history
+        .iter()
+        .zip(&held_out)
+        .map(|(h, &r)| (h.elapsed_seconds, r))
+        .collect();
+    Ok(ControlRun {
+        seed: params.seed,
+        generations: history.len(),
+        seconds: history.last().map_or(0.0, |h| h.elapsed_seconds),
+        solved_generation: solved,
+        solved_seconds: solved.map(|g| history[g].elapsed_seconds),
+        best_held_out: held_out.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        curve,
+    })
+}
+
+/// Every task with both genome kinds over `seeds` seeds, and the figure.
+/// `quick` caps every budget at 100 generations (Pendulum's PLAN runs,
+/// which never solve, would otherwise take minutes).
+pub(crate) fn experiments(
+    seeds: u64,
+    quick: bool,
+    out: &Path,
+) -> Result<Vec<ControlEntry>, String> {
+    let figure = "control-returns.png";
+    let mut entries = Vec::new();
+    let mut panels = Vec::new();
+    for task in &TASKS {
+        let task = &Task {
+            generations: if quick {
+                task.generations.min(100)
+            } else {
+                task.generations
+            },
+            ..*task
+        };
+        let mut panel = LinePanel {
+            caption: task.env.into(),
+            x_label: "seconds".into(),
+            series: Vec::new(),
+            reference: Some(("solved".into(), task.threshold)),
+        };
+        for (colour, policy) in [PolicyKind::Plan, PolicyKind::Mlp].into_iter().enumerate() {
+            let id = format!("control-{}-{}", short(task.env), policy.name());
+            eprintln!("[reproduce-paper] {id}: {seeds} seeds");
+            let runs = (0..seeds)
+                .map(|seed| run(task, policy, seed))
+                .collect::<Result<Vec<_>, _>>()?;
+            panel.series.extend(runs.iter().map(|r| Series {
+                name: policy.describe().into(),
+                points: r.curve.clone(),
+                colour,
+            }));
+            let unsolved = runs
+                .iter()
+                .filter(|r| r.solved_generation.is_none())
+                .count();
+            entries.push(ControlEntry {
+                id,
+                environment: task.env.into(),
+                method: policy.describe().into(),
+                threshold: task.threshold,
+                budget: format!(
+                    "pop {} × {} episodes, ≤ {} generations",
+                    task.population, task.episodes, task.generations
+                ),
+                note: (unsolved > 0)
+                    .then(|| format!("{unsolved} of {seeds} runs not solved within the budget")),
+                runs,
+                figures: vec![figure.into()],
+            });
+        }
+        panels.push(panel);
+    }
+    eprintln!("[reproduce-paper] figure: control returns against seconds");
+    line_panels(
+        "ENE on native control tasks: held-out return of each generation's best genome",
+        &panels,
+        2,
+        &out.join(figure),
+    )
+    .map_err(|e| e.to_string())?;
+    Ok(entries)
+}
+
+/// `CartPole-v1` → `cartpole`.
+fn short(env: &str) -> String {
+    env.split('-')
+        .next()
+        .unwrap_or(env)
+        .to_lowercase()
+        .replace("continuous", "")
+}

@@ -1,0 +1,188 @@
+//! The control part of `bench-peers`: ENE on our native environments
+//! against the reference's ENE on gymnasium, same genomes, population,
+//! episodes, normaliser and held-out judging, timed to solve.
+
+use std::path::Path;
+use std::process::Command;
+
+use serde::Serialize;
+
+use crate::control::{self, ControlRun, PolicyKind, Task};
+
+/// The cases compared: CartPole with PLAN genomes; Pendulum with MLP
+/// genomes (which can solve it) and with PLAN genomes (which cannot, so
+/// only the cost of a generation compares).
+const CASES: [(Task, PolicyKind); 3] = {
+    let [cartpole, _, _, pendulum] = control::TASKS;
+    // The reference needs about 1.5 s a Pendulum generation at pop 50 × 3
+    // episodes: a smaller budget than reproduce-paper's.
+    let pendulum = Task {
+        population: 50,
+        episodes: 3,
+        ..pendulum
+    };
+    [
+        (cartpole, PolicyKind::Plan),
+        (
+            Task {
+                generations: 200,
+                ..pendulum
+            },
+            PolicyKind::Mlp,
+        ),
+        (
+            Task {
+                generations: 20,
+                ..pendulum
+            },
+            PolicyKind::Plan,
+        ),
+    ]
+};
+
+/// One side's runs, summarised.
+#[derive(Debug, Serialize)]
+struct Side {
+    solved: usize,
+    runs: usize,
+    median_generation_to_solve: Option<f64>,
+    median_seconds_to_solve: Option<f64>,
+    median_seconds_per_generation: f64,
+    mean_best_held_out: f64,
+}
+
+/// One compared case.
+#[derive(Debug, Serialize)]
+pub(crate) struct ControlRow {
+    case: String,
+    ours: Side,
+    reference: Side,
+    /// Reference seconds to solve over ours (medians), when both solved.
+    solve_ratio: Option<f64>,
+    /// Reference seconds per generation over ours (medians).
+    generation_ratio: f64,
+}
+
+fn median(mut v: Vec<f64>) -> Option<f64> {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len().saturating_sub(1) / 2).copied()
+}
+
+fn summarise(runs: &[ControlRun]) -> Side {
+    Side {
+        solved: runs
+            .iter()
+            .filter(|r| r.solved_generation.is_some())
+            .count(),
+        runs: runs.len(),
+        median_generation_to_solve: median(
+            runs.iter()
+                .filter_map(|r| r.solved_generation.map(|g| g as f64))
+                .collect(),
+        ),
+        median_seconds_to_solve: median(runs.iter().filter_map(|r| r.solved_seconds).collect()),
+        median_seconds_per_generation: median(
+            runs.iter()
+                .map(|r| r.seconds / r.generations.max(1) as f64)
+                .collect(),
+        )
+        .unwrap_or(f64::NAN),
+        mean_best_held_out: runs.iter().map(|r| r.best_held_out).sum::<f64>()
+            / runs.len().max(1) as f64,
+    }
+}
+
+/// Runs every case `seeds` times on each side, alternating, the reference
+/// stopped after `budget` seconds a run.
+pub(crate) fn compare(python: &Path, seeds: u64, budget: f64) -> Result<Vec<ControlRow>, String> {
+    let mut rows = Vec::new();
+    for (task, policy) in &CASES {
+        let case = format!(
+            "{} {} pop {} × {} episodes",
+            task.env,
+            policy.name(),
+            task.population,
+            task.episodes
+        );
+        eprintln!("[bench-peers] control: {case}");
+        let states = serde_json::to_string(&control::held_out_states(task.env)?)
+            .map_err(|e| e.to_string())?;
+        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+        for seed in 0..seeds {
+            ours.push(control::run(task, *policy, seed)?);
+            theirs.push(reference(python, task, *policy, seed, budget, &states)?);
+        }
+        let (ours, reference) = (summarise(&ours), summarise(&theirs));
+        rows.push(ControlRow {
+            case,
+            solve_ratio: reference
+                .median_seconds_to_solve
+                .zip(ours.median_seconds_to_solve)
+                .map(|(r, o)| r / o),
+            generation_ratio: reference.median_seconds_per_generation
+                / ours.median_seconds_per_generation,
+            ours,
+            reference,
+        });
+    }
+    Ok(rows)
+}
+
+fn reference(
+    python: &Path,
+    task: &Task,
+    policy: PolicyKind,
+    seed: u64,
+    budget: f64,
+    held_out_states: &str,
+) -> Result<ControlRun, String> {
+    let out = Command::new(python)
+        .arg("benches/peers/reference_control.py")
+        .args([task.env, policy.name()])
+        .args([task.population, task.episodes, task.generations].map(|v| v.to_string()))
+        .args([
+            seed.to_string(),
+            budget.to_string(),
+            held_out_states.to_owned(),
+        ])
+        .output()
+        .map_err(|e| format!("running the reference: {e}"))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    serde_json::from_str(text.trim()).map_err(|_| {
+        format!(
+            "the reference's {} {} run printed {text:?} (exit {})",
+            task.env,
+            policy.name(),
+            out.status
+        )
+    })
+}
+
+/// The Markdown table of the rows.
+pub(crate) fn print(rows: &[ControlRow]) {
+    let secs = |v: Option<f64>| v.map_or("—".to_owned(), |s| format!("{s:.2} s"));
+    println!(
+        "\n| control case | side | solved | generation | seconds to solve | seconds / generation | best held-out |\n|---|---|---|---|---|---|---|"
+    );
+    for r in rows {
+        for (name, s) in [("reference", &r.reference), ("ours", &r.ours)] {
+            println!(
+                "| {} | {name} | {}/{} | {} | {} | {:.4} | {:.1} |",
+                r.case,
+                s.solved,
+                s.runs,
+                s.median_generation_to_solve
+                    .map_or("—".into(), |g| format!("{g:.0}")),
+                secs(s.median_seconds_to_solve),
+                s.median_seconds_per_generation,
+                s.mean_best_held_out
+            );
+        }
+        println!(
+            "| {} | ratio | | | {} | {:.0}× | |",
+            r.case,
+            r.solve_ratio.map_or("—".into(), |x| format!("{x:.0}×")),
+            r.generation_ratio
+        );
+    }
+}
