@@ -13,7 +13,8 @@
 //!   [`PlanPolicy`] `W·A(obs)`, [`MlpPolicy`] the MLP's output layer — and
 //!   an [`Actor`] maps them to actions: argmax for discrete actions, `tanh`
 //!   scaled to the bounds for continuous ones, after an optional running
-//!   [`ObsNormalizer`].
+//!   [`ObsNormalizer`] and the chosen [`ObsFeatures`] (the observation, or
+//!   it and its pairwise products).
 //! - [`train_control`] (PLAN), [`train_control_mlp`] and the general
 //!   [`train_population`]: the ENE evolver (ask/tell) on mean episode
 //!   returns, every genome of a generation on the same episode seeds,
@@ -42,7 +43,9 @@
 //! What a PLAN policy cannot do: Pendulum-v1's swing-up needs a torque
 //! that pushes with the motion at the bottom and against it at the top, a
 //! product of observations that a sum of per-feature activations cannot
-//! express (docs/CONTROL.md has the measurements); an MLP policy solves it.
+//! express (docs/CONTROL.md has the measurements). An MLP policy solves
+//! it; quadratic features bring PLAN closer (≈ −256 against the −200
+//! threshold) but not there.
 
 mod controller;
 mod env;
