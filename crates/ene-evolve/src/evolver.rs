@@ -62,40 +62,37 @@ impl Evolver {
         let best = good[half - 1];
         let (p, seed, generation) = (&self.params, self.seed, self.generation);
 
-        let children: Vec<G> = (0..half)
+        let child = |i: usize| {
+            let mut rng = random::stream(seed, generation, i, Purpose::Child);
+            let first = match p.policy {
+                Policy::Aggressive => best,
+                Policy::Explorer => good[i],
+            };
+            let second = select_second_parent(&mut rng, good, bad, p.bad_selection_prob);
+            crossover(
+                &population[first],
+                &population[second],
+                nf[first],
+                nf[second],
+                p,
+                &mut rng,
+            )
+        };
+        let mutant = |i: usize| {
+            let mut rng = random::stream(seed, generation, i, Purpose::Mutant);
+            let source = if random::chance(&mut rng, p.bad_mutation_prob) {
+                bad[i]
+            } else {
+                good[i]
+            };
+            mutate(&population[source], nf[source], p, &mut rng)
+        };
+        // Children, then mutants, in one parallel section: each waking of
+        // the thread pool costs about as much as making a small genome.
+        let mut next: Vec<G> = (0..2 * half)
             .into_par_iter()
-            .map(|i| {
-                let mut rng = random::stream(seed, generation, i, Purpose::Child);
-                let first = match p.policy {
-                    Policy::Aggressive => best,
-                    Policy::Explorer => good[i],
-                };
-                let second = select_second_parent(&mut rng, good, bad, p.bad_selection_prob);
-                crossover(
-                    &population[first],
-                    &population[second],
-                    nf[first],
-                    nf[second],
-                    p,
-                    &mut rng,
-                )
-            })
+            .map(|j| if j < half { child(j) } else { mutant(j - half) })
             .collect();
-        let mutants: Vec<G> = (0..half)
-            .into_par_iter()
-            .map(|i| {
-                let mut rng = random::stream(seed, generation, i, Purpose::Mutant);
-                let source = if random::chance(&mut rng, p.bad_mutation_prob) {
-                    bad[i]
-                } else {
-                    good[i]
-                };
-                mutate(&population[source], nf[source], p, &mut rng)
-            })
-            .collect();
-
-        let mut next = children;
-        next.extend(mutants);
         if p.save_best_genome {
             next[0] = population[best].clone();
         }
