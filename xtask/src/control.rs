@@ -12,6 +12,8 @@ use plan_activations::Activation;
 use plan_plot::{LinePanel, Series, line_panels};
 use serde::{Deserialize, Serialize};
 
+use crate::report::median;
+
 /// Held-out episode seeds on which "solved" is judged: never trained on.
 pub(crate) const HELD_OUT: std::ops::Range<u64> = 1_000_000..1_000_010;
 
@@ -95,6 +97,42 @@ pub(crate) struct ControlRun {
     /// (seconds, held-out return of the generation's best genome).
     #[serde(skip)]
     pub(crate) curve: Vec<(f64, f64)>,
+}
+
+/// What the runs of one case show.
+#[derive(Debug, Serialize)]
+pub(crate) struct RunSummary {
+    pub(crate) solved: usize,
+    pub(crate) runs: usize,
+    /// Medians over the solved runs.
+    pub(crate) median_generation_to_solve: Option<f64>,
+    pub(crate) median_seconds_to_solve: Option<f64>,
+    /// Median over all runs (NaN without runs).
+    pub(crate) median_seconds_per_generation: f64,
+    pub(crate) mean_best_held_out: f64,
+}
+
+impl RunSummary {
+    pub(crate) fn of(runs: &[ControlRun]) -> Self {
+        Self {
+            solved: runs
+                .iter()
+                .filter(|r| r.solved_generation.is_some())
+                .count(),
+            runs: runs.len(),
+            median_generation_to_solve: median(
+                runs.iter()
+                    .filter_map(|r| r.solved_generation.map(|g| g as f64)),
+            ),
+            median_seconds_to_solve: median(runs.iter().filter_map(|r| r.solved_seconds)),
+            median_seconds_per_generation: median(
+                runs.iter().map(|r| r.seconds / r.generations.max(1) as f64),
+            )
+            .unwrap_or(f64::NAN),
+            mean_best_held_out: runs.iter().map(|r| r.best_held_out).sum::<f64>()
+                / runs.len().max(1) as f64,
+        }
+    }
 }
 
 /// One row of the control table.

@@ -14,6 +14,7 @@ use rand::SeedableRng;
 use serde::Serialize;
 
 use crate::peers_control;
+use crate::report::median;
 
 /// Options of `bench-peers`.
 #[derive(clap::Args)]
@@ -104,7 +105,10 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
             }
             theirs.extend(reference(&python, &w.name, args.reps, data_dir.as_deref())?);
         }
-        let (o, r) = (median(&mut ours), median(&mut theirs));
+        let (o, r) = (
+            median(ours).unwrap_or(f64::NAN),
+            median(theirs).unwrap_or(f64::NAN),
+        );
         let floor = (w.bytes / (machine.copy_gb_per_s * 1e9))
             .max(w.flops / (machine.gemm_gflop_per_s * 1e9));
         rows.push(Row {
@@ -146,7 +150,7 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
     Ok(())
 }
 
-fn seconds(s: f64) -> String {
+pub(crate) fn seconds(s: f64) -> String {
     if s >= 1.0 {
         format!("{s:.2} s")
     } else if s >= 1e-3 {
@@ -154,11 +158,6 @@ fn seconds(s: f64) -> String {
     } else {
         format!("{:.1} µs", s * 1e6)
     }
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
 }
 
 /// The virtual environment with the reference, created on first use.

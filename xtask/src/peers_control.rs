@@ -7,7 +7,7 @@ use std::process::Command;
 
 use serde::Serialize;
 
-use crate::control::{self, ControlRun, PolicyKind, Task};
+use crate::control::{self, ControlRun, PolicyKind, RunSummary, Task};
 
 /// The cases compared: CartPole with PLAN genomes; Pendulum with MLP
 /// genomes (which can solve it) and with PLAN genomes (which cannot, so
@@ -40,56 +40,16 @@ const CASES: [(Task, PolicyKind); 3] = {
     ]
 };
 
-/// One side's runs, summarised.
-#[derive(Debug, Serialize)]
-struct Side {
-    solved: usize,
-    runs: usize,
-    median_generation_to_solve: Option<f64>,
-    median_seconds_to_solve: Option<f64>,
-    median_seconds_per_generation: f64,
-    mean_best_held_out: f64,
-}
-
 /// One compared case.
 #[derive(Debug, Serialize)]
 pub(crate) struct ControlRow {
     case: String,
-    ours: Side,
-    reference: Side,
+    ours: RunSummary,
+    reference: RunSummary,
     /// Reference seconds to solve over ours (medians), when both solved.
     solve_ratio: Option<f64>,
     /// Reference seconds per generation over ours (medians).
     generation_ratio: f64,
-}
-
-fn median(mut v: Vec<f64>) -> Option<f64> {
-    v.sort_by(f64::total_cmp);
-    v.get(v.len().saturating_sub(1) / 2).copied()
-}
-
-fn summarise(runs: &[ControlRun]) -> Side {
-    Side {
-        solved: runs
-            .iter()
-            .filter(|r| r.solved_generation.is_some())
-            .count(),
-        runs: runs.len(),
-        median_generation_to_solve: median(
-            runs.iter()
-                .filter_map(|r| r.solved_generation.map(|g| g as f64))
-                .collect(),
-        ),
-        median_seconds_to_solve: median(runs.iter().filter_map(|r| r.solved_seconds).collect()),
-        median_seconds_per_generation: median(
-            runs.iter()
-                .map(|r| r.seconds / r.generations.max(1) as f64)
-                .collect(),
-        )
-        .unwrap_or(f64::NAN),
-        mean_best_held_out: runs.iter().map(|r| r.best_held_out).sum::<f64>()
-            / runs.len().max(1) as f64,
-    }
 }
 
 /// Runs every case `seeds` times on each side, alternating, the reference
@@ -112,7 +72,7 @@ pub(crate) fn compare(python: &Path, seeds: u64, budget: f64) -> Result<Vec<Cont
             ours.push(control::run(task, *policy, seed)?);
             theirs.push(reference(python, task, *policy, seed, budget, &states)?);
         }
-        let (ours, reference) = (summarise(&ours), summarise(&theirs));
+        let (ours, reference) = (RunSummary::of(&ours), RunSummary::of(&theirs));
         rows.push(ControlRow {
             case,
             solve_ratio: reference
@@ -160,7 +120,7 @@ fn reference(
 
 /// The Markdown table of the rows.
 pub(crate) fn print(rows: &[ControlRow]) {
-    let secs = |v: Option<f64>| v.map_or("—".to_owned(), |s| format!("{s:.2} s"));
+    let secs = |v: Option<f64>| v.map_or("—".to_owned(), crate::peers::seconds);
     println!(
         "\n| control case | side | solved | generation | seconds to solve | seconds / generation | best held-out |\n|---|---|---|---|---|---|---|"
     );

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::control::ControlEntry;
+use crate::control::{ControlEntry, RunSummary};
 
 /// Accuracy over the runs of one experiment.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -124,8 +124,10 @@ struct Report {
     control: Vec<ControlEntry>,
 }
 
-/// The median of `values`, if there are any.
-fn median(mut values: Vec<f64>) -> Option<f64> {
+/// The median of `values` (the mean of the middle two for an even count),
+/// if there are any.
+pub(crate) fn median(values: impl IntoIterator<Item = f64>) -> Option<f64> {
+    let mut values: Vec<f64> = values.into_iter().collect();
     values.sort_by(f64::total_cmp);
     let n = values.len();
     (n > 0).then(|| (values[(n - 1) / 2] + values[n / 2]) / 2.0)
@@ -141,21 +143,9 @@ pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
          |---|---|---|---|---|---|---|---|---|---|\n",
     );
     for e in control {
-        let solved: Vec<_> = e
-            .runs
-            .iter()
-            .filter(|r| r.solved_generation.is_some())
-            .collect();
         let show =
             |v: Option<f64>, digits: usize| v.map_or("—".to_owned(), |v| format!("{v:.digits$}"));
-        let generation = median(
-            solved
-                .iter()
-                .filter_map(|r| r.solved_generation.map(|g| g as f64))
-                .collect(),
-        );
-        let seconds = median(solved.iter().filter_map(|r| r.solved_seconds).collect());
-        let best = e.runs.iter().map(|r| r.best_held_out).sum::<f64>() / e.runs.len().max(1) as f64;
+        let summary = RunSummary::of(&e.runs);
         let _ = writeln!(
             s,
             "| {} | {} | {} | {} | {} | {}/{} | {} | {} | {:.1} | {} |",
@@ -164,11 +154,11 @@ pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
             e.method,
             e.budget,
             e.threshold,
-            solved.len(),
-            e.runs.len(),
-            show(generation, 0),
-            show(seconds, 3),
-            best,
+            summary.solved,
+            summary.runs,
+            show(summary.median_generation_to_solve, 0),
+            show(summary.median_seconds_to_solve, 3),
+            summary.mean_best_held_out,
             e.note.as_deref().unwrap_or("")
         );
     }

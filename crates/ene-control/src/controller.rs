@@ -42,15 +42,25 @@ impl<G: PolicyGenome> Controller<G> {
 
     /// Its mean return over episodes of `env` started from `seeds`.
     pub fn evaluate<E: Environment + Clone>(&self, env: &E, seeds: &[u64]) -> f64 {
-        let mut env = env.clone();
-        let mut actor = self.actor(&env);
-        let mut obs = vec![0.0f32; env.observation_dim()];
-        let total: f64 = seeds
-            .iter()
-            .map(|&s| episode_return(&mut env, &mut actor, s, &mut obs, None))
-            .sum();
-        total / seeds.len().max(1) as f64
+        mean_return(env, &mut self.actor(env), seeds, None)
     }
+}
+
+/// The mean return of `actor` over episodes of (a copy of) `env` started
+/// from `seeds`, counting what it saw into `stats` if given.
+pub(crate) fn mean_return<E: Environment + Clone, P: Policy>(
+    env: &E,
+    actor: &mut Actor<P>,
+    seeds: &[u64],
+    mut stats: Option<&mut ObsStats>,
+) -> f64 {
+    let mut env = env.clone();
+    let mut obs = vec![0.0f32; env.observation_dim()];
+    let total: f64 = seeds
+        .iter()
+        .map(|&s| episode_return(&mut env, actor, s, &mut obs, stats.as_deref_mut()))
+        .sum();
+    total / seeds.len().max(1) as f64
 }
 
 /// The return of one episode of `actor` in `env` from `seed`; if `stats`

@@ -78,9 +78,7 @@ impl<P: Policy> Actor<P> {
             }
         };
         match &self.space {
-            ActionSpace::Discrete(_) => {
-                Action::Discrete((1..out.len()).fold(0, |b, i| if out[i] > out[b] { i } else { b }))
-            }
+            ActionSpace::Discrete(_) => Action::Discrete(plan_activations::argmax(out)),
             ActionSpace::Continuous { low, high } => {
                 for ((o, lo), hi) in out.iter_mut().zip(low).zip(high) {
                     *o = lo + (o.tanh() + 1.0) * 0.5 * (hi - lo);

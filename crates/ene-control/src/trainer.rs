@@ -8,7 +8,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
-use crate::controller::{Controller, episode_return};
+use crate::controller::{Controller, mean_return};
 use crate::env::Environment;
 use crate::error::ControlError;
 use crate::features::ObsFeatures;
@@ -154,22 +154,14 @@ where
             .ask()
             .par_iter()
             .map(|g| {
-                let mut env = env.clone();
                 let mut actor = Actor::new(
                     g.policy(),
                     env.action_space(),
                     normalizer.clone(),
                     params.features,
                 );
-                let mut obs = vec![0.0f32; dim];
                 let mut seen = params.normalize_observations.then(|| ObsStats::new(dim));
-                let total: f64 = s
-                    .iter()
-                    .map(|&seed| {
-                        episode_return(&mut env, &mut actor, seed, &mut obs, seen.as_mut())
-                    })
-                    .sum();
-                (total / s.len() as f64, seen)
+                (mean_return(env, &mut actor, &s, seen.as_mut()), seen)
             })
             .collect();
         let returns: Vec<f64> = scored.iter().map(|(r, _)| *r).collect();

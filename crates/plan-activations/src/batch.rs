@@ -117,6 +117,16 @@ pub fn softmax_rows(values: &mut [f32], row_len: usize) {
     }
 }
 
+/// Index of the largest value of `row`, the first one on ties (as numpy's
+/// `argmax`); 0 for an empty row.
+///
+/// ```
+/// assert_eq!(plan_activations::argmax(&[0.2, 0.7, 0.7]), 1);
+/// ```
+pub fn argmax(row: &[f32]) -> usize {
+    (1..row.len()).fold(0, |best, i| if row[i] > row[best] { i } else { best })
+}
+
 /// Correct predictions and summed categorical cross-entropy of row-major
 /// `logits` (rows of `row_len` class scores) against class `targets`,
 /// straight from the logits: `−ln softmax(z)ₜ = ln Σⱼ e^(zⱼ − m) − (zₜ − m)`
@@ -124,7 +134,8 @@ pub fn softmax_rows(values: &mut [f32], row_len: usize) {
 /// to [1e−7, 1 − 1e−7] would be. A prediction is the row's first maximum.
 ///
 /// No probabilities are formed: `logits` is overwritten with scratch
-/// values. `None` if a logit is not finite or a target is out of range.
+/// values. `None` if there are no rows, a logit is not finite or a target
+/// is out of range.
 ///
 /// ```
 /// // Two samples, two classes: the first is right with p = e/(e + 1).
@@ -145,6 +156,7 @@ pub fn crossentropy_from_logits(
     let lo = -(1.0f64 - 1e-7).ln();
     let hi = -(1e-7f64).ln();
     if row_len == 0
+        || targets.is_empty()
         || logits.len() != targets.len() * row_len
         || !logits.iter().all(|v| v.is_finite())
         || targets.iter().any(|&t| t >= row_len)
@@ -159,7 +171,7 @@ pub fn crossentropy_from_logits(
         let mut target_term = [0.0f32; ROWS];
         let mut sums = [1.0f32; ROWS];
         for ((row, &t), tt) in chunk.chunks_exact_mut(row_len).zip(t).zip(&mut target_term) {
-            let best = (1..row.len()).fold(0, |b, i| if row[i] > row[b] { i } else { b });
+            let best = argmax(row);
             hits += usize::from(best == t);
             let max = row[best];
             *tt = row[t] - max;

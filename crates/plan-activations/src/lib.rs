@@ -43,6 +43,6 @@ mod fastmath;
 mod potentiation;
 
 pub use activation::Activation;
-pub use batch::{crossentropy_from_logits, softmax_rows};
+pub use batch::{argmax, crossentropy_from_logits, softmax_rows};
 pub use error::ActivationError;
 pub use potentiation::Potentiation;

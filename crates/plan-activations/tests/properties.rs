@@ -171,6 +171,7 @@ fn crossentropy_from_logits_refuses_what_it_cannot_score() {
         "ragged rows"
     );
     assert_eq!(crossentropy_from_logits(&mut z, 0, &[]), None);
+    assert_eq!(crossentropy_from_logits(&mut [], 2, &[]), None, "no rows");
     // A certain, right prediction costs the clip's floor, a certain wrong
     // one its ceiling.
     let mut z = [100.0f32, -100.0, 100.0, -100.0];

@@ -15,7 +15,11 @@ pub trait Classifier {
 
     /// The predicted class index of each sample (argmax, the first on ties).
     fn predict_indices(&self, x: &Matrix) -> Result<Vec<usize>, CoreError> {
-        Ok(self.predict_proba(x)?.iter_rows().map(argmax).collect())
+        Ok(self
+            .predict_proba(x)?
+            .iter_rows()
+            .map(plan_activations::argmax)
+            .collect())
     }
 
     /// The predicted label of each sample.
@@ -27,9 +31,4 @@ pub trait Classifier {
             .filter_map(|i| classes.label(i).cloned())
             .collect())
     }
-}
-
-/// Index of the largest value, the first one on ties (as numpy's `argmax`).
-pub(crate) fn argmax(row: &[f32]) -> usize {
-    (1..row.len()).fold(0, |best, i| if row[i] > row[best] { i } else { best })
 }

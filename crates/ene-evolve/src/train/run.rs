@@ -38,10 +38,9 @@ impl Score {
         length_penalty: f64,
         len: usize,
     ) -> Score {
-        let scored = (!targets.is_empty())
-            .then(|| plan_activations::crossentropy_from_logits(logits, n_classes, targets))
-            .flatten();
-        let Some((hits, total)) = scored else {
+        let Some((hits, total)) =
+            plan_activations::crossentropy_from_logits(logits, n_classes, targets)
+        else {
             return Score {
                 fitness: 0.0,
                 accuracy: 0.0,
