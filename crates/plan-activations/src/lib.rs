@@ -12,7 +12,9 @@
 //!   implementation's strings (`"sin_plus"`, `"bent_identity"`, …);
 //! - [`Potentiation`]: a non-empty list of activations (repeats allowed) that
 //!   transforms a row-major batch into a caller-provided buffer, block by
-//!   block, with no allocation.
+//!   block, with no allocation;
+//! - [`crossentropy_from_logits`]: accuracy and cross-entropy of class-major
+//!   logits, the loss ENE scores every genome with.
 //!
 //! `sglu` (`softmax(x)·x`) takes its softmax over the features of *one*
 //! sample. The reference takes it over the whole batch, so there one
@@ -40,9 +42,11 @@ mod activation;
 mod batch;
 mod error;
 mod fastmath;
+mod logits_loss;
 mod potentiation;
 
 pub use activation::Activation;
-pub use batch::{argmax, crossentropy_from_logits, softmax_rows};
+pub use batch::{argmax, softmax_rows};
 pub use error::ActivationError;
+pub use logits_loss::crossentropy_from_logits;
 pub use potentiation::Potentiation;

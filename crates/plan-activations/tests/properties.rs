@@ -86,8 +86,11 @@ proptest! {
             hits += usize::from(first_max == t);
             loss -= f64::from(p[t]).clamp(1e-7, 1.0 - 1e-7).ln();
         }
-        let mut scratch = logits.clone();
-        let (h, l) = crossentropy_from_logits(&mut scratch, classes, &targets).unwrap();
+        // The same logits, class-major.
+        let by_class: Vec<f32> = (0..classes)
+            .flat_map(|c| logits.chunks(classes).map(move |row| row[c]))
+            .collect();
+        let (h, l) = crossentropy_from_logits(&by_class, classes, &targets).unwrap();
         // Equal logits may round to unequal probabilities and back: allow
         // a tie or two to go the other way.
         prop_assert!(h.abs_diff(hits) <= 2, "hits {h} vs {hits}");
@@ -157,25 +160,25 @@ fn empty_potentiations_are_refused() {
 
 #[test]
 fn crossentropy_from_logits_refuses_what_it_cannot_score() {
-    let mut z = [1.0f32, f32::NAN];
-    assert_eq!(crossentropy_from_logits(&mut z, 2, &[0]), None);
-    let mut z = [1.0f32, 0.0];
+    let z = [1.0f32, f32::NAN];
+    assert_eq!(crossentropy_from_logits(&z, 2, &[0]), None);
+    let z = [1.0f32, 0.0];
     assert_eq!(
-        crossentropy_from_logits(&mut z, 2, &[2]),
+        crossentropy_from_logits(&z, 2, &[2]),
         None,
         "target out of range"
     );
     assert_eq!(
-        crossentropy_from_logits(&mut z, 3, &[0]),
+        crossentropy_from_logits(&z, 3, &[0]),
         None,
-        "ragged rows"
+        "not whole samples"
     );
-    assert_eq!(crossentropy_from_logits(&mut z, 0, &[]), None);
-    assert_eq!(crossentropy_from_logits(&mut [], 2, &[]), None, "no rows");
+    assert_eq!(crossentropy_from_logits(&z, 0, &[]), None);
+    assert_eq!(crossentropy_from_logits(&[], 2, &[]), None, "no samples");
     // A certain, right prediction costs the clip's floor, a certain wrong
-    // one its ceiling.
-    let mut z = [100.0f32, -100.0, 100.0, -100.0];
-    let (hits, loss) = crossentropy_from_logits(&mut z, 2, &[0, 1]).unwrap();
+    // one its ceiling. Both samples score (100, −100), class-major.
+    let z = [100.0f32, 100.0, -100.0, -100.0];
+    let (hits, loss) = crossentropy_from_logits(&z, 2, &[0, 1]).unwrap();
     assert_eq!(hits, 1);
     assert!((loss - (-(1.0f64 - 1e-7).ln() - (1e-7f64).ln())).abs() < 1e-9);
 }

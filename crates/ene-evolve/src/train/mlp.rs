@@ -99,10 +99,14 @@ fn score_mlp(
     classes: &Classes,
     params: &TrainParams,
 ) -> Result<Score, EvolveError> {
-    let mut logits = g.to_model(None, classes.clone())?.logits(x)?;
+    let logits = g.to_model(None, classes.clone())?.logits(x)?;
+    // The loss takes class-major logits.
+    let by_class: Vec<f32> = (0..classes.len())
+        .flat_map(|c| logits.iter_rows().map(move |row| row[c]))
+        .collect();
     Ok(Score::from_logits(
         targets,
-        logits.as_mut_slice(),
+        &by_class,
         classes.len(),
         params.wals,
         params.length_penalty,

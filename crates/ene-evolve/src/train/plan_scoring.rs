@@ -242,12 +242,12 @@ impl PlanScorer {
         } else {
             genome.weights().as_slice()
         };
-        buf.logits.clear();
-        buf.logits.resize(n * c, 0.0);
-        plan_core::gemm::matmul_nt(&mut buf.logits, a, w, n, f, c);
+        // Class-major logits, `W·Aᵀ`, as the loss wants them.
+        buf.logits.resize(c * n, 0.0);
+        plan_core::gemm::matmul_nt(&mut buf.logits, w, a, c, f, n);
         Ok(Score::from_logits(
             &buf.targets,
-            &mut buf.logits,
+            &buf.logits,
             c,
             self.wals,
             self.length_penalty,

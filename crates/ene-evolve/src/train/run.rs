@@ -25,14 +25,13 @@ pub(crate) struct Score {
 }
 
 impl Score {
-    /// The score of `logits` (samples × classes, overwritten as scratch)
-    /// against `targets`: WALS less `length_penalty × len`, with accuracy
-    /// and cross-entropy computed straight from the logits (no
-    /// probabilities formed). Logits that overflowed score as the worst
-    /// possible genome.
+    /// The score of class-major `logits` (classes × samples) against
+    /// `targets`: WALS less `length_penalty × len`, with accuracy and
+    /// cross-entropy computed straight from the logits (no probabilities
+    /// formed). Logits that overflowed score as the worst possible genome.
     pub(crate) fn from_logits(
         targets: &[usize],
-        logits: &mut [f32],
+        logits: &[f32],
         n_classes: usize,
         weights: WalsWeights,
         length_penalty: f64,

@@ -1,0 +1,156 @@
+//! Accuracy and cross-entropy straight from logits, the inner loop of ENE
+//! training: every genome of every generation is scored here.
+//!
+//! The logits are class-major (all samples' scores for class 0, then for
+//! class 1, …), the layout a product `W·Aᵀ` writes. Every per-sample
+//! quantity (the maximum, the first argmax, the sum of exponentials) is
+//! then an element-wise loop over contiguous samples, which vectorises;
+//! row-major rows of ten or two classes do not.
+
+use crate::fastmath;
+
+/// Samples per block: the block's per-sample arrays live on the stack.
+const BLOCK: usize = 64;
+
+/// Correct predictions and summed categorical cross-entropy of class-major
+/// `logits` against class `targets`, straight from the logits.
+///
+/// `logits[c·n + i]` is sample `i`'s score for class `c`, with `n =
+/// targets.len()` and `n_classes = logits.len() / n`. Each sample's loss
+/// is `−ln softmax(z)ₜ = ln Σⱼ e^(zⱼ − m) − (zₜ − m)`, with `m` its
+/// maximum, clipped as `−ln p` of `p` clipped to [1e−7, 1 − 1e−7] would
+/// be. A prediction is the sample's first maximum (numpy's `argmax`).
+///
+/// `None` if there are no samples or no classes, the logits are not whole
+/// samples, a logit is not finite or a target is out of range.
+///
+/// ```
+/// // Two samples, two classes (class-major): the first sample scores
+/// // (1, 0) and is right with p = e/(e + 1); the second scores (0, 0).
+/// let z = [1.0f32, 0.0, /* class 1: */ 0.0, 0.0];
+/// let (hits, loss) = plan_activations::crossentropy_from_logits(&z, 2, &[0, 1]).unwrap();
+/// assert_eq!(hits, 1);
+/// let want = (1.0 + (-1.0f64).exp()).ln() + 2f64.ln();
+/// assert!((loss - want).abs() < 1e-6);
+/// ```
+pub fn crossentropy_from_logits(
+    logits: &[f32],
+    n_classes: usize,
+    targets: &[usize],
+) -> Option<(usize, f64)> {
+    let n = targets.len();
+    if n_classes == 0
+        || n == 0
+        || logits.len() != n * n_classes
+        || !all_finite(logits)
+        || targets.iter().any(|&t| t >= n_classes)
+    {
+        return None;
+    }
+    let lo = -(1.0f64 - 1e-7).ln();
+    let hi = -(1e-7f64).ln();
+    let (mut hits, mut loss) = (0usize, 0.0f64);
+    let mut terms = [0.0f32; BLOCK];
+    for (b, t) in targets.chunks(BLOCK).enumerate() {
+        let block = Block {
+            logits,
+            n,
+            start: b * BLOCK,
+            targets: t,
+        };
+        let terms = &mut terms[..t.len()];
+        hits += if n_classes == 2 {
+            block.binary(terms)
+        } else {
+            block.general(n_classes, terms)
+        };
+        loss += terms
+            .iter()
+            .map(|&l| f64::from(l).clamp(lo, hi))
+            .sum::<f64>();
+    }
+    Some((hits, loss))
+}
+
+/// Whether every value is finite. A non-short-circuit AND over fixed
+/// chunks vectorises; `Iterator::all` does not.
+fn all_finite(values: &[f32]) -> bool {
+    values
+        .chunks(1024)
+        .all(|c| c.iter().fold(true, |ok, v| ok & v.is_finite()))
+}
+
+/// Up to [`BLOCK`] consecutive samples of class-major logits.
+struct Block<'a> {
+    logits: &'a [f32],
+    n: usize,
+    start: usize,
+    targets: &'a [usize],
+}
+
+impl Block<'_> {
+    /// The block's scores for class `c`.
+    fn class(&self, c: usize) -> &[f32] {
+        let from = c * self.n + self.start;
+        &self.logits[from..from + self.targets.len()]
+    }
+
+    /// Any number of classes: writes each sample's unclipped loss to
+    /// `terms` and returns the correct predictions.
+    fn general(&self, n_classes: usize, terms: &mut [f32]) -> usize {
+        let len = self.targets.len();
+        let mut max = [0.0f32; BLOCK];
+        let mut best = [0u32; BLOCK];
+        let (max, best) = (&mut max[..len], &mut best[..len]);
+        max.copy_from_slice(self.class(0));
+        for c in 1..n_classes {
+            for ((m, b), &v) in max.iter_mut().zip(best.iter_mut()).zip(self.class(c)) {
+                // Strictly greater: the first maximum wins, as in `argmax`.
+                // A mask, not a branch, so that the loop vectorises.
+                let above = u32::from(v > *m).wrapping_neg();
+                *b = (*b & !above) | (c as u32 & above);
+                *m = m.max(v);
+            }
+        }
+        let mut sums = [0.0f32; BLOCK];
+        let sums = &mut sums[..len];
+        for c in 0..n_classes {
+            for ((s, &v), &m) in sums.iter_mut().zip(self.class(c)).zip(&*max) {
+                *s += fastmath::exp(v - m);
+            }
+        }
+        let mut hits = 0;
+        for (i, &t) in self.targets.iter().enumerate() {
+            hits += usize::from(best[i] as usize == t);
+            // The target's margin below the maximum, kept in `max`.
+            max[i] = self.class(t)[i] - max[i];
+        }
+        // Each sum is at least 1 (the maximum's own term): ln is safe.
+        for ((l, &s), &margin) in terms.iter_mut().zip(&*sums).zip(&*max) {
+            *l = fastmath::ln(s) - margin;
+        }
+        hits
+    }
+
+    /// Two classes, with `d = z_other − z_target`: `−ln p = max(d, 0) +
+    /// ln(1 + e^−|d|)`, and the prediction is right when `d < 0` (or `d =
+    /// 0` and the target is class 0, the first maximum).
+    fn binary(&self, terms: &mut [f32]) -> usize {
+        let mut d = [0.0f32; BLOCK];
+        let d = &mut d[..self.targets.len()];
+        let mut hits = 0;
+        for (((d, &z0), &z1), &t) in d
+            .iter_mut()
+            .zip(self.class(0))
+            .zip(self.class(1))
+            .zip(self.targets)
+        {
+            *d = if t == 0 { z1 - z0 } else { z0 - z1 };
+            hits += usize::from(*d < 0.0 || (*d == 0.0 && t == 0));
+        }
+        for (l, &d) in terms.iter_mut().zip(&*d) {
+            *l = d.max(0.0) + fastmath::ln(1.0 + fastmath::exp(-d.abs()));
+        }
+        hits
+    }
+}
