@@ -7,6 +7,8 @@
 //! then an element-wise loop over contiguous samples, which vectorises;
 //! row-major rows of ten or two classes do not.
 
+use multiversion::multiversion;
+
 use crate::fastmath;
 
 /// Samples per block: the block's per-sample arrays live on the stack.
@@ -33,6 +35,7 @@ const BLOCK: usize = 64;
 /// let want = (1.0 + (-1.0f64).exp()).ln() + 2f64.ln();
 /// assert!((loss - want).abs() < 1e-6);
 /// ```
+#[multiversion(targets = "simd")]
 pub fn crossentropy_from_logits(
     logits: &[f32],
     n_classes: usize,
@@ -74,6 +77,7 @@ pub fn crossentropy_from_logits(
 
 /// Whether every value is finite. A non-short-circuit AND over fixed
 /// chunks vectorises; `Iterator::all` does not.
+#[inline(always)]
 fn all_finite(values: &[f32]) -> bool {
     values
         .chunks(1024)
@@ -90,6 +94,7 @@ struct Block<'a> {
 
 impl Block<'_> {
     /// The block's scores for class `c`.
+    #[inline(always)]
     fn class(&self, c: usize) -> &[f32] {
         let from = c * self.n + self.start;
         &self.logits[from..from + self.targets.len()]
@@ -97,6 +102,7 @@ impl Block<'_> {
 
     /// Any number of classes: writes each sample's unclipped loss to
     /// `terms` and returns the correct predictions.
+    #[inline(always)]
     fn general(&self, n_classes: usize, terms: &mut [f32]) -> usize {
         let len = self.targets.len();
         let mut max = [0.0f32; BLOCK];
@@ -135,6 +141,7 @@ impl Block<'_> {
     /// Two classes, with `d = z_other − z_target`: `−ln p = max(d, 0) +
     /// ln(1 + e^−|d|)`, and the prediction is right when `d < 0` (or `d =
     /// 0` and the target is class 0, the first maximum).
+    #[inline(always)]
     fn binary(&self, terms: &mut [f32]) -> usize {
         let mut d = [0.0f32; BLOCK];
         let d = &mut d[..self.targets.len()];

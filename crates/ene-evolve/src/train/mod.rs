@@ -1,5 +1,6 @@
 //! Training drivers: PLAN + ENE in every mode of the paper, and ENE + MLP.
 
+mod class_sums;
 mod history;
 mod mlp;
 mod params;
@@ -7,6 +8,7 @@ mod plan;
 mod plan_scoring;
 mod prepared;
 mod run;
+mod transforms;
 
 pub use history::{GenerationRecord, Observer, Silent, StopReason, Trained};
 pub use mlp::{MlpShape, train_mlp};

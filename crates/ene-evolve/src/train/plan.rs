@@ -9,9 +9,10 @@ use crate::error::EvolveError;
 use crate::genome::Genome;
 use crate::plan_genome::PlanGenome;
 use crate::random;
+use crate::train::class_sums::ClassSums;
 use crate::train::history::{GenerationRecord, Observer, StopReason, Trained};
 use crate::train::params::{Mode, TrainParams};
-use crate::train::plan_scoring::{ClassSums, PlanScorer};
+use crate::train::plan_scoring::PlanScorer;
 use crate::train::prepared::Prepared;
 use crate::train::run;
 

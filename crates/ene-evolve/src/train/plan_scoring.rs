@@ -1,9 +1,17 @@
 //! Scoring PLAN genomes fast: each activation's transform of the data is
-//! computed once and shared by every genome, and so is each activation's
-//! class sum `Yᵀ·actₖ(X)`, from which any potentiation's cumulative fit
-//! follows in O(k·C·F).
+//! computed once and shared by every genome ([`Transforms`]), and so is
+//! each activation's class sum ([`ClassSums`]).
+//!
+//! A generation is scored block of samples by block of samples: every
+//! genome is scored on one block while that block of the transforms is in
+//! cache, instead of every genome reading all transforms from memory. A
+//! genome's logits on a block are class-major, `W·Aᵀ`, the layout the loss
+//! vectorises over.
+
+use std::ops::Range;
 
 use ene_fitness::WalsWeights;
+use multiversion::multiversion;
 use plan_activations::Activation;
 use plan_core::Dataset;
 use rayon::prelude::*;
@@ -11,9 +19,9 @@ use rayon::prelude::*;
 use crate::error::EvolveError;
 use crate::genome::Genome;
 use crate::plan_genome::PlanGenome;
+use crate::train::class_sums::ClassSums;
 use crate::train::run::{PopulationScorer, Score};
-
-const POOL: usize = Activation::ALL.len();
+use crate::train::transforms::{POOL, Transforms};
 
 /// How many times each pool activation occurs in a potentiation.
 pub(crate) fn counts(activations: &[Activation]) -> [f32; POOL] {
@@ -24,116 +32,16 @@ pub(crate) fn counts(activations: &[Activation]) -> [f32; POOL] {
     c
 }
 
-/// Every pool activation's transform of one data set, computed on first use
-/// and then shared by every genome.
-struct Transforms {
-    x: Vec<f32>,
-    n_features: usize,
-    cache: Vec<Option<Vec<f32>>>,
-}
+/// Bytes of transforms one block of samples may span: all genomes are
+/// scored on a block while it stays in the (per-core) L2 cache.
+const BLOCK_BYTES: usize = 1 << 20;
 
-impl Transforms {
-    fn new(data: &Dataset) -> Self {
-        Self {
-            x: data.x().as_slice().to_vec(),
-            n_features: data.n_features(),
-            cache: vec![None; POOL],
-        }
-    }
-
-    /// Computes (in parallel) the transforms of `needed` not yet known.
-    fn ensure(&mut self, needed: &[bool; POOL]) -> Result<(), EvolveError> {
-        let missing: Vec<Activation> = Activation::ALL
-            .into_iter()
-            .filter(|a| needed[a.index()] && self.cache[a.index()].is_none())
-            .collect();
-        let (x, f) = (&self.x, self.n_features);
-        let computed: Vec<(Activation, Vec<f32>)> = missing
-            .into_par_iter()
-            .map(|a| {
-                let mut out = vec![0.0f32; x.len()];
-                a.apply(x, f, &mut out)
-                    .map_err(plan_core::CoreError::from)?;
-                Ok((a, out))
-            })
-            .collect::<Result<_, EvolveError>>()?;
-        for (a, t) in computed {
-            self.cache[a.index()] = Some(t);
-        }
-        Ok(())
-    }
-
-    /// The transform of pool activation `k`, once ensured.
-    fn get(&self, k: usize) -> Option<&[f32]> {
-        self.cache[k].as_deref()
-    }
-}
-
-/// Per-activation class sums `Sₖ = Yᵀ·actₖ(X)` of the fit data.
-pub(crate) struct ClassSums {
-    targets: Vec<usize>,
-    n_classes: usize,
-    n_features: usize,
-    /// The fit data's own transforms, or `None` when the fit data is the
-    /// scoring data (no validation split) and the scorer's are used.
-    own: Option<Transforms>,
-    sums: Vec<Option<Vec<f32>>>,
-}
-
-impl ClassSums {
-    /// Class sums of `fit`; `separate` when `fit` is not the scoring data.
-    pub(crate) fn new(fit: &Dataset, separate: bool) -> Self {
-        Self {
-            targets: fit.targets().to_vec(),
-            n_classes: fit.n_classes(),
-            n_features: fit.n_features(),
-            own: separate.then(|| Transforms::new(fit)),
-            sums: vec![None; POOL],
-        }
-    }
-
-    /// Computes the sums of every activation of `needed` not yet known;
-    /// `shared` are the scoring data's transforms.
-    fn ensure(
-        &mut self,
-        needed: &[bool; POOL],
-        shared: &mut Transforms,
-    ) -> Result<(), EvolveError> {
-        let transforms = match &mut self.own {
-            Some(own) => own,
-            None => shared,
-        };
-        transforms.ensure(needed)?;
-        let (c, f, targets) = (self.n_classes, self.n_features, &self.targets);
-        let mut onehot = vec![0.0f32; targets.len() * c];
-        for (row, &t) in onehot.chunks_exact_mut(c).zip(targets) {
-            row[t] = 1.0;
-        }
-        for (k, &need) in needed.iter().enumerate() {
-            if let (true, None, Some(a)) = (need, &self.sums[k], transforms.get(k)) {
-                let mut s = vec![0.0f32; c * f];
-                plan_core::gemm::matmul_tn(&mut s, &onehot, a, targets.len(), c, f);
-                self.sums[k] = Some(s);
-            }
-        }
-        Ok(())
-    }
-
-    /// `normalise(Σₖ countₖ · Sₖ)` into `w` (classes × features).
-    fn refit(&self, counts: &[f32; POOL], w: &mut Vec<f32>) {
-        w.clear();
-        w.resize(self.n_classes * self.n_features, 0.0);
-        for (k, &c) in counts.iter().enumerate() {
-            if let (true, Some(s)) = (c > 0.0, &self.sums[k]) {
-                w.iter_mut().zip(s).for_each(|(w, s)| *w += c * s);
-            }
-        }
-        let m = w.iter().fold(0.0f32, |m, v| m.max(v.abs()));
-        if m > 0.0 {
-            let inv = 1.0 / m;
-            w.iter_mut().for_each(|v| *v *= inv);
-        }
-    }
+/// Samples per block for `n` samples of `f` features and `k` transforms in
+/// use: all of them when they fit, else a multiple of 64 (the loss's own
+/// chunk, and a whole number of kernel tiles).
+fn block_rows(n: usize, f: usize, k: usize) -> usize {
+    let fit = BLOCK_BYTES / (4 * f.max(1) * k.max(1));
+    if fit >= n { n } else { (fit / 64).max(1) * 64 }
 }
 
 /// Scores PLAN genomes on the scoring data.
@@ -147,15 +55,6 @@ pub(crate) struct PlanScorer {
     refit: bool,
     wals: WalsWeights,
     length_penalty: f64,
-}
-
-/// Per-thread buffers, reused for every genome the thread scores.
-#[derive(Default)]
-struct Buffers {
-    a: Vec<f32>,
-    w: Vec<f32>,
-    logits: Vec<f32>,
-    targets: Vec<usize>,
 }
 
 impl PlanScorer {
@@ -189,71 +88,80 @@ impl PlanScorer {
     pub(crate) fn fit_weights(&self, activations: &[Activation], w: &mut Vec<f32>) {
         self.sums.refit(&counts(activations), w);
     }
+}
 
-    /// One genome's score on `rows` (all samples when `None`).
-    fn score_one(
-        &self,
-        genome: &PlanGenome,
-        rows: Option<&[usize]>,
-        buf: &mut Buffers,
-    ) -> Result<Score, EvolveError> {
-        let (f, c) = (self.n_features, self.n_classes);
-        let genes = genome.chromosomes().activations().as_slice();
-        let counts = counts(genes);
-        buf.targets.clear();
-        match rows {
-            Some(r) => buf.targets.extend(r.iter().map(|&i| self.targets[i])),
-            None => buf.targets.extend_from_slice(&self.targets),
-        }
-        let n = buf.targets.len();
-        let mut used = counts.iter().enumerate().filter(|(_, c)| **c > 0.0);
-        let single = match (used.next(), used.next()) {
-            (Some((k, 1.0)), None) => Some(k),
-            _ => None,
-        };
-        // A(X) = Σₖ countₖ · actₖ(X), from the cache; a single activation on
-        // all rows is its cached transform itself.
-        let a: &[f32] = match (single.and_then(|k| self.transforms.get(k)), rows) {
-            (Some(t), None) => t,
-            _ => {
-                buf.a.clear();
-                buf.a.resize(n * f, 0.0);
-                for (k, &cnt) in counts.iter().enumerate() {
-                    let (true, Some(t)) = (cnt > 0.0, self.transforms.get(k)) else {
-                        continue;
-                    };
-                    match rows {
-                        Some(r) => {
-                            for (dst, &i) in buf.a.chunks_exact_mut(f).zip(r) {
-                                dst.iter_mut()
-                                    .zip(&t[i * f..(i + 1) * f])
-                                    .for_each(|(d, s)| *d += cnt * s);
-                            }
-                        }
-                        None => buf.a.iter_mut().zip(t).for_each(|(d, s)| *d += cnt * s),
-                    }
-                }
-                &buf.a
-            }
-        };
-        let w: &[f32] = if self.refit {
-            self.sums.refit(&counts, &mut buf.w);
-            &buf.w
-        } else {
-            genome.weights().as_slice()
-        };
+/// Per-thread buffers, reused for every block the thread scores.
+#[derive(Default)]
+struct Buffers {
+    /// The block's potentiated samples, when more than one transform.
+    a: Vec<f32>,
+    logits: Vec<f32>,
+}
+
+/// One genome on one block of samples.
+struct BlockTask<'a> {
+    table: &'a [Option<Vec<f32>>],
+    counts: &'a [f32; POOL],
+    weights: &'a [f32],
+    targets: &'a [usize],
+    rows: Range<usize>,
+}
+
+impl BlockTask<'_> {
+    /// Correct predictions and summed loss; `None` if the logits
+    /// overflowed.
+    fn run(&self, f: usize, c: usize, buf: &mut Buffers) -> Option<(usize, f64)> {
+        let span = self.rows.start * f..self.rows.end * f;
+        let a = potentiated(self.table, self.counts, span, &mut buf.a);
         // Class-major logits, `W·Aᵀ`, as the loss wants them.
-        buf.logits.resize(c * n, 0.0);
-        plan_core::gemm::matmul_nt(&mut buf.logits, w, a, c, f, n);
-        Ok(Score::from_logits(
-            &buf.targets,
-            &buf.logits,
-            c,
-            self.wals,
-            self.length_penalty,
-            genes.len(),
-        ))
+        let m = self.rows.len();
+        buf.logits.resize(c * m, 0.0);
+        plan_core::gemm::matmul_nt(&mut buf.logits, self.weights, a, c, f, m);
+        plan_activations::crossentropy_from_logits(&buf.logits, c, &self.targets[self.rows.clone()])
     }
+}
+
+/// `A = Σₖ countₖ · actₖ(X)` over `span` of the transforms in `table`; a
+/// single activation is its transform itself, with no copy.
+fn potentiated<'a>(
+    table: &'a [Option<Vec<f32>>],
+    counts: &[f32; POOL],
+    span: Range<usize>,
+    out: &'a mut Vec<f32>,
+) -> &'a [f32] {
+    let mut used = counts
+        .iter()
+        .zip(table)
+        .filter(|(c, _)| **c > 0.0)
+        .filter_map(|(&c, t)| Some((c, &t.as_deref()?[span.clone()])));
+    let Some((c0, t0)) = used.next() else {
+        out.clear();
+        out.resize(span.len(), 0.0);
+        return out;
+    };
+    let second = used.next();
+    if c0 == 1.0 && second.is_none() {
+        return t0;
+    }
+    // Every element is written by `scale`: a resize, not a zeroing.
+    out.resize(t0.len(), 0.0);
+    scale(out, t0, c0);
+    for (c, t) in second.into_iter().chain(used) {
+        add_scaled(out, t, c);
+    }
+    out
+}
+
+/// `out = c·t`, in the widest SIMD the CPU has.
+#[multiversion(targets = "simd")]
+fn scale(out: &mut [f32], t: &[f32], c: f32) {
+    out.iter_mut().zip(t).for_each(|(d, s)| *d = c * s);
+}
+
+/// `out += c·t`, in the widest SIMD the CPU has.
+#[multiversion(targets = "simd")]
+fn add_scaled(out: &mut [f32], t: &[f32], c: f32) {
+    out.iter_mut().zip(t).for_each(|(d, s)| *d += c * s);
 }
 
 impl PopulationScorer<PlanGenome> for PlanScorer {
@@ -272,11 +180,70 @@ impl PopulationScorer<PlanGenome> for PlanScorer {
         if self.refit {
             self.ensure_sums(&needed)?;
         }
-        let this = &*self;
-        population
-            .par_iter()
-            .map_init(Buffers::default, |buf, g| this.score_one(g, rows, buf))
-            .collect()
+        let (f, c) = (self.n_features, self.n_classes);
+        // A batch is gathered once per generation, not once per genome.
+        let batch = rows.map(|r| {
+            let targets: Vec<usize> = r.iter().map(|&i| self.targets[i]).collect();
+            (self.transforms.select_rows(r, &needed), targets)
+        });
+        let (table, targets): (&[Option<Vec<f32>>], &[usize]) = match &batch {
+            Some((table, targets)) => (table, targets),
+            None => (self.transforms.table(), &self.targets),
+        };
+        let counts: Vec<[f32; POOL]> = population
+            .iter()
+            .map(|g| counts(g.chromosomes().activations().as_slice()))
+            .collect();
+        let refits: Vec<Vec<f32>> = match self.refit {
+            true => counts
+                .iter()
+                .map(|k| {
+                    let mut w = Vec::new();
+                    self.sums.refit(k, &mut w);
+                    w
+                })
+                .collect(),
+            false => Vec::new(),
+        };
+        let weights: Vec<&[f32]> = match self.refit {
+            true => refits.iter().map(Vec::as_slice).collect(),
+            false => population.iter().map(|g| g.weights().as_slice()).collect(),
+        };
+        let (n, p) = (targets.len(), population.len());
+        let block = block_rows(n, f, needed.iter().filter(|&&k| k).count());
+        let blocks = n.div_ceil(block);
+        // Genome-fastest order: a thread's run of tasks shares one block.
+        let parts: Vec<Option<(usize, f64)>> = (0..blocks * p)
+            .into_par_iter()
+            .map_init(Buffers::default, |buf, task| {
+                let (b, g) = (task / p, task % p);
+                BlockTask {
+                    table,
+                    counts: &counts[g],
+                    weights: weights[g],
+                    targets,
+                    rows: b * block..((b + 1) * block).min(n),
+                }
+                .run(f, c, buf)
+            })
+            .collect();
+        Ok(population
+            .iter()
+            .enumerate()
+            .map(|(g, genome)| {
+                // Blocks summed in order: the same result on any thread count.
+                let totals = (0..blocks).try_fold((0, 0.0), |(hits, loss), b| {
+                    parts[b * p + g].map(|(h, l)| (hits + h, loss + l))
+                });
+                Score::from_totals(
+                    totals,
+                    n,
+                    self.wals,
+                    self.length_penalty,
+                    self.genome_len(genome),
+                )
+            })
+            .collect())
     }
 
     fn genome_len(&self, genome: &PlanGenome) -> usize {

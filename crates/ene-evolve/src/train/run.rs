@@ -28,7 +28,7 @@ impl Score {
     /// The score of class-major `logits` (classes × samples) against
     /// `targets`: WALS less `length_penalty × len`, with accuracy and
     /// cross-entropy computed straight from the logits (no probabilities
-    /// formed). Logits that overflowed score as the worst possible genome.
+    /// formed).
     pub(crate) fn from_logits(
         targets: &[usize],
         logits: &[f32],
@@ -37,16 +37,27 @@ impl Score {
         length_penalty: f64,
         len: usize,
     ) -> Score {
-        let Some((hits, total)) =
-            plan_activations::crossentropy_from_logits(logits, n_classes, targets)
-        else {
+        let totals = plan_activations::crossentropy_from_logits(logits, n_classes, targets);
+        Score::from_totals(totals, targets.len(), weights, length_penalty, len)
+    }
+
+    /// The score of correct predictions and summed loss over `n` samples;
+    /// `None` (logits that overflowed) scores as the worst possible genome.
+    pub(crate) fn from_totals(
+        totals: Option<(usize, f64)>,
+        n: usize,
+        weights: WalsWeights,
+        length_penalty: f64,
+        len: usize,
+    ) -> Score {
+        let Some((hits, total)) = totals.filter(|_| n > 0) else {
             return Score {
                 fitness: 0.0,
                 accuracy: 0.0,
                 loss: f64::MAX,
             };
         };
-        let n = targets.len() as f64;
+        let n = n as f64;
         let (accuracy, loss) = (hits as f64 / n, total / n);
         Score {
             fitness: wals(accuracy, loss, weights) - length_penalty * len as f64,
