@@ -205,7 +205,9 @@ impl Activation {
         crate::batch::apply_checked::<true>(self, input, n_features, out)
     }
 
-    /// Runs `kernel` with this activation's formula.
+    /// Runs `kernel` with this activation's formula. Inlined, so that the
+    /// formula is compiled for the SIMD level of the caller.
+    #[inline(always)]
     pub(crate) fn dispatch<K: Kernel>(self, kernel: K) -> K::Output {
         // √(2/π), the GELU constant.
         const GELU_C: f32 = FRAC_2_SQRT_PI / SQRT_2;

@@ -1,5 +1,7 @@
 //! Applying one activation to a row-major batch: the inner loops.
 
+use multiversion::multiversion;
+
 use crate::activation::{Activation, Kernel};
 use crate::error::ActivationError;
 use crate::fastmath;
@@ -34,7 +36,9 @@ pub(crate) fn apply_checked<const ADD: bool>(
 }
 
 /// Writes (`ADD = false`) or adds (`ADD = true`) `act(input)` into `out`.
-/// Shapes must have passed [`check`].
+/// Shapes must have passed [`check`]. Compiled for each SIMD level and
+/// chosen at run time: the formulas are the same, so are the bits.
+#[multiversion(targets = "simd")]
 pub(crate) fn apply_unchecked<const ADD: bool>(
     act: Activation,
     input: &[f32],
@@ -72,6 +76,7 @@ impl<const ADD: bool> Kernel for Slices<'_, ADD> {
         }
     }
 
+    #[inline(always)]
     fn sglu(self) {
         let rows = self.input.chunks_exact(self.n_features);
         for (row, out) in rows.zip(self.out.chunks_exact_mut(self.n_features)) {
@@ -81,6 +86,7 @@ impl<const ADD: bool> Kernel for Slices<'_, ADD> {
 }
 
 /// `softmax(row)·row` for one sample, softmax shifted by the row's maximum.
+#[inline(always)]
 fn sglu_row<const ADD: bool>(row: &[f32], out: &mut [f32]) {
     let max = row.iter().copied().fold(f32::NEG_INFINITY, f32::max);
     let sum: f32 = row.iter().map(|&x| fastmath::exp(x - max)).sum();
@@ -102,6 +108,7 @@ fn sglu_row<const ADD: bool>(row: &[f32], out: &mut [f32]) {
 /// plan_activations::softmax_rows(&mut rows, 2);
 /// assert_eq!(rows, [0.5, 0.5, 0.5, 0.5]);
 /// ```
+#[multiversion(targets = "simd")]
 pub fn softmax_rows(values: &mut [f32], row_len: usize) {
     if row_len == 0 {
         return;
