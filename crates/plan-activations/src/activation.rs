@@ -76,6 +76,21 @@ pub(crate) trait Kernel {
     type Output;
     /// Run with an element-wise formula.
     fn elementwise<F: Fn(f32) -> f32>(self, f: F) -> Self::Output;
+    /// Run with an element-wise formula that has a fast, vectorisable form
+    /// for `|x| ≤ limit` and an exact (libm) one for the rest, NaN
+    /// included. The default applies the choice per element.
+    #[inline(always)]
+    fn ranged<F: Fn(f32) -> f32, G: Fn(f32) -> f32>(
+        self,
+        fast: F,
+        exact: G,
+        limit: f32,
+    ) -> Self::Output
+    where
+        Self: Sized,
+    {
+        self.elementwise(|x| if x.abs() <= limit { fast(x) } else { exact(x) })
+    }
     /// Run with `sglu`, which needs whole samples.
     fn sglu(self) -> Self::Output;
 }
@@ -211,48 +226,77 @@ impl Activation {
     pub(crate) fn dispatch<K: Kernel>(self, kernel: K) -> K::Output {
         // √(2/π), the GELU constant.
         const GELU_C: f32 = FRAC_2_SQRT_PI / SQRT_2;
+        const TRIG: f32 = fastmath::TRIG_LIMIT;
+        use fastmath as fm;
         match self {
             Activation::Linear => kernel.elementwise(|x| x),
             Activation::Sigmoid => kernel.elementwise(fastmath::sigmoid),
             Activation::Relu => kernel.elementwise(|x| x.max(0.0)),
             Activation::Tanh => kernel.elementwise(fastmath::tanh),
-            Activation::SinPlus => kernel.elementwise(|x| (x.sin() + 1.0) * 0.5),
+            Activation::SinPlus => kernel.ranged(
+                |x| (fm::sin(x) + 1.0) * 0.5,
+                |x| (x.sin() + 1.0) * 0.5,
+                TRIG,
+            ),
             Activation::ModCircular => kernel.elementwise(mod_circular),
             Activation::TanhCircular => kernel.elementwise(|x| (fastmath::tanh(x) + 1.0) * 0.5),
             Activation::LeakyRelu => kernel.elementwise(|x| if x > 0.0 { x } else { 0.01 * x }),
             Activation::Gelu => kernel.elementwise(|x| {
                 0.5 * x * (1.0 + fastmath::tanh(GELU_C * (x + 0.044_715 * x * x * x)))
             }),
-            Activation::Sinakt => kernel.elementwise(|x| x.sin() + x.cos()),
+            Activation::Sinakt => {
+                kernel.ranged(|x| fm::sin(x) + fm::cos(x), |x| x.sin() + x.cos(), TRIG)
+            }
             Activation::PSquared => kernel.elementwise(|x| x * x),
             Activation::Sglu => kernel.sglu(),
             Activation::Dlrelu => {
                 kernel.elementwise(|x| (0.01 * x).max(x) + (0.01 * x).min(0.1 * x))
             }
-            Activation::Acos => kernel.elementwise(f32::cos),
+            Activation::Acos => kernel.ranged(fm::cos, f32::cos, TRIG),
             Activation::Isra => kernel.elementwise(|x| x / (x.abs() + 1.0).sqrt()),
-            Activation::Waveakt => {
-                kernel.elementwise(|x| x.sin() * (2.0 * x).cos() * (3.0 * x).sin())
-            }
-            Activation::Arctan => kernel.elementwise(f32::atan),
+            Activation::Waveakt => kernel.ranged(
+                waveakt,
+                |x| x.sin() * (2.0 * x).cos() * (3.0 * x).sin(),
+                TRIG,
+            ),
+            Activation::Arctan => kernel.elementwise(fm::atan),
             Activation::BentIdentity => {
                 kernel.elementwise(|x| ((x * x + 1.0).sqrt() - 1.0) * 0.5 + x)
             }
             Activation::Softsign => kernel.elementwise(|x| x / (1.0 + x.abs())),
             Activation::Pwl => kernel.elementwise(|x| if x <= 0.0 { 0.5 * x } else { 1.5 * x }),
-            Activation::Sine => kernel.elementwise(f32::sin),
+            Activation::Sine => kernel.ranged(fm::sin, f32::sin, TRIG),
             Activation::TanhSquare => kernel.elementwise(|x| {
                 let t = fastmath::tanh(x);
                 t * t
             }),
-            Activation::SineSquare => kernel.elementwise(|x| {
-                let s = x.sin();
-                s * s
-            }),
-            Activation::Logarithmic => kernel.elementwise(|x| (x * x).ln_1p()),
-            Activation::SineOffset => kernel.elementwise(|x| (x + 1.0).sin()),
+            Activation::SineSquare => kernel.ranged(
+                |x| {
+                    let s = fm::sin(x);
+                    s * s
+                },
+                |x| {
+                    let s = x.sin();
+                    s * s
+                },
+                TRIG,
+            ),
+            Activation::Logarithmic => kernel.elementwise(|x| fm::ln_1p_nonnegative(x * x)),
+            Activation::SineOffset => {
+                kernel.ranged(|x| fm::sin(x + 1.0), |x| (x + 1.0).sin(), TRIG - 1.0)
+            }
         }
     }
+}
+
+/// `sin x · cos 2x · sin 3x` for `|x| ≤ TRIG_LIMIT`, from one sine: with
+/// `s = sin x`, `cos 2x = 1 − 2s²` and `sin 3x = s·(3 − 4s²)`. Three sines
+/// made the loop too large to inline and vectorise.
+#[inline(always)]
+fn waveakt(x: f32) -> f32 {
+    let s = fastmath::sin(x);
+    let z = s * s;
+    z * (1.0 - 2.0 * z) * (3.0 - 4.0 * z)
 }
 
 /// `(x mod 2π)/2π` with a floored modulo, computed in `f64`: in `f32` the

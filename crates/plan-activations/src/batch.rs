@@ -77,6 +77,34 @@ impl<const ADD: bool> Kernel for Slices<'_, ADD> {
     }
 
     #[inline(always)]
+    fn ranged<F: Fn(f32) -> f32, G: Fn(f32) -> f32>(self, fast: F, exact: G, limit: f32) {
+        // The fast formula over everything, in one loop that vectorises,
+        // with out-of-range elements left out; then libm on those (rare).
+        let fits = |x: f32| x.abs() <= limit;
+        if ADD {
+            for (o, &x) in self.out.iter_mut().zip(self.input) {
+                *o += if fits(x) { fast(x) } else { 0.0 };
+            }
+        } else {
+            for (o, &x) in self.out.iter_mut().zip(self.input) {
+                *o = if fits(x) { fast(x) } else { 0.0 };
+            }
+        }
+        // Only chunks that hold such an element are visited: LLVM may
+        // speculate the libm call for every element of a visited chunk.
+        const CHUNK: usize = 256;
+        for (out, input) in self.out.chunks_mut(CHUNK).zip(self.input.chunks(CHUNK)) {
+            if input.iter().fold(false, |any, &x| any | !fits(x)) {
+                for (o, &x) in out.iter_mut().zip(input) {
+                    if !fits(x) {
+                        *o += exact(x);
+                    }
+                }
+            }
+        }
+    }
+
+    #[inline(always)]
     fn sglu(self) {
         let rows = self.input.chunks_exact(self.n_features);
         for (row, out) in rows.zip(self.out.chunks_exact_mut(self.n_features)) {

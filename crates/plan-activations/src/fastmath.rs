@@ -90,6 +90,81 @@ pub(crate) fn ln(x: f32) -> f32 {
     e * LN2_HI + (p + e * LN2_LO)
 }
 
+/// π/2 in three parts, the first two with 12 significant bits each, so
+/// that `j·P1` and `j·P2` are exact for `|j| < 2¹²`.
+const HALF_PI_1: f32 = 1.570_312_5;
+const HALF_PI_2: f32 = 4.837_513e-4;
+const HALF_PI_3: f32 = 7.549_79e-8;
+
+/// The largest `|x|` the fast [`sin`] and [`cos`] reduce accurately; the
+/// activations fall back to libm beyond it.
+pub(crate) const TRIG_LIMIT: f32 = 4096.0;
+
+/// `x = j·π/2 + r` with `|r| ≤ π/4`: the quadrant `j mod 4` and `r`.
+#[inline(always)]
+fn reduce_half_pi(x: f32) -> (u32, f32) {
+    let shifted = x * std::f32::consts::FRAC_2_PI + ROUND_MAGIC;
+    let j = shifted - ROUND_MAGIC;
+    let quadrant = shifted.to_bits().wrapping_sub(ROUND_MAGIC.to_bits()) & 3;
+    let r = ((x - j * HALF_PI_1) - j * HALF_PI_2) - j * HALF_PI_3;
+    (quadrant, r)
+}
+
+/// `sin r` and `cos r` for `|r| ≤ π/4` (minimax polynomials).
+#[inline(always)]
+fn sin_cos_reduced(r: f32) -> (f32, f32) {
+    let z = r * r;
+    let s = ((-1.951_529_6e-4 * z + 8.332_161e-3) * z - 1.666_665_5e-1) * z * r + r;
+    let c = ((2.443_315_7e-5 * z - 1.388_731_6e-3) * z + 4.166_664_6e-2) * z * z - 0.5 * z + 1.0;
+    (s, c)
+}
+
+/// `sin x` for `|x| ≤ TRIG_LIMIT`, branch-free.
+#[inline(always)]
+pub(crate) fn sin(x: f32) -> f32 {
+    let (q, r) = reduce_half_pi(x);
+    let (s, c) = sin_cos_reduced(r);
+    let v = if q & 1 == 0 { s } else { c };
+    if q & 2 == 0 { v } else { -v }
+}
+
+/// `cos x` for `|x| ≤ TRIG_LIMIT`, branch-free.
+#[inline(always)]
+pub(crate) fn cos(x: f32) -> f32 {
+    let (q, r) = reduce_half_pi(x);
+    let (s, c) = sin_cos_reduced(r);
+    let v = if q & 1 == 0 { c } else { s };
+    if (q + 1) & 2 == 0 { v } else { -v }
+}
+
+/// `atan x` for every `x`: reduced to `|t| ≤ tan(π/8)` by `atan a = π/2 −
+/// atan(1/a)` or `π/4 + atan((a − 1)/(a + 1))`, then an odd polynomial.
+#[inline(always)]
+pub(crate) fn atan(x: f32) -> f32 {
+    use std::f32::consts::{FRAC_PI_2, FRAC_PI_4};
+    let a = x.abs();
+    let (base, t) = if a > 2.414_213_7 {
+        (FRAC_PI_2, -1.0 / a)
+    } else if a > 0.414_213_57 {
+        (FRAC_PI_4, (a - 1.0) / (a + 1.0))
+    } else {
+        (0.0, a)
+    };
+    let z = t * t;
+    let p =
+        (((8.053_744_5e-2 * z - 1.387_768_5e-1) * z + 1.997_771_1e-1) * z - 3.333_295e-1) * z * t
+            + t;
+    (base + p).copysign(x)
+}
+
+/// `ln(1 + y)` for `y ≥ 0` (or NaN), as `ln` of the rounded `1 + y`: the
+/// absolute error stays near one `f32` ulp of 1, which is what the
+/// activations' tolerance asks; infinities and NaN pass through.
+#[inline(always)]
+pub(crate) fn ln_1p_nonnegative(y: f32) -> f32 {
+    if y.is_finite() { ln(1.0 + y) } else { y }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -126,6 +201,76 @@ mod tests {
         assert_eq!(tanh(0.0), 0.0);
         assert_eq!(tanh(1e4), 1.0);
         assert_eq!(tanh(-1e4), -1.0);
+    }
+
+    #[test]
+    fn trig_is_close_to_libm_within_its_range() {
+        let mut x = -TRIG_LIMIT;
+        while x <= TRIG_LIMIT {
+            for (name, ours, want) in [
+                ("sin", sin(x), f64::from(x).sin()),
+                ("cos", cos(x), f64::from(x).cos()),
+            ] {
+                let err = (f64::from(ours) - want).abs();
+                assert!(
+                    err <= 3e-7,
+                    "{name}({x}) = {ours}, want {want}, error {err:e}"
+                );
+            }
+            x += 0.000_37 + x.abs() * 1e-4;
+        }
+    }
+
+    #[test]
+    fn atan_is_within_a_few_ulp_everywhere() {
+        for &x in &[
+            0.0f32,
+            -0.0,
+            1e-30,
+            0.4142,
+            0.4143,
+            1.0,
+            2.4142,
+            2.4143,
+            1e10,
+            f32::MAX,
+            f32::INFINITY,
+        ] {
+            for x in [x, -x] {
+                assert!(
+                    ulps(atan(x), f64::from(x).atan()) <= 3.0,
+                    "atan({x}) = {}",
+                    atan(x)
+                );
+            }
+        }
+        let mut x = -50.0f32;
+        while x < 50.0 {
+            assert!(
+                ulps(atan(x), f64::from(x).atan()) <= 3.0,
+                "atan({x}) = {}",
+                atan(x)
+            );
+            x += 0.001_3;
+        }
+        assert!(atan(f32::NAN).is_nan());
+    }
+
+    #[test]
+    fn ln_1p_of_squares_stays_within_an_ulp_of_one() {
+        let mut x = 0.0f32;
+        while x < 1e4 {
+            let want = f64::from(x * x).ln_1p();
+            let err = (f64::from(ln_1p_nonnegative(x * x)) - want).abs();
+            assert!(
+                err <= 2e-7 * want.max(1.0),
+                "ln_1p({}) error {err:e}",
+                x * x
+            );
+            x += 0.000_7 + x * 1e-3;
+        }
+        assert_eq!(ln_1p_nonnegative(f32::INFINITY), f32::INFINITY);
+        assert!(ln_1p_nonnegative(f32::NAN).is_nan());
     }
 
     #[test]

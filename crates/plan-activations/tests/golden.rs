@@ -82,3 +82,44 @@ fn sglu_is_the_per_sample_formula() {
         }
     }
 }
+
+#[test]
+fn batch_and_scalar_paths_agree_far_outside_the_grid() {
+    // Past the fast trigonometric range (|x| > 4096) the batch path falls
+    // back to libm; both paths must still give the same bits, and the
+    // same NaN-ness.
+    let xs = [
+        -f32::MAX,
+        -1e30,
+        -5000.0,
+        -4096.5,
+        -4096.0,
+        -1365.4,
+        -1e-30,
+        0.0,
+        1365.4,
+        4095.0,
+        4097.0,
+        1e6,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        f32::NAN,
+    ];
+    for act in Activation::ALL.into_iter().filter(|a| a.is_elementwise()) {
+        let mut batch = vec![0.0f32; xs.len()];
+        act.apply(&xs, 1, &mut batch).unwrap();
+        for (&x, &b) in xs.iter().zip(&batch) {
+            let s = act.scalar(x).unwrap();
+            assert!(
+                s.to_bits() == b.to_bits() || (s.is_nan() && b.is_nan()),
+                "{act}({x}): batch {b}, scalar {s}"
+            );
+        }
+    }
+    // Beyond the fast range, the value is libm's own.
+    let mut out = [0.0f32; 2];
+    Activation::Sine
+        .apply(&[1e6, -5000.0], 1, &mut out)
+        .unwrap();
+    assert_eq!(out, [1e6f32.sin(), (-5000f32).sin()]);
+}
