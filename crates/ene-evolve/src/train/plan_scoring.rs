@@ -129,39 +129,47 @@ fn potentiated<'a>(
     span: Range<usize>,
     out: &'a mut Vec<f32>,
 ) -> &'a [f32] {
-    let mut used = counts
-        .iter()
-        .zip(table)
-        .filter(|(c, _)| **c > 0.0)
-        .filter_map(|(&c, t)| Some((c, &t.as_deref()?[span.clone()])));
-    let Some((c0, t0)) = used.next() else {
-        out.clear();
-        out.resize(span.len(), 0.0);
-        return out;
+    let mut terms: [(f32, &[f32]); POOL] = [(0.0, &[]); POOL];
+    let mut used = 0;
+    for (&c, t) in counts.iter().zip(table) {
+        if let (true, Some(t)) = (c > 0.0, t) {
+            terms[used] = (c, &t[span.clone()]);
+            used += 1;
+        }
+    }
+    match &terms[..used] {
+        [(c, t)] if *c == 1.0 => t,
+        terms => {
+            // Every element is written: a resize, not a zeroing.
+            out.resize(span.len(), 0.0);
+            weighted_sum(out, terms);
+            out
+        }
+    }
+}
+
+/// `out = Σ c·t` over `terms` (none: zeros), in the widest SIMD the CPU
+/// has, chunk by chunk: a chunk of `out` stays in L1 cache while every
+/// term is added to it, where a pass per term over the whole block did
+/// not. Each element is summed in term order, as a pass per term would.
+#[multiversion(targets = "simd")]
+fn weighted_sum(out: &mut [f32], terms: &[(f32, &[f32])]) {
+    const CHUNK: usize = 256;
+    let Some(((c0, t0), rest)) = terms.split_first() else {
+        out.fill(0.0);
+        return;
     };
-    let second = used.next();
-    if c0 == 1.0 && second.is_none() {
-        return t0;
+    for (k, dst) in out.chunks_mut(CHUNK).enumerate() {
+        let span = k * CHUNK..k * CHUNK + dst.len();
+        dst.iter_mut()
+            .zip(&t0[span.clone()])
+            .for_each(|(d, s)| *d = c0 * s);
+        for (c, t) in rest {
+            dst.iter_mut()
+                .zip(&t[span.clone()])
+                .for_each(|(d, s)| *d += c * s);
+        }
     }
-    // Every element is written by `scale`: a resize, not a zeroing.
-    out.resize(t0.len(), 0.0);
-    scale(out, t0, c0);
-    for (c, t) in second.into_iter().chain(used) {
-        add_scaled(out, t, c);
-    }
-    out
-}
-
-/// `out = c·t`, in the widest SIMD the CPU has.
-#[multiversion(targets = "simd")]
-fn scale(out: &mut [f32], t: &[f32], c: f32) {
-    out.iter_mut().zip(t).for_each(|(d, s)| *d = c * s);
-}
-
-/// `out += c·t`, in the widest SIMD the CPU has.
-#[multiversion(targets = "simd")]
-fn add_scaled(out: &mut [f32], t: &[f32], c: f32) {
-    out.iter_mut().zip(t).for_each(|(d, s)| *d += c * s);
 }
 
 impl PopulationScorer<PlanGenome> for PlanScorer {
