@@ -152,6 +152,51 @@ pub fn softmax_rows(values: &mut [f32], row_len: usize) {
     }
 }
 
+/// The softmax of every sample of class-major `values` (`values[c·n + i]`
+/// is sample `i`'s score for class `c`, `n = values.len() / n_classes`),
+/// in place, shifted by each sample's maximum. Every per-sample step is an
+/// element-wise loop over samples, which vectorises where rows of a few
+/// classes do not; the result has the bits of [`softmax_rows`] on the
+/// transposed values.
+///
+/// ```
+/// // Two samples, two classes: scores (1, 1) and (0, 0), class-major.
+/// let mut z = [1.0f32, 0.0, 1.0, 0.0];
+/// plan_activations::softmax_class_major(&mut z, 2);
+/// assert_eq!(z, [0.5, 0.5, 0.5, 0.5]);
+/// ```
+#[multiversion(targets = "simd")]
+pub fn softmax_class_major(values: &mut [f32], n_classes: usize) {
+    const BLOCK: usize = 64;
+    if n_classes == 0 {
+        return;
+    }
+    let n = values.len() / n_classes;
+    for start in (0..n).step_by(BLOCK) {
+        let len = BLOCK.min(n - start);
+        let span = |c: usize| c * n + start..c * n + start + len;
+        let mut max = [f32::NEG_INFINITY; BLOCK];
+        for c in 0..n_classes {
+            for (m, &v) in max.iter_mut().zip(&values[span(c)]) {
+                *m = m.max(v);
+            }
+        }
+        let mut sum = [0.0f32; BLOCK];
+        for c in 0..n_classes {
+            for ((v, s), &m) in values[span(c)].iter_mut().zip(&mut sum).zip(&max) {
+                *v = fastmath::exp(*v - m);
+                *s += *v;
+            }
+        }
+        sum.iter_mut().for_each(|s| *s = 1.0 / *s);
+        for c in 0..n_classes {
+            for (v, &inv) in values[span(c)].iter_mut().zip(&sum) {
+                *v *= inv;
+            }
+        }
+    }
+}
+
 /// Index of the largest value of `row`, the first one on ties (as numpy's
 /// `argmax`); 0 for an empty row.
 ///

@@ -4,7 +4,8 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use plan_activations::{
-    Activation, ActivationError, Potentiation, crossentropy_from_logits, softmax_rows,
+    Activation, ActivationError, Potentiation, crossentropy_from_logits, softmax_class_major,
+    softmax_rows,
 };
 use proptest::prelude::*;
 
@@ -95,6 +96,26 @@ proptest! {
         // a tie or two to go the other way.
         prop_assert!(h.abs_diff(hits) <= 2, "hits {h} vs {hits}");
         prop_assert!((l - loss).abs() <= 1e-5 * loss.max(1.0), "loss {l} vs {loss}");
+    }
+
+    #[test]
+    fn class_major_softmax_has_the_bits_of_the_row_softmax(
+        classes in 1usize..12,
+        z in prop::collection::vec(-80.0f32..80.0, 1..400),
+    ) {
+        let rows = z.len() / classes;
+        let z = &z[..rows * classes];
+        let mut by_row = z.to_vec();
+        softmax_rows(&mut by_row, classes);
+        let mut by_class: Vec<f32> = (0..classes)
+            .flat_map(|c| z.chunks(classes).map(move |row| row[c]))
+            .collect();
+        softmax_class_major(&mut by_class, classes);
+        for (i, row) in by_row.chunks(classes).enumerate() {
+            for (c, &p) in row.iter().enumerate() {
+                prop_assert_eq!(p.to_bits(), by_class[c * rows + i].to_bits());
+            }
+        }
     }
 
     #[test]

@@ -73,13 +73,24 @@ pub(crate) fn scores(
         x,
         c,
         InputTransform::block_rows(f),
-        || (Vec::new(), Vec::new()),
-        |(scratch, buf), raw, o| {
+        || (Vec::new(), Vec::new(), Vec::new()),
+        |(scratch, buf, by_class), raw, o| {
             let a = transform.apply_block(raw, f, scratch, buf)?;
             let rows = raw.len() / f;
-            gemm::matmul_nt(o, a, w, rows, f, c);
-            if output == Output::Probabilities {
-                plan_activations::softmax_rows(o, c);
+            match output {
+                Output::Logits => gemm::matmul_nt(o, a, w, rows, f, c),
+                Output::Probabilities => {
+                    // Class-major for the softmax, whose per-sample loops
+                    // then vectorise; transposed into `o` afterwards.
+                    by_class.resize(c * rows, 0.0);
+                    gemm::matmul_nt(by_class, w, a, c, f, rows);
+                    plan_activations::softmax_class_major(by_class, c);
+                    for (k, class) in by_class.chunks_exact(rows).enumerate() {
+                        for (row, &p) in o.chunks_exact_mut(c).zip(class) {
+                            row[k] = p;
+                        }
+                    }
+                }
             }
             Ok(())
         },
