@@ -1,13 +1,14 @@
-//! Branch-free `exp`, `tanh` and `ln` for `f32` that the compiler can
-//! vectorise.
+//! Branch-free `exp`, `tanh`, `ln`, `sin`, `cos` and `atan` for `f32` that
+//! the compiler can vectorise.
 //!
-//! The standard library's `f32::exp` and `f32::tanh` call libm one element at
-//! a time (about 15 ns per `tanh` on our machines), which would make the
-//! activation loops slower than numpy. These use the classic Cephes
-//! range reduction and minimax polynomials: a handful of multiply-adds and
+//! The standard library's `f32` functions call libm one element at a time
+//! (about 15 ns per `tanh` on our machines), which would make the
+//! activation loops slower than numpy. These use the classic Cephes-style
+//! range reductions and minimax polynomials: a handful of multiply-adds and
 //! integer bit tricks, no branches and no calls, so a loop over a slice
-//! compiles to SIMD. Both are within a few ulp of the correctly rounded
-//! result over the range they are used on (tested against `f64`).
+//! compiles to SIMD. Each is within a few ulp (or, for `sin`/`cos`, 3e−7
+//! absolute) of the correctly rounded result over the range it is used on
+//! (tested against `f64`); `sin` and `cos` only up to `TRIG_LIMIT`.
 
 // The coefficients are kept as published, digits beyond f32 included.
 #![allow(clippy::excessive_precision)]
