@@ -1,4 +1,5 @@
-//! The two dense products PLAN needs, on row-major slices, through faer.
+//! The products PLAN needs, on row-major slices: the dense ones through
+//! faer, and the one-hot `Yᵀ·A` of the cumulative rule as row additions.
 //!
 //! Every faer call of the workspace goes through here, for one reason
 //! beyond shapes: faer's AVX-512 kernels return with the upper halves of the
@@ -11,6 +12,7 @@
 
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
+use multiversion::multiversion;
 
 /// `dst = lhs · rhsᵀ`: `lhs` is m×k, `rhs` is n×k (both row-major, so
 /// both are read by rows) and `dst` is m×n. For logits, `rhs` is the weight
@@ -30,19 +32,23 @@ pub fn matmul_nt(dst: &mut [f32], lhs: &[f32], rhs: &[f32], m: usize, k: usize, 
     clear_upper_simd_state();
 }
 
-/// `dst = lhsᵀ · rhs`: `lhs` is k×m, `rhs` is k×n (row-major), `dst` is
-/// m×n. For the cumulative rule, `lhs` is the one-hot targets and `rhs`
-/// the potentiated samples.
-pub fn matmul_tn(dst: &mut [f32], lhs: &[f32], rhs: &[f32], k: usize, m: usize, n: usize) {
-    matmul(
-        MatMut::from_row_major_slice_mut(dst, m, n),
-        Accum::Replace,
-        MatRef::from_row_major_slice(lhs, k, m).transpose(),
-        MatRef::from_row_major_slice(rhs, k, n),
-        1.0f32,
-        Par::Seq,
-    );
-    clear_upper_simd_state();
+/// `dst = Yᵀ · a` for the one-hot `Y` of `targets`: each sample's row of
+/// `a` (row-major, `f` values a row) added to the row of its class in
+/// `dst` (classes × `f`). The cumulative rule's product, without forming
+/// `Y`: a tenth of the flops of a dense product for ten classes, and no
+/// faer call per block. Rows are added in sample order.
+///
+/// Panics only if a target is not a row of `dst`, which callers inside
+/// this workspace check beforehand.
+#[multiversion(targets = "simd")]
+pub fn onehot_tn(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) {
+    dst.fill(0.0);
+    for (row, &t) in a.chunks_exact(f).zip(targets) {
+        dst[t * f..(t + 1) * f]
+            .iter_mut()
+            .zip(row)
+            .for_each(|(d, v)| *d += v);
+    }
 }
 
 /// Clears the upper halves of the vector registers where the CPU has AVX.

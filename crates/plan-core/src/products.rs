@@ -1,4 +1,4 @@
-//! The PLAN model's dense products, `Yᵀ · A(X)` and `A(X) · Wᵀ`, block by block.
+//! The PLAN model's products, `Yᵀ · A(X)` and `A(X) · Wᵀ`, block by block.
 
 use rayon::prelude::*;
 
@@ -26,17 +26,11 @@ pub(crate) fn class_sums(
         .par_chunks(block * f)
         .zip(targets.par_chunks(block))
         .map_init(
-            || (Vec::new(), Vec::new(), Vec::new()),
-            |(scratch, buf, y), (raw, t)| {
+            || (Vec::new(), Vec::new()),
+            |(scratch, buf), (raw, t)| {
                 let a = transform.apply_block(raw, f, scratch, buf)?;
-                let rows = t.len();
-                y.clear();
-                y.resize(rows * n_classes, 0.0f32);
-                for (r, &c) in t.iter().enumerate() {
-                    y[r * n_classes + c] = 1.0;
-                }
                 let mut part = vec![0.0f32; n_classes * f];
-                gemm::matmul_tn(&mut part, y, a, rows, n_classes, f);
+                gemm::onehot_tn(&mut part, t, a, f);
                 Ok(part)
             },
         )

@@ -42,14 +42,10 @@ impl ClassSums {
         };
         transforms.ensure(needed)?;
         let (c, f, targets) = (self.n_classes, self.n_features, &self.targets);
-        let mut onehot = vec![0.0f32; targets.len() * c];
-        for (row, &t) in onehot.chunks_exact_mut(c).zip(targets) {
-            row[t] = 1.0;
-        }
         for (k, &need) in needed.iter().enumerate() {
             if let (true, None, Some(a)) = (need, &self.sums[k], &transforms.table()[k]) {
                 let mut s = vec![0.0f32; c * f];
-                plan_core::gemm::matmul_tn(&mut s, &onehot, a, targets.len(), c, f);
+                plan_core::gemm::onehot_tn(&mut s, targets, a, f);
                 self.sums[k] = Some(s);
             }
         }
