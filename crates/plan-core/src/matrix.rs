@@ -1,6 +1,7 @@
 //! A dense, row-major `f32` matrix with explicit shape.
 
 use faer::{MatMut, MatRef};
+use multiversion::multiversion;
 use serde::{Deserialize, Serialize};
 
 use crate::error::CoreError;
@@ -174,7 +175,7 @@ pub(crate) fn check_finite_rows(
     // that holds a bad value is searched for its position.
     const CHUNK: usize = 1024;
     for (k, chunk) in values.chunks(CHUNK).enumerate() {
-        if chunk.iter().fold(false, |bad, v| bad | !v.is_finite()) {
+        if has_non_finite(chunk) {
             let i = k * CHUNK + chunk.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(CoreError::NonFinite {
                 row: first_row + i / cols.max(1),
@@ -184,4 +185,11 @@ pub(crate) fn check_finite_rows(
         }
     }
     Ok(())
+}
+
+/// Whether `values` holds a NaN or an infinity, in the widest SIMD the CPU
+/// has.
+#[multiversion(targets = "simd")]
+fn has_non_finite(values: &[f32]) -> bool {
+    values.iter().fold(false, |bad, v| bad | !v.is_finite())
 }
