@@ -227,14 +227,13 @@ impl Activation {
         // √(2/π), the GELU constant.
         const GELU_C: f32 = FRAC_2_SQRT_PI / SQRT_2;
         const TRIG: f32 = fastmath::TRIG_LIMIT;
-        use fastmath as fm;
         match self {
             Activation::Linear => kernel.elementwise(|x| x),
             Activation::Sigmoid => kernel.elementwise(fastmath::sigmoid),
             Activation::Relu => kernel.elementwise(|x| x.max(0.0)),
             Activation::Tanh => kernel.elementwise(fastmath::tanh),
             Activation::SinPlus => kernel.ranged(
-                |x| (fm::sin(x) + 1.0) * 0.5,
+                |x| (fastmath::sin(x) + 1.0) * 0.5,
                 |x| (x.sin() + 1.0) * 0.5,
                 TRIG,
             ),
@@ -244,35 +243,37 @@ impl Activation {
             Activation::Gelu => kernel.elementwise(|x| {
                 0.5 * x * (1.0 + fastmath::tanh(GELU_C * (x + 0.044_715 * x * x * x)))
             }),
-            Activation::Sinakt => {
-                kernel.ranged(|x| fm::sin(x) + fm::cos(x), |x| x.sin() + x.cos(), TRIG)
-            }
+            Activation::Sinakt => kernel.ranged(
+                |x| fastmath::sin(x) + fastmath::cos(x),
+                |x| x.sin() + x.cos(),
+                TRIG,
+            ),
             Activation::PSquared => kernel.elementwise(|x| x * x),
             Activation::Sglu => kernel.sglu(),
             Activation::Dlrelu => {
                 kernel.elementwise(|x| (0.01 * x).max(x) + (0.01 * x).min(0.1 * x))
             }
-            Activation::Acos => kernel.ranged(fm::cos, f32::cos, TRIG),
+            Activation::Acos => kernel.ranged(fastmath::cos, f32::cos, TRIG),
             Activation::Isra => kernel.elementwise(|x| x / (x.abs() + 1.0).sqrt()),
             Activation::Waveakt => kernel.ranged(
                 waveakt,
                 |x| x.sin() * (2.0 * x).cos() * (3.0 * x).sin(),
                 TRIG,
             ),
-            Activation::Arctan => kernel.elementwise(fm::atan),
+            Activation::Arctan => kernel.elementwise(fastmath::atan),
             Activation::BentIdentity => {
                 kernel.elementwise(|x| ((x * x + 1.0).sqrt() - 1.0) * 0.5 + x)
             }
             Activation::Softsign => kernel.elementwise(|x| x / (1.0 + x.abs())),
             Activation::Pwl => kernel.elementwise(|x| if x <= 0.0 { 0.5 * x } else { 1.5 * x }),
-            Activation::Sine => kernel.ranged(fm::sin, f32::sin, TRIG),
+            Activation::Sine => kernel.ranged(fastmath::sin, f32::sin, TRIG),
             Activation::TanhSquare => kernel.elementwise(|x| {
                 let t = fastmath::tanh(x);
                 t * t
             }),
             Activation::SineSquare => kernel.ranged(
                 |x| {
-                    let s = fm::sin(x);
+                    let s = fastmath::sin(x);
                     s * s
                 },
                 |x| {
@@ -281,9 +282,9 @@ impl Activation {
                 },
                 TRIG,
             ),
-            Activation::Logarithmic => kernel.elementwise(|x| fm::ln_1p_nonnegative(x * x)),
+            Activation::Logarithmic => kernel.elementwise(|x| fastmath::ln_1p_nonnegative(x * x)),
             Activation::SineOffset => {
-                kernel.ranged(|x| fm::sin(x + 1.0), |x| (x + 1.0).sin(), TRIG - 1.0)
+                kernel.ranged(|x| fastmath::sin(x + 1.0), |x| (x + 1.0).sin(), TRIG - 1.0)
             }
         }
     }

@@ -197,6 +197,21 @@ pub fn softmax_class_major(values: &mut [f32], n_classes: usize) {
     }
 }
 
+/// Whether every value is finite (no NaN, no infinity), in the widest SIMD
+/// the CPU has: a non-short-circuit AND over fixed chunks vectorises,
+/// `Iterator::all` does not, and the first bad chunk ends the search.
+///
+/// ```
+/// assert!(plan_activations::all_finite(&[0.0, -1e30, 7.0]));
+/// assert!(!plan_activations::all_finite(&[0.0, f32::NAN]));
+/// ```
+#[multiversion(targets = "simd")]
+pub fn all_finite(values: &[f32]) -> bool {
+    values
+        .chunks(1024)
+        .all(|c| c.iter().fold(true, |ok, v| ok & v.is_finite()))
+}
+
 /// Index of the largest value of `row`, the first one on ties (as numpy's
 /// `argmax`); 0 for an empty row.
 ///

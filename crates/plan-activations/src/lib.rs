@@ -46,7 +46,7 @@ mod logits_loss;
 mod potentiation;
 
 pub use activation::Activation;
-pub use batch::{argmax, softmax_class_major, softmax_rows};
+pub use batch::{all_finite, argmax, softmax_class_major, softmax_rows};
 pub use error::ActivationError;
 pub use logits_loss::crossentropy_from_logits;
 pub use potentiation::Potentiation;

@@ -9,6 +9,7 @@
 
 use multiversion::multiversion;
 
+use crate::batch::all_finite;
 use crate::fastmath;
 
 /// Samples per block: the block's per-sample arrays live on the stack.
@@ -73,15 +74,6 @@ pub fn crossentropy_from_logits(
             .sum::<f64>();
     }
     Some((hits, loss))
-}
-
-/// Whether every value is finite. A non-short-circuit AND over fixed
-/// chunks vectorises; `Iterator::all` does not.
-#[inline(always)]
-fn all_finite(values: &[f32]) -> bool {
-    values
-        .chunks(1024)
-        .all(|c| c.iter().fold(true, |ok, v| ok & v.is_finite()))
 }
 
 /// Up to [`BLOCK`] consecutive samples of class-major logits.

@@ -1,7 +1,6 @@
 //! A dense, row-major `f32` matrix with explicit shape.
 
 use faer::{MatMut, MatRef};
-use multiversion::multiversion;
 use serde::{Deserialize, Serialize};
 
 use crate::error::CoreError;
@@ -171,25 +170,17 @@ pub(crate) fn check_finite_rows(
     cols: usize,
     first_row: usize,
 ) -> Result<(), CoreError> {
-    // A non-short-circuit OR over fixed chunks vectorises; only a chunk
-    // that holds a bad value is searched for its position.
-    const CHUNK: usize = 1024;
-    for (k, chunk) in values.chunks(CHUNK).enumerate() {
-        if has_non_finite(chunk) {
-            let i = k * CHUNK + chunk.iter().position(|v| !v.is_finite()).unwrap_or(0);
-            return Err(CoreError::NonFinite {
-                row: first_row + i / cols.max(1),
-                col: i % cols.max(1),
-                value: values[i],
-            });
-        }
+    // The vectorised check first; only bad values are searched for their
+    // position.
+    if plan_activations::all_finite(values) {
+        return Ok(());
+    }
+    if let Some((i, &value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        return Err(CoreError::NonFinite {
+            row: first_row + i / cols.max(1),
+            col: i % cols.max(1),
+            value,
+        });
     }
     Ok(())
-}
-
-/// Whether `values` holds a NaN or an infinity, in the widest SIMD the CPU
-/// has.
-#[multiversion(targets = "simd")]
-fn has_non_finite(values: &[f32]) -> bool {
-    values.iter().fold(false, |bad, v| bad | !v.is_finite())
 }

@@ -38,7 +38,7 @@ const BLOCK_BYTES: usize = 1 << 20;
 
 /// Samples per block for `n` samples of `f` features and `k` transforms in
 /// use: all of them when they fit, else a multiple of 64 (the loss's own
-/// chunk, and a whole number of kernel tiles).
+/// chunk).
 fn block_rows(n: usize, f: usize, k: usize) -> usize {
     let fit = BLOCK_BYTES / (4 * f.max(1) * k.max(1));
     if fit >= n { n } else { (fit / 64).max(1) * 64 }
