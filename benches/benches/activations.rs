@@ -1,8 +1,11 @@
 //! Each pool activation alone, and a three-activation potentiation, over a
-//! batch of 100,000 × 64 values (elements per second).
+//! batch of 100,000 × 64 values (elements per second); and the training
+//! loss, `crossentropy_from_logits`, on logits shaped as one genome's on
+//! digits (1,438 samples × 10 classes) and heart disease (216 × 2), in
+//! logits per second.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use plan_activations::{Activation, Potentiation};
+use plan_activations::{Activation, Potentiation, crossentropy_from_logits};
 use plan_benches::synthetic;
 use std::hint::black_box;
 
@@ -30,5 +33,21 @@ fn activations(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, activations);
+fn loss(c: &mut Criterion) {
+    let mut group = c.benchmark_group("loss");
+    for (name, samples, classes) in [("digits", 1438, 10), ("heart", 216, 2)] {
+        let data = synthetic(samples, classes, classes);
+        // Class-major logits, as `W·Aᵀ` writes them.
+        let logits: Vec<f32> = (0..classes)
+            .flat_map(|c| data.x().as_slice().iter().skip(c).step_by(classes).copied())
+            .collect();
+        group.throughput(Throughput::Elements(logits.len() as u64));
+        group.bench_function(name, |b| {
+            b.iter(|| crossentropy_from_logits(black_box(&logits), classes, data.targets()));
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, activations, loss);
 criterion_main!(benches);

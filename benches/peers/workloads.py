@@ -2,8 +2,9 @@
 
     VENV/bin/python benches/peers/workloads.py WORKLOAD REPS [DATA_DIR SPLITS_JSON]
 
-Runs WORKLOAD REPS times after one untimed warm-up and prints the seconds of
-each run as a JSON list. Workloads (the shapes of our criterion benches):
+Runs WORKLOAD REPS times after an untimed warm-up (at least one run and
+WARM_UP_S seconds, the figure our side uses) and prints the seconds of each
+run as a JSON list. Workloads (the shapes of our criterion benches):
 `fit-linear-N`, `predict-linear-N`, `fit-tsr-N`, `predict-tsr-N` (N rows ×
 64 features × 10 classes; tsr = tanh+sigmoid+relu), `evolver-P` (one
 generation of P 10×64 genomes), `learn-heart` (the reference's exact 20 %
@@ -78,13 +79,20 @@ def workload(name, data_dir, splits):
             nn.learn(x, y, genetic_optimizer=lambda *a, **k: ene.evolver(*a, **k), iter=gens, pop_size=pop, fit_start=True)
     return learn
 
+WARM_UP_S = 0.2  # WARM_UP_S in xtask/src/peers.rs
+
 
 def main():
     name, reps = sys.argv[1], int(sys.argv[2])
     data_dir = sys.argv[3] if len(sys.argv) > 3 else ""
     splits = sys.argv[4] if len(sys.argv) > 4 else ""
     run = workload(name, data_dir, splits)
-    run()  # warm-up: the first nn.learn of a process pays about 0.5 s
+    # Warm-up, by time as on our side; the first nn.learn of a process
+    # alone pays about 0.5 s.
+    start = time.perf_counter()
+    run()
+    while time.perf_counter() - start < WARM_UP_S:
+        run()
     times = []
     for _ in range(reps):
         t = time.perf_counter()

@@ -11,6 +11,7 @@ use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 use plan_core::{Classifier, Dataset, PlanModel, train_test_split};
 use rand::SeedableRng;
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::peers_control;
@@ -44,6 +45,10 @@ pub(crate) struct PeerArgs {
     /// Run only the control cases.
     #[arg(long)]
     control_only: bool,
+    /// Run only the workloads whose name contains this text (e.g.
+    /// `predict-linear`).
+    #[arg(long)]
+    only: Option<String>,
 }
 
 const VENV: &str = "target/peer-venv";
@@ -55,6 +60,9 @@ struct Row {
     ours_median_s: f64,
     reference_median_s: f64,
     ratio: f64,
+    /// The stream rates the floor uses, for this workload's working set.
+    read_gb_per_s: f64,
+    write_gb_per_s: Option<f64>,
     floor_s: f64,
     ours_over_floor: f64,
 }
@@ -62,42 +70,58 @@ struct Row {
 #[derive(Serialize)]
 struct Machine {
     threads: usize,
-    copy_gb_per_s: f64,
     gemm_gflop_per_s: f64,
 }
 
 /// A workload: its name (as `workloads.py` knows it), our run, and the
-/// bytes and flops its floor counts.
+/// bytes read (from a working set of `working_set` bytes) and written and
+/// the flops its floor counts.
 struct Workload {
     name: String,
     run: Box<dyn FnMut() -> Result<(), String>>,
-    bytes: f64,
+    read_bytes: f64,
+    working_set: f64,
+    written_bytes: f64,
     flops: f64,
 }
 
 pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
-    let python = venv(&args.python)?;
-    crate::experiment::export_splits(0, Path::new(SPLITS))?;
     let data_dir = args
         .data_dir
         .clone()
         .or_else(|| std::env::var_os("PLAN_DATA_DIR").map(PathBuf::from));
-    let machine = measure_machine();
-    eprintln!(
-        "[bench-peers] machine: {} threads, copy {:.1} GB/s, faer GEMM {:.1} GFLOP/s",
-        machine.threads, machine.copy_gb_per_s, machine.gemm_gflop_per_s
-    );
-    let mut rows = Vec::new();
     let list = if args.control_only {
         Vec::new()
     } else {
         workloads(args.quick, data_dir.as_deref())?
     };
+    let list: Vec<Workload> = list
+        .into_iter()
+        .filter(|w| {
+            args.only
+                .as_ref()
+                .is_none_or(|o| w.name.contains(o.as_str()))
+        })
+        .collect();
+    if list.is_empty() && !args.control_only {
+        return Err(format!(
+            "no workload's name contains {:?}",
+            args.only.as_deref().unwrap_or_default()
+        ));
+    }
+    let python = venv(&args.python)?;
+    crate::experiment::export_splits(0, Path::new(SPLITS))?;
+    let machine = measure_machine();
+    eprintln!(
+        "[bench-peers] machine: {} threads, faer GEMM {:.1} GFLOP/s",
+        machine.threads, machine.gemm_gflop_per_s
+    );
+    let mut rows = Vec::new();
     for mut w in list {
         eprintln!("[bench-peers] {}", w.name);
         let (mut ours, mut theirs) = (Vec::new(), Vec::new());
         for _ in 0..args.rounds {
-            (w.run)()?; // warm-up
+            warm_up(&mut w.run)?;
             for _ in 0..args.reps {
                 let t = Instant::now();
                 (w.run)()?;
@@ -109,27 +133,32 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
             median(ours).unwrap_or(f64::NAN),
             median(theirs).unwrap_or(f64::NAN),
         );
-        let floor = (w.bytes / (machine.copy_gb_per_s * 1e9))
+        let read = stream_rate(w.working_set, Stream::Read);
+        let write = (w.written_bytes > 0.0).then(|| stream_rate(w.written_bytes, Stream::Write));
+        let floor = (w.read_bytes / read + write.map_or(0.0, |r| w.written_bytes / r))
             .max(w.flops / (machine.gemm_gflop_per_s * 1e9));
         rows.push(Row {
             workload: w.name,
             ours_median_s: o,
             reference_median_s: r,
             ratio: r / o,
+            read_gb_per_s: read / 1e9,
+            write_gb_per_s: write.map(|r| r / 1e9),
             floor_s: floor,
             ours_over_floor: o / floor,
         });
     }
     println!(
-        "| workload | reference | ours | ratio | floor | ours / floor |\n|---|---|---|---|---|---|"
+        "| workload | reference | ours | ratio | read rate | floor | ours / floor |\n|---|---|---|---|---|---|---|"
     );
     for r in &rows {
         println!(
-            "| {} | {} | {} | {:.1}× | {} | {:.1}× |",
+            "| {} | {} | {} | {:.1}× | {:.0} GB/s | {} | {:.1}× |",
             r.workload,
             seconds(r.reference_median_s),
             seconds(r.ours_median_s),
             r.ratio,
+            r.read_gb_per_s,
             seconds(r.floor_s),
             r.ours_over_floor
         );
@@ -148,6 +177,27 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
         .map_err(|e| format!("cannot write target/bench-peers.json: {e}"))?;
     eprintln!("[bench-peers] wrote target/bench-peers.json");
     Ok(())
+}
+
+/// How long each side runs a workload, untimed, before its timed runs.
+///
+/// While the reference runs, our threads wait idle; a single warm-up run
+/// after that measured predict at 10⁵ rows 1.5–2× slower than it is warm,
+/// for several runs, as after any 0.3 s of sleep (the CPU's clock and the
+/// host's scheduling recover slowly). The reference's timed runs follow a
+/// second of busy imports. So both sides warm up by time, not by count:
+/// `workloads.py` uses the same figure.
+const WARM_UP_S: f64 = 0.2;
+
+/// Runs `run` until [`WARM_UP_S`] has passed (at least once).
+fn warm_up(run: &mut dyn FnMut() -> Result<(), String>) -> Result<(), String> {
+    let start = Instant::now();
+    loop {
+        run()?;
+        if start.elapsed().as_secs_f64() >= WARM_UP_S {
+            return Ok(());
+        }
+    }
 }
 
 pub(crate) fn seconds(s: f64) -> String {
@@ -233,28 +283,15 @@ fn reference(
     })
 }
 
-/// Copy bandwidth and GEMM rate, measured now.
+/// The GEMM rate, measured now on all threads (as the workloads run).
 fn measure_machine() -> Machine {
-    let n = 16 << 20; // 64 MB of f32
-    let src = vec![1.0f32; n];
-    let mut dst = vec![0.0f32; n];
-    let best = |f: &mut dyn FnMut()| {
-        (0..5)
-            .map(|_| {
-                let t = Instant::now();
-                f();
-                t.elapsed().as_secs_f64()
-            })
-            .fold(f64::INFINITY, f64::min)
-    };
-    let copy = best(&mut || dst.copy_from_slice(std::hint::black_box(&src)));
     let m = 1024;
     let (a, b) = (
         Mat::<f32>::from_fn(m, m, |i, j| (i + j) as f32 * 1e-3),
         Mat::<f32>::from_fn(m, m, |i, j| (i * j % 7) as f32),
     );
     let mut c = Mat::<f32>::zeros(m, m);
-    let gemm = best(&mut || {
+    let gemm = best_of_5(&mut || {
         matmul(
             c.as_mut(),
             Accum::Replace,
@@ -266,9 +303,63 @@ fn measure_machine() -> Machine {
     });
     Machine {
         threads: rayon::current_num_threads(),
-        copy_gb_per_s: 2.0 * (n * 4) as f64 / copy / 1e9,
         gemm_gflop_per_s: 2.0 * (m * m * m) as f64 / gemm / 1e9,
     }
+}
+
+fn best_of_5(f: &mut dyn FnMut()) -> f64 {
+    (0..5)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Which way a stream moves data.
+#[derive(Clone, Copy, PartialEq)]
+enum Stream {
+    Read,
+    Write,
+}
+
+/// The rate (bytes/s) at which all threads stream a working set of
+/// `bytes` (split between them), measured now: where the set sits (L1,
+/// L2, the shared L3 or memory) decides it, and it varies by 2× between
+/// 32 MB and 128 MB here. Small sets are streamed repeatedly, until 64 MB
+/// have passed.
+fn stream_rate(bytes: f64, way: Stream) -> f64 {
+    const PASS_BYTES: usize = 64 << 20;
+    let threads = rayon::current_num_threads();
+    let n = ((bytes / 4.0) as usize).clamp(1024 * threads, 64 << 20);
+    let passes = (PASS_BYTES / (n * 4)).max(1);
+    let mut buf = vec![1.0f32; n];
+    let t = best_of_5(&mut || {
+        buf.par_chunks_mut(n.div_ceil(threads)).for_each(|c| {
+            for _ in 0..passes {
+                match way {
+                    Stream::Read => {
+                        std::hint::black_box(lane_sums(std::hint::black_box(&*c)));
+                    }
+                    Stream::Write => {
+                        c.fill(std::hint::black_box(2.0));
+                        std::hint::black_box(&*c);
+                    }
+                }
+            }
+        })
+    });
+    (n * 4 * passes) as f64 / t
+}
+
+/// Sixteen lanes of partial sums, so the loop vectorises and the adds keep
+/// up with the loads.
+fn lane_sums(values: &[f32]) -> [f32; 16] {
+    values.chunks_exact(16).fold([0.0f32; 16], |mut acc, v| {
+        acc.iter_mut().zip(v).for_each(|(a, x)| *a += x);
+        acc
+    })
 }
 
 fn workloads(quick: bool, data_dir: Option<&Path>) -> Result<Vec<Workload>, String> {
@@ -290,7 +381,9 @@ fn workloads(quick: bool, data_dir: Option<&Path>) -> Result<Vec<Workload>, Stri
             list.push(Workload {
                 name: format!("fit-{tag}-{n}"),
                 run: Box::new(move || p1.fit(&d1).map(|_| ()).map_err(|e| e.to_string())),
-                bytes: n as f64 * f * 4.0,
+                read_bytes: n as f64 * f * 4.0,
+                working_set: n as f64 * f * 4.0,
+                written_bytes: 0.0,
                 flops: 2.0 * n as f64 * f * c,
             });
             let d2 = data.clone();
@@ -302,7 +395,9 @@ fn workloads(quick: bool, data_dir: Option<&Path>) -> Result<Vec<Workload>, Stri
                         .map(|_| ())
                         .map_err(|e| e.to_string())
                 }),
-                bytes: n as f64 * (f + c) * 4.0,
+                read_bytes: n as f64 * f * 4.0,
+                working_set: n as f64 * f * 4.0,
+                written_bytes: n as f64 * c * 4.0,
                 flops: 2.0 * n as f64 * f * c,
             });
         }
@@ -322,7 +417,9 @@ fn workloads(quick: bool, data_dir: Option<&Path>) -> Result<Vec<Workload>, Stri
                     .map(|_| ())
                     .map_err(|e| e.to_string())
             }),
-            bytes: p as f64 * 640.0 * 4.0 * 2.0,
+            read_bytes: p as f64 * 640.0 * 4.0,
+            working_set: p as f64 * 640.0 * 4.0,
+            written_bytes: p as f64 * 640.0 * 4.0,
             flops: 0.0,
         });
     }
@@ -366,7 +463,9 @@ fn training(
     let work = (population * generations) as f64;
     Ok(Workload {
         name: name.into(),
-        bytes: work * n * f * 4.0,
+        read_bytes: work * n * f * 4.0,
+        working_set: n * f * 4.0,
+        written_bytes: 0.0,
         flops: work * 2.0 * n * f * c,
         run: Box::new(move || {
             train_plan(&data, &params, &mut Silent)
@@ -374,4 +473,19 @@ fn training(
                 .map_err(|e| e.to_string())
         }),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lane_sums_add_every_sixteenth_value() {
+        let values: Vec<f32> = (0..64).map(|i| i as f32).collect();
+        let sums = lane_sums(&values);
+        // Lane k holds k + (k + 16) + (k + 32) + (k + 48).
+        for (k, s) in sums.iter().enumerate() {
+            assert_eq!(*s, (4 * k + 96) as f32);
+        }
+    }
 }

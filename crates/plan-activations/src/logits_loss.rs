@@ -117,11 +117,29 @@ impl Block<'_> {
                 *s += fastmath::exp(v - m);
             }
         }
-        let mut hits = 0;
-        for (i, &t) in self.targets.iter().enumerate() {
-            hits += usize::from(best[i] as usize == t);
-            // The target's margin below the maximum, kept in `max`.
-            max[i] = self.class(t)[i] - max[i];
+        // The targets' scores picked class by class with masks, not
+        // gathered sample by sample, so that these loops vectorise too.
+        let mut target = [0u32; BLOCK];
+        let target = &mut target[..len];
+        for (d, &t) in target.iter_mut().zip(self.targets) {
+            *d = t as u32; // below `n_classes`, checked by the caller
+        }
+        let mut picked = [0.0f32; BLOCK];
+        let picked = &mut picked[..len];
+        for c in 0..n_classes {
+            for ((p, &v), &t) in picked.iter_mut().zip(self.class(c)).zip(&*target) {
+                let here = u32::from(t == c as u32).wrapping_neg();
+                *p = f32::from_bits((p.to_bits() & !here) | (v.to_bits() & here));
+            }
+        }
+        let hits = best
+            .iter()
+            .zip(&*target)
+            .map(|(b, t)| u32::from(b == t))
+            .sum::<u32>() as usize;
+        // The target's margin below the maximum, kept in `max`.
+        for (m, &p) in max.iter_mut().zip(&*picked) {
+            *m = p - *m;
         }
         // Each sum is at least 1 (the maximum's own term): ln is safe.
         for ((l, &s), &margin) in terms.iter_mut().zip(&*sums).zip(&*max) {
