@@ -21,7 +21,8 @@
 //! activation per hidden layer, softmax output) that ENE can evolve instead
 //! of PLAN; both implement [`Classifier`]. The dense products run on faer, in cache-sized
 //! blocks of samples, in parallel, with a result independent of the number
-//! of threads.
+//! of threads; [`panels`] holds the panel layout and the small logits
+//! kernel that ENE training runs on it instead.
 //!
 //! ```
 //! use plan_activations::Potentiation;
@@ -58,6 +59,7 @@ mod input;
 mod labels;
 mod matrix;
 mod mlp;
+pub mod panels;
 mod plan;
 mod products;
 mod scaler;

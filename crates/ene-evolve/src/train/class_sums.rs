@@ -45,7 +45,7 @@ impl ClassSums {
         for (k, &need) in needed.iter().enumerate() {
             if let (true, None, Some(a)) = (need, &self.sums[k], &transforms.table()[k]) {
                 let mut s = vec![0.0f32; c * f];
-                plan_core::gemm::onehot_tn(&mut s, targets, a, f);
+                plan_core::panels::onehot_tn(&mut s, targets, a, f);
                 self.sums[k] = Some(s);
             }
         }

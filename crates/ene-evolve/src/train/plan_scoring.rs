@@ -13,7 +13,7 @@ use std::ops::Range;
 use ene_fitness::WalsWeights;
 use multiversion::multiversion;
 use plan_activations::Activation;
-use plan_core::Dataset;
+use plan_core::{Dataset, panels};
 use rayon::prelude::*;
 
 use crate::error::EvolveError;
@@ -38,7 +38,7 @@ const BLOCK_BYTES: usize = 1 << 20;
 
 /// Samples per block for `n` samples of `f` features and `k` transforms in
 /// use: all of them when they fit, else a multiple of 64 (the loss's own
-/// chunk).
+/// chunk, and two panels).
 fn block_rows(n: usize, f: usize, k: usize) -> usize {
     let fit = BLOCK_BYTES / (4 * f.max(1) * k.max(1));
     if fit >= n { n } else { (fit / 64).max(1) * 64 }
@@ -102,6 +102,7 @@ struct Buffers {
 struct BlockTask<'a> {
     table: &'a [Option<Vec<f32>>],
     counts: &'a [f32; POOL],
+    /// The genome's weights, transposed (features × classes).
     weights: &'a [f32],
     targets: &'a [usize],
     rows: Range<usize>,
@@ -111,12 +112,13 @@ impl BlockTask<'_> {
     /// Correct predictions and summed loss; `None` if the logits
     /// overflowed.
     fn run(&self, f: usize, c: usize, buf: &mut Buffers) -> Option<(usize, f64)> {
-        let span = self.rows.start * f..self.rows.end * f;
+        // The block's panels (blocks start on a panel: see `block_rows`).
+        let span = panels::index(self.rows.start, 0, f)..panels::len(self.rows.end, f);
         let a = potentiated(self.table, self.counts, span, &mut buf.a);
         // Class-major logits, `W·Aᵀ`, as the loss wants them.
         let m = self.rows.len();
         buf.logits.resize(c * m, 0.0);
-        plan_core::gemm::matmul_nt(&mut buf.logits, self.weights, a, c, f, m);
+        panels::logits_class_major(&mut buf.logits, self.weights, a, m, f, c);
         plan_activations::crossentropy_from_logits(&buf.logits, c, &self.targets[self.rows.clone()])
     }
 }
@@ -213,10 +215,15 @@ impl PopulationScorer<PlanGenome> for PlanScorer {
                 .collect(),
             false => Vec::new(),
         };
-        let weights: Vec<&[f32]> = match self.refit {
-            true => refits.iter().map(Vec::as_slice).collect(),
-            false => population.iter().map(|g| g.weights().as_slice()).collect(),
-        };
+        // All genomes' weights transposed, as the panel product takes them.
+        let mut weights = vec![0.0f32; population.len() * c * f];
+        for (g, wt) in weights.chunks_exact_mut((c * f).max(1)).enumerate() {
+            let w = match self.refit {
+                true => &refits[g][..],
+                false => population[g].weights().as_slice(),
+            };
+            panels::transpose(w, c, f, wt);
+        }
         let (n, p) = (targets.len(), population.len());
         let block = block_rows(n, f, needed.iter().filter(|&&k| k).count());
         let blocks = n.div_ceil(block);
@@ -228,7 +235,7 @@ impl PopulationScorer<PlanGenome> for PlanScorer {
                 BlockTask {
                     table,
                     counts: &counts[g],
-                    weights: weights[g],
+                    weights: &weights[g * c * f..(g + 1) * c * f],
                     targets,
                     rows: b * block..((b + 1) * block).min(n),
                 }

@@ -1,8 +1,9 @@
 //! Every pool activation's transform of one data set, computed once per
-//! run and shared by every genome.
+//! run and shared by every genome, kept in the panel layout
+//! ([`plan_core::panels`]) that the logits product reads without packing.
 
 use plan_activations::Activation;
-use plan_core::Dataset;
+use plan_core::{Dataset, panels};
 use rayon::prelude::*;
 
 use crate::error::EvolveError;
@@ -11,17 +12,22 @@ pub(crate) const POOL: usize = Activation::ALL.len();
 
 /// The transforms of one data set, by pool index, computed on first use.
 pub(crate) struct Transforms {
-    /// The data, row-major, as the activations take it.
+    /// The data, row-major, for `sglu` (which needs whole samples).
     x: Vec<f32>,
+    /// The data, paneled, for the element-wise activations.
+    x_panels: Vec<f32>,
     n_features: usize,
-    /// Row-major transforms (samples × features).
+    /// Paneled transforms (samples × features).
     cache: Vec<Option<Vec<f32>>>,
 }
 
 impl Transforms {
     pub(crate) fn new(data: &Dataset) -> Self {
+        let mut x_panels = Vec::new();
+        panels::to_panels(data.x().as_slice(), data.n_features(), &mut x_panels);
         Self {
             x: data.x().as_slice().to_vec(),
+            x_panels,
             n_features: data.n_features(),
             cache: vec![None; POOL],
         }
@@ -33,13 +39,20 @@ impl Transforms {
             .into_iter()
             .filter(|a| needed[a.index()] && self.cache[a.index()].is_none())
             .collect();
-        let (x, f) = (&self.x, self.n_features);
+        let (x, x_panels, f) = (&self.x, &self.x_panels, self.n_features);
         let computed: Vec<(Activation, Vec<f32>)> = missing
             .into_par_iter()
             .map(|a| {
-                let mut out = vec![0.0f32; x.len()];
-                a.apply(x, f, &mut out)
-                    .map_err(plan_core::CoreError::from)?;
+                let mut out = vec![0.0f32; x_panels.len()];
+                if a.is_elementwise() {
+                    // Padding lanes get act(0): never read as a sample.
+                    a.apply(x_panels, f, &mut out)
+                } else {
+                    let mut rows = vec![0.0f32; x.len()];
+                    a.apply(x, f, &mut rows)
+                        .map(|()| panels::to_panels(&rows, f, &mut out))
+                }
+                .map_err(plan_core::CoreError::from)?;
                 Ok((a, out))
             })
             .collect::<Result<_, EvolveError>>()?;
@@ -49,12 +62,13 @@ impl Transforms {
         Ok(())
     }
 
-    /// The transforms by pool index (`None` where not ensured).
+    /// The paneled transforms by pool index (`None` where not ensured).
     pub(crate) fn table(&self) -> &[Option<Vec<f32>>] {
         &self.cache
     }
 
-    /// The `needed` transforms (ensured) restricted to `rows`, by pool index.
+    /// The `needed` transforms (ensured) restricted to `rows`, paneled, by
+    /// pool index.
     pub(crate) fn select_rows(
         &self,
         rows: &[usize],
@@ -66,12 +80,13 @@ impl Transforms {
             .zip(needed)
             .map(|(t, &need)| {
                 let t = t.as_deref().filter(|_| need)?;
-                Some(
-                    rows.iter()
-                        .flat_map(|&i| &t[i * f..(i + 1) * f])
-                        .copied()
-                        .collect(),
-                )
+                let mut out = vec![0.0f32; panels::len(rows.len(), f)];
+                for (s, &i) in rows.iter().enumerate() {
+                    for j in 0..f {
+                        out[panels::index(s, j, f)] = t[panels::index(i, j, f)];
+                    }
+                }
+                Some(out)
             })
             .collect()
     }
