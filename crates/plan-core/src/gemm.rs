@@ -57,6 +57,20 @@ pub(crate) fn add_rows(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) 
     }
 }
 
+/// `dst = srcᵀ`: `src` row-major `rows × cols` into `dst` row-major
+/// `cols × rows`, in the widest SIMD the CPU has: writes are contiguous,
+/// reads strided (callers pass blocks that sit in L1 cache).
+///
+/// Panics only if a slice is shorter than `rows·cols`.
+#[multiversion(targets = "simd")]
+pub fn transpose(dst: &mut [f32], src: &[f32], rows: usize, cols: usize) {
+    for (j, out) in dst.chunks_exact_mut(rows.max(1)).take(cols).enumerate() {
+        for (i, v) in out.iter_mut().enumerate() {
+            *v = src[i * cols + j];
+        }
+    }
+}
+
 /// Clears the upper halves of the vector registers where the CPU has AVX.
 #[cfg(target_arch = "x86_64")]
 #[allow(unsafe_code)]

@@ -21,7 +21,7 @@
 //! assert_eq!(p[panels::index(2, 1, 2)], 6.0);
 //! // Logits of two classes, class-major: w = [[1, 2], [0, 1]].
 //! let mut wt = [0.0f32; 4];
-//! panels::transpose(&[1.0, 2.0, 0.0, 1.0], 2, 2, &mut wt);
+//! plan_core::gemm::transpose(&mut wt, &[1.0, 2.0, 0.0, 1.0], 2, 2);
 //! let mut z = vec![0.0f32; 2 * 3];
 //! panels::logits_class_major(&mut z, &wt, &p, 3, 2, 2);
 //! assert_eq!(z, [5.0, 11.0, 17.0, 2.0, 4.0, 6.0]);
@@ -94,8 +94,8 @@ pub fn onehot_tn(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) {
 
 /// `dst = W · Aᵀ`, class-major (`dst[c·m + i]` is sample `i`'s logit for
 /// class `c`), for `wt` the weights transposed (`f × c`, a feature's `c`
-/// weights together; see [`transpose`]) and `a` the first `m` samples of a
-/// paneled matrix of `f` features.
+/// weights together; see [`gemm::transpose`](crate::gemm::transpose)) and
+/// `a` the first `m` samples of a paneled matrix of `f` features.
 ///
 /// Each logit is `Σⱼ w[c][j]·a[i][j]` as a chain of fused multiply-adds in
 /// feature order, the order faer's own kernels use: the bits match faer's
@@ -133,18 +133,6 @@ pub fn logits_class_major(dst: &mut [f32], wt: &[f32], a: &[f32], m: usize, f: u
                 dst[row..row + len].copy_from_slice(&t[..len]);
             }
             c0 += n;
-        }
-    }
-}
-
-/// `wt = wᵀ`: `w` row-major `c × f` into `f × c` (`wt` holds `c·f`
-/// values), the layout [`logits_class_major`] takes.
-///
-/// Panics only if a slice is shorter than `c·f`.
-pub fn transpose(w: &[f32], c: usize, f: usize, wt: &mut [f32]) {
-    for (k, row) in w.chunks_exact(f.max(1)).take(c).enumerate() {
-        for (j, &v) in row.iter().enumerate() {
-            wt[j * c + k] = v;
         }
     }
 }
@@ -209,7 +197,7 @@ mod tests {
             let mut p = Vec::new();
             to_panels(&a, f, &mut p);
             let mut wt = vec![0.0; c * f];
-            transpose(&w, c, f, &mut wt);
+            crate::gemm::transpose(&mut wt, &w, c, f);
             let mut got = vec![f32::NAN; c * m];
             logits_class_major(&mut got, &wt, &p, m, f, c);
             let mut want = vec![0.0f32; c * m];

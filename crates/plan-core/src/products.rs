@@ -1,6 +1,5 @@
 //! The PLAN model's products, `Yᵀ · A(X)` and `A(X) · Wᵀ`, block by block.
 
-use multiversion::multiversion;
 use rayon::prelude::*;
 
 use crate::error::CoreError;
@@ -80,24 +79,12 @@ pub(crate) fn scores(
                     by_class.resize(c * rows, 0.0);
                     gemm::matmul_nt(by_class, w, a, c, f, rows);
                     plan_activations::softmax_class_major(by_class, c);
-                    transpose_into(o, by_class, c, rows);
+                    gemm::transpose(o, by_class, c, rows);
                 }
             }
             Ok(())
         },
     )
-}
-
-/// `dst` (`rows × cols`, row-major) = the transpose of `src` (`cols ×
-/// rows`), in the widest SIMD the CPU has: writes are contiguous, reads
-/// strided within a block that is in L1 cache.
-#[multiversion(targets = "simd")]
-fn transpose_into(dst: &mut [f32], src: &[f32], cols: usize, rows: usize) {
-    for (i, row) in dst.chunks_exact_mut(cols).take(rows).enumerate() {
-        for (k, v) in row.iter_mut().enumerate() {
-            *v = src[k * rows + i];
-        }
-    }
 }
 
 /// Runs `block` on every block of `block_rows` samples of `x`, in parallel,

@@ -222,7 +222,7 @@ impl PopulationScorer<PlanGenome> for PlanScorer {
                 true => &refits[g][..],
                 false => population[g].weights().as_slice(),
             };
-            panels::transpose(w, c, f, wt);
+            plan_core::gemm::transpose(wt, w, c, f);
         }
         let (n, p) = (targets.len(), population.len());
         let block = block_rows(n, f, needed.iter().filter(|&&k| k).count());
