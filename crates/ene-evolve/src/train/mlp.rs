@@ -70,7 +70,7 @@ struct MlpScorer<'a> {
 impl PopulationScorer<MlpGenome> for MlpScorer<'_> {
     fn score(
         &mut self,
-        population: &[MlpGenome],
+        population: &[&MlpGenome],
         rows: Option<&[usize]>,
     ) -> Result<Vec<Score>, EvolveError> {
         let (x, targets) = match rows {

@@ -2,6 +2,7 @@
 
 mod class_sums;
 mod history;
+mod memo;
 mod mlp;
 mod params;
 mod plan;

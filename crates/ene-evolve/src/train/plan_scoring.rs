@@ -177,7 +177,7 @@ fn weighted_sum(out: &mut [f32], terms: &[(f32, &[f32])]) {
 impl PopulationScorer<PlanGenome> for PlanScorer {
     fn score(
         &mut self,
-        population: &[PlanGenome],
+        population: &[&PlanGenome],
         rows: Option<&[usize]>,
     ) -> Result<Vec<Score>, EvolveError> {
         let mut needed = [false; POOL];

@@ -13,6 +13,7 @@ use crate::error::EvolveError;
 use crate::evolver::Evolver;
 use crate::genome::Genome;
 use crate::train::history::{GenerationRecord, Observer, StopReason};
+use crate::train::memo::ScoreMemo;
 use crate::train::params::TrainParams;
 
 /// A genome's score on the scoring data.
@@ -71,7 +72,7 @@ impl Score {
 pub(crate) trait PopulationScorer<G> {
     fn score(
         &mut self,
-        population: &[G],
+        population: &[&G],
         rows: Option<&[usize]>,
     ) -> Result<Vec<Score>, EvolveError>;
     /// The length reported in the history (potentiation or hidden layers).
@@ -99,11 +100,12 @@ pub(crate) fn run<G: Genome>(
     let mut history = Vec::with_capacity(params.generations);
     let mut best: Option<(G, f64)> = None;
     let mut stop = StopReason::Generations;
+    let mut memo = ScoreMemo::new();
     for generation in 0..params.generations {
         let rows = params
             .batch_fraction
             .map(|f| stratified_batch(targets, f, params.seed, generation as u64));
-        let scores = scorer.score(&population, rows.as_deref())?;
+        let scores = memo.score(scorer, &population, rows.as_deref())?;
         let fitness: Vec<f64> = scores.iter().map(|s| s.fitness).collect();
         // Best of the generation: highest fitness, the first on ties.
         let top = (0..scores.len())
@@ -144,7 +146,9 @@ pub(crate) fn run<G: Genome>(
             break;
         }
         if generation + 1 < params.generations {
-            population = evolver.next_generation(&population, &fitness)?;
+            let next = evolver.next_generation(&population, &fitness)?;
+            let last = std::mem::replace(&mut population, next);
+            memo.keep(last, scores);
         }
     }
     let (best, _) = best.ok_or(EvolveError::EmptyPopulation)?;
