@@ -2,6 +2,7 @@
 //! potentiation's cumulative fit follows in O(k·C·F).
 
 use plan_core::Dataset;
+use rayon::prelude::*;
 
 use crate::error::EvolveError;
 use crate::train::transforms::{POOL, Transforms};
@@ -42,13 +43,19 @@ impl ClassSums {
         };
         transforms.ensure(needed)?;
         let (c, f, targets) = (self.n_classes, self.n_features, &self.targets);
-        for (k, &need) in needed.iter().enumerate() {
-            if let (true, None, Some(a)) = (need, &self.sums[k], &transforms.table()[k]) {
-                let mut s = vec![0.0f32; c * f];
-                plan_core::panels::onehot_tn(&mut s, targets, a, f);
-                self.sums[k] = Some(s);
-            }
-        }
+        // Each activation's sum on its own (in parallel: the fit start
+        // needs all of the pool's at once).
+        let table = transforms.table();
+        self.sums
+            .par_iter_mut()
+            .zip(needed.par_iter().zip(table))
+            .for_each(|(sum, (&need, a))| {
+                if let (true, None, Some(a)) = (need, &sum, a) {
+                    let mut s = vec![0.0f32; c * f];
+                    plan_core::panels::onehot_tn(&mut s, targets, a, f);
+                    *sum = Some(s);
+                }
+            });
         Ok(())
     }
 
