@@ -7,6 +7,9 @@
 //! being scored again. A batch generation (a new draw of rows) is scored
 //! in full.
 //!
+//! The price is memory: the previous generation is held until the next
+//! one is scored, where it used to be dropped as soon as it was evolved.
+//!
 //! The bookkeeping runs on one thread between two parallel sections, so
 //! it is kept to one cheap hash per genome: a longer pause lets the
 //! thread pool fall asleep, and waking it costs more than a heart-disease
