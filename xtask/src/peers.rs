@@ -176,7 +176,39 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
     std::fs::write("target/bench-peers.json", json)
         .map_err(|e| format!("cannot write target/bench-peers.json: {e}"))?;
     eprintln!("[bench-peers] wrote target/bench-peers.json");
+    draw(&rows, Path::new("target/bench-peers.png"))?;
+    eprintln!("[bench-peers] drew target/bench-peers.png");
     Ok(())
+}
+
+/// The goals of the benchmark issue, as ratios against the reference.
+fn goal(workload: &str) -> Option<f64> {
+    match workload {
+        "fit-linear-100000" | "predict-linear-100000" => Some(10.0),
+        "fit-tsr-100000" | "predict-tsr-100000" => Some(5.0),
+        "learn-heart" => Some(100.0),
+        "learn-digits" => Some(30.0),
+        _ => None,
+    }
+}
+
+/// The ratios as bars, each against its goal.
+fn draw(rows: &[Row], path: &Path) -> Result<(), String> {
+    let bars: Vec<plan_plot::Bar> = rows
+        .iter()
+        .map(|r| plan_plot::Bar {
+            label: r.workload.clone(),
+            value: r.ratio,
+            goal: goal(&r.workload),
+        })
+        .collect();
+    plan_plot::ratio_bars(
+        "ours against pyerualjetwork 6.0.8, side by side (black: the goal)",
+        "times faster than the reference (median against median)",
+        &bars,
+        path,
+    )
+    .map_err(|e| e.to_string())
 }
 
 /// How long each side runs a workload, untimed, before its timed runs.

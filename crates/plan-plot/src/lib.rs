@@ -11,10 +11,13 @@
 //!   model predicts;
 //! - [`history`]: best/mean fitness, accuracy and loss per generation;
 //! - [`line_panels`]: any grid of line charts, e.g. control returns
-//!   against wall-clock seconds.
+//!   against wall-clock seconds;
+//! - [`ratio_bars`]: ratios as bars on a log scale, each against its goal
+//!   (`cargo xtask bench-peers`: how many times faster than the reference).
 //!
 //! The `plan explain` command and `cargo xtask reproduce-paper` share them.
 
+mod bars;
 mod boundaries;
 mod history;
 mod lines;
@@ -26,6 +29,7 @@ use std::sync::Once;
 use plotters::style::{FontStyle, register_font};
 use thiserror::Error;
 
+pub use bars::{Bar, ratio_bars};
 pub use boundaries::{Panel, decision_boundaries};
 pub use history::history;
 pub use lines::{LinePanel, Series, line_panels};

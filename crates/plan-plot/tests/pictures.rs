@@ -6,7 +6,8 @@
 use ene_evolve::{Mode, Silent, TrainParams, train_plan};
 use plan_core::{Dataset, Matrix, PlanModel};
 use plan_plot::{
-    LinePanel, Panel, Series, class_images, decision_boundaries, heatmap, history, line_panels,
+    Bar, LinePanel, Panel, Series, class_images, decision_boundaries, heatmap, history,
+    line_panels, ratio_bars,
 };
 
 fn is_png(path: &std::path::Path) -> bool {
@@ -74,7 +75,28 @@ fn every_picture_is_a_png() {
         (1000, 2 * 420 + 30),
         "IHDR width × height"
     );
-    for f in ["h.png", "c.png", "d.png", "r.png", "l.png"] {
+    // Bars above, below and without their goal, and one that cannot be
+    // drawn (NaN): one row each.
+    let bar = |label: &str, value: f64, goal: Option<f64>| Bar {
+        label: label.into(),
+        value,
+        goal,
+    };
+    let bars = [
+        bar("met", 38.6, Some(30.0)),
+        bar("missed", 0.5, Some(2.0)),
+        bar("no goal", 190.0, None),
+        bar("failed", f64::NAN, Some(10.0)),
+    ];
+    ratio_bars("ratios", "times faster", &bars, &dir.join("b.png")).unwrap();
+    let png = std::fs::read(dir.join("b.png")).unwrap();
+    let be = |i: usize| u32::from_be_bytes(png[i..i + 4].try_into().unwrap());
+    assert_eq!(
+        (be(16), be(20)),
+        (900, 60 + 26 * 4 + 50),
+        "IHDR width × height"
+    );
+    for f in ["h.png", "c.png", "d.png", "r.png", "l.png", "b.png"] {
         assert!(is_png(&dir.join(f)), "{f}");
     }
     let err = heatmap(&model, &names, &features, &dir.join("no/such/dir/h.png")).unwrap_err();
