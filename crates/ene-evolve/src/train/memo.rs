@@ -27,7 +27,9 @@ pub(crate) struct ScoreMemo<G> {
     last: Vec<(G, Score)>,
     /// `(fingerprint, index in last)`, sorted.
     sorted: Vec<(u64, usize)>,
-    /// The fingerprints of the generation last given to [`ScoreMemo::score`].
+    /// The fingerprints of the generation last given to [`ScoreMemo::score`],
+    /// for [`ScoreMemo::keep`]; empty after a batch generation, which is
+    /// therefore not kept.
     prints: Vec<u64>,
 }
 

@@ -204,22 +204,16 @@ impl PopulationScorer<PlanGenome> for PlanScorer {
             .iter()
             .map(|g| counts(g.chromosomes().activations().as_slice()))
             .collect();
-        let refits: Vec<Vec<f32>> = match self.refit {
-            true => counts
-                .iter()
-                .map(|k| {
-                    let mut w = Vec::new();
-                    self.sums.refit(k, &mut w);
-                    w
-                })
-                .collect(),
-            false => Vec::new(),
-        };
-        // All genomes' weights transposed, as the panel product takes them.
+        // All genomes' weights (refitted, in `Activations` mode) transposed,
+        // as the panel product takes them.
         let mut weights = vec![0.0f32; population.len() * c * f];
+        let mut refit = Vec::new();
         for (g, wt) in weights.chunks_exact_mut((c * f).max(1)).enumerate() {
             let w = match self.refit {
-                true => &refits[g][..],
+                true => {
+                    self.sums.refit(&counts[g], &mut refit);
+                    &refit[..]
+                }
                 false => population[g].weights().as_slice(),
             };
             plan_core::gemm::transpose(wt, w, c, f);
