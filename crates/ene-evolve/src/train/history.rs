@@ -26,12 +26,16 @@ pub struct GenerationRecord {
 
 /// Called once per generation with its record: draw a progress bar, log,
 /// or collect. The library itself prints nothing.
-pub trait Observer {
+///
+/// `Send`, because the generations are driven from a thread of rayon's
+/// pool (see `train/run.rs`): the observer is called there, one
+/// generation after another, never from two threads at once.
+pub trait Observer: Send {
     /// A generation has been scored.
     fn on_generation(&mut self, record: &GenerationRecord);
 }
 
-impl<F: FnMut(&GenerationRecord)> Observer for F {
+impl<F: FnMut(&GenerationRecord) + Send> Observer for F {
     fn on_generation(&mut self, record: &GenerationRecord) {
         self(record)
     }

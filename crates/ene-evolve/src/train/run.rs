@@ -88,7 +88,26 @@ pub(crate) struct RunResult<G> {
 
 /// Runs the generations of `params` from `population`, scoring with
 /// `scorer` on the samples whose classes are `targets`.
+///
+/// The loop runs on a thread of rayon's pool. Each generation has two
+/// parallel sections (scoring, then the evolver); started from outside the
+/// pool, each waited for a sleeping worker to wake and then woke the
+/// caller, tens of µs a section on this machine. From inside, a section
+/// starts at once on the calling worker while the other joins when it
+/// wakes. It also absorbs the pause of the score memo's bookkeeping, which
+/// had made heart-disease training 10–15 % slower (criterion).
 pub(crate) fn run<G: Genome>(
+    population: Vec<G>,
+    targets: &[usize],
+    params: &TrainParams,
+    scorer: &mut (impl PopulationScorer<G> + Send),
+    observer: &mut dyn Observer,
+) -> Result<RunResult<G>, EvolveError> {
+    rayon::scope(|_| generations(population, targets, params, scorer, observer))
+}
+
+/// [`run`]'s loop, on whichever thread calls it.
+fn generations<G: Genome>(
     mut population: Vec<G>,
     targets: &[usize],
     params: &TrainParams,
