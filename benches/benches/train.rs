@@ -45,8 +45,10 @@ fn train(c: &mut Criterion) {
     }
     let digits = Fixture::Digits
         .load()
-        .ok()
-        .and_then(|d| train_test_split(&d, 0.2, 0, true).ok());
+        .map_err(|e| e.to_string())
+        .and_then(|d| train_test_split(&d, 0.2, 0, true).map_err(|e| e.to_string()))
+        .inspect_err(|e| eprintln!("digits not available ({e}); skipping the digits run"))
+        .ok();
     let params = TrainParams::builder()
         .population(26)
         .generations(20)
