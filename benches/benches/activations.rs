@@ -5,7 +5,8 @@
 //! logits per second.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use plan_activations::{Activation, Potentiation, crossentropy_from_logits};
+use ene_fitness::crossentropy_from_logits;
+use plan_activations::{Activation, Potentiation};
 use plan_benches::synthetic;
 use std::hint::black_box;
 

@@ -4,7 +4,7 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
 use ene_control::{Controller, Environment};
-use ene_evolve::PlanGenome;
+use ene_train::PlanGenome;
 use rand::SeedableRng;
 use rayon::prelude::*;
 use std::hint::black_box;

@@ -2,7 +2,8 @@
 //! 10×64 PLAN genomes at P = 26, 100 and 1000, fitness given.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use ene_evolve::{Evolver, EvolverParams, PlanGenome};
+use ene_evolve::{Evolver, EvolverParams};
+use ene_train::PlanGenome;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;

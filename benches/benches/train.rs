@@ -8,7 +8,7 @@
 //! a synthetic set of the same size stands in, and the bench says so.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ene_evolve::{Mode, Silent, TrainParams, train_plan};
+use ene_train::{Mode, Silent, TrainParams, train_plan};
 use plan_benches::synthetic;
 use plan_core::{Dataset, train_test_split};
 use plan_fixtures::Fixture;
@@ -33,7 +33,7 @@ fn train(c: &mut Criterion) {
     let mut group = c.benchmark_group("train");
     group.sample_size(10);
     let heart = heart();
-    let params = TrainParams::builder()
+    let params = TrainParams::plan()
         .mode(Mode::WeightsFitStart)
         .population(100)
         .generations(100)
@@ -49,10 +49,7 @@ fn train(c: &mut Criterion) {
         .and_then(|d| train_test_split(&d, 0.2, 0, true).map_err(|e| e.to_string()))
         .inspect_err(|e| eprintln!("digits not available ({e}); skipping the digits run"))
         .ok();
-    let params = TrainParams::builder()
-        .population(26)
-        .generations(20)
-        .build();
+    let params = TrainParams::plan().population(26).generations(20).build();
     if let (Some((train, _)), Ok(params)) = (digits, params) {
         group.bench_function("digits_1438x64_pop26_gen20", |b| {
             b.iter(|| train_plan(black_box(&train), &params, &mut Silent));

@@ -23,3 +23,9 @@ pub fn synthetic(n: usize, f: usize, c: usize) -> Dataset {
         Err(e) => unreachable!("synthetic data is valid by construction: {e}"),
     }
 }
+
+/// The README's examples, compiled and run as doctests (this crate sits
+/// above every library crate of the workspace, so it sees all they use).
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+struct ReadmeExamples;

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
 use ene_control::{ControlParams, Environment, train_control, train_control_mlp};
-use ene_evolve::{GenerationRecord, Silent};
+use ene_train::{GenerationRecord, Silent};
 use plan_activations::Activation;
 use plan_plot::{LinePanel, Series, line_panels};
 use serde::{Deserialize, Serialize};
@@ -176,16 +176,16 @@ macro_rules! on_env {
 /// Trains `policy` for `task` from `seed` with observation normalisation,
 /// judging "solved" on the held-out seeds each generation.
 pub(crate) fn run(task: &Task, policy: PolicyKind, seed: u64) -> Result<ControlRun, String> {
-    let params = ControlParams {
-        population: task.population,
-        generations: task.generations,
-        episodes: task.episodes,
-        seed,
-        target_return: Some(task.threshold),
-        held_out: HELD_OUT.collect(),
-        normalize_observations: true,
-        ..ControlParams::default()
-    };
+    let params = ControlParams::builder()
+        .population(task.population)
+        .generations(task.generations)
+        .episodes(task.episodes)
+        .seed(seed)
+        .target_return(task.threshold)
+        .held_out(HELD_OUT)
+        .normalize_observations(true)
+        .build()
+        .map_err(|e| e.to_string())?;
     on_env!(task.env, |env| train(env, policy, &params))
 }
 
@@ -225,7 +225,7 @@ fn train<E: Environment + Clone + Sync>(
         .map(|(h, &r)| (h.elapsed_seconds, r))
         .collect();
     Ok(ControlRun {
-        seed: params.seed,
+        seed: params.seed(),
         generations: history.len(),
         seconds: history.last().map_or(0.0, |h| h.elapsed_seconds),
         solved_generation: solved,

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use ene_evolve::{MlpShape, Mode, Silent, TrainParams, train_mlp, train_plan};
+use ene_train::{Mode, Silent, TrainParams, train_mlp, train_plan};
 use plan_activations::Activation;
 use plan_core::{Classifier, Dataset, split_indices, train_test_split};
 use plan_fixtures::Fixture;
@@ -67,30 +67,32 @@ impl Method {
         generations: usize,
         seed: u64,
     ) -> Result<f64, String> {
-        let mode = match self {
-            Method::Plan(m) => m,
-            Method::Mlp => Mode::Weights,
-            Method::LogisticRegression => return baselines::logistic_regression(train, test),
-            Method::RandomForest => return baselines::random_forest(train, test, seed),
-        };
-        let params = TrainParams::builder()
-            .mode(mode)
-            .population(population)
-            .generations(generations)
-            .seed(seed)
-            .build()
-            .map_err(|e| e.to_string())?;
         let predicted = match self {
-            Method::Plan(_) => train_plan(train, &params, &mut Silent)
-                .and_then(|t| Ok(t.model.predict_indices(test.x())?)),
-            _ => {
-                let shape = MlpShape {
-                    hidden: vec![16],
-                    activations: Some(vec![Activation::Tanh]),
-                };
-                train_mlp(train, &shape, &params, &mut Silent)
+            Method::Plan(mode) => {
+                let params = TrainParams::plan()
+                    .mode(mode)
+                    .population(population)
+                    .generations(generations)
+                    .seed(seed)
+                    .build()
+                    .map_err(|e| e.to_string())?;
+                train_plan(train, &params, &mut Silent)
                     .and_then(|t| Ok(t.model.predict_indices(test.x())?))
             }
+            Method::Mlp => {
+                let params = TrainParams::mlp()
+                    .hidden(vec![16])
+                    .hidden_activations(vec![Activation::Tanh])
+                    .population(population)
+                    .generations(generations)
+                    .seed(seed)
+                    .build()
+                    .map_err(|e| e.to_string())?;
+                train_mlp(train, &params, &mut Silent)
+                    .and_then(|t| Ok(t.model.predict_indices(test.x())?))
+            }
+            Method::LogisticRegression => return baselines::logistic_regression(train, test),
+            Method::RandomForest => return baselines::random_forest(train, test, seed),
         }
         .map_err(|e| e.to_string())?;
         let hits = predicted

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use ene_evolve::{Mode, Silent, TrainParams, train_plan};
+use ene_train::{Mode, Silent, TrainParams, train_plan};
 use plan_core::{Dataset, PlanModel};
 use plan_fixtures::Fixture;
 use plan_plot::Panel;
@@ -44,7 +44,7 @@ pub(crate) fn decision_boundaries(out: &Path, generations: usize) -> Result<Stri
                 .map_err(|e| e.to_string())?;
             trained.push((format!("{set} · {act}"), data.clone(), model));
         }
-        let params = TrainParams::builder()
+        let params = TrainParams::plan()
             .mode(Mode::Activations)
             .generations(generations)
             .seed(7)
@@ -92,7 +92,7 @@ fn short(s: &str) -> String {
 
 /// The history of one heart-disease run (20 % split, the paper's setup).
 pub(crate) fn heart_history(train: &Dataset, out: &Path) -> Result<String, String> {
-    let params = TrainParams::builder()
+    let params = TrainParams::plan()
         .mode(Mode::WeightsFitStart)
         .population(100)
         .generations(100)

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use ene_evolve::{Evolver, EvolverParams, Mode, PlanGenome, Silent, TrainParams, train_plan};
+use ene_evolve::{Evolver, EvolverParams};
+use ene_train::{Mode, PlanGenome, Silent, TrainParams, train_plan};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 use plan_core::{Classifier, Dataset, PlanModel, train_test_split};
@@ -407,7 +408,9 @@ fn workloads(quick: bool, data_dir: Option<&Path>) -> Result<Vec<Workload>, Stri
         for (tag, pot) in [("linear", "linear"), ("tsr", "tanh+sigmoid+relu")] {
             let params = PlanModel::params()
                 .potentiation(pot.parse().map_err(|e| format!("{e}"))?)
-                .standardize(false);
+                .standardize(false)
+                .build()
+                .map_err(|e| e.to_string())?;
             let model = params.fit(&data).map_err(|e| e.to_string())?;
             let (d1, p1) = (data.clone(), params.clone());
             list.push(Workload {
@@ -481,7 +484,7 @@ fn training(
     population: usize,
     generations: usize,
 ) -> Result<Workload, String> {
-    let params = TrainParams::builder()
+    let params = TrainParams::plan()
         .mode(Mode::WeightsFitStart)
         .population(population)
         .generations(generations)

@@ -6,18 +6,17 @@
 
 use ene_control::envs::CartPole;
 use ene_control::{ControlParams, train_control};
-use ene_evolve::GenerationRecord;
+use ene_fitness::GenerationRecord;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let params = ControlParams {
-        population: 20,
-        generations: 50,
-        episodes: 3,
-        seed: 0,
-        target_return: Some(475.0),
-        held_out: (1000..1010).collect(),
-        ..ControlParams::default()
-    };
+    let params = ControlParams::builder()
+        .population(20)
+        .generations(50)
+        .episodes(3)
+        .seed(0)
+        .target_return(475.0)
+        .held_out(1000..1010)
+        .build()?;
     let mut show = |r: &GenerationRecord| {
         println!(
             "generation {:>3}  best return {:>6.1}  mean {:>6.1}  ({:.3} s)",
@@ -29,9 +28,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some(g) => println!(
             "solved at generation {g}: potentiation {}, mean return {:.1} on 10 held-out episodes",
             result.best.genome.potentiation(),
-            result.best.evaluate(&CartPole::new(), &params.held_out)
+            result.best.evaluate(&CartPole::new(), params.held_out())
         ),
-        None => println!("not solved in {} generations", params.generations),
+        None => println!("not solved in {} generations", params.generations()),
     }
     Ok(())
 }

@@ -1,6 +1,7 @@
 //! Errors of this crate.
 
 use ene_evolve::EvolveError;
+use ene_train::TrainError;
 use thiserror::Error;
 
 /// Bad control-training parameters or genomes that do not fit the task.
@@ -29,4 +30,7 @@ pub enum ControlError {
     /// An error of the evolver (odd population, non-finite return, …).
     #[error(transparent)]
     Evolve(#[from] EvolveError),
+    /// An error building a genome (an MLP of zero units, say).
+    #[error(transparent)]
+    Train(#[from] TrainError),
 }

@@ -20,23 +20,22 @@
 //!   returns, every genome of a generation on the same episode seeds,
 //!   rollouts in parallel, the same history and observer as
 //!   classification, and optional held-out seeds on which "solved" is
-//!   judged.
+//!   judged, from [`ControlParams`] built and checked by
+//!   [`ControlParams::builder`].
 //!
 //! ```
 //! use ene_control::envs::CartPole;
 //! use ene_control::{train_control, ControlParams};
 //!
-//! let params = ControlParams {
-//!     population: 20,
-//!     generations: 30,
-//!     seed: 0,
-//!     target_return: Some(475.0),            // CartPole-v1's threshold…
-//!     held_out: (1000..1010).collect(),      // …over 10 unseen episodes
-//!     ..ControlParams::default()
-//! };
-//! let result = train_control(&CartPole::new(), &params, &mut ene_evolve::Silent)?;
+//! let params = ControlParams::builder()
+//!     .population(20)
+//!     .generations(30)
+//!     .target_return(475.0)      // CartPole-v1's threshold…
+//!     .held_out(1000..1010)      // …over 10 unseen episodes
+//!     .build()?;
+//! let result = train_control(&CartPole::new(), &params, &mut ene_train::Silent)?;
 //! assert!(result.solved_at.is_some());
-//! assert!(result.best.evaluate(&CartPole::new(), &params.held_out) >= 475.0);
+//! assert!(result.best.evaluate(&CartPole::new(), params.held_out()) >= 475.0);
 //! # Ok::<(), ene_control::ControlError>(())
 //! ```
 //!
@@ -72,5 +71,6 @@ pub use policy::{Actor, Policy, PolicyGenome};
 struct ControlGuideExample;
 
 pub use trainer::{
-    ControlParams, ControlResult, train_control, train_control_mlp, train_population,
+    ControlParams, ControlParamsBuilder, ControlResult, train_control, train_control_mlp,
+    train_population,
 };

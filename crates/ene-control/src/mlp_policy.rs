@@ -1,7 +1,7 @@
 //! The MLP policy: the MLP's output layer, computed one observation at a
 //! time.
 
-use ene_evolve::MlpGenome;
+use ene_train::MlpGenome;
 use plan_activations::Activation;
 use plan_core::Matrix;
 

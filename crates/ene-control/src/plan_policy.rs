@@ -1,6 +1,6 @@
 //! The PLAN policy: `W · A(obs)`.
 
-use ene_evolve::PlanGenome;
+use ene_train::PlanGenome;
 use plan_activations::Potentiation;
 use plan_core::Matrix;
 

@@ -2,7 +2,9 @@
 
 use std::time::Instant;
 
-use ene_evolve::{AskTell, EvolverParams, GenerationRecord, MlpGenome, Observer, PlanGenome};
+use ene_evolve::{AskTell, EvolveError, EvolverParams};
+use ene_fitness::GenerationRecord;
+use ene_train::{MlpGenome, Observer, PlanGenome};
 use plan_activations::Activation;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -15,47 +17,195 @@ use crate::features::ObsFeatures;
 use crate::normalize::{ObsNormalizer, ObsStats};
 use crate::policy::{Actor, PolicyGenome};
 
-/// Parameters of a control run.
+/// Validated parameters of a control run. Build with
+/// [`ControlParams::builder`].
 #[derive(Debug, Clone)]
 pub struct ControlParams {
-    /// Genomes per generation (even).
-    pub population: usize,
-    /// Generation limit.
-    pub generations: usize,
-    /// Episodes per genome per generation (the same seeds for every genome
-    /// of a generation, new seeds each generation).
-    pub episodes: usize,
-    /// Seed of the run.
-    pub seed: u64,
-    /// Stop when this return is reached: by the generation's best genome on
-    /// the `held_out` seeds if there are any, else by its training return.
-    pub target_return: Option<f64>,
-    /// Episode seeds on which each generation's best genome is evaluated
-    /// (its held-out return), never used for training. Empty: none.
-    pub held_out: Vec<u64>,
-    /// Normalise observations with running statistics (frozen within a
-    /// generation).
-    pub normalize_observations: bool,
-    /// What the policies read: the observation, or it and its pairwise
-    /// products (which PLAN needs for Pendulum-v1's swing-up).
-    pub features: ObsFeatures,
-    /// Evolver parameters.
-    pub evolver: EvolverParams,
+    population: usize,
+    generations: usize,
+    episodes: usize,
+    seed: u64,
+    target_return: Option<f64>,
+    held_out: Vec<u64>,
+    normalize_observations: bool,
+    features: ObsFeatures,
+    evolver: EvolverParams,
 }
 
-impl Default for ControlParams {
+impl ControlParams {
+    /// A builder with the defaults: population 50, 100 generations, 3
+    /// episodes per genome, seed 0, no target return, no held-out seeds,
+    /// raw observations (not normalised), the evolver's defaults.
+    ///
+    /// ```
+    /// use ene_control::ControlParams;
+    /// let p = ControlParams::builder().population(20).held_out(1000..1010).build()?;
+    /// assert_eq!((p.population(), p.held_out().len()), (20, 10));
+    /// assert!(ControlParams::builder().episodes(0).build().is_err());
+    /// # Ok::<(), ene_control::ControlError>(())
+    /// ```
+    pub fn builder() -> ControlParamsBuilder {
+        ControlParamsBuilder::default()
+    }
+
+    /// Genomes per generation.
+    pub fn population(&self) -> usize {
+        self.population
+    }
+
+    /// Generation limit.
+    pub fn generations(&self) -> usize {
+        self.generations
+    }
+
+    /// Episodes per genome per generation.
+    pub fn episodes(&self) -> usize {
+        self.episodes
+    }
+
+    /// Seed of the run.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The return that stops the run, if any.
+    pub fn target_return(&self) -> Option<f64> {
+        self.target_return
+    }
+
+    /// Episode seeds of the held-out evaluation (empty: none).
+    pub fn held_out(&self) -> &[u64] {
+        &self.held_out
+    }
+
+    /// Whether observations are normalised with running statistics.
+    pub fn normalize_observations(&self) -> bool {
+        self.normalize_observations
+    }
+
+    /// What the policies read.
+    pub fn features(&self) -> ObsFeatures {
+        self.features
+    }
+
+    /// The evolver's parameters.
+    pub fn evolver(&self) -> &EvolverParams {
+        &self.evolver
+    }
+}
+
+/// Unchecked parameters of a control run, from the documented defaults of
+/// [`ControlParams::builder`]; [`ControlParamsBuilder::build`] validates.
+#[derive(Debug, Clone)]
+pub struct ControlParamsBuilder {
+    params: ControlParams,
+}
+
+impl Default for ControlParamsBuilder {
     fn default() -> Self {
         Self {
-            population: 50,
-            generations: 100,
-            episodes: 3,
-            seed: 0,
-            target_return: None,
-            held_out: Vec::new(),
-            normalize_observations: false,
-            features: ObsFeatures::Raw,
-            evolver: EvolverParams::default(),
+            params: ControlParams {
+                population: 50,
+                generations: 100,
+                episodes: 3,
+                seed: 0,
+                target_return: None,
+                held_out: Vec::new(),
+                normalize_observations: false,
+                features: ObsFeatures::Raw,
+                evolver: EvolverParams::default(),
+            },
         }
+    }
+}
+
+impl ControlParamsBuilder {
+    /// Genomes per generation: even, at least 2 (default 50).
+    pub fn population(mut self, n: usize) -> Self {
+        self.params.population = n;
+        self
+    }
+
+    /// Generation limit, at least 1 (default 100).
+    pub fn generations(mut self, n: usize) -> Self {
+        self.params.generations = n;
+        self
+    }
+
+    /// Episodes per genome per generation, at least 1 (default 3): the
+    /// same seeds for every genome of a generation, new seeds each
+    /// generation.
+    pub fn episodes(mut self, n: usize) -> Self {
+        self.params.episodes = n;
+        self
+    }
+
+    /// Seed of the run (default 0).
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.params.seed = seed;
+        self
+    }
+
+    /// Stop when this (finite) return is reached: by the generation's best
+    /// genome on the held-out seeds if there are any, else by its training
+    /// return.
+    pub fn target_return(mut self, target: f64) -> Self {
+        self.params.target_return = Some(target);
+        self
+    }
+
+    /// Episode seeds on which each generation's best genome is evaluated
+    /// (its held-out return), never used for training (default none).
+    pub fn held_out(mut self, seeds: impl IntoIterator<Item = u64>) -> Self {
+        self.params.held_out = seeds.into_iter().collect();
+        self
+    }
+
+    /// Normalise observations with running statistics, frozen within a
+    /// generation (default off).
+    pub fn normalize_observations(mut self, on: bool) -> Self {
+        self.params.normalize_observations = on;
+        self
+    }
+
+    /// What the policies read: the observation, or it and its pairwise
+    /// products (which PLAN needs for Pendulum-v1's swing-up). Default raw.
+    pub fn features(mut self, features: ObsFeatures) -> Self {
+        self.params.features = features;
+        self
+    }
+
+    /// Evolver parameters (default: the paper's).
+    pub fn evolver(mut self, params: EvolverParams) -> Self {
+        self.params.evolver = params;
+        self
+    }
+
+    /// Validates and returns the parameters.
+    pub fn build(self) -> Result<ControlParams, ControlError> {
+        let p = self.params;
+        let invalid = |name, reason: &str| {
+            Err(ControlError::InvalidParameter {
+                name,
+                reason: reason.to_string(),
+            })
+        };
+        if p.episodes == 0 {
+            return invalid("episodes", "at least one episode per genome is needed");
+        }
+        if p.generations == 0 {
+            return invalid("generations", "at least one generation is needed");
+        }
+        if p.target_return.is_some_and(|t| !t.is_finite()) {
+            return invalid("target_return", "must be finite");
+        }
+        if p.population == 0 {
+            return Err(EvolveError::EmptyPopulation.into());
+        }
+        if !p.population.is_multiple_of(2) {
+            return Err(EvolveError::OddPopulation(p.population).into());
+        }
+        Ok(p)
     }
 }
 
@@ -89,21 +239,6 @@ fn check<E: Environment, G: PolicyGenome>(
     params: &ControlParams,
     population: &[G],
 ) -> Result<(), ControlError> {
-    let invalid = |name, reason: &str| {
-        Err(ControlError::InvalidParameter {
-            name,
-            reason: reason.to_string(),
-        })
-    };
-    if params.episodes == 0 {
-        return invalid("episodes", "at least one episode per genome is needed");
-    }
-    if params.generations == 0 {
-        return invalid("generations", "at least one generation is needed");
-    }
-    if params.target_return.is_some_and(|t| !t.is_finite()) {
-        return invalid("target_return", "must be finite");
-    }
     if let Some(g) = population.first() {
         let shapes = [
             (
@@ -203,7 +338,7 @@ where
             normalizer = Some(stats.normalizer());
         }
     }
-    let (best, best_return, _) = best.ok_or(ene_evolve::EvolveError::EmptyPopulation)?;
+    let (best, best_return, _) = best.ok_or(EvolveError::EmptyPopulation)?;
     Ok(ControlResult {
         best,
         best_return,

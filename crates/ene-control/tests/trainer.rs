@@ -10,7 +10,9 @@ use ene_control::{
     Action, ActionSpace, ControlError, ControlParams, Controller, Environment, ObsFeatures,
     train_control, train_control_mlp, train_population,
 };
-use ene_evolve::{EvolveError, GenerationRecord, MlpGenome, PlanGenome, Silent};
+use ene_evolve::EvolveError;
+use ene_fitness::GenerationRecord;
+use ene_train::{MlpGenome, PlanGenome, Silent};
 use plan_activations::Activation;
 use rand::SeedableRng;
 
@@ -20,15 +22,15 @@ fn held_out() -> Vec<u64> {
 
 #[test]
 fn plan_genomes_solve_cartpole() {
-    let params = ControlParams {
-        population: 20,
-        generations: 30,
-        episodes: 3,
-        seed: 0,
-        target_return: Some(475.0),
-        held_out: held_out(),
-        ..Default::default()
-    };
+    let params = ControlParams::builder()
+        .population(20)
+        .generations(30)
+        .episodes(3)
+        .seed(0)
+        .target_return(475.0)
+        .held_out(held_out())
+        .build()
+        .unwrap();
     let mut records: Vec<GenerationRecord> = Vec::new();
     let mut observer = |r: &GenerationRecord| records.push(r.clone());
     let result = train_control(&CartPole::new(), &params, &mut observer).unwrap();
@@ -48,16 +50,16 @@ fn mlp_genomes_with_normalised_observations_solve_pendulum() {
     // Runs are deterministic, so one solving seed pins the capability; a
     // change of numerics (such as new activation kernels) can move which
     // seeds solve, as it moved seed 0.
-    let params = ControlParams {
-        population: 50,
-        generations: 100,
-        episodes: 3,
-        seed: 3,
-        target_return: Some(-200.0),
-        held_out: held_out(),
-        normalize_observations: true,
-        ..Default::default()
-    };
+    let params = ControlParams::builder()
+        .population(50)
+        .generations(100)
+        .episodes(3)
+        .seed(3)
+        .target_return(-200.0)
+        .held_out(held_out())
+        .normalize_observations(true)
+        .build()
+        .unwrap();
     let env = Pendulum::new();
     let result =
         train_control_mlp(&env, &[16], Some(Activation::Tanh), &params, &mut Silent).unwrap();
@@ -83,15 +85,15 @@ fn mlp_genomes_with_normalised_observations_solve_pendulum() {
 
 #[test]
 fn quadratic_features_widen_the_policy_and_travel_with_the_controller() {
-    let params = ControlParams {
-        population: 20,
-        generations: 30,
-        seed: 1,
-        target_return: Some(475.0),
-        held_out: held_out(),
-        features: ObsFeatures::Quadratic,
-        ..Default::default()
-    };
+    let params = ControlParams::builder()
+        .population(20)
+        .generations(30)
+        .seed(1)
+        .target_return(475.0)
+        .held_out(held_out())
+        .features(ObsFeatures::Quadratic)
+        .build()
+        .unwrap();
     let result = train_control(&CartPole::new(), &params, &mut Silent).unwrap();
     // 4 values and their 10 products.
     assert_eq!(result.best.genome.weights().cols(), 14);
@@ -111,15 +113,15 @@ fn quadratic_features_widen_the_policy_and_travel_with_the_controller() {
 
 #[test]
 fn a_run_is_the_same_on_one_and_two_threads() {
-    let params = ControlParams {
-        population: 10,
-        generations: 5,
-        episodes: 2,
-        seed: 3,
-        normalize_observations: true,
-        held_out: vec![7, 8],
-        ..Default::default()
-    };
+    let params = ControlParams::builder()
+        .population(10)
+        .generations(5)
+        .episodes(2)
+        .seed(3)
+        .normalize_observations(true)
+        .held_out(vec![7, 8])
+        .build()
+        .unwrap();
     let run = || {
         let r = train_control(&Acrobot::new(), &params, &mut Silent).unwrap();
         let m = train_control_mlp(
@@ -175,44 +177,23 @@ fn policies_respect_the_action_space() {
 #[test]
 fn bad_parameters_are_typed_errors() {
     let env = CartPole::new();
-    let base = ControlParams {
-        population: 4,
-        generations: 2,
-        ..Default::default()
-    };
-    let run = |p: ControlParams| train_control(&env, &p, &mut Silent).map(|_| ());
-    let invalid = |r: Result<(), ControlError>, name: &str| match r {
+    let base = || ControlParams::builder().population(4).generations(2);
+    let invalid = |r: Result<ControlParams, ControlError>, name: &str| match r {
         Err(ControlError::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
         other => panic!("expected an invalid {name}, got {other:?}"),
     };
-    invalid(
-        run(ControlParams {
-            episodes: 0,
-            ..base.clone()
-        }),
-        "episodes",
-    );
-    invalid(
-        run(ControlParams {
-            generations: 0,
-            ..base.clone()
-        }),
-        "generations",
-    );
-    invalid(
-        run(ControlParams {
-            target_return: Some(f64::NAN),
-            ..base.clone()
-        }),
-        "target_return",
-    );
-    assert_eq!(
-        run(ControlParams {
-            population: 5,
-            ..base.clone()
-        }),
+    invalid(base().episodes(0).build(), "episodes");
+    invalid(base().generations(0).build(), "generations");
+    invalid(base().target_return(f64::NAN).build(), "target_return");
+    assert!(matches!(
+        base().population(5).build(),
         Err(ControlError::Evolve(EvolveError::OddPopulation(5)))
-    );
+    ));
+    assert!(matches!(
+        base().population(0).build(),
+        Err(ControlError::Evolve(EvolveError::EmptyPopulation))
+    ));
+    let base = base().build().unwrap();
     // A Pendulum-shaped genome for CartPole.
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
     let wrong: Vec<PlanGenome> = (0..4).map(|_| PlanGenome::random(1, 3, &mut rng)).collect();

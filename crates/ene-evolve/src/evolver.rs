@@ -8,7 +8,7 @@ use crate::error::EvolveError;
 use crate::genome::Genome;
 use crate::mutation::mutate;
 use crate::normalize::normalize_fitness;
-use crate::params::{EvolverParams, Policy};
+use crate::params::{EvolverParams, ParentPolicy};
 use crate::random::{self, Purpose};
 use crate::selection::select_second_parent;
 
@@ -65,8 +65,8 @@ impl Evolver {
         let child = |i: usize| {
             let mut rng = random::stream(seed, generation, i, Purpose::Child);
             let first = match p.policy {
-                Policy::Aggressive => best,
-                Policy::Explorer => good[i],
+                ParentPolicy::Aggressive => best,
+                ParentPolicy::Explorer => good[i],
             };
             let second = select_second_parent(&mut rng, good, bad, p.bad_selection_prob);
             crossover(
@@ -139,24 +139,32 @@ pub fn evaluate_parallel<G: Genome>(
 /// [`AskTell::tell`] takes their fitness and moves to the next generation.
 ///
 /// ```
-/// use ene_evolve::{AskTell, EvolverParams, PlanGenome};
+/// use ene_evolve::{random_weight, ActivationGenes, AskTell, Chromosomes, EvolverParams};
+/// use plan_core::Matrix;
 /// use rand::SeedableRng;
 ///
 /// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-/// let population: Vec<PlanGenome> = (0..8).map(|_| PlanGenome::random(2, 3, &mut rng)).collect();
+/// let population = (0..8)
+///     .map(|_| {
+///         let w = Matrix::new(2, 3, (0..6).map(|_| random_weight(&mut rng)).collect())?;
+///         Chromosomes::new(vec![w], ActivationGenes::PerLayer(vec![]))
+///     })
+///     .collect::<Result<Vec<_>, _>>()?;
+/// // Fitness: how close the weights' sum is to 1.
+/// let fitness = |g: &Chromosomes| -(g.matrices()[0].as_slice().iter().sum::<f32>() as f64 - 1.0).abs();
 /// let mut search = AskTell::new(population, EvolverParams::default(), 7)?;
+/// let mut told = Vec::new();
 /// for _ in 0..5 {
-///     // Fitness: how close the weights' sum is to 1.
-///     let fitness: Vec<f64> = search
-///         .ask()
-///         .iter()
-///         .map(|g| -(g.weights().as_slice().iter().sum::<f32>() as f64 - 1.0).abs())
-///         .collect();
-///     search.tell(&fitness)?;
+///     let scores: Vec<f64> = search.ask().iter().map(fitness).collect();
+///     told.extend_from_slice(&scores);
+///     search.tell(&scores)?;
 /// }
-/// let (_best, best_fitness) = search.best().expect("told at least once");
-/// assert!(best_fitness <= 0.0);
-/// # Ok::<(), ene_evolve::EvolveError>(())
+/// assert_eq!(search.generation(), 5);
+/// // The best genome is the best ever told, and its fitness is its own.
+/// let (best, best_fitness) = search.best().ok_or("told at least once")?;
+/// assert_eq!(best_fitness, told.iter().copied().fold(f64::MIN, f64::max));
+/// assert_eq!(fitness(best), best_fitness);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Debug, Clone)]
 pub struct AskTell<G: Genome> {

@@ -1,6 +1,6 @@
 //! The `Genome` trait: what the eugenic operators see of a genome.
 
-use plan_activations::Activation;
+use plan_activations::{Activation, Potentiation};
 use plan_core::Matrix;
 use serde::{Deserialize, Serialize};
 
@@ -96,11 +96,12 @@ impl Chromosomes {
         })
     }
 
-    /// Chromosomes whose invariants the caller guarantees (a model's parts).
-    pub(crate) fn from_valid(matrices: Vec<Matrix>, activations: ActivationGenes) -> Self {
+    /// One weight matrix with a growable potentiation (a PLAN genome's
+    /// shape). It cannot fail: a [`Potentiation`] is never empty.
+    pub fn potentiated(matrix: Matrix, potentiation: &Potentiation) -> Self {
         Self {
-            matrices,
-            activations,
+            matrices: vec![matrix],
+            activations: ActivationGenes::Potentiation(potentiation.activations().to_vec()),
         }
     }
 
@@ -162,9 +163,22 @@ impl Chromosomes {
 /// The operators change chromosomes only through this crate's own methods,
 /// which keep their invariants (shapes, a non-empty potentiation, a fixed
 /// per-layer count), so any type holding a [`Chromosomes`] can be evolved.
+/// `Chromosomes` is itself a genome, for searches that need nothing more;
+/// `ene-train`'s `PlanGenome` and `MlpGenome` wrap them with the model
+/// they stand for.
 pub trait Genome: Clone + Send + Sync {
     /// The chromosomes.
     fn chromosomes(&self) -> &Chromosomes;
     /// The chromosomes, for the operators to change.
     fn chromosomes_mut(&mut self) -> &mut Chromosomes;
+}
+
+impl Genome for Chromosomes {
+    fn chromosomes(&self) -> &Chromosomes {
+        self
+    }
+
+    fn chromosomes_mut(&mut self) -> &mut Chromosomes {
+        self
+    }
 }

@@ -7,7 +7,7 @@ use crate::error::EvolveError;
 
 /// How the first parent of each child is chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-pub enum Policy {
+pub enum ParentPolicy {
     /// Always the best genome (the default).
     #[default]
     Aggressive,
@@ -43,11 +43,11 @@ impl Strategy {
 /// every field has the reference's default.
 ///
 /// ```
-/// use ene_evolve::{EvolverParams, Policy, Strategy};
+/// use ene_evolve::{EvolverParams, ParentPolicy, Strategy};
 /// let p = EvolverParams::builder()
 ///     .strategy(Strategy::NormalSelective)
 ///     .bad_mutation_prob(0.5) // explicit values override the strategy's
-///     .policy(Policy::Explorer)
+///     .policy(ParentPolicy::Explorer)
 ///     .build()?;
 /// assert_eq!((p.bad_selection_prob(), p.bad_mutation_prob()), (0.25, 0.5));
 /// assert!(EvolverParams::builder().fitness_bias(1.5).build().is_err());
@@ -55,7 +55,7 @@ impl Strategy {
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EvolverParams {
-    pub(crate) policy: Policy,
+    pub(crate) policy: ParentPolicy,
     pub(crate) bad_selection_prob: f64,
     pub(crate) bad_mutation_prob: f64,
     pub(crate) fitness_bias: f64,
@@ -77,7 +77,7 @@ impl Default for EvolverParams {
     fn default() -> Self {
         let (bad_selection_prob, bad_mutation_prob) = Strategy::default().probabilities();
         Self {
-            policy: Policy::Aggressive,
+            policy: ParentPolicy::Aggressive,
             bad_selection_prob,
             bad_mutation_prob,
             fitness_bias: 1.0,
@@ -115,7 +115,7 @@ macro_rules! fields {
 
 fields! {
     /// Choice of the first parent (default aggressive).
-    policy: Policy;
+    policy: ParentPolicy;
     /// Probability that the crossover block is scaled by the undominant
     /// parent's normalised fitness (default 1).
     fitness_bias: f64;
@@ -171,9 +171,28 @@ impl EvolverParams {
     pub fn builder() -> EvolverParamsBuilder {
         EvolverParamsBuilder::default()
     }
+
+    /// A builder starting from these parameters, to change some of them.
+    ///
+    /// ```
+    /// use ene_evolve::EvolverParams;
+    /// let p = EvolverParams::builder().fitness_bias(0.5).build()?;
+    /// let q = p.to_builder().weight_evolve(false).build()?;
+    /// assert_eq!((q.fitness_bias(), q.weight_evolve()), (0.5, false));
+    /// # Ok::<(), ene_evolve::EvolveError>(())
+    /// ```
+    pub fn to_builder(&self) -> EvolverParamsBuilder {
+        EvolverParamsBuilder {
+            params: self.clone(),
+            strategy: Strategy::default(),
+            bad_selection_prob: Some(self.bad_selection_prob),
+            bad_mutation_prob: Some(self.bad_mutation_prob),
+        }
+    }
 }
 
-/// Builder of [`EvolverParams`]; [`EvolverParamsBuilder::build`] validates.
+/// Unchecked evolver parameters, from the documented defaults;
+/// [`EvolverParamsBuilder::build`] validates.
 #[derive(Debug, Clone, Default)]
 pub struct EvolverParamsBuilder {
     params: EvolverParams,

@@ -33,12 +33,12 @@ pub(crate) fn index(rng: &mut impl Rng, n: usize) -> usize {
     rng.random_range(0..n)
 }
 
-/// A uniform weight in [−1, 1).
-pub(crate) fn weight(rng: &mut impl Rng) -> f32 {
+/// A uniform weight in [−1, 1), the draw of a random genome's weights.
+pub fn weight(rng: &mut impl Rng) -> f32 {
     rng.random_range(-1.0f32..1.0)
 }
 
-/// A uniform activation of the pool.
-pub(crate) fn activation(rng: &mut impl Rng) -> Activation {
+/// A uniform activation of the pool, the draw of a random gene.
+pub fn activation(rng: &mut impl Rng) -> Activation {
     Activation::ALL[index(rng, Activation::ALL.len())]
 }

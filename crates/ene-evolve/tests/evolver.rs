@@ -3,28 +3,30 @@
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod common;
+
+use common::Parts;
+
 use ene_evolve::{
-    AskTell, EvolveError, Evolver, EvolverParams, Genome, MlpGenome, PlanGenome, Policy, Strategy,
+    AskTell, Chromosomes, EvolveError, Evolver, EvolverParams, Genome, ParentPolicy, Strategy,
 };
 use plan_core::Matrix;
 use proptest::prelude::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-fn population(p: usize, rows: usize, cols: usize, seed: u64) -> Vec<PlanGenome> {
+fn population(p: usize, rows: usize, cols: usize, seed: u64) -> Vec<Chromosomes> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    (0..p)
-        .map(|_| PlanGenome::random(rows, cols, &mut rng))
-        .collect()
+    (0..p).map(|_| common::plan(rows, cols, &mut rng)).collect()
 }
 
-fn fitness_of(pop: &[PlanGenome]) -> Vec<f64> {
+fn fitness_of(pop: &[Chromosomes]) -> Vec<f64> {
     pop.iter()
         .map(|g| f64::from(g.weights().as_slice().iter().sum::<f32>()))
         .collect()
 }
 
-fn shape(g: &PlanGenome) -> (usize, usize) {
+fn shape(g: &Chromosomes) -> (usize, usize) {
     (g.weights().rows(), g.weights().cols())
 }
 
@@ -38,13 +40,13 @@ proptest! {
     ) {
         let pop = population(half * 2, rows, cols, seed);
         let fit = fitness_of(&pop);
-        let policy = if explorer { Policy::Explorer } else { Policy::Aggressive };
+        let policy = if explorer { ParentPolicy::Explorer } else { ParentPolicy::Aggressive };
         let params = EvolverParams::builder().policy(policy).strategy(strategy).build().unwrap();
         let mut ev = Evolver::new(params, seed);
         let next = ev.next_generation(&pop, &fit).unwrap();
         prop_assert_eq!(next.len(), pop.len());
         prop_assert!(next.iter().all(|g| shape(g) == (rows, cols)));
-        prop_assert!(next.iter().all(|g| !g.potentiation().activations().is_empty()));
+        prop_assert!(next.iter().all(|g| !g.genes().is_empty()));
         // Best: the highest fitness, the last one on ties (ascending sort).
         let best = (0..pop.len()).max_by(|&a, &b| fit[a].total_cmp(&fit[b]).then(a.cmp(&b))).unwrap();
         prop_assert_eq!(&next[0], &pop[best]);
@@ -74,13 +76,12 @@ fn mutants_come_from_the_bad_half_at_the_configured_rate() {
         .activation_mutate_prob(0.0)
         .build()
         .unwrap();
-    let pop: Vec<PlanGenome> = (0..40)
+    let pop: Vec<Chromosomes> = (0..40)
         .map(|i| {
-            PlanGenome::new(
+            Chromosomes::potentiated(
                 Matrix::new(1, 1, vec![i as f32]).unwrap(),
                 &plan_activations::Potentiation::linear(),
             )
-            .unwrap()
         })
         .collect();
     let fit: Vec<f64> = (0..40).map(f64::from).collect();
@@ -136,12 +137,10 @@ fn a_run_is_the_same_on_one_and_two_threads() {
 #[test]
 fn mlp_genomes_use_the_same_evolver() {
     let mut rng = ChaCha8Rng::seed_from_u64(2);
-    let pop: Vec<MlpGenome> = (0..10)
-        .map(|_| MlpGenome::random(&[3, 4, 2], None, &mut rng).unwrap())
-        .collect();
+    let pop: Vec<Chromosomes> = (0..10).map(|_| common::mlp(&[3, 4, 2], &mut rng)).collect();
     let fit: Vec<f64> = pop
         .iter()
-        .map(|g| f64::from(g.layers()[1].as_slice()[0]))
+        .map(|g| f64::from(g.matrices()[1].as_slice()[0]))
         .collect();
     let next = Evolver::new(EvolverParams::default(), 1)
         .next_generation(&pop, &fit)
@@ -149,7 +148,7 @@ fn mlp_genomes_use_the_same_evolver() {
     assert_eq!(next.len(), 10);
     assert!(
         next.iter()
-            .all(|g| g.activations().len() == 1 && g.layers().len() == 2)
+            .all(|g| g.genes().len() == 1 && g.matrices().len() == 2)
     );
 }
 
@@ -207,7 +206,7 @@ fn bad_parameters_and_populations_are_typed_errors() {
         Err(EvolveError::OddPopulation(3))
     );
     assert_eq!(
-        ev.next_generation::<PlanGenome>(&[], &[]),
+        ev.next_generation::<Chromosomes>(&[], &[]),
         Err(EvolveError::EmptyPopulation)
     );
     assert!(matches!(

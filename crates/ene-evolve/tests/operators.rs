@@ -3,9 +3,13 @@
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod common;
+
+use common::Parts;
+
 use ene_evolve::{
-    ActivationGenes, EvolverParams, Genome, MlpGenome, PlanGenome, crossover, crossover_block,
-    mutate, mutate_activations, mutate_weights, normalize_fitness, tpm_crossover, weight_mutations,
+    ActivationGenes, Chromosomes, EvolverParams, crossover, crossover_block, mutate,
+    mutate_activations, mutate_weights, normalize_fitness, tpm_crossover, weight_mutations,
 };
 use plan_activations::{Activation, Potentiation};
 use plan_core::Matrix;
@@ -75,8 +79,8 @@ proptest! {
     fn genome_crossover_takes_every_weight_from_a_parent(
         rows in 1usize..8, cols in 1usize..8, nf1 in 0.0f64..=1.0, nf2 in 0.0f64..=1.0, seed in any::<u64>(),
     ) {
-        let a = PlanGenome::new(tagged(rows, cols, 1.0), &Potentiation::linear()).unwrap();
-        let b = PlanGenome::new(tagged(rows, cols, -1.0), &"tanh+relu".parse().unwrap()).unwrap();
+        let a = Chromosomes::potentiated(tagged(rows, cols, 1.0), &Potentiation::linear());
+        let b = Chromosomes::potentiated(tagged(rows, cols, -1.0), &"tanh+relu".parse().unwrap());
         let child = crossover(&a, &b, nf1, nf2, &EvolverParams::default(), &mut ChaCha8Rng::seed_from_u64(seed));
         let (w, wa, wb) = (child.weights().as_slice(), a.weights().as_slice(), b.weights().as_slice());
         prop_assert!(w.iter().zip(wa).zip(wb).all(|((x, y), z)| x == y || x == z));
@@ -85,7 +89,7 @@ proptest! {
         let from_b: Vec<bool> = w.iter().zip(wb).map(|(x, z)| x == z).collect();
         let from_a: Vec<bool> = from_b.iter().map(|b| !b).collect();
         prop_assert!(is_small_block(&from_b, rows, cols) || is_small_block(&from_a, rows, cols));
-        prop_assert!(!child.potentiation().activations().is_empty());
+        prop_assert!(!child.genes().is_empty());
     }
 
     #[test]
@@ -120,18 +124,18 @@ proptest! {
     #[test]
     fn mlp_activation_counts_never_change(nf in 0.0f64..=1.0, seed in any::<u64>(), nf2 in 0.0f64..=1.0) {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let a = MlpGenome::random(&[4, 5, 3, 2], None, &mut rng).unwrap();
-        let b = MlpGenome::random(&[4, 5, 3, 2], None, &mut rng).unwrap();
+        let a = common::mlp(&[4, 5, 3, 2], &mut rng);
+        let b = common::mlp(&[4, 5, 3, 2], &mut rng);
         let p = EvolverParams::builder()
             .activation_mutate_prob(1.0).activation_add_prob(1.0).activation_delete_prob(1.0)
             .activation_selection_add_prob(1.0).build().unwrap();
         let m = mutate(&a, nf, &p, &mut rng);
         let c = crossover(&a, &b, nf, nf2, &p, &mut rng);
-        prop_assert_eq!(m.activations().len(), 2);
-        prop_assert_eq!(c.activations().len(), 2);
+        prop_assert_eq!(m.genes().len(), 2);
+        prop_assert_eq!(c.genes().len(), 2);
         for (g, orig) in [(&m, &a), (&c, &a)] {
-            let shapes: Vec<_> = g.layers().iter().map(|l| (l.rows(), l.cols())).collect();
-            let want: Vec<_> = orig.layers().iter().map(|l| (l.rows(), l.cols())).collect();
+            let shapes: Vec<_> = g.matrices().iter().map(|l| (l.rows(), l.cols())).collect();
+            let want: Vec<_> = orig.matrices().iter().map(|l| (l.rows(), l.cols())).collect();
             prop_assert_eq!(shapes, want);
         }
     }
@@ -151,7 +155,7 @@ proptest! {
 #[test]
 fn mutation_leaves_the_parent_alone() {
     let mut rng = ChaCha8Rng::seed_from_u64(3);
-    let g = PlanGenome::random(3, 4, &mut rng);
+    let g = common::plan(3, 4, &mut rng);
     let copy = g.clone();
     let p = EvolverParams::builder()
         .activation_mutate_prob(1.0)
@@ -173,8 +177,8 @@ fn one_by_one_matrices_take_no_block_and_thin_ones_work() {
         assert!(b.len() <= 4 && b.cols == (0..1));
     }
     // A one-output policy (1 × F), the reference's endless loop.
-    let a = PlanGenome::random(1, 6, &mut rng);
-    let b = PlanGenome::random(1, 6, &mut rng);
+    let a = common::plan(1, 6, &mut rng);
+    let b = common::plan(1, 6, &mut rng);
     let c = crossover(&a, &b, 1.0, 1.0, &EvolverParams::default(), &mut rng);
     assert_eq!((c.weights().rows(), c.weights().cols()), (1, 6));
 }
@@ -185,34 +189,4 @@ fn equal_fitness_normalises_to_one_half() {
     assert_eq!(normalize_fitness(&[0.0; 2]).unwrap(), vec![0.5; 2]);
     assert!(normalize_fitness(&[]).is_err());
     assert!(normalize_fitness(&[1.0, f64::NAN]).is_err());
-}
-
-#[test]
-fn genomes_round_trip_through_their_models() {
-    let mut rng = ChaCha8Rng::seed_from_u64(9);
-    let classes = plan_core::Classes::new(vec![0.into(), 1.into(), 2.into()]).unwrap();
-    let g = PlanGenome::random(3, 5, &mut rng);
-    let model = g.to_model(None, classes.clone()).unwrap();
-    assert_eq!(PlanGenome::from_model(&model), g);
-    let m = MlpGenome::random(&[5, 4, 3], None, &mut rng).unwrap();
-    let model = m.to_model(None, classes).unwrap();
-    assert_eq!(MlpGenome::from_model(&model), m);
-    assert!(MlpGenome::random(&[5], None, &mut rng).is_err());
-    assert!(MlpGenome::random(&[5, 0, 3], None, &mut rng).is_err());
-    assert!(MlpGenome::random(&[5, 4, 3], Some(&[]), &mut rng).is_err());
-    assert_eq!(m.chromosomes().matrices().len(), 2);
-}
-
-#[test]
-fn fit_start_is_the_cumulative_fit() {
-    let data = plan_fixtures::Fixture::Iris.load().unwrap();
-    let pot: Potentiation = "tanh+sin_plus".parse().unwrap();
-    let g = PlanGenome::fit_start(&data, &pot).unwrap();
-    let model = plan_core::PlanModel::params()
-        .potentiation(pot.clone())
-        .standardize(false)
-        .fit(&data)
-        .unwrap();
-    assert_eq!(g.weights(), model.weights());
-    assert_eq!(g.potentiation(), pot);
 }

@@ -8,6 +8,9 @@
 //! Scores are row-major `samples × classes` slices of `f32` (a model's
 //! probabilities), checked once into a [`Scored`] view together with each
 //! sample's target class index; every metric then trusts the shapes.
+//! Training scores genomes with the same loss straight from class-major
+//! logits ([`crossentropy_from_logits`], vectorised, no probabilities
+//! formed), and writes one [`GenerationRecord`] per generation.
 //!
 //! ```
 //! use ene_fitness::{accuracy, categorical_crossentropy, wals, ConfusionMatrix, Scored, WalsWeights};
@@ -27,14 +30,18 @@
 
 mod confusion;
 mod error;
+mod logits;
 mod metrics;
+mod record;
 mod scores;
 mod wals;
 
 pub use confusion::{ClassReport, ConfusionMatrix};
 pub use error::FitnessError;
+pub use logits::crossentropy_from_logits;
 pub use metrics::{
     PROBA_CLIP, accuracy, accuracy_and_crossentropy, binary_crossentropy, categorical_crossentropy,
 };
-pub use scores::{Scored, argmax};
+pub use record::GenerationRecord;
+pub use scores::Scored;
 pub use wals::{WalsWeights, wals};

@@ -1,7 +1,7 @@
 //! Accuracy and cross-entropy losses.
 
 use crate::error::FitnessError;
-use crate::scores::Scored;
+use crate::scores::{Scored, check_finite};
 
 /// Probabilities are clipped to [ε, 1 − ε] before the logarithm, as in the
 /// reference, so a confident mistake costs a large but finite loss.
@@ -40,7 +40,7 @@ pub fn categorical_crossentropy(proba: &Scored<'_>) -> f64 {
 pub fn accuracy_and_crossentropy(proba: &Scored<'_>) -> (f64, f64) {
     let (mut hits, mut total) = (0usize, 0.0f64);
     for (row, &t) in proba.rows().zip(proba.targets()) {
-        hits += usize::from(crate::scores::argmax(row) == t);
+        hits += usize::from(plan_activations::argmax(row) == t);
         total -= clip(f64::from(row[t])).ln();
     }
     let n = proba.len() as f64;
@@ -73,15 +73,8 @@ pub fn binary_crossentropy(
             found: y_true.len(),
         });
     }
-    for (what, buf) in [("y_true", y_true), ("y_pred", y_pred)] {
-        if let Some((position, &v)) = buf.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(FitnessError::NonFinite {
-                what,
-                position,
-                value: f64::from(v),
-            });
-        }
-    }
+    check_finite("y_true", y_true)?;
+    check_finite("y_pred", y_pred)?;
     let total: f64 = y_true
         .iter()
         .zip(y_pred)

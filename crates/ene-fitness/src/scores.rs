@@ -30,23 +30,8 @@ impl<'a> Scored<'a> {
                 found: scores.len(),
             });
         }
-        if let Some((sample, &index)) = targets.iter().enumerate().find(|&(_, &t)| t >= n_classes) {
-            return Err(FitnessError::ClassOutOfRange {
-                sample,
-                index,
-                n_classes,
-            });
-        }
-        // A non-short-circuit OR vectorises; the position is searched only
-        // when there is something to find.
-        if scores.iter().fold(false, |bad, v| bad | !v.is_finite()) {
-            let position = scores.iter().position(|v| !v.is_finite()).unwrap_or(0);
-            return Err(FitnessError::NonFinite {
-                what: "scores",
-                position,
-                value: f64::from(scores[position]),
-            });
-        }
+        check_targets(targets, n_classes)?;
+        check_finite("scores", scores)?;
         Ok(Self {
             targets,
             scores,
@@ -82,17 +67,34 @@ impl<'a> Scored<'a> {
     /// The predicted class of each sample (argmax; the first on ties, as
     /// numpy's `argmax`).
     pub fn predicted(&self) -> impl Iterator<Item = usize> + 'a {
-        self.rows().map(argmax)
+        self.rows().map(plan_activations::argmax)
     }
 }
 
-/// Index of the largest value, the first one on ties.
-pub fn argmax(row: &[f32]) -> usize {
-    let mut best = 0;
-    for (i, &v) in row.iter().enumerate().skip(1) {
-        if v > row[best] {
-            best = i;
-        }
+/// An error for the first target that is not a class index below
+/// `n_classes`.
+pub(crate) fn check_targets(targets: &[usize], n_classes: usize) -> Result<(), FitnessError> {
+    match targets.iter().enumerate().find(|&(_, &t)| t >= n_classes) {
+        Some((sample, &index)) => Err(FitnessError::ClassOutOfRange {
+            sample,
+            index,
+            n_classes,
+        }),
+        None => Ok(()),
     }
-    best
+}
+
+/// An error for the first NaN or infinity of `values` (named `what`). The
+/// check is vectorised; the position is searched only when there is
+/// something to find.
+pub(crate) fn check_finite(what: &'static str, values: &[f32]) -> Result<(), FitnessError> {
+    if plan_activations::all_finite(values) {
+        return Ok(());
+    }
+    let position = values.iter().position(|v| !v.is_finite()).unwrap_or(0);
+    Err(FitnessError::NonFinite {
+        what,
+        position,
+        value: f64::from(values[position]),
+    })
 }

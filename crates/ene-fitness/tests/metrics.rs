@@ -4,8 +4,8 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use ene_fitness::{
-    ConfusionMatrix, FitnessError, PROBA_CLIP, Scored, WalsWeights, accuracy, argmax,
-    binary_crossentropy, categorical_crossentropy, wals,
+    ConfusionMatrix, FitnessError, PROBA_CLIP, Scored, WalsWeights, accuracy, binary_crossentropy,
+    categorical_crossentropy, wals,
 };
 use proptest::prelude::*;
 
@@ -41,12 +41,6 @@ fn a_class_never_predicted_has_zero_precision_not_nan() {
     let proba = [1.0f32, 0.0, 1.0, 0.0];
     let r = ConfusionMatrix::from_scores(&Scored::new(&targets, &proba, 2).unwrap()).per_class();
     assert_eq!((r[1].precision, r[1].recall, r[1].f1), (0.0, 0.0, 0.0));
-}
-
-#[test]
-fn argmax_takes_the_first_of_ties() {
-    assert_eq!(argmax(&[0.2, 0.4, 0.4]), 1);
-    assert_eq!(argmax(&[1.0]), 0);
 }
 
 #[test]

@@ -13,6 +13,12 @@ pub enum ActivationError {
         /// The valid names, comma separated.
         valid: String,
     },
+    /// A repeat count (`sine×N`) that is not a whole number of at least 1.
+    #[error("`{part}`: a repeat count must be a whole number of at least 1, as in `sine×3`")]
+    BadRepeat {
+        /// The part as given.
+        part: String,
+    },
     /// A potentiation needs at least one activation.
     #[error("a potentiation needs at least one activation")]
     EmptyPotentiation,

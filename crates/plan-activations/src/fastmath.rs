@@ -1,5 +1,7 @@
 //! Branch-free `exp`, `tanh`, `ln`, `sin`, `cos` and `atan` for `f32` that
-//! the compiler can vectorise.
+//! the compiler can vectorise. [`exp`] and [`ln_at_least_one`] are public
+//! for the training loss of `ene-fitness`; the others serve the
+//! activations of this crate.
 //!
 //! The standard library's `f32` functions call libm one element at a time
 //! (about 15 ns per `tanh` on our machines), which would make the
@@ -34,7 +36,7 @@ const EXP_FLUSH: f32 = -80.0;
 /// ran an order of magnitude slower). e^−80 ≈ 1.8e−35, and no caller needs
 /// values that small (sigmoid, tanh, softmax of x − max).
 #[inline(always)]
-pub(crate) fn exp(x: f32) -> f32 {
+pub fn exp(x: f32) -> f32 {
     let flush = x < EXP_FLUSH;
     let x = x.clamp(EXP_MIN, EXP_MAX);
     let shifted = x * LOG2E + ROUND_MAGIC;
@@ -89,6 +91,14 @@ pub(crate) fn ln(x: f32) -> f32 {
     let z = s * s;
     let p = (((2.0 / 9.0 * z + 2.0 / 7.0) * z + 0.4) * z + 2.0 / 3.0) * z * s + 2.0 * s;
     e * LN2_HI + (p + e * LN2_LO)
+}
+
+/// `ln x` for `x ≥ 1`, the range of a loss's logarithms (a sum of
+/// exponentials whose largest term is 1, or `1 + e^−|d|`); a smaller `x`
+/// counts as 1, so the result is never below 0 and never meaningless.
+#[inline(always)]
+pub fn ln_at_least_one(x: f32) -> f32 {
+    ln(x.max(1.0))
 }
 
 /// π/2 in three parts, the first two with 12 significant bits each, so

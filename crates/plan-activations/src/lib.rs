@@ -13,8 +13,10 @@
 //! - [`Potentiation`]: a non-empty list of activations (repeats allowed) that
 //!   transforms a row-major batch into a caller-provided buffer, block by
 //!   block, with no allocation;
-//! - [`crossentropy_from_logits`]: accuracy and cross-entropy of class-major
-//!   logits, the loss ENE scores every genome with.
+//! - [`softmax_rows`] / [`softmax_class_major`] and [`argmax`], which turn
+//!   scores into probabilities and predictions, and [`fastmath`], the
+//!   vectorisable `exp` and `ln` that the training loss of `ene-fitness`
+//!   shares with them.
 //!
 //! `sglu` (`softmax(x)·x`) takes its softmax over the features of *one*
 //! sample. The reference takes it over the whole batch, so there one
@@ -41,12 +43,10 @@
 mod activation;
 mod batch;
 mod error;
-mod fastmath;
-mod logits_loss;
+pub mod fastmath;
 mod potentiation;
 
 pub use activation::Activation;
 pub use batch::{all_finite, argmax, softmax_class_major, softmax_rows};
 pub use error::ActivationError;
-pub use logits_loss::crossentropy_from_logits;
 pub use potentiation::Potentiation;

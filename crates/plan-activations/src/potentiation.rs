@@ -137,14 +137,35 @@ impl From<Potentiation> for Vec<Activation> {
     }
 }
 
+impl Potentiation {
+    /// The activations as runs of equal neighbours, in order: `(activation,
+    /// count)`, so `sine, sine, tanh, sine` is `[(sine, 2), (tanh, 1),
+    /// (sine, 1)]`.
+    pub fn runs(&self) -> Vec<(Activation, usize)> {
+        let mut runs: Vec<(Activation, usize)> = Vec::new();
+        for &a in &self.activations {
+            match runs.last_mut() {
+                Some((last, n)) if *last == a => *n += 1,
+                _ => runs.push((a, 1)),
+            }
+        }
+        runs
+    }
+}
+
 impl fmt::Display for Potentiation {
-    /// Names joined by `+`, e.g. `tanh+sigmoid+relu`.
+    /// Names joined by `+`, a run of one activation written once with its
+    /// count, in order: `tanh+sigmoid+relu`, `sine×18`, `tanh×2+relu`.
+    /// [`FromStr`] reads it back.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, a) in self.activations.iter().enumerate() {
+        for (i, (a, n)) in self.runs().into_iter().enumerate() {
             if i > 0 {
                 f.write_str("+")?;
             }
             f.write_str(a.name())?;
+            if n > 1 {
+                write!(f, "×{n}")?;
+            }
         }
         Ok(())
     }
@@ -153,13 +174,28 @@ impl fmt::Display for Potentiation {
 impl FromStr for Potentiation {
     type Err = ActivationError;
 
-    /// Parses names separated by `+` or `,` (`"tanh+relu"`, `"tanh, relu"`).
+    /// Parses names separated by `+` or `,` (`"tanh+relu"`, `"tanh, relu"`),
+    /// each optionally repeated by `×N` or `*N` (`"sine×18"`, `"tanh*2+relu"`).
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let activations = s
-            .split(['+', ','])
-            .filter(|part| !part.trim().is_empty())
-            .map(str::parse)
-            .collect::<Result<Vec<_>, _>>()?;
+        let mut activations = Vec::new();
+        for part in s.split(['+', ',']).filter(|part| !part.trim().is_empty()) {
+            let (name, count) = match part.split_once(['×', '*']) {
+                Some((name, count)) => {
+                    let n = count
+                        .trim()
+                        .parse::<usize>()
+                        .ok()
+                        .filter(|&n| n > 0)
+                        .ok_or_else(|| ActivationError::BadRepeat {
+                            part: part.trim().to_owned(),
+                        })?;
+                    (name, n)
+                }
+                None => (part, 1),
+            };
+            let a: Activation = name.parse()?;
+            activations.extend(std::iter::repeat_n(a, count));
+        }
         Self::new(activations)
     }
 }

@@ -4,8 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use plan_activations::{
-    Activation, ActivationError, Potentiation, crossentropy_from_logits, softmax_class_major,
-    softmax_rows,
+    Activation, ActivationError, Potentiation, argmax, softmax_class_major, softmax_rows,
 };
 use proptest::prelude::*;
 
@@ -61,44 +60,6 @@ proptest! {
     }
 
     #[test]
-    fn crossentropy_from_logits_equals_the_softmax_route(
-        classes in 1usize..6,
-        rows in 1usize..150,
-        seed in any::<u64>(),
-        scale in 0.1f32..40.0,
-    ) {
-        // Deterministic pseudo-random logits and targets from the seed.
-        let mut state = seed | 1;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
-        let logits: Vec<f32> = (0..rows * classes)
-            .map(|_| ((next() % 20_001) as f32 / 10_000.0 - 1.0) * scale)
-            .collect();
-        let targets: Vec<usize> = (0..rows).map(|_| (next() % classes as u64) as usize).collect();
-        let mut proba = logits.clone();
-        softmax_rows(&mut proba, classes);
-        let (mut hits, mut loss) = (0usize, 0.0f64);
-        for (p, &t) in proba.chunks(classes).zip(&targets) {
-            let first_max = (0..classes).fold(0, |b, i| if p[i] > p[b] { i } else { b });
-            hits += usize::from(first_max == t);
-            loss -= f64::from(p[t]).clamp(1e-7, 1.0 - 1e-7).ln();
-        }
-        // The same logits, class-major.
-        let by_class: Vec<f32> = (0..classes)
-            .flat_map(|c| logits.chunks(classes).map(move |row| row[c]))
-            .collect();
-        let (h, l) = crossentropy_from_logits(&by_class, classes, &targets).unwrap();
-        // Equal logits may round to unequal probabilities and back: allow
-        // a tie or two to go the other way.
-        prop_assert!(h.abs_diff(hits) <= 2, "hits {h} vs {hits}");
-        prop_assert!((l - loss).abs() <= 1e-5 * loss.max(1.0), "loss {l} vs {loss}");
-    }
-
-    #[test]
     fn class_major_softmax_has_the_bits_of_the_row_softmax(
         classes in 1usize..12,
         z in prop::collection::vec(-80.0f32..80.0, 1..400),
@@ -119,7 +80,10 @@ proptest! {
     }
 
     #[test]
-    fn display_and_parse_round_trip(acts in prop::collection::vec(any_activation(), 1..8)) {
+    fn display_and_parse_round_trip(
+        // Sine often enough that runs of it occur, which display collapses.
+        acts in prop::collection::vec(prop_oneof![any_activation(), Just(Activation::Sine)], 1..20),
+    ) {
         let pot = Potentiation::new(acts).unwrap();
         let parsed: Potentiation = pot.to_string().parse().unwrap();
         prop_assert_eq!(&parsed, &pot);
@@ -180,28 +144,10 @@ fn empty_potentiations_are_refused() {
 }
 
 #[test]
-fn crossentropy_from_logits_refuses_what_it_cannot_score() {
-    let z = [1.0f32, f32::NAN];
-    assert_eq!(crossentropy_from_logits(&z, 2, &[0]), None);
-    let z = [1.0f32, 0.0];
-    assert_eq!(
-        crossentropy_from_logits(&z, 2, &[2]),
-        None,
-        "target out of range"
-    );
-    assert_eq!(
-        crossentropy_from_logits(&z, 3, &[0]),
-        None,
-        "not whole samples"
-    );
-    assert_eq!(crossentropy_from_logits(&z, 0, &[]), None);
-    assert_eq!(crossentropy_from_logits(&[], 2, &[]), None, "no samples");
-    // A certain, right prediction costs the clip's floor, a certain wrong
-    // one its ceiling. Both samples score (100, −100), class-major.
-    let z = [100.0f32, 100.0, -100.0, -100.0];
-    let (hits, loss) = crossentropy_from_logits(&z, 2, &[0, 1]).unwrap();
-    assert_eq!(hits, 1);
-    assert!((loss - (-(1.0f64 - 1e-7).ln() - (1e-7f64).ln())).abs() < 1e-9);
+fn argmax_takes_the_first_of_ties() {
+    assert_eq!(argmax(&[0.2, 0.4, 0.4]), 1);
+    assert_eq!(argmax(&[1.0]), 0);
+    assert_eq!(argmax(&[]), 0);
 }
 
 #[test]
@@ -247,4 +193,39 @@ fn large_batches_cross_block_boundaries_correctly() {
         pot.transform(row, features, &mut alone).unwrap();
         assert_eq!(&alone[..], out);
     }
+}
+
+#[test]
+fn repeated_genes_are_written_once_with_their_count_in_order() {
+    let eighteen = Potentiation::new(vec![Activation::Sine; 18]).unwrap();
+    assert_eq!(eighteen.to_string(), "sine×18");
+    assert_eq!("sine×18".parse::<Potentiation>().unwrap(), eighteen);
+    assert_eq!("sine*18".parse::<Potentiation>().unwrap(), eighteen);
+    let mixed: Potentiation = "tanh+tanh+sine+tanh".parse().unwrap();
+    assert_eq!(
+        mixed.to_string(),
+        "tanh×2+sine+tanh",
+        "runs, not totals: the order stays"
+    );
+    assert_eq!(
+        mixed.runs(),
+        [
+            (Activation::Tanh, 2),
+            (Activation::Sine, 1),
+            (Activation::Tanh, 1)
+        ]
+    );
+    for bad in ["sine×0", "sine×", "sine×two", "sine×-1"] {
+        assert!(
+            matches!(
+                bad.parse::<Potentiation>(),
+                Err(ActivationError::BadRepeat { .. })
+            ),
+            "{bad}"
+        );
+    }
+    assert!(matches!(
+        "sien×2".parse::<Potentiation>(),
+        Err(ActivationError::UnknownName { .. })
+    ));
 }

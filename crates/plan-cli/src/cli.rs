@@ -2,7 +2,10 @@
 
 use std::path::PathBuf;
 
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use ene_train::Mode;
+use plan_activations::Activation;
 
 /// PLAN: a classifier with no hidden layer and no gradient, trained by a
 /// sum of activations (and optionally evolved with ENE). Models read CSV
@@ -30,17 +33,24 @@ pub(crate) enum Command {
     Inspect(InspectArgs),
 }
 
-/// Training modes (see docs/TRAINING.md).
-#[derive(Clone, Copy, ValueEnum)]
-pub(crate) enum ModeArg {
-    /// The plain cumulative fit with --activations (no evolution).
-    Cumulative,
-    /// ENE evolves the activations; the weights are each genome's cumulative fit.
-    Activations,
-    /// ENE evolves weights and activations from a random start.
-    Weights,
-    /// ENE evolves weights and activations from the cumulative fit of every activation.
-    WeightsFitStart,
+/// What `plan fit` trains.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum GenomeArg {
+    /// A PLAN model (no hidden layer), in the chosen --mode.
+    Plan,
+    /// An MLP evolved by ENE, with --hidden layers.
+    Mlp,
+}
+
+/// The modes by their names (`cumulative`, …), parsed into [`Mode`].
+fn mode_parser() -> impl TypedValueParser<Value = Mode> {
+    PossibleValuesParser::new(Mode::ALL.map(Mode::name)).try_map(|s| s.parse::<Mode>())
+}
+
+/// The pool's activations by their names, parsed into [`Activation`].
+fn activation_parser() -> impl TypedValueParser<Value = Activation> {
+    PossibleValuesParser::new(Activation::ALL.map(Activation::name))
+        .try_map(|s| s.parse::<Activation>())
 }
 
 #[derive(Args)]
@@ -54,24 +64,46 @@ pub(crate) struct FitArgs {
     /// Where to write the model.
     #[arg(long, value_name = "MODEL.plan")]
     pub(crate) out: PathBuf,
-    /// How PLAN and ENE are combined.
-    #[arg(long, value_enum, default_value = "weights-fit-start")]
-    pub(crate) mode: ModeArg,
+    /// What to train: a PLAN model, or an MLP evolved by ENE.
+    #[arg(long, value_enum, default_value = "plan")]
+    pub(crate) genome: GenomeArg,
+    /// How PLAN and ENE are combined (PLAN only; see docs/TRAINING.md):
+    /// cumulative (the plain fit with --activations), activations (ENE
+    /// evolves the activations, weights are each genome's cumulative fit),
+    /// weights (ENE evolves weights and activations from a random start),
+    /// weights-fit-start (the same from the cumulative fit of every activation).
+    /// Default weights-fit-start.
+    #[arg(long, value_parser = mode_parser())]
+    pub(crate) mode: Option<Mode>,
+    /// With --genome mlp: units of each hidden layer, e.g. `--hidden 16` or `--hidden 32,16`.
+    #[arg(long, value_name = "UNITS", value_delimiter = ',')]
+    pub(crate) hidden: Vec<usize>,
+    /// With --genome mlp: the starting activation of every hidden layer (default: random, evolved).
+    #[arg(long, value_name = "ACTIVATION", value_parser = activation_parser())]
+    pub(crate) hidden_activation: Option<Activation>,
     /// Genomes per generation (even; at least 26 with a fit start).
-    #[arg(long, default_value_t = ene_evolve::FIT_START_POPULATION)]
+    #[arg(long, default_value_t = ene_train::FIT_START_POPULATION)]
     pub(crate) population: usize,
     /// Generations to run.
     #[arg(long, default_value_t = 100)]
     pub(crate) generations: usize,
     /// Score each generation on this stratified fraction (0, 1] of the training data.
     #[arg(long, value_name = "FRACTION")]
+    pub(crate) batch_fraction: Option<f64>,
+    /// The old name of --batch-fraction (it always took a fraction).
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        hide = true,
+        conflicts_with = "batch_fraction"
+    )]
     pub(crate) batch_size: Option<f64>,
     /// Random seed.
     #[arg(long, default_value_t = 0)]
     pub(crate) seed: u64,
-    /// Potentiation of the cumulative mode, e.g. `tanh,linear`.
-    #[arg(long, value_name = "a,b,c", default_value = "linear")]
-    pub(crate) activations: String,
+    /// Potentiation of the cumulative mode, e.g. `tanh,linear` (PLAN only; default linear).
+    #[arg(long, value_name = "a,b,c")]
+    pub(crate) activations: Option<String>,
     /// Down-sample every class of the training data to the smallest class.
     #[arg(long)]
     pub(crate) balance: bool,
@@ -135,6 +167,9 @@ pub(crate) struct ExplainArgs {
     /// With --png: draw each class's weights as a W×H image instead (e.g. 8x8 for digits).
     #[arg(long, value_name = "WxH", requires = "png")]
     pub(crate) image: Option<String>,
+    /// With --png: write each weight's value in its cell of the heatmap.
+    #[arg(long, requires = "png", conflicts_with = "image")]
+    pub(crate) annotate: bool,
 }
 
 #[derive(Args)]

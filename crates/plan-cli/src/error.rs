@@ -26,7 +26,7 @@ from_error!(
     plan_io::CsvError,
     plan_io::ModelFileError,
     plan_core::CoreError,
-    ene_evolve::EvolveError,
+    ene_train::TrainError,
     ene_fitness::FitnessError,
     plan_activations::ActivationError,
     std::io::Error,

@@ -2,7 +2,7 @@
 
 use std::io::IsTerminal;
 
-use ene_evolve::{GenerationRecord, Observer};
+use ene_train::{GenerationRecord, Observer};
 use indicatif::{ProgressBar, ProgressStyle};
 
 /// Shows generation, best accuracy, loss and ETA.

@@ -222,3 +222,160 @@ fn errors_are_one_line_and_a_failure_code() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn mlp_models_train_and_are_read_like_plan_models() {
+    let dir = iris_dir("mlp");
+    let fit = [
+        "fit",
+        "--data",
+        "train.csv",
+        "--target",
+        "species",
+        "--out",
+        "mlp.plan",
+        "--genome",
+        "mlp",
+        "--hidden",
+        "8",
+        "--hidden-activation",
+        "tanh",
+        "--generations",
+        "30",
+        "--population",
+        "20",
+        "--test",
+        "test.csv",
+    ];
+    let out = stdout(&plan(&fit, &dir));
+    assert!(
+        out.contains("MLP, layers 4 → 8 → 3, hidden activations tanh"),
+        "{out}"
+    );
+    let json: serde_json::Value = serde_json::from_str(&stdout(&plan(
+        &[
+            "evaluate", "--model", "mlp.plan", "--data", "test.csv", "--json",
+        ],
+        &dir,
+    )))
+    .unwrap();
+    assert_eq!(json["n"], 30);
+    assert!(json["accuracy"].as_f64().unwrap() > 0.6, "{json}");
+    let preds = stdout(&plan(
+        &["predict", "--model", "mlp.plan", "--data", "test.csv"],
+        &dir,
+    ));
+    assert_eq!(preds.lines().count(), 31);
+    let inspect: serde_json::Value =
+        serde_json::from_str(&stdout(&plan(&["inspect", "mlp.plan", "--json"], &dir))).unwrap();
+    assert_eq!(inspect["kind"], "MLP");
+    assert_eq!(inspect["shape"], serde_json::json!([4, 8, 3]));
+    assert_eq!(inspect["metadata"]["mode"], "mlp");
+    assert_eq!(inspect["metadata"]["generations"], 30);
+    let explain = plan(&["explain", "--model", "mlp.plan"], &dir);
+    assert!(!explain.status.success());
+    assert!(String::from_utf8_lossy(&explain.stderr).contains("needs a PLAN model"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn options_of_the_other_kind_of_model_are_refused() {
+    let dir = iris_dir("kinds");
+    let base = [
+        "fit",
+        "--data",
+        "train.csv",
+        "--target",
+        "species",
+        "--out",
+        "x.plan",
+    ];
+    let cases: [(&[&str], &str); 3] = [
+        (
+            &["--genome", "mlp", "--mode", "weights"],
+            "--mode only apply to a PLAN model",
+        ),
+        (
+            &["--genome", "mlp", "--activations", "tanh"],
+            "--activations only apply to a PLAN model",
+        ),
+        (&["--hidden", "8"], "--hidden only apply to --genome mlp"),
+    ];
+    for (extra, expect) in cases {
+        let args: Vec<&str> = base.iter().chain(extra).copied().collect();
+        let o = plan(&args, &dir);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{extra:?} succeeded");
+        assert!(err.contains(expect), "{extra:?}: {err}");
+    }
+    assert!(!dir.join("x.plan").exists(), "nothing was trained");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn batch_fraction_and_its_deprecated_name() {
+    let dir = iris_dir("batch");
+    let base = [
+        "fit",
+        "--data",
+        "train.csv",
+        "--target",
+        "species",
+        "--out",
+        "b.plan",
+        "--generations",
+        "3",
+        "--quiet",
+    ];
+    let run = |flag: &str| {
+        let args: Vec<&str> = base.iter().copied().chain([flag, "0.5"]).collect();
+        plan(&args, &dir)
+    };
+    let new = run("--batch-fraction");
+    assert!(new.status.success() && new.stderr.is_empty());
+    let old = run("--batch-size");
+    assert!(old.status.success());
+    assert!(String::from_utf8_lossy(&old.stderr).contains("--batch-size is deprecated"));
+    let help = stdout(&plan(&["fit", "--help"], &dir));
+    assert!(help.contains("--batch-fraction") && !help.contains("--batch-size"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn repeated_genes_read_collapsed_and_heatmaps_can_show_values() {
+    let dir = iris_dir("collapsed");
+    let args = [
+        "fit",
+        "--data",
+        "train.csv",
+        "--target",
+        "species",
+        "--out",
+        "r.plan",
+        "--mode",
+        "cumulative",
+        "--activations",
+        "sine,sine,sine,tanh",
+        "--quiet",
+    ];
+    stdout(&plan(&args, &dir));
+    let inspect = stdout(&plan(&["inspect", "r.plan"], &dir));
+    assert!(inspect.contains("activations:  sine×3+tanh"), "{inspect}");
+    let explain = stdout(&plan(
+        &[
+            "explain",
+            "--model",
+            "r.plan",
+            "--png",
+            "v.png",
+            "--annotate",
+        ],
+        &dir,
+    ));
+    assert!(explain.contains("potentiation: sine×3+tanh"), "{explain}");
+    assert_eq!(
+        &std::fs::read(dir.join("v.png")).unwrap()[..8],
+        b"\x89PNG\r\n\x1a\n"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

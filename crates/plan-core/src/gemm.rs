@@ -42,13 +42,17 @@ pub fn matmul_nt(dst: &mut [f32], lhs: &[f32], rhs: &[f32], m: usize, k: usize, 
 /// this workspace check beforehand.
 pub fn onehot_tn(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) {
     dst.fill(0.0);
-    add_rows(dst, targets, a, f);
+    onehot_tn_add(dst, targets, a, f);
 }
 
-/// Adds each row of `a` (row-major, `f` values a row) to the row of its
-/// class in `dst`, in row order: [`onehot_tn`] without the zeroing.
+/// `dst += Yᵀ · a`: each row of `a` (row-major, `f` values a row) added to
+/// the row of its class in `dst`, in row order; [`onehot_tn`] without the
+/// zeroing, for sums gathered piece by piece.
+///
+/// Panics only if a target is not a row of `dst`, which callers inside
+/// this workspace check beforehand.
 #[multiversion(targets = "simd")]
-pub(crate) fn add_rows(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) {
+pub fn onehot_tn_add(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) {
     for (row, &t) in a.chunks_exact(f).zip(targets) {
         dst[t * f..(t + 1) * f]
             .iter_mut()

@@ -19,10 +19,11 @@
 //! (optionally stratified) [`train_test_split`], the class [`balance`]r and
 //! the [`StandardScaler`]. It also holds the [`MlpModel`] (dense layers, an
 //! activation per hidden layer, softmax output) that ENE can evolve instead
-//! of PLAN; both implement [`Classifier`]. The dense products run on faer, in cache-sized
+//! of PLAN; both implement [`Classifier`]. The products run in cache-sized
 //! blocks of samples, in parallel, with a result independent of the number
-//! of threads; [`panels`] holds the panel layout and the small logits
-//! kernel that ENE training runs on it instead.
+//! of threads: the dense ones on faer, the cumulative rule's one-hot
+//! product as row additions ([`gemm`]). faer is not part of this crate's
+//! API.
 //!
 //! ```
 //! use plan_activations::Potentiation;
@@ -59,7 +60,6 @@ mod input;
 mod labels;
 mod matrix;
 mod mlp;
-pub mod panels;
 mod plan;
 mod products;
 mod scaler;
@@ -72,7 +72,7 @@ pub use input::InputTransform;
 pub use labels::{Classes, Label};
 pub use matrix::Matrix;
 pub use mlp::MlpModel;
-pub use plan::{PlanModel, PlanParams};
+pub use plan::{PlanModel, PlanParams, PlanParamsBuilder};
 pub use plan_activations;
 pub use scaler::StandardScaler;
 pub use split::{balance, split_indices, train_test_split};

@@ -1,6 +1,5 @@
 //! A dense, row-major `f32` matrix with explicit shape.
 
-use faer::{MatMut, MatRef};
 use serde::{Deserialize, Serialize};
 
 use crate::error::CoreError;
@@ -122,16 +121,6 @@ impl Matrix {
     /// The row-major values, by value.
     pub fn into_vec(self) -> Vec<f32> {
         self.data
-    }
-
-    /// A faer view of the matrix.
-    pub fn as_faer(&self) -> MatRef<'_, f32> {
-        MatRef::from_row_major_slice(&self.data, self.rows, self.cols)
-    }
-
-    /// A mutable faer view of the matrix.
-    pub fn as_faer_mut(&mut self) -> MatMut<'_, f32> {
-        MatMut::from_row_major_slice_mut(&mut self.data, self.rows, self.cols)
     }
 
     /// The rows at `indices`, in that order.

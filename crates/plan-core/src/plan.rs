@@ -12,10 +12,10 @@ use crate::matrix::Matrix;
 use crate::products::{self, Output};
 use crate::scaler::StandardScaler;
 
-/// Hyper-parameters of a cumulative PLAN fit, validated when fitting.
-///
-/// Defaults: the linear potentiation, standard scaling on, per-sample
-/// normalisation off.
+/// Checked hyper-parameters of a cumulative PLAN fit. Built by
+/// [`PlanModel::params`] (or [`PlanParams::builder`]), as every parameter
+/// set of the workspace is: an unchecked builder with documented defaults,
+/// whose `build()` checks and returns this type.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanParams {
     potentiation: Potentiation,
@@ -23,27 +23,38 @@ pub struct PlanParams {
     auto_normalize: bool,
 }
 
-impl Default for PlanParams {
+/// Unchecked hyper-parameters of a cumulative PLAN fit. Defaults: the
+/// linear potentiation, standard scaling on, per-sample normalisation off.
+/// [`PlanParamsBuilder::build`] checks them; [`PlanParamsBuilder::fit`]
+/// checks and fits in one call.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanParamsBuilder {
+    params: PlanParams,
+}
+
+impl Default for PlanParamsBuilder {
     fn default() -> Self {
         Self {
-            potentiation: Potentiation::linear(),
-            standardize: true,
-            auto_normalize: false,
+            params: PlanParams {
+                potentiation: Potentiation::linear(),
+                standardize: true,
+                auto_normalize: false,
+            },
         }
     }
 }
 
-impl PlanParams {
+impl PlanParamsBuilder {
     /// The potentiation `A` applied to every (scaled) sample.
     pub fn potentiation(mut self, potentiation: Potentiation) -> Self {
-        self.potentiation = potentiation;
+        self.params.potentiation = potentiation;
         self
     }
 
     /// Whether to fit a [`StandardScaler`] on the training data and apply it
     /// before the potentiation (default true).
     pub fn standardize(mut self, on: bool) -> Self {
-        self.standardize = on;
+        self.params.standardize = on;
         self
     }
 
@@ -51,8 +62,43 @@ impl PlanParams {
     /// The reference divides by the max-abs of the whole batch, which makes
     /// a prediction depend on the other samples; we do it per sample.
     pub fn auto_normalize(mut self, on: bool) -> Self {
-        self.auto_normalize = on;
+        self.params.auto_normalize = on;
         self
+    }
+
+    /// Checks and returns the parameters. Every value a setter takes is
+    /// valid by its type (a [`Potentiation`] is never empty), so this fails
+    /// on nothing today; it is the one door all the same, so that a later
+    /// option with a range is checked where the others are.
+    pub fn build(self) -> Result<PlanParams, CoreError> {
+        Ok(self.params)
+    }
+
+    /// [`PlanParamsBuilder::build`], then [`PlanParams::fit`].
+    pub fn fit(&self, data: &Dataset) -> Result<PlanModel, CoreError> {
+        self.clone().build()?.fit(data)
+    }
+}
+
+impl PlanParams {
+    /// A builder from the defaults (the same as [`PlanModel::params`]).
+    pub fn builder() -> PlanParamsBuilder {
+        PlanParamsBuilder::default()
+    }
+
+    /// The potentiation.
+    pub fn potentiation(&self) -> &Potentiation {
+        &self.potentiation
+    }
+
+    /// Whether a standard scaler is fitted.
+    pub fn standardize(&self) -> bool {
+        self.standardize
+    }
+
+    /// Whether each sample's `A(x)` is divided by its max-abs.
+    pub fn auto_normalize(&self) -> bool {
+        self.auto_normalize
     }
 
     /// Fits by the cumulative rule: `W_raw = Yᵀ · A(X)`, `W = W_raw / max|W_raw|`.
@@ -108,9 +154,10 @@ pub struct PlanModel {
 }
 
 impl PlanModel {
-    /// Default hyper-parameters, to adjust and [`PlanParams::fit`].
-    pub fn params() -> PlanParams {
-        PlanParams::default()
+    /// A builder of the fit's hyper-parameters from the defaults, to
+    /// adjust and [`PlanParamsBuilder::fit`].
+    pub fn params() -> PlanParamsBuilder {
+        PlanParamsBuilder::default()
     }
 
     /// A cumulative model that has seen no data yet: zero raw sums for

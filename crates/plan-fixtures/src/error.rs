@@ -26,6 +26,9 @@ pub enum FixtureError {
         /// What is wrong.
         message: String,
     },
+    /// A labelled CSV file that could not be read (see `plan_io::read_csv`).
+    #[error(transparent)]
+    Csv(#[from] plan_io::CsvError),
     /// The parsed data is not a valid data set.
     #[error("{path}: {source}")]
     Data {

@@ -82,61 +82,14 @@ impl Fixture {
     }
 }
 
-/// Reads a numeric CSV with a header row, whose column `target` holds the
-/// class labels (integers or text; see [`Label::parse`]) and every other
-/// column a numeric feature named by the header. This is the layout of the
-/// reference's heart-disease splits that `PLAN_DATA_DIR` points to.
+/// Reads a CSV with a header row whose column `target` holds the class
+/// labels, every other column a feature named by the header: the layout
+/// of the reference's heart-disease splits that `PLAN_DATA_DIR` points to.
+/// It is `plan_io::read_csv`, the reader of the `plan` command, keeping the
+/// data set only.
 pub fn load_labelled_csv(path: &Path, target: &str) -> Result<Dataset, FixtureError> {
-    let parse_err = |line: u64, message: String| FixtureError::Parse {
-        path: path.to_owned(),
-        line,
-        message,
-    };
-    let mut reader = csv::Reader::from_path(path).map_err(|e| FixtureError::Io {
-        path: path.to_owned(),
-        source: std::io::Error::other(e),
-    })?;
-    let header = reader
-        .headers()
-        .map_err(|e| parse_err(1, e.to_string()))?
-        .clone();
-    let target_col = header
-        .iter()
-        .position(|h| h == target)
-        .ok_or_else(|| parse_err(1, format!("no column named `{target}`")))?;
-    let names: Vec<String> = header
-        .iter()
-        .enumerate()
-        .filter(|&(i, _)| i != target_col)
-        .map(|(_, h)| h.to_owned())
-        .collect();
-    let (mut values, mut labels) = (Vec::new(), Vec::new());
-    for record in reader.records() {
-        let record =
-            record.map_err(|e| parse_err(e.position().map_or(0, |p| p.line()), e.to_string()))?;
-        let line = record.position().map_or(0, |p| p.line());
-        for (col, field) in record.iter().enumerate() {
-            if col == target_col {
-                labels.push(Label::parse(field));
-                continue;
-            }
-            let v: f32 = field.trim().parse().map_err(|_| {
-                parse_err(
-                    line,
-                    format!("column `{}`: `{field}` is not a number", &header[col]),
-                )
-            })?;
-            values.push(v);
-        }
-    }
-    let data_err = |source| FixtureError::Data {
-        path: path.to_owned(),
-        source,
-    };
-    let x = Matrix::new(labels.len(), names.len(), values).map_err(data_err)?;
-    Dataset::new(x, labels)
-        .and_then(|d| d.with_feature_names(names))
-        .map_err(data_err)
+    let (data, _) = plan_io::read_csv(path, &plan_io::CsvOptions::target_name(target))?;
+    Ok(data)
 }
 
 /// Reads scikit-learn's bundled CSV layout: numeric feature columns, the

@@ -65,9 +65,3 @@ pub use error::{CsvError, ModelFileError};
 pub use model_file::{FORMAT_VERSION, MAGIC, ModelFile, SavedModel, TrainingMetadata};
 pub use npy::{export_npy, import_npy, npy_bytes, read_npy};
 pub use summary::{FeatureWeight, Summary, summary, summary_json};
-
-/// The README's examples, compiled and run as doctests (this is the top
-/// library crate, which sees every crate they use).
-#[cfg(doctest)]
-#[doc = include_str!("../../../README.md")]
-struct ReadmeExamples;

@@ -16,8 +16,8 @@
 
 use std::path::{Path, PathBuf};
 
-use ene_evolve::{GenerationRecord, Mode, TrainParams, Trained};
-use plan_core::{MlpModel, PlanModel};
+use ene_fitness::GenerationRecord;
+use plan_core::{Classes, Classifier, CoreError, Matrix, MlpModel, PlanModel};
 use serde::{Deserialize, Serialize};
 
 use crate::columns::Preprocessing;
@@ -37,6 +37,24 @@ pub enum SavedModel {
     Plan(PlanModel),
     /// An MLP.
     Mlp(MlpModel),
+}
+
+/// A saved model predicts like the model it holds, so callers need not
+/// match on its kind.
+impl Classifier for SavedModel {
+    fn predict_proba(&self, x: &Matrix) -> Result<Matrix, CoreError> {
+        match self {
+            SavedModel::Plan(m) => m.predict_proba(x),
+            SavedModel::Mlp(m) => m.predict_proba(x),
+        }
+    }
+
+    fn classes(&self) -> &Classes {
+        match self {
+            SavedModel::Plan(m) => m.classes(),
+            SavedModel::Mlp(m) => m.classes(),
+        }
+    }
 }
 
 impl SavedModel {
@@ -76,14 +94,14 @@ impl Default for TrainingMetadata {
 }
 
 impl TrainingMetadata {
-    /// The metadata of a training run.
-    pub fn of_run<M>(params: &TrainParams, trained: &Trained<M>) -> Self {
-        let mode: Mode = params.mode();
+    /// The metadata of a training run: how it was trained (`mode`, say
+    /// `weights-fit-start`, or `mlp`), its seed and its history.
+    pub fn of_run(mode: &str, seed: u64, history: &[GenerationRecord]) -> Self {
         Self {
-            mode: Some(mode.name().into()),
-            generations: trained.history.len(),
-            seed: Some(params.seed()),
-            final_record: trained.history.last().cloned(),
+            mode: Some(mode.into()),
+            generations: history.len(),
+            seed: Some(seed),
+            final_record: history.last().cloned(),
             ..Self::default()
         }
     }

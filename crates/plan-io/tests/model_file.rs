@@ -235,19 +235,25 @@ fn inconsistent_bodies_are_rejected_even_with_a_valid_checksum() {
 
 #[test]
 fn training_metadata_records_the_run() {
-    let data = plan_fixtures::Fixture::Iris.load().unwrap();
-    let params = ene_evolve::TrainParams::builder()
-        .generations(3)
-        .seed(11)
-        .build()
-        .unwrap();
-    let trained = ene_evolve::train_plan(&data, &params, &mut ene_evolve::Silent).unwrap();
-    let meta = TrainingMetadata::of_run(&params, &trained);
+    let record = |generation| ene_fitness::GenerationRecord {
+        generation,
+        best_fitness: 0.9,
+        mean_fitness: 0.5,
+        accuracy: 0.95,
+        loss: 0.2,
+        potentiation_len: 2,
+        elapsed_seconds: 0.1,
+    };
+    let history = [record(0), record(1), record(2)];
+    let meta = TrainingMetadata::of_run("weights-fit-start", 11, &history);
     assert_eq!(meta.mode.as_deref(), Some("weights-fit-start"));
     assert_eq!((meta.generations, meta.seed), (3, Some(11)));
-    assert_eq!(meta.final_record.as_ref(), trained.history.last());
+    assert_eq!(meta.final_record.as_ref(), history.last());
     assert_eq!(meta.crate_version, env!("CARGO_PKG_VERSION"));
-    let mut file = ModelFile::new(SavedModel::Plan(trained.model));
+    let empty = TrainingMetadata::of_run("mlp", 0, &[]);
+    assert_eq!((empty.generations, empty.final_record), (0, None));
+    let data = plan_fixtures::Fixture::Iris.load().unwrap();
+    let mut file = ModelFile::new(SavedModel::Plan(PlanModel::params().fit(&data).unwrap()));
     file.metadata = meta;
     assert_eq!(
         ModelFile::from_bytes(&file.to_bytes().unwrap(), Path::new("t")).unwrap(),

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use ene_evolve::GenerationRecord;
+use ene_fitness::GenerationRecord;
 
 use crate::PlotError;
 use crate::lines::{LinePanel, Series, line_panels};

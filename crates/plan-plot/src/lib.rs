@@ -4,7 +4,9 @@
 //! with plotters and the DejaVu Sans font shipped by the `dejavu` crate (so
 //! text renders on machines without system fonts):
 //!
-//! - [`heatmap`]: a PLAN model's weights, classes × features;
+//! - [`heatmap`]: a PLAN model's weights, classes × features, with a
+//!   colour scale and, with [`Cells::Values`], each weight written in its
+//!   cell;
 //! - [`class_images`]: each class's weight row as a W×H image (what each
 //!   digit "looks like", the paper's figure);
 //! - [`decision_boundaries`]: panels of 2-D data sets with the regions each
@@ -16,6 +18,20 @@
 //!   (`cargo xtask bench-peers`: how many times faster than the reference).
 //!
 //! The `plan explain` command and `cargo xtask reproduce-paper` share them.
+//!
+//! ```
+//! use plan_core::{Dataset, Matrix, PlanModel};
+//! use plan_plot::{heatmap, Cells};
+//!
+//! let x = Matrix::from_rows(&[[0.0, 1.0], [0.2, 0.9], [1.0, 0.0], [0.8, 0.1]])?;
+//! let model = PlanModel::params().fit(&Dataset::new(x, ["b", "b", "a", "a"])?)?;
+//! let path = std::env::temp_dir().join(format!("plan-plot-doc-{}.png", std::process::id()));
+//! let (labels, features) = (["a".to_owned(), "b".to_owned()], ["x".to_owned(), "y".to_owned()]);
+//! heatmap(&model, &labels, &features, Cells::Values, &path)?;
+//! assert!(std::fs::read(&path)?.starts_with(b"\x89PNG"));
+//! # std::fs::remove_file(&path)?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 mod bars;
 mod boundaries;
@@ -33,7 +49,7 @@ pub use bars::{Bar, ratio_bars};
 pub use boundaries::{Panel, decision_boundaries};
 pub use history::history;
 pub use lines::{LinePanel, Series, line_panels};
-pub use weights::{class_images, heatmap};
+pub use weights::{Cells, class_images, heatmap};
 
 /// A picture that could not be drawn or written.
 #[derive(Debug, Error)]

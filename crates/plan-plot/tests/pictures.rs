@@ -3,10 +3,10 @@
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use ene_evolve::{Mode, Silent, TrainParams, train_plan};
+use ene_fitness::GenerationRecord;
 use plan_core::{Dataset, Matrix, PlanModel};
 use plan_plot::{
-    Bar, LinePanel, Panel, Series, class_images, decision_boundaries, heatmap, history,
+    Bar, Cells, LinePanel, Panel, Series, class_images, decision_boundaries, heatmap, history,
     line_panels, ratio_bars,
 };
 
@@ -29,7 +29,15 @@ fn every_picture_is_a_png() {
     let names = ["negative".to_owned(), "positive".to_owned()];
     let features = ["x".to_owned(), "y".to_owned()];
 
-    heatmap(&model, &names, &features, &dir.join("h.png")).unwrap();
+    heatmap(&model, &names, &features, Cells::Plain, &dir.join("h.png")).unwrap();
+    heatmap(
+        &model,
+        &names,
+        &features,
+        Cells::Values,
+        &dir.join("hv.png"),
+    )
+    .unwrap();
     class_images(&model, &names, 2, 1, &dir.join("c.png")).unwrap();
     let panel = Panel {
         title: "linear".into(),
@@ -37,13 +45,18 @@ fn every_picture_is_a_png() {
         data: &data,
     };
     decision_boundaries(&[panel], 1, "test", &dir.join("d.png")).unwrap();
-    let params = TrainParams::builder()
-        .mode(Mode::Weights)
-        .generations(4)
-        .build()
-        .unwrap();
-    let trained = train_plan(&data, &params, &mut Silent).unwrap();
-    history(&trained.history, "test run", &dir.join("r.png")).unwrap();
+    let records: Vec<GenerationRecord> = (0..4)
+        .map(|g| GenerationRecord {
+            generation: g,
+            best_fitness: 0.5 + 0.1 * g as f64,
+            mean_fitness: 0.4 + 0.05 * g as f64,
+            accuracy: 0.6 + 0.1 * g as f64,
+            loss: 1.0 / (1.0 + g as f64),
+            potentiation_len: 1 + g,
+            elapsed_seconds: 0.01 * g as f64,
+        })
+        .collect();
+    history(&records, "test run", &dir.join("r.png")).unwrap();
     // Three line charts in two columns; a one-point line and an empty
     // panel must draw too.
     let line = |name: &str, points: Vec<(f64, f64)>| Series {
@@ -96,10 +109,19 @@ fn every_picture_is_a_png() {
         (900, 60 + 26 * 4 + 50),
         "IHDR width × height"
     );
-    for f in ["h.png", "c.png", "d.png", "r.png", "l.png", "b.png"] {
+    for f in [
+        "h.png", "hv.png", "c.png", "d.png", "r.png", "l.png", "b.png",
+    ] {
         assert!(is_png(&dir.join(f)), "{f}");
     }
-    let err = heatmap(&model, &names, &features, &dir.join("no/such/dir/h.png")).unwrap_err();
+    let err = heatmap(
+        &model,
+        &names,
+        &features,
+        Cells::Plain,
+        &dir.join("no/such/dir/h.png"),
+    )
+    .unwrap_err();
     assert!(err.to_string().contains("cannot draw"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

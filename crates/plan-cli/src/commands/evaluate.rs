@@ -1,6 +1,7 @@
 //! `plan evaluate`.
 
 use ene_fitness::{ConfusionMatrix, Scored, accuracy, categorical_crossentropy};
+use plan_core::Classifier;
 use plan_io::read_labelled;
 
 use crate::cli::EvaluateArgs;
@@ -12,13 +13,13 @@ pub(super) fn run(a: &EvaluateArgs) -> Result<(), CliError> {
         prep = prep.with_target(t);
     }
     let (x, labels) = read_labelled(&a.data, &prep)?;
-    let classes = super::classes(&file);
+    let classes = file.model.classes();
     let targets = labels
         .iter()
         .map(|l| classes.index_of(l))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| CliError(format!("{}: {e}", a.data.display())))?;
-    let proba = super::predict_proba(&file, &x)?;
+    let proba = file.model.predict_proba(&x)?;
     let scored = Scored::new(&targets, proba.as_slice(), classes.len())?;
     let (acc, loss) = (accuracy(&scored), categorical_crossentropy(&scored));
     let cm = ConfusionMatrix::from_scores(&scored);

@@ -32,7 +32,14 @@ pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
                 }
                 plan_plot::class_images(model, &s.labels, w, h, png)?;
             }
-            None => plan_plot::heatmap(model, &s.labels, &s.features, png)?,
+            None => {
+                let cells = if a.annotate {
+                    plan_plot::Cells::Values
+                } else {
+                    plan_plot::Cells::Plain
+                };
+                plan_plot::heatmap(model, &s.labels, &s.features, cells, png)?
+            }
         }
         println!("\nwrote {}", png.display());
     }

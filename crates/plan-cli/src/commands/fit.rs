@@ -1,15 +1,16 @@
 //! `plan fit`.
 
-use ene_evolve::{Mode, TrainParams, train_plan};
 use ene_fitness::{Scored, accuracy};
+use ene_train::{Observer, TrainParams, TrainParamsBuilder, train_mlp, train_plan};
 use plan_core::{Classifier, Dataset, balance, train_test_split};
 use plan_io::{CsvOptions, ModelFile, SavedModel, TrainingMetadata, read_csv, read_labelled};
 
-use crate::cli::{FitArgs, ModeArg};
+use crate::cli::{FitArgs, GenomeArg};
 use crate::error::CliError;
 use crate::progress::Progress;
 
 pub(super) fn run(a: &FitArgs) -> Result<(), CliError> {
+    check_options(a)?;
     if let Some(n) = a.threads {
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
@@ -40,63 +41,147 @@ pub(super) fn run(a: &FitArgs) -> Result<(), CliError> {
     if a.balance {
         train = balance(&train, a.seed)?;
     }
-    let mode = match a.mode {
-        ModeArg::Cumulative => Mode::Cumulative,
-        ModeArg::Activations => Mode::Activations,
-        ModeArg::Weights => Mode::Weights,
-        ModeArg::WeightsFitStart => Mode::WeightsFitStart,
-    };
-    let mut builder = TrainParams::builder()
-        .mode(mode)
-        .population(a.population)
-        .generations(a.generations)
-        .seed(a.seed)
-        .potentiation(
-            a.activations
-                .parse()
-                .map_err(|e| CliError(format!("--activations: {e}")))?,
-        );
-    if let Some(b) = a.batch_size {
-        builder = builder.batch_fraction(b);
-    }
-    if let Some(v) = a.validation {
-        builder = builder.validation_fraction(v);
-    }
-    let params = builder
-        .build()
-        .map_err(|e| CliError(format!("invalid option: {e}")))?;
     let mut progress = Progress::new(a.generations, a.quiet);
-    let trained = train_plan(&train, &params, &mut progress)?;
+    let (model, metadata) = match a.genome {
+        GenomeArg::Plan => train_plan_model(a, &train, &mut progress)?,
+        GenomeArg::Mlp => train_mlp_model(a, &train, &mut progress)?,
+    };
     progress.finish();
 
-    let mut file = ModelFile::new(SavedModel::Plan(trained.model.clone()));
-    file.metadata = TrainingMetadata::of_run(&params, &trained);
+    let mut file = ModelFile::new(model);
+    file.metadata = metadata;
     file.preprocessing = Some(prep);
     file.save(&a.out)?;
     if a.quiet {
         return Ok(());
     }
-    let model = &trained.model;
-    println!(
-        "model: {} ({} classes × {} features, potentiation {})",
-        a.out.display(),
-        model.n_classes(),
-        model.n_features(),
-        model.potentiation()
-    );
+    println!("model: {} ({})", a.out.display(), describe(&file.model));
     println!(
         "train accuracy: {:.4} ({} samples)",
-        accuracy_on(model, &train)?,
+        accuracy_on(&file.model, &train)?,
         train.n_samples()
     );
     if let Some(test) = test {
         println!(
             "test accuracy:  {:.4} ({} samples)",
-            accuracy_on(model, &test)?,
+            accuracy_on(&file.model, &test)?,
             test.n_samples()
         );
     }
     Ok(())
+}
+
+/// Refuses the options of the other kind of model: none is silently ignored.
+fn check_options(a: &FitArgs) -> Result<(), CliError> {
+    let given = |set: bool, name: &str| set.then(|| name.to_owned());
+    let wrong: Vec<String> = match a.genome {
+        GenomeArg::Plan => [
+            given(!a.hidden.is_empty(), "--hidden"),
+            given(a.hidden_activation.is_some(), "--hidden-activation"),
+        ]
+        .into_iter()
+        .flatten()
+        .collect(),
+        GenomeArg::Mlp => [
+            given(a.mode.is_some(), "--mode"),
+            given(a.activations.is_some(), "--activations"),
+        ]
+        .into_iter()
+        .flatten()
+        .collect(),
+    };
+    match (wrong.is_empty(), a.genome) {
+        (true, _) => Ok(()),
+        (false, GenomeArg::Plan) => Err(CliError(format!(
+            "{} only apply to --genome mlp",
+            wrong.join(" and ")
+        ))),
+        (false, GenomeArg::Mlp) => Err(CliError(format!(
+            "{} only apply to a PLAN model (--genome plan)",
+            wrong.join(" and ")
+        ))),
+    }
+}
+
+/// The shared options, whatever is trained.
+fn shared<K>(a: &FitArgs, builder: TrainParamsBuilder<K>) -> TrainParamsBuilder<K> {
+    let mut builder = builder
+        .population(a.population)
+        .generations(a.generations)
+        .seed(a.seed);
+    if let Some(b) = a.batch_size {
+        eprintln!("plan: warning: --batch-size is deprecated; it is --batch-fraction");
+        builder = builder.batch_fraction(b);
+    }
+    if let Some(b) = a.batch_fraction {
+        builder = builder.batch_fraction(b);
+    }
+    if let Some(v) = a.validation {
+        builder = builder.validation_fraction(v);
+    }
+    builder
+}
+
+fn invalid(e: ene_train::TrainError) -> CliError {
+    CliError(format!("invalid option: {e}"))
+}
+
+fn train_plan_model(
+    a: &FitArgs,
+    train: &Dataset,
+    observer: &mut dyn Observer,
+) -> Result<(SavedModel, TrainingMetadata), CliError> {
+    let mode = a.mode.unwrap_or_default();
+    let potentiation = a
+        .activations
+        .as_deref()
+        .unwrap_or("linear")
+        .parse()
+        .map_err(|e| CliError(format!("--activations: {e}")))?;
+    let params = shared(a, TrainParams::plan().mode(mode).potentiation(potentiation))
+        .build()
+        .map_err(invalid)?;
+    let trained = train_plan(train, &params, observer)?;
+    let meta = TrainingMetadata::of_run(mode.name(), a.seed, &trained.history);
+    Ok((SavedModel::Plan(trained.model), meta))
+}
+
+fn train_mlp_model(
+    a: &FitArgs,
+    train: &Dataset,
+    observer: &mut dyn Observer,
+) -> Result<(SavedModel, TrainingMetadata), CliError> {
+    let mut builder = TrainParams::mlp().hidden(a.hidden.clone());
+    if let Some(act) = a.hidden_activation {
+        builder = builder.hidden_activations(vec![act; a.hidden.len()]);
+    }
+    let params = shared(a, builder).build().map_err(invalid)?;
+    let trained = train_mlp(train, &params, observer)?;
+    let meta = TrainingMetadata::of_run("mlp", a.seed, &trained.history);
+    Ok((SavedModel::Mlp(trained.model), meta))
+}
+
+/// What the model is, in a few words.
+fn describe(model: &SavedModel) -> String {
+    let d = super::Description::of(model);
+    let acts = if d.activations.is_empty() {
+        "none"
+    } else {
+        &d.activations
+    };
+    match model {
+        SavedModel::Plan(_) => format!(
+            "PLAN, {} classes × {} features, potentiation {acts}",
+            d.shape[0], d.shape[1]
+        ),
+        SavedModel::Mlp(_) => {
+            let sizes: Vec<String> = d.shape.iter().map(ToString::to_string).collect();
+            format!(
+                "MLP, layers {}, hidden activations {acts}",
+                sizes.join(" → ")
+            )
+        }
+    }
 }
 
 fn accuracy_on(model: &impl Classifier, data: &Dataset) -> Result<f64, CliError> {

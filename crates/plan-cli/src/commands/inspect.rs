@@ -1,5 +1,6 @@
 //! `plan inspect`.
 
+use plan_core::Classifier;
 use plan_io::{ModelFile, SavedModel};
 
 use crate::cli::InspectArgs;
@@ -7,26 +8,23 @@ use crate::error::CliError;
 
 pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
     let file = ModelFile::load(&a.model)?;
-    let (kind, shape, activations, features) = match &file.model {
-        SavedModel::Plan(m) => (
-            "PLAN",
-            vec![m.n_classes(), m.n_features()],
-            m.potentiation().to_string(),
-            m.feature_names().map(<[String]>::to_vec),
-        ),
-        SavedModel::Mlp(m) => {
-            let mut shape = vec![m.n_features()];
-            shape.extend(m.layers().iter().map(plan_core::Matrix::rows));
-            let acts: Vec<&str> = m.activations().iter().map(|a| a.name()).collect();
-            ("MLP", shape, acts.join(","), None)
-        }
+    let super::Description {
+        kind,
+        shape,
+        activations,
+    } = super::Description::of(&file.model);
+    let features = match &file.model {
+        SavedModel::Plan(m) => m.feature_names().map(<[String]>::to_vec),
+        SavedModel::Mlp(_) => None,
     };
     let features = features.or_else(|| {
         file.preprocessing
             .as_ref()
             .map(plan_io::Preprocessing::feature_names)
     });
-    let labels: Vec<String> = super::classes(&file)
+    let labels: Vec<String> = file
+        .model
+        .classes()
         .labels()
         .iter()
         .map(ToString::to_string)

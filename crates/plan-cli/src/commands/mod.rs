@@ -51,19 +51,33 @@ fn plan_model<'a>(file: &'a ModelFile, path: &Path) -> Result<&'a PlanModel, Cli
     }
 }
 
-/// Probabilities of a saved model of either kind.
-fn predict_proba(file: &ModelFile, x: &plan_core::Matrix) -> Result<plan_core::Matrix, CliError> {
-    use plan_core::Classifier;
-    Ok(match &file.model {
-        SavedModel::Plan(m) => m.predict_proba(x)?,
-        SavedModel::Mlp(m) => m.predict_proba(x)?,
-    })
+/// What a model is, as `fit` and `inspect` show it: its kind, its layer
+/// sizes (PLAN: classes × features; MLP: features, hidden units…,
+/// classes) and its activations (a potentiation, or each hidden layer's).
+pub(crate) struct Description {
+    pub(crate) kind: &'static str,
+    pub(crate) shape: Vec<usize>,
+    pub(crate) activations: String,
 }
 
-fn classes(file: &ModelFile) -> &plan_core::Classes {
-    use plan_core::Classifier;
-    match &file.model {
-        SavedModel::Plan(m) => m.classes(),
-        SavedModel::Mlp(m) => m.classes(),
+impl Description {
+    pub(crate) fn of(model: &SavedModel) -> Self {
+        match model {
+            SavedModel::Plan(m) => Self {
+                kind: "PLAN",
+                shape: vec![m.n_classes(), m.n_features()],
+                activations: m.potentiation().to_string(),
+            },
+            SavedModel::Mlp(m) => {
+                let mut shape = vec![m.n_features()];
+                shape.extend(m.layers().iter().map(plan_core::Matrix::rows));
+                let acts: Vec<&str> = m.activations().iter().map(|a| a.name()).collect();
+                Self {
+                    kind: "MLP",
+                    shape,
+                    activations: acts.join(","),
+                }
+            }
+        }
     }
 }

@@ -2,7 +2,8 @@
 
 use std::io::Write;
 
-use ene_fitness::argmax;
+use plan_activations::argmax;
+use plan_core::Classifier;
 use plan_io::read_features;
 
 use crate::cli::PredictArgs;
@@ -11,8 +12,8 @@ use crate::error::CliError;
 pub(super) fn run(a: &PredictArgs) -> Result<(), CliError> {
     let (file, prep) = super::load_with_preprocessing(&a.model)?;
     let x = read_features(&a.data, &prep)?;
-    let proba = super::predict_proba(&file, &x)?;
-    let classes = super::classes(&file);
+    let proba = file.model.predict_proba(&x)?;
+    let classes = file.model.classes();
     let mut out: Box<dyn Write> = match &a.out {
         Some(p) => Box::new(
             std::fs::File::create(p).map_err(|e| CliError(format!("{}: {e}", p.display())))?,

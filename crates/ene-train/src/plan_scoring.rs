@@ -10,18 +10,19 @@
 
 use std::ops::Range;
 
+use ene_evolve::Genome;
 use ene_fitness::WalsWeights;
 use multiversion::multiversion;
 use plan_activations::Activation;
-use plan_core::{Dataset, panels};
+use plan_core::Dataset;
 use rayon::prelude::*;
 
-use crate::error::EvolveError;
-use crate::genome::Genome;
+use crate::class_sums::ClassSums;
+use crate::error::TrainError;
+use crate::panels;
 use crate::plan_genome::PlanGenome;
-use crate::train::class_sums::ClassSums;
-use crate::train::run::{PopulationScorer, Score};
-use crate::train::transforms::{POOL, Transforms};
+use crate::run::{PopulationScorer, Score};
+use crate::transforms::{POOL, Transforms};
 
 /// How many times each pool activation occurs in a potentiation.
 pub(crate) fn counts(activations: &[Activation]) -> [f32; POOL] {
@@ -80,7 +81,7 @@ impl PlanScorer {
     }
 
     /// Makes the class sums of `needed` available to [`PlanScorer::fit_weights`].
-    pub(crate) fn ensure_sums(&mut self, needed: &[bool; POOL]) -> Result<(), EvolveError> {
+    pub(crate) fn ensure_sums(&mut self, needed: &[bool; POOL]) -> Result<(), TrainError> {
         self.sums.ensure(needed, &mut self.transforms)
     }
 
@@ -110,7 +111,7 @@ struct BlockTask<'a> {
 
 impl BlockTask<'_> {
     /// Correct predictions and summed loss; `None` if the logits
-    /// overflowed.
+    /// overflowed (shapes and targets are right by construction).
     fn run(&self, f: usize, c: usize, buf: &mut Buffers) -> Option<(usize, f64)> {
         // The block's panels (blocks start on a panel: see `block_rows`).
         let span = panels::index(self.rows.start, 0, f)..panels::len(self.rows.end, f);
@@ -119,7 +120,7 @@ impl BlockTask<'_> {
         let m = self.rows.len();
         buf.logits.resize(c * m, 0.0);
         panels::logits_class_major(&mut buf.logits, self.weights, a, m, f, c);
-        plan_activations::crossentropy_from_logits(&buf.logits, c, &self.targets[self.rows.clone()])
+        ene_fitness::crossentropy_from_logits(&buf.logits, c, &self.targets[self.rows.clone()]).ok()
     }
 }
 
@@ -179,7 +180,7 @@ impl PopulationScorer<PlanGenome> for PlanScorer {
         &mut self,
         population: &[&PlanGenome],
         rows: Option<&[usize]>,
-    ) -> Result<Vec<Score>, EvolveError> {
+    ) -> Result<Vec<Score>, TrainError> {
         let mut needed = [false; POOL];
         for g in population {
             for a in g.chromosomes().activations().as_slice() {

@@ -1,34 +1,14 @@
-//! What happened in each generation, and who is told about it.
+//! Who is told about each generation, why a run stopped, and what it
+//! returns.
 
+use ene_fitness::GenerationRecord;
 use serde::{Deserialize, Serialize};
-
-/// One generation of a training run. Accuracy and loss are those of the
-/// generation's best genome on the scoring data (the batch, or the
-/// validation part when one is held out).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct GenerationRecord {
-    /// 0-based generation.
-    pub generation: usize,
-    /// Best fitness of the generation.
-    pub best_fitness: f64,
-    /// Mean fitness of the generation.
-    pub mean_fitness: f64,
-    /// Accuracy of the generation's best genome.
-    pub accuracy: f64,
-    /// Categorical cross-entropy of the generation's best genome.
-    pub loss: f64,
-    /// Activations in the best genome's potentiation (hidden layers for an
-    /// MLP).
-    pub potentiation_len: usize,
-    /// Seconds since training started.
-    pub elapsed_seconds: f64,
-}
 
 /// Called once per generation with its record: draw a progress bar, log,
 /// or collect. The library itself prints nothing.
 ///
 /// `Send`, because the generations are driven from a thread of rayon's
-/// pool (see `train/run.rs`): the observer is called there, one
+/// pool (see `run.rs`): the observer is called there, one
 /// generation after another, never from two threads at once.
 pub trait Observer: Send {
     /// A generation has been scored.

@@ -11,7 +11,7 @@
 //! transforms) is unchanged by the layout.
 //!
 //! ```
-//! use plan_core::panels;
+//! use ene_train::panels;
 //!
 //! // Three samples of two features, row-major.
 //! let x = [1.0f32, 2.0, 3.0, 4.0, 5.0, 6.0];
@@ -28,6 +28,7 @@
 //! ```
 
 use multiversion::multiversion;
+use plan_core::gemm;
 
 /// Samples per panel: two vectors of sixteen `f32` (AVX-512), or four of
 /// eight (AVX2).
@@ -72,11 +73,11 @@ pub fn to_panels(src: &[f32], f: usize, dst: &mut Vec<f32>) {
 /// matrix of `f` features (its first `targets.len()` samples): each
 /// sample's values added to the row of its class in `dst` (classes × `f`),
 /// in sample order, so the bits are those of
-/// [`gemm::onehot_tn`](crate::gemm::onehot_tn) on the row-major matrix.
+/// [`gemm::onehot_tn`] on the row-major matrix.
 ///
 /// Panics only if a target is not a row of `dst`, which callers inside
 /// this workspace check beforehand.
-pub fn onehot_tn(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) {
+pub fn onehot_tn_panels(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) {
     dst.fill(0.0);
     // Each panel back to rows first, so that a sample's row is added to its
     // class's with contiguous (vectorised) loads; adding straight from the
@@ -88,18 +89,18 @@ pub fn onehot_tn(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) {
                 rows[l * f + j] = v;
             }
         }
-        crate::gemm::add_rows(dst, t, &rows, f);
+        gemm::onehot_tn_add(dst, t, &rows, f);
     }
 }
 
 /// `dst = W · Aᵀ`, class-major (`dst[c·m + i]` is sample `i`'s logit for
 /// class `c`), for `wt` the weights transposed (`f × c`, a feature's `c`
-/// weights together; see [`gemm::transpose`](crate::gemm::transpose)) and
+/// weights together; see [`gemm::transpose`]) and
 /// `a` the first `m` samples of a paneled matrix of `f` features.
 ///
 /// Each logit is `Σⱼ w[c][j]·a[i][j]` as a chain of fused multiply-adds in
-/// feature order, the order faer's own kernels use: the bits match faer's
-/// product on the inputs the tests try. Compiled for each SIMD level; where
+/// feature order, starting from 0: the same bits on every CPU (tested
+/// against that chain written plainly). Compiled for each SIMD level; where
 /// the CPU has no FMA instruction `mul_add` is computed in software (the
 /// same bits, slowly).
 ///
@@ -168,7 +169,6 @@ fn panel_tile<const T: usize>(tile: &mut [f32], w: Classes<'_>, panel: &[f32]) -
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gemm::matmul_nt;
 
     /// Deterministic values in [-1, 1).
     fn values(n: usize, seed: u64) -> Vec<f32> {
@@ -183,8 +183,20 @@ mod tests {
             .collect()
     }
 
+    /// The logits as the kernel defines them: per class and sample, a
+    /// chain of fused multiply-adds in feature order from 0.
+    fn fma_chain(w: &[f32], a: &[f32], m: usize, f: usize, c: usize) -> Vec<f32> {
+        (0..c)
+            .flat_map(|k| {
+                (0..m).map(move |i| {
+                    (0..f).fold(0.0f32, |acc, j| w[k * f + j].mul_add(a[i * f + j], acc))
+                })
+            })
+            .collect()
+    }
+
     #[test]
-    fn logits_have_the_bits_of_faers_product() {
+    fn logits_are_the_fma_chain_and_close_to_the_exact_product() {
         for (m, f, c) in [
             (1, 1, 1),
             (31, 3, 2),
@@ -197,12 +209,19 @@ mod tests {
             let mut p = Vec::new();
             to_panels(&a, f, &mut p);
             let mut wt = vec![0.0; c * f];
-            crate::gemm::transpose(&mut wt, &w, c, f);
+            gemm::transpose(&mut wt, &w, c, f);
             let mut got = vec![f32::NAN; c * m];
             logits_class_major(&mut got, &wt, &p, m, f, c);
-            let mut want = vec![0.0f32; c * m];
-            matmul_nt(&mut want, &w, &a, c, f, m);
-            assert_eq!(got, want, "m={m} f={f} c={c}");
+            assert_eq!(got, fma_chain(&w, &a, m, f, c), "m={m} f={f} c={c}");
+            for k in 0..c {
+                for i in 0..m {
+                    let exact: f64 = (0..f)
+                        .map(|j| f64::from(w[k * f + j]) * f64::from(a[i * f + j]))
+                        .sum();
+                    let tol = 1e-6 * (f as f64).max(1.0);
+                    assert!((f64::from(got[k * m + i]) - exact).abs() <= tol);
+                }
+            }
         }
     }
 
@@ -230,8 +249,8 @@ mod tests {
         let mut p = Vec::new();
         to_panels(&x, f, &mut p);
         let (mut got, mut want) = (vec![1.0f32; c * f], vec![0.0f32; c * f]);
-        onehot_tn(&mut got, &targets, &p, f);
-        crate::gemm::onehot_tn(&mut want, &targets, &x, f);
+        onehot_tn_panels(&mut got, &targets, &p, f);
+        gemm::onehot_tn(&mut want, &targets, &x, f);
         assert_eq!(got, want);
     }
 

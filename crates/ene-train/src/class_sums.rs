@@ -4,8 +4,8 @@
 use plan_core::Dataset;
 use rayon::prelude::*;
 
-use crate::error::EvolveError;
-use crate::train::transforms::{POOL, Transforms};
+use crate::error::TrainError;
+use crate::transforms::{POOL, Transforms};
 
 /// Per-activation class sums `Sₖ = Yᵀ·actₖ(X)` of the fit data.
 pub(crate) struct ClassSums {
@@ -36,7 +36,7 @@ impl ClassSums {
         &mut self,
         needed: &[bool; POOL],
         shared: &mut Transforms,
-    ) -> Result<(), EvolveError> {
+    ) -> Result<(), TrainError> {
         let transforms = match &mut self.own {
             Some(own) => own,
             None => shared,
@@ -52,7 +52,7 @@ impl ClassSums {
             .for_each(|(sum, (&need, a))| {
                 if let (true, None, Some(a)) = (need, &sum, a) {
                     let mut s = vec![0.0f32; c * f];
-                    plan_core::panels::onehot_tn(&mut s, targets, a, f);
+                    crate::panels::onehot_tn_panels(&mut s, targets, a, f);
                     *sum = Some(s);
                 }
             });

@@ -8,8 +8,8 @@ use plan_core::{
     CoreError, Dataset, InputTransform, Matrix, PlanModel, StandardScaler, train_test_split,
 };
 
-use crate::error::EvolveError;
-use crate::train::params::TrainParams;
+use crate::error::TrainError;
+use crate::params::TrainParams;
 
 pub(crate) struct Prepared {
     pub(crate) scaler: Option<StandardScaler>,
@@ -20,7 +20,7 @@ pub(crate) struct Prepared {
 
 impl Prepared {
     /// Checks that `data` has two classes, scales it and splits it.
-    pub(crate) fn new(data: &Dataset, params: &TrainParams) -> Result<Self, EvolveError> {
+    pub(crate) fn new<K>(data: &Dataset, params: &TrainParams<K>) -> Result<Self, TrainError> {
         if data.class_counts().iter().filter(|&&n| n > 0).count() < 2 {
             return Err(CoreError::SingleClass(data.classes().labels()[0].clone()).into());
         }
@@ -53,7 +53,7 @@ impl Prepared {
         &self,
         weights: Matrix,
         potentiation: Potentiation,
-    ) -> Result<PlanModel, EvolveError> {
+    ) -> Result<PlanModel, TrainError> {
         let input = InputTransform::new(potentiation, self.scaler.clone(), false);
         let model = PlanModel::from_weights(weights, input, self.source.classes().clone())?;
         Ok(match self.source.feature_names() {

@@ -15,11 +15,11 @@
 //! thread pool fall asleep, and waking it costs more than a heart-disease
 //! genome's score.
 
+use ene_evolve::{Chromosomes, Genome};
 use multiversion::multiversion;
 
-use crate::error::EvolveError;
-use crate::genome::{Chromosomes, Genome};
-use crate::train::run::{PopulationScorer, Score};
+use crate::error::TrainError;
+use crate::run::{PopulationScorer, Score};
 
 /// The previous generation's genomes and scores, when it was scored on
 /// all rows.
@@ -50,7 +50,7 @@ impl<G: Genome> ScoreMemo<G> {
         scorer: &mut impl PopulationScorer<G>,
         population: &[G],
         rows: Option<&[usize]>,
-    ) -> Result<Vec<Score>, EvolveError> {
+    ) -> Result<Vec<Score>, TrainError> {
         self.prints.clear();
         if rows.is_some() {
             let all: Vec<&G> = population.iter().collect();
@@ -181,7 +181,7 @@ mod tests {
             &mut self,
             population: &[&PlanGenome],
             _rows: Option<&[usize]>,
-        ) -> Result<Vec<Score>, EvolveError> {
+        ) -> Result<Vec<Score>, TrainError> {
             self.scored += population.len();
             Ok(population.iter().map(|g| direct(g)).collect())
         }
@@ -242,9 +242,9 @@ mod tests {
     fn a_sign_of_zero_or_an_activation_makes_another_genome() {
         let pot = |a: Activation| Potentiation::new(vec![a]).unwrap();
         let w = |v: f32| Matrix::new(1, 2, vec![1.0, v]).unwrap();
-        let base = PlanGenome::new(w(0.0), &pot(Activation::Linear)).unwrap();
-        let negative_zero = PlanGenome::new(w(-0.0), &pot(Activation::Linear)).unwrap();
-        let other_activation = PlanGenome::new(w(0.0), &pot(Activation::Tanh)).unwrap();
+        let base = PlanGenome::new(w(0.0), &pot(Activation::Linear));
+        let negative_zero = PlanGenome::new(w(-0.0), &pot(Activation::Linear));
+        let other_activation = PlanGenome::new(w(0.0), &pot(Activation::Tanh));
         let (mut memo, mut s) = (ScoreMemo::new(), Counting::default());
         generation(&mut memo, &mut s, std::slice::from_ref(&base));
         generation(

@@ -1,13 +1,14 @@
 //! Evolves PLAN genomes (weights and potentiation) on a toy problem that a
 //! linear model cannot solve, and prints the best fitness per generation.
 //!
-//!     cargo run --release -p ene-evolve --example evolve_toy
+//!     cargo run --release -p ene-train --example evolve_toy
 //!
 //! The data: points in [−2, 2]², class 1 inside the circle of radius 1.2.
 //! Fitness is WALS (accuracy and cross-entropy) on the data.
 
-use ene_evolve::{EvolveError, Evolver, EvolverParams, Genome, PlanGenome, evaluate_parallel};
+use ene_evolve::{Evolver, EvolverParams, Genome, evaluate_parallel};
 use ene_fitness::{Scored, WalsWeights, accuracy, categorical_crossentropy, wals};
+use ene_train::PlanGenome;
 use plan_core::{Classes, Classifier, Label, Matrix};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -24,15 +25,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let classes = Classes::new(vec![Label::Int(0), Label::Int(1)])?;
 
     // Fitness: WALS of the genome's model on the data (0 if it cannot score).
-    let score = |g: &PlanGenome| -> Result<(f64, f64), EvolveError> {
+    let score = |g: &PlanGenome| -> Result<(f64, f64), Box<dyn std::error::Error>> {
         let model = g.to_model(None, classes.clone())?;
         let proba = model.predict_proba(&x)?;
-        let scored = Scored::new(&targets, proba.as_slice(), 2).map_err(|e| {
-            EvolveError::InvalidParameter {
-                name: "fitness",
-                reason: e.to_string(),
-            }
-        })?;
+        let scored = Scored::new(&targets, proba.as_slice(), 2)?;
         let acc = accuracy(&scored);
         Ok((
             wals(
@@ -55,7 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let best = (0..scores.len())
             .max_by(|&a, &b| scores[a].total_cmp(&scores[b]))
             .unwrap_or(0);
-        let (_, acc) = score(&population[best])?;
+        let (_, acc) = score(&population[best]).map_err(|e| e.to_string())?;
         if generation % 5 == 0 || generation == 39 {
             println!(
                 "{generation:>10}  {:>12.4}  {acc:>8.3}  {}",

@@ -1,45 +1,49 @@
 //! Training MLPs with ENE (random start, the same evolver).
 
-use plan_activations::Activation;
 use plan_core::{Classes, Dataset, Matrix, MlpModel};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
-use crate::error::EvolveError;
+use crate::error::TrainError;
+use crate::history::{Observer, Trained};
 use crate::mlp_genome::MlpGenome;
-use crate::train::history::{Observer, Trained};
-use crate::train::params::TrainParams;
-use crate::train::prepared::Prepared;
-use crate::train::run::{self, PopulationScorer, Score};
+use crate::params::{MlpOptions, TrainParams};
+use crate::prepared::Prepared;
+use crate::run::{self, PopulationScorer, Score};
 
-/// The hidden layers of an MLP to train: units per layer and, optionally,
-/// each layer's starting activation (random pool activations otherwise).
-#[derive(Debug, Clone, Default)]
-pub struct MlpShape {
-    /// Units of each hidden layer, input side first.
-    pub hidden: Vec<usize>,
-    /// Starting activation of each hidden layer.
-    pub activations: Option<Vec<Activation>>,
-}
-
-/// Trains an MLP of `shape` on `data` with ENE: random U(−1, 1) weights,
-/// weights and activations evolved by the same evolver as PLAN. `params`'
-/// mode, potentiation and start population do not apply (an MLP always
-/// starts at random); everything else does.
+/// Trains an MLP of `params`' hidden layers on `data` with ENE: random
+/// U(−1, 1) weights, weights and activations evolved by the same evolver
+/// as PLAN, scored by the same fitness.
+///
+/// ```
+/// use ene_train::{train_mlp, Silent, TrainParams};
+/// use plan_activations::Activation;
+/// use plan_core::Classifier;
+///
+/// let data = plan_fixtures::Fixture::Iris.load()?;
+/// let params = TrainParams::mlp()
+///     .hidden(vec![8])
+///     .hidden_activations(vec![Activation::Tanh])
+///     .generations(20)
+///     .build()?;
+/// let trained = train_mlp(&data, &params, &mut Silent)?;
+/// assert_eq!(trained.model.layers().len(), 2);
+/// assert_eq!(trained.model.predict(data.x())?.len(), 150);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn train_mlp(
     data: &Dataset,
-    shape: &MlpShape,
-    params: &TrainParams,
+    params: &TrainParams<MlpOptions>,
     observer: &mut dyn Observer,
-) -> Result<Trained<MlpModel>, EvolveError> {
+) -> Result<Trained<MlpModel>, TrainError> {
     let prepared = Prepared::new(data, params)?;
     let mut sizes = vec![data.n_features()];
-    sizes.extend(&shape.hidden);
+    sizes.extend(&params.kind.hidden);
     sizes.push(data.n_classes());
     let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
     let population = (0..params.population)
-        .map(|_| MlpGenome::random(&sizes, shape.activations.as_deref(), &mut rng))
+        .map(|_| MlpGenome::random(&sizes, params.kind.activations.as_deref(), &mut rng))
         .collect::<Result<Vec<_>, _>>()?;
     let mut scorer = MlpScorer {
         data: &prepared.score,
@@ -64,7 +68,7 @@ pub fn train_mlp(
 
 struct MlpScorer<'a> {
     data: &'a Dataset,
-    params: &'a TrainParams,
+    params: &'a TrainParams<MlpOptions>,
 }
 
 impl PopulationScorer<MlpGenome> for MlpScorer<'_> {
@@ -72,7 +76,7 @@ impl PopulationScorer<MlpGenome> for MlpScorer<'_> {
         &mut self,
         population: &[&MlpGenome],
         rows: Option<&[usize]>,
-    ) -> Result<Vec<Score>, EvolveError> {
+    ) -> Result<Vec<Score>, TrainError> {
         let (x, targets) = match rows {
             Some(r) => {
                 let batch = self.data.subset(r)?;
@@ -97,8 +101,8 @@ fn score_mlp(
     x: &Matrix,
     targets: &[usize],
     classes: &Classes,
-    params: &TrainParams,
-) -> Result<Score, EvolveError> {
+    params: &TrainParams<MlpOptions>,
+) -> Result<Score, TrainError> {
     let logits = g.to_model(None, classes.clone())?.logits(x)?;
     // The loss takes class-major logits.
     let by_class: Vec<f32> = (0..classes.len())
@@ -109,7 +113,7 @@ fn score_mlp(
         &by_class,
         classes.len(),
         params.wals,
-        params.length_penalty,
+        0.0,
         g.activations().len(),
     ))
 }

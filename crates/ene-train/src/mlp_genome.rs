@@ -1,13 +1,12 @@
 //! The MLP genome: one matrix per layer and one activation per hidden layer.
 
+use ene_evolve::{ActivationGenes, Chromosomes, Genome};
 use plan_activations::Activation;
 use plan_core::{Classes, Matrix, MlpModel, StandardScaler};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::error::EvolveError;
-use crate::genome::{ActivationGenes, Chromosomes, Genome};
-use crate::random;
+use crate::error::TrainError;
 
 /// An MLP as ENE sees it: its layers' weight matrices (units × inputs) and
 /// one activation per hidden layer, which mutation may change but never
@@ -25,9 +24,9 @@ impl MlpGenome {
         sizes: &[usize],
         activations: Option<&[Activation]>,
         rng: &mut impl Rng,
-    ) -> Result<Self, EvolveError> {
+    ) -> Result<Self, TrainError> {
         if sizes.len() < 2 || sizes.contains(&0) {
-            return Err(EvolveError::InvalidParameter {
+            return Err(TrainError::InvalidParameter {
                 name: "sizes",
                 reason: format!("need features and classes, all positive; found {sizes:?}"),
             });
@@ -36,17 +35,21 @@ impl MlpGenome {
         let activations = match activations {
             Some(a) if a.len() == hidden => a.to_vec(),
             Some(a) => {
-                return Err(EvolveError::InvalidParameter {
+                return Err(TrainError::InvalidParameter {
                     name: "activations",
                     reason: format!("{} given for {hidden} hidden layers", a.len()),
                 });
             }
-            None => (0..hidden).map(|_| random::activation(rng)).collect(),
+            None => (0..hidden)
+                .map(|_| ene_evolve::random_activation(rng))
+                .collect(),
         };
         let matrices = sizes
             .windows(2)
             .map(|w| {
-                let data = (0..w[0] * w[1]).map(|_| random::weight(rng)).collect();
+                let data = (0..w[0] * w[1])
+                    .map(|_| ene_evolve::random_weight(rng))
+                    .collect();
                 Matrix::new(w[1], w[0], data)
             })
             .collect::<Result<Vec<_>, _>>()?;
@@ -56,13 +59,13 @@ impl MlpGenome {
     }
 
     /// The genome of an MLP model.
-    pub fn from_model(model: &MlpModel) -> Self {
-        Self {
-            chromosomes: Chromosomes::from_valid(
+    pub fn from_model(model: &MlpModel) -> Result<Self, TrainError> {
+        Ok(Self {
+            chromosomes: Chromosomes::new(
                 model.layers().to_vec(),
                 ActivationGenes::PerLayer(model.activations().to_vec()),
-            ),
-        }
+            )?,
+        })
     }
 
     /// The MLP model this genome stands for, with the given input scaler and
@@ -71,7 +74,7 @@ impl MlpGenome {
         &self,
         scaler: Option<StandardScaler>,
         classes: Classes,
-    ) -> Result<MlpModel, EvolveError> {
+    ) -> Result<MlpModel, TrainError> {
         Ok(MlpModel::new(
             self.layers().to_vec(),
             self.activations().to_vec(),

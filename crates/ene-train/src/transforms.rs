@@ -1,12 +1,13 @@
 //! Every pool activation's transform of one data set, computed once per
 //! run and shared by every genome, kept in the panel layout
-//! ([`plan_core::panels`]) that the logits product reads without packing.
+//! ([`crate::panels`]) that the logits product reads without packing.
 
 use plan_activations::Activation;
-use plan_core::{Dataset, panels};
+use plan_core::Dataset;
 use rayon::prelude::*;
 
-use crate::error::EvolveError;
+use crate::error::TrainError;
+use crate::panels;
 
 pub(crate) const POOL: usize = Activation::ALL.len();
 
@@ -34,7 +35,7 @@ impl Transforms {
     }
 
     /// Computes (in parallel) the transforms of `needed` not yet known.
-    pub(crate) fn ensure(&mut self, needed: &[bool; POOL]) -> Result<(), EvolveError> {
+    pub(crate) fn ensure(&mut self, needed: &[bool; POOL]) -> Result<(), TrainError> {
         let missing: Vec<Activation> = Activation::ALL
             .into_iter()
             .filter(|a| needed[a.index()] && self.cache[a.index()].is_none())
@@ -55,7 +56,7 @@ impl Transforms {
                 .map_err(plan_core::CoreError::from)?;
                 Ok((a, out))
             })
-            .collect::<Result<_, EvolveError>>()?;
+            .collect::<Result<_, TrainError>>()?;
         for (a, t) in computed {
             self.cache[a.index()] = Some(t);
         }

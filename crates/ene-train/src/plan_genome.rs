@@ -1,13 +1,12 @@
 //! The PLAN genome: one classes × features matrix and a potentiation.
 
-use plan_activations::{Activation, Potentiation};
+use ene_evolve::{Chromosomes, Genome};
+use plan_activations::Potentiation;
 use plan_core::{Classes, Dataset, InputTransform, Matrix, PlanModel, StandardScaler};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::error::EvolveError;
-use crate::genome::{ActivationGenes, Chromosomes, Genome};
-use crate::random;
+use crate::error::TrainError;
 
 /// A PLAN model as ENE sees it: the weight matrix (classes × features) and
 /// the potentiation, whose activations may be added, deleted and changed.
@@ -21,27 +20,29 @@ pub struct PlanGenome {
 
 impl PlanGenome {
     /// A genome of the given weights and potentiation.
-    pub fn new(weights: Matrix, potentiation: &Potentiation) -> Result<Self, EvolveError> {
-        let genes = ActivationGenes::Potentiation(potentiation.activations().to_vec());
-        Ok(Self {
-            chromosomes: Chromosomes::new(vec![weights], genes)?,
-        })
+    pub fn new(weights: Matrix, potentiation: &Potentiation) -> Self {
+        Self {
+            chromosomes: Chromosomes::potentiated(weights, potentiation),
+        }
     }
 
     /// Random weights from U(−1, 1) and one random pool activation.
     pub fn random(n_classes: usize, n_features: usize, rng: &mut impl Rng) -> Self {
         let data = (0..n_classes * n_features)
-            .map(|_| random::weight(rng))
+            .map(|_| ene_evolve::random_weight(rng))
             .collect();
         let weights = Matrix::new(n_classes, n_features, data)
             .unwrap_or_else(|_| Matrix::zeros(n_classes, n_features));
-        Self::from_parts(weights, vec![random::activation(rng)])
+        Self::new(
+            weights,
+            &Potentiation::single(ene_evolve::random_activation(rng)),
+        )
     }
 
     /// The cumulative fit of `data` with `potentiation` ("fit start"). The
     /// data should be as the genome will see it (already scaled): no scaler
     /// is fitted here.
-    pub fn fit_start(data: &Dataset, potentiation: &Potentiation) -> Result<Self, EvolveError> {
+    pub fn fit_start(data: &Dataset, potentiation: &Potentiation) -> Result<Self, TrainError> {
         let model = PlanModel::params()
             .potentiation(potentiation.clone())
             .standardize(false)
@@ -51,10 +52,7 @@ impl PlanGenome {
 
     /// The genome of a PLAN model (its weights and potentiation).
     pub fn from_model(model: &PlanModel) -> Self {
-        Self::from_parts(
-            model.weights().clone(),
-            model.potentiation().activations().to_vec(),
-        )
+        Self::new(model.weights().clone(), model.potentiation())
     }
 
     /// The PLAN model this genome stands for, with the given input scaler
@@ -63,7 +61,7 @@ impl PlanGenome {
         &self,
         scaler: Option<StandardScaler>,
         classes: Classes,
-    ) -> Result<PlanModel, EvolveError> {
+    ) -> Result<PlanModel, TrainError> {
         let input = InputTransform::new(self.potentiation(), scaler, false);
         Ok(PlanModel::from_weights(
             self.weights().clone(),
@@ -82,20 +80,6 @@ impl PlanGenome {
         // Never empty: construction and the operators keep one activation.
         Potentiation::new(self.chromosomes.activations().as_slice().iter().copied())
             .unwrap_or_else(|_| Potentiation::linear())
-    }
-
-    fn from_parts(weights: Matrix, activations: Vec<Activation>) -> Self {
-        let activations = if activations.is_empty() {
-            vec![Activation::Linear]
-        } else {
-            activations
-        };
-        Self {
-            chromosomes: Chromosomes::from_valid(
-                vec![weights],
-                ActivationGenes::Potentiation(activations),
-            ),
-        }
     }
 }
 

@@ -4,9 +4,10 @@
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use ene_evolve::{
-    EvolveError, GenerationRecord, MlpShape, Mode, PlanGenome, Silent, StopReason, TrainParams,
-    train_mlp, train_plan,
+use ene_evolve::EvolveError;
+use ene_train::{
+    GenerationRecord, Mode, PlanGenome, Silent, StopReason, TrainError, TrainParams, train_mlp,
+    train_plan,
 };
 use plan_activations::Activation;
 use plan_core::{Classifier, Dataset, Matrix, train_test_split};
@@ -22,7 +23,7 @@ fn mean_accuracy(data: &Dataset, mode: Mode, seeds: u64) -> f64 {
     let total: f64 = (0..seeds)
         .map(|seed| {
             let (train, test) = train_test_split(data, 0.2, seed, true).unwrap();
-            let params = TrainParams::builder()
+            let params = TrainParams::plan()
                 .mode(mode)
                 .generations(30)
                 .seed(seed)
@@ -38,28 +39,54 @@ fn mean_accuracy(data: &Dataset, mode: Mode, seeds: u64) -> f64 {
 }
 
 #[test]
-fn evolved_modes_beat_or_match_the_plain_fit_on_iris_and_wine() {
-    // Measured over 10 seeds (50 generations): on iris weights and
-    // weights-fit-start beat the plain fit and activations ties it; on wine
-    // activations and weights-fit-start beat it and weights falls 0.005
-    // short. The assertions below are those facts, at 5 seeds.
-    let iris = Fixture::Iris.load().unwrap();
-    let wine = Fixture::Wine.load().unwrap();
-    let seeds = 5;
-    let plain_iris = mean_accuracy(&iris, Mode::Cumulative, seeds);
-    let plain_wine = mean_accuracy(&wine, Mode::Cumulative, seeds);
-    assert!(mean_accuracy(&iris, Mode::WeightsFitStart, seeds) > plain_iris);
-    assert!(mean_accuracy(&iris, Mode::Weights, seeds) > plain_iris);
-    assert!(mean_accuracy(&iris, Mode::Activations, seeds) >= plain_iris);
-    assert!(mean_accuracy(&wine, Mode::WeightsFitStart, seeds) > plain_wine);
-    assert!(mean_accuracy(&wine, Mode::Activations, seeds) > plain_wine);
-    assert!(mean_accuracy(&wine, Mode::Weights, seeds) > plain_wine - 0.05);
+fn a_fit_start_is_never_worse_than_the_plain_fit_it_contains() {
+    // Generation 0 of weights-fit-start holds the cumulative fit of every
+    // pool activation, linear among them, on the same scaled data as the
+    // plain fit; the best genome is kept. So its best training fitness is
+    // at least the plain fit's, generation after generation (up to the
+    // rounding of two loss routes: probabilities against logits).
+    for fixture in [Fixture::Iris, Fixture::Wine, Fixture::BreastCancer] {
+        let data = fixture.load().unwrap();
+        let plain = TrainParams::plan().mode(Mode::Cumulative).build().unwrap();
+        let plain = train_plan(&data, &plain, &mut Silent).unwrap().history[0].best_fitness;
+        let evolved = TrainParams::plan().generations(10).build().unwrap();
+        let history = train_plan(&data, &evolved, &mut Silent).unwrap().history;
+        for r in &history {
+            assert!(
+                r.best_fitness >= plain - 1e-5,
+                "{fixture:?} generation {}: {} < {plain}",
+                r.generation,
+                r.best_fitness
+            );
+        }
+    }
+}
+
+#[test]
+fn evolved_modes_hold_up_on_held_out_data() {
+    // Test accuracy, mean of 10 seeds' 80/20 splits: no evolved mode falls
+    // more than 0.03 below the plain fit (measured at 10 seeds: the largest
+    // shortfall is weights on wine, about 0.005; a broken evolver falls to
+    // chance, 0.33). A margin, not a strict order: 10 means of 30 or 36
+    // test samples move by 0.01 from one seed set to the next.
+    let seeds = 10;
+    for fixture in [Fixture::Iris, Fixture::Wine] {
+        let data = fixture.load().unwrap();
+        let plain = mean_accuracy(&data, Mode::Cumulative, seeds);
+        for mode in [Mode::Activations, Mode::Weights, Mode::WeightsFitStart] {
+            let evolved = mean_accuracy(&data, mode, seeds);
+            assert!(
+                evolved >= plain - 0.03,
+                "{fixture:?} {mode}: {evolved:.3} vs plain {plain:.3}"
+            );
+        }
+    }
 }
 
 #[test]
 fn history_has_one_record_per_generation_and_the_observer_sees_each() {
     let data = Fixture::Iris.load().unwrap();
-    let params = TrainParams::builder()
+    let params = TrainParams::plan()
         .mode(Mode::Weights)
         .generations(7)
         .seed(3)
@@ -95,7 +122,7 @@ fn history_has_one_record_per_generation_and_the_observer_sees_each() {
 #[test]
 fn a_reached_target_stops_the_run() {
     let data = Fixture::Iris.load().unwrap();
-    let params = TrainParams::builder()
+    let params = TrainParams::plan()
         .target_accuracy(0.5)
         .seed(1)
         .build()
@@ -104,7 +131,7 @@ fn a_reached_target_stops_the_run() {
     assert_eq!(trained.stop, StopReason::TargetAccuracy);
     assert_eq!(trained.history.len(), 1);
     assert!(trained.history[0].accuracy >= 0.5);
-    let params = TrainParams::builder()
+    let params = TrainParams::plan()
         .target_loss(10.0)
         .seed(1)
         .build()
@@ -113,7 +140,7 @@ fn a_reached_target_stops_the_run() {
         train_plan(&data, &params, &mut Silent).unwrap().stop,
         StopReason::TargetLoss
     );
-    let params = TrainParams::builder()
+    let params = TrainParams::plan()
         .mode(Mode::Activations)
         .early_stop(true)
         .generations(50)
@@ -129,7 +156,7 @@ fn a_reached_target_stops_the_run() {
 fn the_same_seed_gives_the_same_model_on_any_thread_count() {
     let data = Fixture::Wine.load().unwrap();
     let run = |seed| {
-        let params = TrainParams::builder()
+        let params = TrainParams::plan()
             .generations(10)
             .batch_fraction(0.5)
             .seed(seed)
@@ -159,7 +186,7 @@ fn the_same_seed_gives_the_same_model_on_any_thread_count() {
 fn cumulative_mode_is_the_plain_fit() {
     let data = Fixture::Iris.load().unwrap();
     let pot = "tanh+linear".parse().unwrap();
-    let params = TrainParams::builder()
+    let params = TrainParams::plan()
         .mode(Mode::Cumulative)
         .potentiation(pot)
         .build()
@@ -182,11 +209,7 @@ fn a_fit_start_tries_every_pool_activation() {
     // its own potentiation: resuming from it for one generation must score
     // exactly as a fresh fit start.
     let data = Fixture::Iris.load().unwrap();
-    let params = TrainParams::builder()
-        .generations(1)
-        .seed(2)
-        .build()
-        .unwrap();
+    let params = TrainParams::plan().generations(1).seed(2).build().unwrap();
     let fresh = train_plan(&data, &params, &mut Silent).unwrap();
     let scaler = plan_core::StandardScaler::fit(data.x()).unwrap();
     let scaled = Dataset::from_indices(
@@ -205,7 +228,7 @@ fn a_fit_start_tries_every_pool_activation() {
     let distinct: std::collections::BTreeSet<String> =
         start.iter().map(|g| g.potentiation().to_string()).collect();
     assert_eq!(distinct.len(), 25);
-    let resumed = TrainParams::builder()
+    let resumed = TrainParams::plan()
         .generations(1)
         .start_population(start)
         .build()
@@ -220,16 +243,12 @@ fn a_fit_start_tries_every_pool_activation() {
 #[test]
 fn training_resumes_from_a_start_genome() {
     let data = Fixture::Wine.load().unwrap();
-    let first = TrainParams::builder()
-        .generations(10)
-        .seed(1)
-        .build()
-        .unwrap();
+    let first = TrainParams::plan().generations(10).seed(1).build().unwrap();
     let first = train_plan(&data, &first, &mut Silent).unwrap();
     let genome = PlanGenome::from_model(&first.model);
     // Resuming keeps the scaler semantics: the model's genome lives in the
     // scaled space, and the resumed run scales the same data the same way.
-    let resumed = TrainParams::builder()
+    let resumed = TrainParams::plan()
         .generations(5)
         .start_genome(genome.clone())
         .population(10)
@@ -247,7 +266,7 @@ fn training_resumes_from_a_start_genome() {
         "the start genome is scored as before"
     );
     assert!(
-        TrainParams::builder()
+        TrainParams::plan()
             .start_genome(genome.clone())
             .start_population(vec![genome; 2])
             .build()
@@ -261,7 +280,7 @@ fn guards_against_overfitting_shorten_potentiations() {
     let lengths = |penalty: f64| -> usize {
         (0..3)
             .map(|seed| {
-                let params = TrainParams::builder()
+                let params = TrainParams::plan()
                     .mode(Mode::Activations)
                     .generations(30)
                     .length_penalty(penalty)
@@ -289,17 +308,14 @@ fn guards_against_overfitting_shorten_potentiations() {
 fn mlps_train_with_the_same_evolver() {
     let data = Fixture::Iris.load().unwrap();
     let (train, test) = train_test_split(&data, 0.2, 0, true).unwrap();
-    let params = TrainParams::builder()
-        .mode(Mode::Weights)
+    let params = TrainParams::mlp()
+        .hidden(vec![8])
+        .hidden_activations(vec![Activation::Tanh])
         .generations(40)
         .seed(0)
         .build()
         .unwrap();
-    let shape = MlpShape {
-        hidden: vec![8],
-        activations: Some(vec![Activation::Tanh]),
-    };
-    let trained = train_mlp(&train, &shape, &params, &mut Silent).unwrap();
+    let trained = train_mlp(&train, &params, &mut Silent).unwrap();
     assert_eq!(trained.history.len(), 40);
     assert_eq!(trained.model.layers().len(), 2);
     assert!(
@@ -310,14 +326,14 @@ fn mlps_train_with_the_same_evolver() {
 
 #[test]
 fn bad_parameters_are_typed_errors() {
-    let b = TrainParams::builder;
+    let b = TrainParams::plan;
     assert!(matches!(
         b().population(27).build(),
-        Err(EvolveError::OddPopulation(27))
+        Err(TrainError::Evolve(EvolveError::OddPopulation(27)))
     ));
     assert!(matches!(
         b().population(20).build(),
-        Err(EvolveError::InvalidParameter {
+        Err(TrainError::InvalidParameter {
             name: "population",
             ..
         })
@@ -325,14 +341,14 @@ fn bad_parameters_are_typed_errors() {
     assert!(b().mode(Mode::Weights).population(20).build().is_ok());
     assert!(matches!(
         b().generations(0).build(),
-        Err(EvolveError::InvalidParameter {
+        Err(TrainError::InvalidParameter {
             name: "generations",
             ..
         })
     ));
     assert!(matches!(
         b().batch_fraction(0.0).build(),
-        Err(EvolveError::InvalidParameter {
+        Err(TrainError::InvalidParameter {
             name: "batch_fraction",
             ..
         })
@@ -340,23 +356,26 @@ fn bad_parameters_are_typed_errors() {
     assert!(b().batch_fraction(1.0).build().is_ok());
     assert!(matches!(
         b().validation_fraction(1.0).build(),
-        Err(EvolveError::InvalidParameter { .. })
+        Err(TrainError::InvalidParameter { .. })
     ));
     assert!(matches!(
         b().target_accuracy(1.5).build(),
-        Err(EvolveError::Probability { .. })
+        Err(TrainError::InvalidParameter {
+            name: "target_accuracy",
+            ..
+        })
     ));
     assert!(matches!(
         b().target_loss(-1.0).build(),
-        Err(EvolveError::InvalidParameter { .. })
+        Err(TrainError::InvalidParameter { .. })
     ));
     assert!(matches!(
         b().length_penalty(f64::NAN).build(),
-        Err(EvolveError::InvalidParameter { .. })
+        Err(TrainError::InvalidParameter { .. })
     ));
     assert!(matches!(
         b().impacts(-1.0, 0.1).build(),
-        Err(EvolveError::InvalidParameter { .. })
+        Err(TrainError::InvalidParameter { .. })
     ));
     assert!("nope".parse::<Mode>().is_err());
     assert_eq!(
@@ -373,17 +392,26 @@ fn bad_parameters_are_typed_errors() {
     let params = b().start_population(wrong).build().unwrap();
     assert!(matches!(
         train_plan(&data, &params, &mut Silent),
-        Err(EvolveError::ShapeMismatch { index: 0, .. })
+        Err(TrainError::ShapeMismatch { index: 0, .. })
     ));
     let one_class = Dataset::new(Matrix::new(2, 1, vec![0.0, 1.0]).unwrap(), [1, 1]).unwrap();
     assert!(train_plan(&one_class, &b().build().unwrap(), &mut Silent).is_err());
-    let mlp = MlpShape {
-        hidden: vec![2],
-        activations: None,
-    };
-    let weights = b().mode(Mode::Weights).build().unwrap();
+    let mlp = TrainParams::mlp().hidden(vec![2]).build().unwrap();
     assert!(
-        train_mlp(&one_class, &mlp, &weights, &mut Silent).is_err(),
+        train_mlp(&one_class, &mlp, &mut Silent).is_err(),
         "both trainers refuse one class"
     );
+    let m = TrainParams::mlp;
+    assert!(matches!(
+        m().hidden(vec![4, 0]).build(),
+        Err(TrainError::InvalidParameter { name: "hidden", .. })
+    ));
+    assert!(matches!(
+        m().hidden(vec![4]).hidden_activations(vec![]).build(),
+        Err(TrainError::InvalidParameter {
+            name: "hidden_activations",
+            ..
+        })
+    ));
+    assert!(m().population(4).build().is_ok(), "no fit start for an MLP");
 }

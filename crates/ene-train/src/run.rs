@@ -3,18 +3,16 @@
 
 use std::time::Instant;
 
-use ene_fitness::{WalsWeights, wals};
-
+use ene_evolve::{EvolveError, Evolver, Genome};
+use ene_fitness::{GenerationRecord, WalsWeights, wals};
 use rand::SeedableRng;
 use rand::seq::SliceRandom;
 use rand_chacha::ChaCha8Rng;
 
-use crate::error::EvolveError;
-use crate::evolver::Evolver;
-use crate::genome::Genome;
-use crate::train::history::{GenerationRecord, Observer, StopReason};
-use crate::train::memo::ScoreMemo;
-use crate::train::params::TrainParams;
+use crate::error::TrainError;
+use crate::history::{Observer, StopReason};
+use crate::memo::ScoreMemo;
+use crate::params::TrainParams;
 
 /// A genome's score on the scoring data.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,7 +36,7 @@ impl Score {
         length_penalty: f64,
         len: usize,
     ) -> Score {
-        let totals = plan_activations::crossentropy_from_logits(logits, n_classes, targets);
+        let totals = ene_fitness::crossentropy_from_logits(logits, n_classes, targets).ok();
         Score::from_totals(totals, targets.len(), weights, length_penalty, len)
     }
 
@@ -74,7 +72,7 @@ pub(crate) trait PopulationScorer<G> {
         &mut self,
         population: &[&G],
         rows: Option<&[usize]>,
-    ) -> Result<Vec<Score>, EvolveError>;
+    ) -> Result<Vec<Score>, TrainError>;
     /// The length reported in the history (potentiation or hidden layers).
     fn genome_len(&self, genome: &G) -> usize;
 }
@@ -96,24 +94,24 @@ pub(crate) struct RunResult<G> {
 /// starts at once on the calling worker while the other joins when it
 /// wakes. It also absorbs the pause of the score memo's bookkeeping, which
 /// had made heart-disease training 10–15 % slower (criterion).
-pub(crate) fn run<G: Genome>(
+pub(crate) fn run<G: Genome, K: Sync>(
     population: Vec<G>,
     targets: &[usize],
-    params: &TrainParams,
+    params: &TrainParams<K>,
     scorer: &mut (impl PopulationScorer<G> + Send),
     observer: &mut dyn Observer,
-) -> Result<RunResult<G>, EvolveError> {
+) -> Result<RunResult<G>, TrainError> {
     rayon::scope(|_| generations(population, targets, params, scorer, observer))
 }
 
 /// [`run`]'s loop, on whichever thread calls it.
-fn generations<G: Genome>(
+fn generations<G: Genome, K>(
     mut population: Vec<G>,
     targets: &[usize],
-    params: &TrainParams,
+    params: &TrainParams<K>,
     scorer: &mut impl PopulationScorer<G>,
     observer: &mut dyn Observer,
-) -> Result<RunResult<G>, EvolveError> {
+) -> Result<RunResult<G>, TrainError> {
     let start = Instant::now();
     let mut evolver = Evolver::new(params.evolver.clone(), params.seed);
     let mut history = Vec::with_capacity(params.generations);

@@ -1,20 +1,20 @@
 //! Training PLAN models with ENE, in every mode of the paper.
 
+use ene_evolve::Genome;
+use ene_fitness::GenerationRecord;
 use plan_activations::{Activation, Potentiation};
 use plan_core::{Classifier, Dataset, Matrix, PlanModel};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::error::EvolveError;
-use crate::genome::Genome;
+use crate::class_sums::ClassSums;
+use crate::error::TrainError;
+use crate::history::{Observer, StopReason, Trained};
+use crate::params::{Mode, PlanOptions, TrainParams};
 use crate::plan_genome::PlanGenome;
-use crate::random;
-use crate::train::class_sums::ClassSums;
-use crate::train::history::{GenerationRecord, Observer, StopReason, Trained};
-use crate::train::params::{Mode, TrainParams};
-use crate::train::plan_scoring::PlanScorer;
-use crate::train::prepared::Prepared;
-use crate::train::run;
+use crate::plan_scoring::PlanScorer;
+use crate::prepared::Prepared;
+use crate::run;
 
 /// Trains a PLAN model on `data` as `params` say, telling `observer` about
 /// every generation.
@@ -24,11 +24,11 @@ use crate::train::run;
 /// `activations`-mode weights are fitted on the rest.
 ///
 /// ```
-/// use ene_evolve::{train_plan, Mode, Silent, TrainParams};
+/// use ene_train::{train_plan, Mode, Silent, TrainParams};
 /// use plan_core::Classifier;
 ///
 /// let data = plan_fixtures::Fixture::Iris.load()?;
-/// let params = TrainParams::builder().mode(Mode::Activations).generations(5).seed(1).build()?;
+/// let params = TrainParams::plan().mode(Mode::Activations).generations(5).seed(1).build()?;
 /// let trained = train_plan(&data, &params, &mut Silent)?;
 /// assert_eq!(trained.history.len(), 5);
 /// let predicted = trained.model.predict(data.x())?;
@@ -37,24 +37,24 @@ use crate::train::run;
 /// ```
 pub fn train_plan(
     data: &Dataset,
-    params: &TrainParams,
+    params: &TrainParams<PlanOptions>,
     observer: &mut dyn Observer,
-) -> Result<Trained<PlanModel>, EvolveError> {
-    if params.mode == Mode::Cumulative {
+) -> Result<Trained<PlanModel>, TrainError> {
+    if params.kind.mode == Mode::Cumulative {
         return cumulative(data, params, observer);
     }
     let prepared = Prepared::new(data, params)?;
     let (c, f) = (data.n_classes(), data.n_features());
     let sums = ClassSums::new(&prepared.fit, params.validation_fraction.is_some());
-    let refit = params.mode == Mode::Activations;
+    let refit = params.kind.mode == Mode::Activations;
     let mut scorer = PlanScorer::new(
         &prepared.score,
         sums,
         refit,
         params.wals,
-        params.length_penalty,
+        params.kind.length_penalty,
     );
-    let population = match &params.start {
+    let population = match &params.kind.start {
         Some(start) => check_start(start, c, f)?,
         None => initial_population(params, &mut scorer, c, f)?,
     };
@@ -84,13 +84,13 @@ pub fn train_plan(
 /// random pool activations up to the population size) for a fit start,
 /// random genomes otherwise.
 fn initial_population(
-    params: &TrainParams,
+    params: &TrainParams<PlanOptions>,
     scorer: &mut PlanScorer,
     c: usize,
     f: usize,
-) -> Result<Vec<PlanGenome>, EvolveError> {
+) -> Result<Vec<PlanGenome>, TrainError> {
     let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
-    if !params.mode.fit_start() {
+    if !params.kind.mode.fit_start() {
         return Ok((0..params.population)
             .map(|_| PlanGenome::random(c, f, &mut rng))
             .collect());
@@ -101,7 +101,7 @@ fn initial_population(
             if i < pool {
                 Activation::ALL[i]
             } else {
-                random::activation(&mut rng)
+                ene_evolve::random_activation(&mut rng)
             }
         })
         .collect();
@@ -111,16 +111,19 @@ fn initial_population(
         .map(|a| {
             let mut w = Vec::new();
             scorer.fit_weights(&[a], &mut w);
-            PlanGenome::new(Matrix::new(c, f, w)?, &Potentiation::single(a))
+            Ok(PlanGenome::new(
+                Matrix::new(c, f, w)?,
+                &Potentiation::single(a),
+            ))
         })
         .collect()
 }
 
-fn check_start(start: &[PlanGenome], c: usize, f: usize) -> Result<Vec<PlanGenome>, EvolveError> {
+fn check_start(start: &[PlanGenome], c: usize, f: usize) -> Result<Vec<PlanGenome>, TrainError> {
     for (index, g) in start.iter().enumerate() {
         let w = g.weights();
         if (w.rows(), w.cols()) != (c, f) {
-            return Err(EvolveError::ShapeMismatch {
+            return Err(TrainError::ShapeMismatch {
                 index,
                 what: format!(
                     "weights are {}×{}, the data needs {c}×{f}",
@@ -136,17 +139,17 @@ fn check_start(start: &[PlanGenome], c: usize, f: usize) -> Result<Vec<PlanGenom
 /// The plain fit, reported as one generation.
 fn cumulative(
     data: &Dataset,
-    params: &TrainParams,
+    params: &TrainParams<PlanOptions>,
     observer: &mut dyn Observer,
-) -> Result<Trained<PlanModel>, EvolveError> {
+) -> Result<Trained<PlanModel>, TrainError> {
     let start = std::time::Instant::now();
     let model = PlanModel::params()
-        .potentiation(params.potentiation.clone())
+        .potentiation(params.kind.potentiation.clone())
         .standardize(params.standardize)
         .fit(data)?;
     let proba = model.predict_proba(data.x())?;
     let scored = ene_fitness::Scored::new(data.targets(), proba.as_slice(), data.n_classes())
-        .map_err(|e| EvolveError::InvalidParameter {
+        .map_err(|e| TrainError::InvalidParameter {
             name: "data",
             reason: e.to_string(),
         })?;
@@ -161,7 +164,7 @@ fn cumulative(
         mean_fitness: fitness,
         accuracy,
         loss,
-        potentiation_len: params.potentiation.len(),
+        potentiation_len: params.kind.potentiation.len(),
         elapsed_seconds: start.elapsed().as_secs_f64(),
     };
     observer.on_generation(&record);

@@ -1,5 +1,7 @@
 //! Accuracy and cross-entropy straight from logits, the inner loop of ENE
-//! training: every genome of every generation is scored here.
+//! training: every genome of every generation is scored here. The loss is
+//! [`categorical_crossentropy`](crate::categorical_crossentropy), computed
+//! without forming probabilities.
 //!
 //! The logits are class-major (all samples' scores for class 0, then for
 //! class 1, …), the layout a product `W·Aᵀ` writes. Every per-sample
@@ -9,8 +11,11 @@
 
 use multiversion::multiversion;
 
-use crate::batch::all_finite;
-use crate::fastmath;
+use plan_activations::fastmath::{exp, ln_at_least_one};
+
+use crate::error::FitnessError;
+use crate::metrics::PROBA_CLIP;
+use crate::scores::{check_finite, check_targets};
 
 /// Samples per block: the block's per-sample arrays live on the stack.
 const BLOCK: usize = 64;
@@ -21,38 +26,47 @@ const BLOCK: usize = 64;
 /// `logits[c·n + i]` is sample `i`'s score for class `c`, with `n =
 /// targets.len()` and `n_classes = logits.len() / n`. Each sample's loss
 /// is `−ln softmax(z)ₜ = ln Σⱼ e^(zⱼ − m) − (zₜ − m)`, with `m` its
-/// maximum, clipped as `−ln p` of `p` clipped to [1e−7, 1 − 1e−7] would
-/// be. A prediction is the sample's first maximum (numpy's `argmax`).
+/// maximum, clipped as `−ln p` of `p` clipped to [`PROBA_CLIP`],
+/// 1 − `PROBA_CLIP`] would be. A prediction is the sample's first maximum
+/// (numpy's `argmax`).
 ///
-/// `None` if there are no samples or no classes, the logits are not whole
-/// samples, a logit is not finite or a target is out of range.
+/// An error names what cannot be scored: no samples or no classes
+/// ([`FitnessError::Empty`]), logits that are not whole samples
+/// ([`FitnessError::ShapeMismatch`]), a target out of range
+/// ([`FitnessError::ClassOutOfRange`]) or a logit that is not finite
+/// ([`FitnessError::NonFinite`]; ENE scores such a genome as the worst).
 ///
 /// ```
 /// // Two samples, two classes (class-major): the first sample scores
 /// // (1, 0) and is right with p = e/(e + 1); the second scores (0, 0).
 /// let z = [1.0f32, 0.0, /* class 1: */ 0.0, 0.0];
-/// let (hits, loss) = plan_activations::crossentropy_from_logits(&z, 2, &[0, 1]).unwrap();
+/// let (hits, loss) = ene_fitness::crossentropy_from_logits(&z, 2, &[0, 1])?;
 /// assert_eq!(hits, 1);
 /// let want = (1.0 + (-1.0f64).exp()).ln() + 2f64.ln();
 /// assert!((loss - want).abs() < 1e-6);
+/// # Ok::<(), ene_fitness::FitnessError>(())
 /// ```
 #[multiversion(targets = "simd")]
 pub fn crossentropy_from_logits(
     logits: &[f32],
     n_classes: usize,
     targets: &[usize],
-) -> Option<(usize, f64)> {
+) -> Result<(usize, f64), FitnessError> {
     let n = targets.len();
-    if n_classes == 0
-        || n == 0
-        || logits.len() != n * n_classes
-        || !all_finite(logits)
-        || targets.iter().any(|&t| t >= n_classes)
-    {
-        return None;
+    if n_classes == 0 || n == 0 {
+        return Err(FitnessError::Empty);
     }
-    let lo = -(1.0f64 - 1e-7).ln();
-    let hi = -(1e-7f64).ln();
+    if logits.len() != n * n_classes {
+        return Err(FitnessError::ShapeMismatch {
+            what: "logits",
+            expected: n * n_classes,
+            found: logits.len(),
+        });
+    }
+    check_targets(targets, n_classes)?;
+    check_finite("logits", logits)?;
+    let lo = -(1.0f64 - PROBA_CLIP).ln();
+    let hi = -PROBA_CLIP.ln();
     let (mut hits, mut loss) = (0usize, 0.0f64);
     let mut terms = [0.0f32; BLOCK];
     for (b, t) in targets.chunks(BLOCK).enumerate() {
@@ -73,7 +87,7 @@ pub fn crossentropy_from_logits(
             .map(|&l| f64::from(l).clamp(lo, hi))
             .sum::<f64>();
     }
-    Some((hits, loss))
+    Ok((hits, loss))
 }
 
 /// Up to [`BLOCK`] consecutive samples of class-major logits.
@@ -114,7 +128,7 @@ impl Block<'_> {
         let sums = &mut sums[..len];
         for c in 0..n_classes {
             for ((s, &v), &m) in sums.iter_mut().zip(self.class(c)).zip(&*max) {
-                *s += fastmath::exp(v - m);
+                *s += exp(v - m);
             }
         }
         // The targets' scores picked class by class with masks, not
@@ -143,7 +157,7 @@ impl Block<'_> {
         }
         // Each sum is at least 1 (the maximum's own term): ln is safe.
         for ((l, &s), &margin) in terms.iter_mut().zip(&*sums).zip(&*max) {
-            *l = fastmath::ln(s) - margin;
+            *l = ln_at_least_one(s) - margin;
         }
         hits
     }
@@ -166,7 +180,7 @@ impl Block<'_> {
             hits += usize::from(*d < 0.0 || (*d == 0.0 && t == 0));
         }
         for (l, &d) in terms.iter_mut().zip(&*d) {
-            *l = d.max(0.0) + fastmath::ln(1.0 + fastmath::exp(-d.abs()));
+            *l = d.max(0.0) + ln_at_least_one(1.0 + exp(-d.abs()));
         }
         hits
     }
