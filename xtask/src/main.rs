@@ -6,12 +6,15 @@
 //! - `bench-peers`: the same workloads through the reference and ours,
 //!   A/B, with the machine's limit beside each (see docs/PERFORMANCE.md);
 //! - `export-splits`: our splits and plain-fit accuracies, to compare with
-//!   the reference on identical data.
+//!   the reference on identical data;
+//! - `golden-model-files`: the model files of the current format version
+//!   that every later build must load (`fixtures/model-files/`).
 
 mod baselines;
 mod control;
 mod experiment;
 mod figures;
+mod golden_models;
 mod peers;
 mod peers_control;
 mod report;
@@ -45,6 +48,12 @@ enum Task {
     },
     /// Time the same workloads through the reference (in a venv it creates) and ours, side by side.
     BenchPeers(peers::PeerArgs),
+    /// Write the golden model files of the current format version (run once per version).
+    GoldenModelFiles {
+        /// Where they go.
+        #[arg(long, default_value = "fixtures/model-files")]
+        out: PathBuf,
+    },
     /// Check that a report.json is well formed and lists the given experiments.
     CheckReport {
         /// The report.json to check.
@@ -79,6 +88,7 @@ fn main() -> ExitCode {
         Task::CheckReport { report, ids } => report::check(&report, &ids),
         Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
         Task::BenchPeers(args) => peers::bench_peers(&args),
+        Task::GoldenModelFiles { out } => golden_models::write(&out),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

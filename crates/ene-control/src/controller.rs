@@ -1,6 +1,6 @@
 //! A trained controller, and rolling out episodes.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::env::Environment;
 use crate::features::ObsFeatures;
@@ -10,7 +10,7 @@ use crate::policy::{Actor, Policy, PolicyGenome};
 /// What training produces: a policy genome, the observation normaliser it
 /// was scored with (`None` when training did not normalise) and the
 /// features it reads.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Controller<G> {
     /// The policy genome.
     pub genome: G,

@@ -10,7 +10,7 @@
 //! into its own [`ObsStats`], and the trainer merges those in genome order
 //! after the generation, which keeps a run the same on any thread count.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// Normalised values are clipped to `±CLIP` so that one odd observation
 /// cannot saturate a policy.
@@ -18,7 +18,7 @@ const CLIP: f32 = 5.0;
 
 /// Running mean and variance of observations (Chan et al.'s parallel
 /// update, in f64).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ObsStats {
     count: f64,
     mean: Vec<f64>,
@@ -89,7 +89,7 @@ impl ObsStats {
 
 /// `(obs − mean) / std`, clipped to ±5: the frozen normaliser a policy is
 /// scored and deployed with.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ObsNormalizer {
     mean: Vec<f32>,
     std: Vec<f32>,

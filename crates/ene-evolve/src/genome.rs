@@ -2,12 +2,12 @@
 
 use plan_activations::{Activation, Potentiation};
 use plan_core::Matrix;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::error::EvolveError;
 
 /// The activation genes of a genome, and what mutation may do to them.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub enum ActivationGenes {
     /// A PLAN potentiation: genes may be added, deleted (never the last) and
     /// changed.
@@ -68,7 +68,7 @@ impl ActivationGenes {
 /// The chromosomes of a genome: its weight matrices and its activation
 /// genes. The operators of this crate read and write only these, so one
 /// crossover and one mutation serve every kind of genome.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Chromosomes {
     matrices: Vec<Matrix>,
     activations: ActivationGenes,

@@ -53,7 +53,7 @@ impl Strategy {
 /// assert!(EvolverParams::builder().fitness_bias(1.5).build().is_err());
 /// # Ok::<(), ene_evolve::EvolveError>(())
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EvolverParams {
     pub(crate) policy: ParentPolicy,
     pub(crate) bad_selection_prob: f64,

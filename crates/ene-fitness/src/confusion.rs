@@ -1,11 +1,11 @@
 //! Confusion matrix and per-class precision, recall and F1.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::scores::Scored;
 
 /// Counts of (true class, predicted class) pairs.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct ConfusionMatrix {
     n_classes: usize,
     /// Row-major: `counts[true · n_classes + predicted]`.
@@ -13,7 +13,7 @@ pub struct ConfusionMatrix {
 }
 
 /// Precision, recall and F1 of one class, and how many samples it has.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ClassReport {
     /// Of the samples predicted as this class, the share that are.
     pub precision: f64,

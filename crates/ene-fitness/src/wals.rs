@@ -1,11 +1,11 @@
 //! WALS, the weighted accuracy-loss score that ENE maximises.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::error::FitnessError;
 
 /// The weights of accuracy and loss in [`wals`]. Defaults: 0.9 and 0.1.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct WalsWeights {
     acc_impact: f64,
     loss_impact: f64,

@@ -4,14 +4,14 @@ use ene_evolve::{ActivationGenes, Chromosomes, Genome};
 use plan_activations::Activation;
 use plan_core::{Classes, Matrix, MlpModel, StandardScaler};
 use rand::Rng;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::error::TrainError;
 
 /// An MLP as ENE sees it: its layers' weight matrices (units × inputs) and
 /// one activation per hidden layer, which mutation may change but never
 /// add or delete.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MlpGenome {
     chromosomes: Chromosomes,
 }

@@ -4,7 +4,7 @@ use ene_evolve::{Chromosomes, Genome};
 use plan_activations::Potentiation;
 use plan_core::{Classes, Dataset, InputTransform, Matrix, PlanModel, StandardScaler};
 use rand::Rng;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::error::TrainError;
 
@@ -13,7 +13,7 @@ use crate::error::TrainError;
 ///
 /// A genome lives in the model's input space after scaling: build it from
 /// scaled data, and give the scaler back when turning it into a model.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PlanGenome {
     chromosomes: Chromosomes,
 }

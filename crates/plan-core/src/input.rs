@@ -2,7 +2,6 @@
 //! potentiation and optional per-sample normalisation, block by block.
 
 use plan_activations::{Activation, Potentiation};
-use serde::{Deserialize, Serialize};
 
 use crate::error::CoreError;
 use crate::scaler::StandardScaler;
@@ -13,7 +12,7 @@ const BLOCK_VALUES: usize = 16 * 1024;
 
 /// The input side of a PLAN model: `x ↦ A(scale(x))`, optionally divided by
 /// its max-abs per sample.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct InputTransform {
     potentiation: Potentiation,
     scaler: Option<StandardScaler>,

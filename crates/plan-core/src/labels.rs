@@ -66,7 +66,7 @@ impl From<String> for Label {
 
 /// The sorted, distinct classes of a data set; a class's index is its
 /// position here, and the row of the model's weight matrix it owns.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Classes {
     labels: Vec<Label>,
 }

@@ -2,7 +2,6 @@
 //! is not the point of the experiment.
 
 use plan_activations::Activation;
-use serde::{Deserialize, Serialize};
 
 use crate::classifier::Classifier;
 use crate::error::CoreError;
@@ -32,7 +31,7 @@ use crate::scaler::StandardScaler;
 /// assert_eq!(mlp.predict_indices(&x)?, vec![0, 1]);
 /// # Ok::<(), plan_core::CoreError>(())
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct MlpModel {
     layers: Vec<Matrix>,
     activations: Vec<Activation>,

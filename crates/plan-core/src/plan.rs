@@ -1,7 +1,6 @@
 //! The PLAN model: fit by the cumulative rule, predict, update, reverse.
 
 use plan_activations::Potentiation;
-use serde::{Deserialize, Serialize};
 
 use crate::classifier::Classifier;
 use crate::dataset::Dataset;
@@ -144,7 +143,7 @@ impl PlanParams {
 /// assert_eq!(model.predict(&x)?, ["b", "b", "a", "a"].map(Label::from));
 /// # Ok::<(), plan_core::CoreError>(())
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct PlanModel {
     input: InputTransform,
     weights: Matrix,
@@ -241,6 +240,41 @@ impl PlanModel {
             classes,
             feature_names: None,
         })
+    }
+
+    /// A model from all its parts, as a model file holds them: the weights,
+    /// the raw class sums they were normalised from (if the model is
+    /// cumulative), the input transform and the classes. Checked as
+    /// [`PlanModel::from_weights`] is, and the raw sums must have the
+    /// weights' shape, be finite, and normalise to exactly these weights.
+    pub fn from_parts(
+        weights: Matrix,
+        raw: Option<Matrix>,
+        input: InputTransform,
+        classes: Classes,
+    ) -> Result<Self, CoreError> {
+        let mut model = Self::from_weights(weights, input, classes)?;
+        let Some(raw) = raw else {
+            return Ok(model);
+        };
+        if (raw.rows(), raw.cols()) != (model.weights.rows(), model.weights.cols()) {
+            return Err(CoreError::ShapeMismatch {
+                what: "raw sums (the weights' shape)",
+                expected: model.weights.len(),
+                found: raw.len(),
+            });
+        }
+        raw.check_finite()?;
+        let given = model.weights.clone();
+        model.raw = Some(raw);
+        model.renormalize();
+        if model.weights != given {
+            return Err(CoreError::InvalidParameter {
+                name: "weights",
+                reason: "they are not the raw sums divided by their largest magnitude".into(),
+            });
+        }
+        Ok(model)
     }
 
     /// Names the input features (for reports and explanations); an error

@@ -1,7 +1,5 @@
 //! The standard scaler, fitted on training data and stored in the model.
 
-use serde::{Deserialize, Serialize};
-
 use crate::error::CoreError;
 use crate::matrix::Matrix;
 
@@ -19,7 +17,7 @@ use crate::matrix::Matrix;
 /// assert_eq!(row, [3.0, 5.0]);
 /// # Ok::<(), plan_core::CoreError>(())
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct StandardScaler {
     mean: Vec<f32>,
     std: Vec<f32>,

@@ -2,10 +2,8 @@
 //! imputed with the training mean) and text columns (one-hot encoded), as
 //! recorded at training time and replayed at predict time.
 
-use serde::{Deserialize, Serialize};
-
 /// The encoding of one input column.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum ColumnEncoding {
     /// A numeric column; missing values become `fill`, its training mean.
     Numeric {
@@ -44,7 +42,7 @@ impl ColumnEncoding {
 /// Everything needed to turn a raw CSV row into model features: the
 /// encodings of the input columns, the target column's name, and the
 /// strings that mean "missing". Stored in model files.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Preprocessing {
     pub(crate) columns: Vec<ColumnEncoding>,
     pub(crate) target: String,
@@ -58,6 +56,53 @@ pub(crate) enum FieldError {
 }
 
 impl Preprocessing {
+    /// An encoding of the given columns, checked: at least one column,
+    /// distinct names none of which is the target, finite fills, and each
+    /// text column's categories distinct and sorted (they are looked up by
+    /// binary search). The error says what is wrong.
+    pub fn new(
+        columns: Vec<ColumnEncoding>,
+        target: String,
+        missing: Vec<String>,
+    ) -> Result<Self, String> {
+        if columns.is_empty() {
+            return Err("no input columns".into());
+        }
+        let mut names: Vec<&str> = columns.iter().map(ColumnEncoding::name).collect();
+        names.sort_unstable();
+        if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+            return Err(format!("column `{}` appears twice", w[0]));
+        }
+        if names.binary_search(&target.as_str()).is_ok() {
+            return Err(format!("the target `{target}` is also an input column"));
+        }
+        for c in &columns {
+            match c {
+                ColumnEncoding::Numeric { name, fill } if !fill.is_finite() => {
+                    return Err(format!("column `{name}`: fill value {fill} is not finite"));
+                }
+                ColumnEncoding::Categorical { name, categories }
+                    if categories.is_empty() || !categories.windows(2).all(|w| w[0] < w[1]) =>
+                {
+                    return Err(format!(
+                        "column `{name}`: categories must be distinct, sorted and at least one"
+                    ));
+                }
+                _ => {}
+            }
+        }
+        Ok(Self {
+            columns,
+            target,
+            missing,
+        })
+    }
+
+    /// The strings that mean "missing".
+    pub fn missing(&self) -> &[String] {
+        &self.missing
+    }
+
     /// The input columns' encodings, in feature order.
     pub fn columns(&self) -> &[ColumnEncoding] {
         &self.columns

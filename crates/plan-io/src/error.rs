@@ -25,7 +25,8 @@ pub enum ModelFileError {
     NotAModel(PathBuf),
     /// The file was written by a newer version of this library.
     #[error(
-        "{path}: format version {found} is newer than this library reads ({supported}); upgrade plan-io"
+        "{path}: written by a newer version: format {found}; this is plan-io {}, which reads formats up to {supported}",
+        env!("CARGO_PKG_VERSION")
     )]
     NewerVersion {
         /// The file.
@@ -73,6 +74,15 @@ pub enum ModelFileError {
         path: PathBuf,
         /// What is wrong.
         reason: String,
+    },
+    /// The body decodes, but a part of the model is refused by its checks
+    /// (a scaler of the wrong length, weights that are not finite, …).
+    #[error("{path}: invalid model: {source}")]
+    Model {
+        /// The file.
+        path: PathBuf,
+        /// What the model layer refused.
+        source: CoreError,
     },
     /// The model could not be encoded.
     #[error("cannot encode the model: {0}")]

@@ -54,6 +54,7 @@ mod codec;
 mod columns;
 mod csv_data;
 mod error;
+mod format;
 mod model_file;
 mod npy;
 mod summary;

@@ -8,7 +8,8 @@
 //!     11     1  reserved, 0
 //!     12     8  body length (u64 LE)
 //!     20     4  CRC-32 of bytes 0..20 and of the body
-//!     24     …  body: the ModelFile, encoded by `codec` (bincode 2)
+//!     24     …  body: the ModelFile in the schema of its version
+//!                  (`format/v1.rs`), encoded by `codec` (bincode 2)
 //! ```
 //!
 //! The checksum covers the header too, so a single flipped bit anywhere is
@@ -18,11 +19,11 @@ use std::path::{Path, PathBuf};
 
 use ene_fitness::GenerationRecord;
 use plan_core::{Classes, Classifier, CoreError, Matrix, MlpModel, PlanModel};
-use serde::{Deserialize, Serialize};
 
+use crate::atomic;
 use crate::columns::Preprocessing;
 use crate::error::ModelFileError;
-use crate::{atomic, codec};
+use crate::format::{self, FormatError};
 
 /// The first bytes of every model file.
 pub const MAGIC: [u8; 8] = *b"PLANMODL";
@@ -31,7 +32,7 @@ pub const FORMAT_VERSION: u16 = 1;
 const HEADER_LEN: usize = 24;
 
 /// A trained model of either kind.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum SavedModel {
     /// A PLAN model (weights, raw sums, potentiation, scaler, labels).
     Plan(PlanModel),
@@ -58,7 +59,7 @@ impl Classifier for SavedModel {
 }
 
 impl SavedModel {
-    fn kind(&self) -> u8 {
+    pub(crate) fn kind(&self) -> u8 {
         match self {
             SavedModel::Plan(_) => 0,
             SavedModel::Mlp(_) => 1,
@@ -67,7 +68,7 @@ impl SavedModel {
 }
 
 /// How the model was trained.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct TrainingMetadata {
     /// Training mode (`cumulative`, `activations`, …), when known.
     pub mode: Option<String>,
@@ -109,7 +110,7 @@ impl TrainingMetadata {
 
 /// Everything a model file holds: the model, how raw CSV columns become
 /// its features (when it was trained from a CSV), and how it was trained.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ModelFile {
     /// The model.
     pub model: SavedModel,
@@ -131,17 +132,8 @@ impl ModelFile {
 
     /// The file's bytes: header, checksum, body.
     pub fn to_bytes(&self) -> Result<Vec<u8>, ModelFileError> {
-        let body = codec::encode(self).map_err(ModelFileError::Encode)?;
-        let mut out = Vec::with_capacity(HEADER_LEN + body.len());
-        out.extend_from_slice(&MAGIC);
-        out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-        out.push(self.model.kind());
-        out.push(0);
-        out.extend_from_slice(&(body.len() as u64).to_le_bytes());
-        let crc = checksum(&out, &body);
-        out.extend_from_slice(&crc.to_le_bytes());
-        out.extend_from_slice(&body);
-        Ok(out)
+        let body = format::encode(self).map_err(ModelFileError::Encode)?;
+        Ok(framed(FORMAT_VERSION, self.model.kind(), &body))
     }
 
     /// Reads a file's bytes; `path` names the file in errors.
@@ -201,25 +193,17 @@ impl ModelFile {
         if version == 0 {
             return Err(invalid("format version 0 does not exist".into()));
         }
-        let file: ModelFile = codec::decode(body).map_err(invalid)?;
+        let file = format::decode(version, body).map_err(|e| match e {
+            FormatError::Decode(reason) | FormatError::Inconsistent(reason) => invalid(reason),
+            FormatError::Core(source) => ModelFileError::Model {
+                path: path.clone(),
+                source,
+            },
+        })?;
         if file.model.kind() != kind {
             return Err(invalid(format!(
                 "header says kind {kind}, body holds kind {}",
                 file.model.kind()
-            )));
-        }
-        match &file.model {
-            SavedModel::Plan(m) => m.validate(),
-            SavedModel::Mlp(m) => m.validate(),
-        }
-        .map_err(|e| invalid(e.to_string()))?;
-        if let (Some(p), SavedModel::Plan(m)) = (&file.preprocessing, &file.model)
-            && p.n_features() != m.n_features()
-        {
-            return Err(invalid(format!(
-                "preprocessing makes {} features, the model takes {}",
-                p.n_features(),
-                m.n_features()
             )));
         }
         Ok(file)
@@ -243,6 +227,20 @@ impl ModelFile {
         })?;
         Self::from_bytes(&bytes, path)
     }
+}
+
+/// `body` behind a header of `version` and `kind`, with its checksum.
+pub(crate) fn framed(version: u16, kind: u8, body: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(HEADER_LEN + body.len());
+    out.extend_from_slice(&MAGIC);
+    out.extend_from_slice(&version.to_le_bytes());
+    out.push(kind);
+    out.push(0);
+    out.extend_from_slice(&(body.len() as u64).to_le_bytes());
+    let crc = checksum(&out, body);
+    out.extend_from_slice(&crc.to_le_bytes());
+    out.extend_from_slice(body);
+    out
 }
 
 fn checksum(header: &[u8], body: &[u8]) -> u32 {
