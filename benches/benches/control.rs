@@ -15,11 +15,14 @@ const STEPS: usize = 10_000;
 /// as they end).
 fn steps<E: Environment>(mut env: E, seed: u64) -> f64 {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-    let genome = PlanGenome::random(
+    let genome = match PlanGenome::random(
         env.action_space().outputs(),
         env.observation_dim(),
         &mut rng,
-    );
+    ) {
+        Ok(genome) => genome,
+        Err(e) => unreachable!("a task's policy shape is valid: {e}"),
+    };
     let mut actor = Controller::new(genome).actor(&env);
     let mut obs = vec![0.0f32; env.observation_dim()];
     env.reset(seed, &mut obs);

@@ -12,9 +12,13 @@ fn generation(c: &mut Criterion) {
     let mut group = c.benchmark_group("evolver_generation_10x64");
     for p in [26usize, 100, 1000] {
         let mut rng = ChaCha8Rng::seed_from_u64(p as u64);
-        let population: Vec<PlanGenome> = (0..p)
+        let population: Vec<PlanGenome> = match (0..p)
             .map(|_| PlanGenome::random(10, 64, &mut rng))
-            .collect();
+            .collect()
+        {
+            Ok(population) => population,
+            Err(e) => unreachable!("10 × 64 genomes are valid: {e}"),
+        };
         let fitness: Vec<f64> = (0..p).map(|i| (i * 7919 % p) as f64 / p as f64).collect();
         let mut evolver = Evolver::new(EvolverParams::default(), 1);
         group.throughput(Throughput::Elements(p as u64));

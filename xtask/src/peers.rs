@@ -441,7 +441,8 @@ fn workloads(quick: bool, data_dir: Option<&Path>) -> Result<Vec<Workload>, Stri
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(p as u64);
         let population: Vec<PlanGenome> = (0..p)
             .map(|_| PlanGenome::random(10, 64, &mut rng))
-            .collect();
+            .collect::<Result<_, _>>()
+            .map_err(|e| e.to_string())?;
         let fitness: Vec<f64> = (0..p).map(|i| (i * 7919 % p) as f64 / p as f64).collect();
         let mut evolver = Evolver::new(EvolverParams::default(), 1);
         list.push(Workload {

@@ -361,7 +361,7 @@ pub fn train_control<E: Environment + Clone + Sync>(
     let inputs = params.features.dim(env.observation_dim());
     let population = (0..params.population)
         .map(|_| PlanGenome::random(outputs, inputs, &mut rng))
-        .collect();
+        .collect::<Result<Vec<_>, _>>()?;
     train_population(env, params, population, observer)
 }
 

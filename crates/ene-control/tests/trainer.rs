@@ -155,7 +155,7 @@ fn a_run_is_the_same_on_one_and_two_threads() {
 fn policies_respect_the_action_space() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
     let pendulum = Pendulum::new();
-    let plan = Controller::new(PlanGenome::random(1, 3, &mut rng));
+    let plan = Controller::new(PlanGenome::random(1, 3, &mut rng).unwrap());
     let mlp = Controller::new(MlpGenome::random(&[3, 5, 1], None, &mut rng).unwrap());
     let (mut a, mut b) = (plan.actor(&pendulum), mlp.actor(&pendulum));
     for i in 0..50 {
@@ -196,7 +196,9 @@ fn bad_parameters_are_typed_errors() {
     let base = base().build().unwrap();
     // A Pendulum-shaped genome for CartPole.
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
-    let wrong: Vec<PlanGenome> = (0..4).map(|_| PlanGenome::random(1, 3, &mut rng)).collect();
+    let wrong: Vec<PlanGenome> = (0..4)
+        .map(|_| PlanGenome::random(1, 3, &mut rng).unwrap())
+        .collect();
     let err = train_population(&env, &base, wrong, &mut Silent).unwrap_err();
     assert_eq!(
         err.to_string(),

@@ -44,8 +44,16 @@ impl ConfusionMatrix {
         self.n_classes
     }
 
-    /// Samples of class `actual` predicted as `predicted`.
-    pub fn count(&self, actual: usize, predicted: usize) -> usize {
+    /// Samples of class `actual` predicted as `predicted`; `None` when
+    /// either is not a class index (below [`ConfusionMatrix::n_classes`]),
+    /// rather than another cell's count.
+    pub fn count(&self, actual: usize, predicted: usize) -> Option<usize> {
+        (actual < self.n_classes && predicted < self.n_classes)
+            .then(|| self.cell(actual, predicted))
+    }
+
+    /// The count of a pair known to be in range.
+    fn cell(&self, actual: usize, predicted: usize) -> usize {
         self.counts[actual * self.n_classes + predicted]
     }
 
@@ -60,9 +68,9 @@ impl ConfusionMatrix {
     pub fn per_class(&self) -> Vec<ClassReport> {
         (0..self.n_classes)
             .map(|c| {
-                let tp = self.count(c, c) as f64;
-                let predicted: usize = (0..self.n_classes).map(|a| self.count(a, c)).sum();
-                let support: usize = (0..self.n_classes).map(|p| self.count(c, p)).sum();
+                let tp = self.cell(c, c) as f64;
+                let predicted: usize = (0..self.n_classes).map(|a| self.cell(a, c)).sum();
+                let support: usize = (0..self.n_classes).map(|p| self.cell(c, p)).sum();
                 let precision = ratio(tp, predicted as f64);
                 let recall = ratio(tp, support as f64);
                 ClassReport {

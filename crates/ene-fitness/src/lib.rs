@@ -24,7 +24,8 @@
 //! let fitness = wals(acc, loss, WalsWeights::default());
 //! assert!(fitness > 0.0);
 //! let cm = ConfusionMatrix::from_scores(&scored);
-//! assert_eq!(cm.count(1, 0), 1); // one sample of class 1 taken for class 0
+//! assert_eq!(cm.count(1, 0), Some(1)); // one sample of class 1 taken for class 0
+//! assert_eq!(cm.count(2, 0), None);    // there is no class 2
 //! # Ok::<(), ene_fitness::FitnessError>(())
 //! ```
 

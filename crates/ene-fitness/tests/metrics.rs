@@ -109,7 +109,18 @@ proptest! {
         let cm = ConfusionMatrix::from_scores(&scored);
         let total: usize = cm.rows().flatten().sum();
         prop_assert_eq!(total, targets.len());
-        let diag: usize = (0..3).map(|c| cm.count(c, c)).sum();
+        let diag: usize = (0..3).map(|c| cm.count(c, c).unwrap()).sum();
         prop_assert!((diag as f64 / targets.len() as f64 - acc).abs() < 1e-12);
     }
+}
+
+#[test]
+fn confusion_counts_outside_the_classes_are_none_not_another_cell() {
+    // Sample 0 is class 0 predicted 1; sample 1 is class 1 predicted 1.
+    let scored = Scored::new(&[0, 1], &[0.2, 0.8, 0.1, 0.9], 2).unwrap();
+    let cm = ConfusionMatrix::from_scores(&scored);
+    assert_eq!(cm.count(0, 1), Some(1));
+    // (0, 2) would have read cell (1, 0) of the row-major counts.
+    assert_eq!(cm.count(0, 2), None);
+    assert_eq!(cm.count(2, 0), None);
 }

@@ -43,7 +43,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let mut population: Vec<PlanGenome> = (0..50)
         .map(|_| PlanGenome::random(2, 2, &mut rng))
-        .collect();
+        .collect::<Result<_, _>>()?;
     let mut evolver = Evolver::new(EvolverParams::default(), 42);
     println!("generation  best fitness  accuracy  potentiation");
     for generation in 0..40 {

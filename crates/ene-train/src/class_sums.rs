@@ -49,13 +49,14 @@ impl ClassSums {
         self.sums
             .par_iter_mut()
             .zip(needed.par_iter().zip(table))
-            .for_each(|(sum, (&need, a))| {
+            .try_for_each(|(sum, (&need, a))| {
                 if let (true, None, Some(a)) = (need, &sum, a) {
                     let mut s = vec![0.0f32; c * f];
-                    crate::panels::onehot_tn_panels(&mut s, targets, a, f);
+                    crate::panels::onehot_tn_panels(&mut s, targets, a, f)?;
                     *sum = Some(s);
                 }
-            });
+                Ok::<(), plan_core::CoreError>(())
+            })?;
         Ok(())
     }
 

@@ -17,7 +17,7 @@
 //!   PLAN scoring is tuned for speed: every pool activation's transform of
 //!   the data computed once per run (`transforms.rs`), the cumulative fit's
 //!   class sums likewise (`class_sums.rs`), and each genome's logits from a
-//!   small kernel on the transforms kept in a panel layout ([`panels`]),
+//!   small kernel on the transforms kept in a panel layout (`panels.rs`),
 //!   block of samples by block (`plan_scoring.rs`). The loss is
 //!   `ene-fitness`'s cross-entropy straight from logits. docs/TRAINING.md
 //!   explains the modes, the overfitting guards and what was measured.
@@ -47,7 +47,7 @@ mod history;
 mod memo;
 mod mlp;
 mod mlp_genome;
-pub mod panels;
+mod panels;
 mod params;
 mod plan;
 mod plan_genome;

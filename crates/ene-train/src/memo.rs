@@ -193,7 +193,9 @@ mod tests {
 
     fn genomes(n: usize, seed: u64) -> Vec<PlanGenome> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        (0..n).map(|_| PlanGenome::random(3, 4, &mut rng)).collect()
+        (0..n)
+            .map(|_| PlanGenome::random(3, 4, &mut rng).unwrap())
+            .collect()
     }
 
     fn generation(

@@ -10,48 +10,34 @@
 //! of a training run. Element-wise work (the activations, weighted sums of
 //! transforms) is unchanged by the layout.
 //!
-//! ```
-//! use ene_train::panels;
-//!
-//! // Three samples of two features, row-major.
-//! let x = [1.0f32, 2.0, 3.0, 4.0, 5.0, 6.0];
-//! let mut p = Vec::new();
-//! panels::to_panels(&x, 2, &mut p);
-//! assert_eq!(p.len(), panels::PANEL * 2);
-//! assert_eq!(p[panels::index(2, 1, 2)], 6.0);
-//! // Logits of two classes, class-major: w = [[1, 2], [0, 1]].
-//! let mut wt = [0.0f32; 4];
-//! plan_core::gemm::transpose(&mut wt, &[1.0, 2.0, 0.0, 1.0], 2, 2);
-//! let mut z = vec![0.0f32; 2 * 3];
-//! panels::logits_class_major(&mut z, &wt, &p, 3, 2, 2);
-//! assert_eq!(z, [5.0, 11.0, 17.0, 2.0, 4.0, 6.0]);
-//! ```
+//! The unit tests below check the layout, and each logit against a plain
+//! chain of fused multiply-adds.
 
 use multiversion::multiversion;
-use plan_core::gemm;
+use plan_core::{CoreError, gemm};
 
 /// Samples per panel: two vectors of sixteen `f32` (AVX-512), or four of
 /// eight (AVX2).
-pub const PANEL: usize = 32;
+pub(crate) const PANEL: usize = 32;
 
 /// Classes a kernel tile computes at once: each class holds a panel's 32
 /// accumulators (2 AVX-512 registers), so 5 classes use 10 of them.
 const MAX_TILE: usize = 5;
 
 /// Values a paneled `rows × f` matrix occupies (padding included).
-pub fn len(rows: usize, f: usize) -> usize {
+pub(crate) fn len(rows: usize, f: usize) -> usize {
     rows.div_ceil(PANEL) * PANEL * f
 }
 
 /// Where value `(i, j)` of a paneled matrix of `f` features sits.
 #[inline]
-pub fn index(i: usize, j: usize, f: usize) -> usize {
+pub(crate) fn index(i: usize, j: usize, f: usize) -> usize {
     (i / PANEL) * PANEL * f + j * PANEL + i % PANEL
 }
 
 /// Writes row-major `src` (`f` values a row) into `dst` in panel layout,
 /// padding with zeros.
-pub fn to_panels(src: &[f32], f: usize, dst: &mut Vec<f32>) {
+pub(crate) fn to_panels(src: &[f32], f: usize, dst: &mut Vec<f32>) {
     let rows = src.len().checked_div(f).unwrap_or(0);
     dst.clear();
     dst.resize(len(rows, f), 0.0);
@@ -77,7 +63,12 @@ pub fn to_panels(src: &[f32], f: usize, dst: &mut Vec<f32>) {
 ///
 /// Panics only if a target is not a row of `dst`, which callers inside
 /// this workspace check beforehand.
-pub fn onehot_tn_panels(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize) {
+pub(crate) fn onehot_tn_panels(
+    dst: &mut [f32],
+    targets: &[usize],
+    a: &[f32],
+    f: usize,
+) -> Result<(), CoreError> {
     dst.fill(0.0);
     // Each panel back to rows first, so that a sample's row is added to its
     // class's with contiguous (vectorised) loads; adding straight from the
@@ -89,8 +80,9 @@ pub fn onehot_tn_panels(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize)
                 rows[l * f + j] = v;
             }
         }
-        gemm::onehot_tn_add(dst, t, &rows, f);
+        gemm::onehot_tn_add(dst, t, &rows, f)?;
     }
+    Ok(())
 }
 
 /// `dst = W · Aᵀ`, class-major (`dst[c·m + i]` is sample `i`'s logit for
@@ -107,7 +99,14 @@ pub fn onehot_tn_panels(dst: &mut [f32], targets: &[usize], a: &[f32], f: usize)
 /// Panics only if the slices are shorter than the stated shapes, which
 /// callers inside this workspace check beforehand.
 #[multiversion(targets = "simd")]
-pub fn logits_class_major(dst: &mut [f32], wt: &[f32], a: &[f32], m: usize, f: usize, c: usize) {
+pub(crate) fn logits_class_major(
+    dst: &mut [f32],
+    wt: &[f32],
+    a: &[f32],
+    m: usize,
+    f: usize,
+    c: usize,
+) {
     if f == 0 {
         dst[..c * m].fill(0.0);
         return;
@@ -209,7 +208,7 @@ mod tests {
             let mut p = Vec::new();
             to_panels(&a, f, &mut p);
             let mut wt = vec![0.0; c * f];
-            gemm::transpose(&mut wt, &w, c, f);
+            gemm::transpose(&mut wt, &w, c, f).unwrap();
             let mut got = vec![f32::NAN; c * m];
             logits_class_major(&mut got, &wt, &p, m, f, c);
             assert_eq!(got, fma_chain(&w, &a, m, f, c), "m={m} f={f} c={c}");
@@ -249,8 +248,8 @@ mod tests {
         let mut p = Vec::new();
         to_panels(&x, f, &mut p);
         let (mut got, mut want) = (vec![1.0f32; c * f], vec![0.0f32; c * f]);
-        onehot_tn_panels(&mut got, &targets, &p, f);
-        gemm::onehot_tn(&mut want, &targets, &x, f);
+        onehot_tn_panels(&mut got, &targets, &p, f).unwrap();
+        gemm::onehot_tn(&mut want, &targets, &x, f).unwrap();
         assert_eq!(got, want);
     }
 

@@ -91,9 +91,9 @@ fn initial_population(
 ) -> Result<Vec<PlanGenome>, TrainError> {
     let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
     if !params.kind.mode.fit_start() {
-        return Ok((0..params.population)
+        return (0..params.population)
             .map(|_| PlanGenome::random(c, f, &mut rng))
-            .collect());
+            .collect();
     }
     let pool = Activation::ALL.len();
     let activations: Vec<Activation> = (0..params.population)

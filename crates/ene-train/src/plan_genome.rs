@@ -26,17 +26,21 @@ impl PlanGenome {
         }
     }
 
-    /// Random weights from U(−1, 1) and one random pool activation.
-    pub fn random(n_classes: usize, n_features: usize, rng: &mut impl Rng) -> Self {
-        let data = (0..n_classes * n_features)
-            .map(|_| ene_evolve::random_weight(rng))
-            .collect();
-        let weights = Matrix::new(n_classes, n_features, data)
-            .unwrap_or_else(|_| Matrix::zeros(n_classes, n_features));
-        Self::new(
+    /// Random weights from U(−1, 1) and one random pool activation; an
+    /// error when `n_classes × n_features` overflows.
+    pub fn random(
+        n_classes: usize,
+        n_features: usize,
+        rng: &mut impl Rng,
+    ) -> Result<Self, TrainError> {
+        let mut weights = Matrix::zeros(n_classes, n_features)?;
+        for w in weights.as_mut_slice() {
+            *w = ene_evolve::random_weight(rng);
+        }
+        Ok(Self::new(
             weights,
             &Potentiation::single(ene_evolve::random_activation(rng)),
-        )
+        ))
     }
 
     /// The cumulative fit of `data` with `potentiation` ("fit start"). The

@@ -217,7 +217,7 @@ impl PopulationScorer<PlanGenome> for PlanScorer {
                 }
                 false => population[g].weights().as_slice(),
             };
-            plan_core::gemm::transpose(wt, w, c, f);
+            plan_core::gemm::transpose(wt, w, c, f)?;
         }
         let (n, p) = (targets.len(), population.len());
         let block = block_rows(n, f, needed.iter().filter(|&&k| k).count());

@@ -1,6 +1,6 @@
 //! Every pool activation's transform of one data set, computed once per
 //! run and shared by every genome, kept in the panel layout
-//! ([`crate::panels`]) that the logits product reads without packing.
+//! (`panels.rs`) that the logits product reads without packing.
 
 use plan_activations::Activation;
 use plan_core::Dataset;

@@ -13,7 +13,11 @@ use rand_chacha::ChaCha8Rng;
 fn genomes_round_trip_through_their_models() {
     let mut rng = ChaCha8Rng::seed_from_u64(9);
     let classes = plan_core::Classes::new(vec![0.into(), 1.into(), 2.into()]).unwrap();
-    let g = PlanGenome::random(3, 5, &mut rng);
+    let g = PlanGenome::random(3, 5, &mut rng).unwrap();
+    assert!(
+        PlanGenome::random(usize::MAX, 2, &mut rng).is_err(),
+        "an overflowing shape"
+    );
     let model = g.to_model(None, classes.clone()).unwrap();
     assert_eq!(PlanGenome::from_model(&model), g);
     let m = MlpGenome::random(&[5, 4, 3], None, &mut rng).unwrap();

@@ -386,8 +386,8 @@ fn bad_parameters_are_typed_errors() {
     let data = Fixture::Iris.load().unwrap();
     let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(0);
     let wrong = vec![
-        PlanGenome::random(2, 4, &mut rng),
-        PlanGenome::random(2, 4, &mut rng),
+        PlanGenome::random(2, 4, &mut rng).unwrap(),
+        PlanGenome::random(2, 4, &mut rng).unwrap(),
     ];
     let params = b().start_population(wrong).build().unwrap();
     assert!(matches!(

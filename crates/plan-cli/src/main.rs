@@ -12,6 +12,7 @@
 mod cli;
 mod commands;
 mod error;
+mod paths;
 mod progress;
 
 use std::process::ExitCode;

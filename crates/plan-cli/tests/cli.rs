@@ -379,3 +379,97 @@ fn repeated_genes_read_collapsed_and_heatmaps_can_show_values() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn an_output_that_is_an_input_is_refused_and_the_input_left_as_it_was() {
+    let dir = iris_dir("overwrite");
+    fit_cumulative(&dir);
+    let before = std::fs::read(dir.join("test.csv")).unwrap();
+    #[cfg(unix)]
+    std::fs::hard_link(dir.join("test.csv"), dir.join("alias.csv")).unwrap();
+    let mut outs = vec!["test.csv", "./test.csv"];
+    if cfg!(unix) {
+        outs.push("alias.csv");
+    }
+    for out in outs {
+        let o = plan(
+            &[
+                "predict", "--model", "m.plan", "--data", "test.csv", "--out", out,
+            ],
+            &dir,
+        );
+        assert!(!o.status.success(), "--out {out} succeeded");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("is the same file as --data"), "{err}");
+        assert_eq!(std::fs::read(dir.join("test.csv")).unwrap(), before);
+    }
+    let o = plan(
+        &[
+            "predict", "--model", "m.plan", "--data", "test.csv", "--out", "m.plan",
+        ],
+        &dir,
+    );
+    assert!(String::from_utf8_lossy(&o.stderr).contains("same file as --model"));
+    let o = plan(
+        &[
+            "fit",
+            "--data",
+            "train.csv",
+            "--target",
+            "species",
+            "--out",
+            "train.csv",
+        ],
+        &dir,
+    );
+    assert!(String::from_utf8_lossy(&o.stderr).contains("same file as --data"));
+    assert!(dir.join("train.csv").exists());
+    // A new output file is written whole, and no temporary is left.
+    stdout(&plan(
+        &[
+            "predict", "--model", "m.plan", "--data", "test.csv", "--out", "p.csv",
+        ],
+        &dir,
+    ));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("p.csv"))
+            .unwrap()
+            .lines()
+            .count(),
+        31
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn numbers_beyond_f32_are_located_by_line_column_and_name() {
+    let dir = iris_dir("range");
+    for (value, line) in [("1e39", 3), ("1e400", 3)] {
+        std::fs::write(
+            dir.join("big.csv"),
+            format!("a,b,label\n1,2,x\n3,{value},y\n2,1,x\n"),
+        )
+        .unwrap();
+        let o = plan(
+            &[
+                "fit", "--data", "big.csv", "--target", "label", "--out", "b.plan", "--quiet",
+            ],
+            &dir,
+        );
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success());
+        assert!(
+            err.contains(&format!(
+                "big.csv:{line}:2: `{value}` in column `b` is beyond the range"
+            )),
+            "{err}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -46,13 +46,17 @@ impl Matrix {
         Ok(Self { rows, cols, data })
     }
 
-    /// A matrix of zeros.
-    pub fn zeros(rows: usize, cols: usize) -> Self {
-        Self {
+    /// A matrix of zeros; an error when `rows × cols` overflows.
+    pub fn zeros(rows: usize, cols: usize) -> Result<Self, CoreError> {
+        let len = rows.checked_mul(cols).ok_or(CoreError::InvalidParameter {
+            name: "shape",
+            reason: format!("{rows} × {cols} overflows"),
+        })?;
+        Ok(Self {
             rows,
             cols,
-            data: vec![0.0; rows * cols],
-        }
+            data: vec![0.0; len],
+        })
     }
 
     /// A matrix from equal-length rows; an error when rows differ in length.

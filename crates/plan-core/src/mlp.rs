@@ -166,7 +166,7 @@ impl MlpModel {
                         z.resize(rows * units, 0.0);
                         &mut z[..]
                     };
-                    gemm::matmul_nt(
+                    gemm::matmul_nt_unchecked(
                         dst,
                         &h[..rows * width],
                         layer.as_slice(),

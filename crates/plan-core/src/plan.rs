@@ -121,7 +121,7 @@ impl PlanParams {
         let raw = Matrix::new(data.n_classes(), data.n_features(), raw)?;
         let mut model = PlanModel {
             input,
-            weights: Matrix::zeros(raw.rows(), raw.cols()),
+            weights: Matrix::zeros(raw.rows(), raw.cols())?,
             raw: Some(raw),
             classes: data.classes().clone(),
             feature_names: data.feature_names().map(<[String]>::to_vec),
@@ -176,7 +176,7 @@ impl PlanModel {
             return Err(CoreError::SingleClass(only));
         }
         input.check_features(n_features)?;
-        let zeros = Matrix::zeros(classes.len(), n_features);
+        let zeros = Matrix::zeros(classes.len(), n_features)?;
         Ok(Self {
             input,
             weights: zeros.clone(),

@@ -30,7 +30,7 @@ pub(crate) fn class_sums(
             |(scratch, buf), (raw, t)| {
                 let a = transform.apply_block(raw, f, scratch, buf)?;
                 let mut part = vec![0.0f32; n_classes * f];
-                gemm::onehot_tn(&mut part, t, a, f);
+                gemm::onehot_tn_unchecked(&mut part, t, a, f);
                 Ok(part)
             },
         )
@@ -72,14 +72,14 @@ pub(crate) fn scores(
             let a = transform.apply_block(raw, f, scratch, buf)?;
             let rows = raw.len() / f;
             match output {
-                Output::Logits => gemm::matmul_nt(o, a, w, rows, f, c),
+                Output::Logits => gemm::matmul_nt_unchecked(o, a, w, rows, f, c),
                 Output::Probabilities => {
                     // Class-major for the softmax, whose per-sample loops
                     // then vectorise; transposed into `o` afterwards.
                     by_class.resize(c * rows, 0.0);
-                    gemm::matmul_nt(by_class, w, a, c, f, rows);
+                    gemm::matmul_nt_unchecked(by_class, w, a, c, f, rows);
                     plan_activations::softmax_class_major(by_class, c);
-                    gemm::transpose(o, by_class, c, rows);
+                    gemm::transpose_unchecked(o, by_class, c, rows);
                 }
             }
             Ok(())
@@ -100,7 +100,7 @@ pub(crate) fn map_row_blocks<S>(
     block: impl Fn(&mut S, &[f32], &mut [f32]) -> Result<(), CoreError> + Send + Sync,
 ) -> Result<Matrix, CoreError> {
     let f = x.cols();
-    let mut out = Matrix::zeros(x.rows(), out_cols);
+    let mut out = Matrix::zeros(x.rows(), out_cols)?;
     out.as_mut_slice()
         .par_chunks_mut(block_rows * out_cols.max(1))
         .zip(x.as_slice().par_chunks(block_rows * f.max(1)))

@@ -128,7 +128,7 @@ fn bad_shapes_are_typed_errors() {
     ));
     let mlp = MlpModel::new(vec![layer(2, 3, 0)], vec![], None, c2).unwrap();
     assert!(matches!(
-        mlp.predict(&Matrix::zeros(1, 2)),
+        mlp.predict(&Matrix::zeros(1, 2).unwrap()),
         Err(CoreError::ShapeMismatch { .. })
     ));
     let nan = Matrix::new(1, 3, vec![0.0, f32::NAN, 0.0]).unwrap();

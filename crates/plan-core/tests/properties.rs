@@ -185,11 +185,11 @@ fn bad_input_is_a_typed_error() {
         Err(CoreError::ShapeMismatch { .. })
     ));
     assert!(matches!(
-        Dataset::new(Matrix::zeros(0, 2), Vec::<i64>::new()),
+        Dataset::new(Matrix::zeros(0, 2).unwrap(), Vec::<i64>::new()),
         Err(CoreError::Empty(_))
     ));
     assert!(matches!(
-        Dataset::new(Matrix::zeros(2, 0), [0, 1]),
+        Dataset::new(Matrix::zeros(2, 0).unwrap(), [0, 1]),
         Err(CoreError::Empty(_))
     ));
     let nan = Matrix::from_rows(&[[0.0, f32::NAN], [1.0, 0.0]]).unwrap();
@@ -212,7 +212,7 @@ fn bad_input_is_a_typed_error() {
         .fit(&Dataset::new(x.clone(), [0, 1]).unwrap())
         .unwrap();
     assert!(matches!(
-        model.predict(&Matrix::zeros(1, 3)),
+        model.predict(&Matrix::zeros(1, 3).unwrap()),
         Err(CoreError::ShapeMismatch {
             expected: 2,
             found: 3,
@@ -287,4 +287,26 @@ fn results_do_not_depend_on_the_thread_count() {
         .unwrap()
         .install(fit);
     assert_eq!(one, two);
+}
+
+#[test]
+fn kernels_and_shapes_refuse_what_does_not_fit_instead_of_panicking() {
+    use plan_core::gemm;
+    // Short slices.
+    let mut dst = [0.0f32; 4];
+    assert!(gemm::matmul_nt(&mut dst, &[1.0; 3], &[1.0; 4], 2, 2, 2).is_err());
+    assert!(gemm::matmul_nt(&mut dst, &[1.0; 4], &[1.0; 4], 2, 2, 2).is_ok());
+    assert_eq!(dst, [2.0; 4]);
+    assert!(gemm::transpose(&mut dst, &[1.0; 3], 2, 2).is_err());
+    assert!(gemm::transpose(&mut [0.0; 3], &[1.0; 4], 2, 2).is_err());
+    // A target that is not a row of dst, rows of no features, too few rows.
+    let mut sums = [0.0f32; 4];
+    assert!(gemm::onehot_tn(&mut sums, &[0, 2], &[1.0; 4], 2).is_err());
+    assert!(gemm::onehot_tn(&mut sums, &[0], &[1.0; 2], 0).is_err());
+    assert!(gemm::onehot_tn(&mut sums, &[0, 1], &[1.0; 3], 2).is_err());
+    gemm::onehot_tn(&mut sums, &[1, 1], &[1.0, 2.0, 3.0, 4.0], 2).unwrap();
+    assert_eq!(sums, [0.0, 0.0, 4.0, 6.0]);
+    // A shape whose size overflows, which used to wrap in a release build.
+    assert!(Matrix::zeros(usize::MAX, 2).is_err());
+    assert!(gemm::transpose(&mut [], &[], usize::MAX, 2).is_err());
 }

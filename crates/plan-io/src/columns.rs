@@ -52,7 +52,22 @@ pub struct Preprocessing {
 /// Why a field could not be encoded (the caller adds file and line).
 pub(crate) enum FieldError {
     NotANumber,
+    /// A number beyond the range of `f32` (`1e39`, `1e400`).
+    OutOfRange,
     UnseenCategory,
+}
+
+/// A field as a model feature: a finite `f32`, or why not. A number too
+/// large for `f32` is out of range, not text: `1e39` is finite as `f64`
+/// and infinite as `f32`, and `1e400` infinite as both. `inf` and `nan`
+/// (no digit) are text.
+pub(crate) fn parse_number(field: &str) -> Result<f32, FieldError> {
+    let f = field.trim();
+    match f.parse::<f64>() {
+        Ok(v) if v.is_finite() && (v as f32).is_finite() => Ok(v as f32),
+        Ok(_) if f.bytes().any(|b| b.is_ascii_digit()) => Err(FieldError::OutOfRange),
+        _ => Err(FieldError::NotANumber),
+    }
 }
 
 impl Preprocessing {
@@ -159,10 +174,7 @@ impl Preprocessing {
                     let v = if missing {
                         *fill
                     } else {
-                        field
-                            .trim()
-                            .parse::<f32>()
-                            .map_err(|_| (i, FieldError::NotANumber))?
+                        parse_number(field).map_err(|e| (i, e))?
                     };
                     out.push(v);
                 }

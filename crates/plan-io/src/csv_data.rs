@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use plan_core::{Classes, Dataset, Label, Matrix, StandardScaler};
 
-use crate::columns::{ColumnEncoding, FieldError, Preprocessing};
+use crate::columns::{ColumnEncoding, FieldError, Preprocessing, parse_number};
 use crate::error::CsvError;
 
 /// The column holding the class labels.
@@ -194,9 +194,19 @@ pub(crate) fn scan(path: &Path, options: &CsvOptions) -> Result<Scan, CsvError> 
                 }
                 labels.insert(Label::parse(field));
             } else if !is_missing(field) {
-                match field.parse::<f64>() {
-                    Ok(v) if v.is_finite() => col.push_number(v),
-                    _ => {
+                match parse_number(field) {
+                    Ok(v) => col.push_number(f64::from(v)),
+                    Err(FieldError::OutOfRange) => {
+                        return Err(field_error(
+                            path,
+                            line,
+                            i,
+                            &names,
+                            Some(field),
+                            FieldError::OutOfRange,
+                        ));
+                    }
+                    Err(_) => {
                         if col.first_text.is_none() {
                             col.first_text = Some((line, field.to_owned()));
                         }
@@ -406,6 +416,13 @@ fn field_error(
     let (path, column) = (path.to_owned(), column + 1);
     match why {
         FieldError::NotANumber => CsvError::TextInNumeric {
+            path,
+            line,
+            column,
+            name,
+            value,
+        },
+        FieldError::OutOfRange => CsvError::OutOfRange {
             path,
             line,
             column,

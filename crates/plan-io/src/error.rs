@@ -154,6 +154,22 @@ pub enum CsvError {
         /// The value.
         value: String,
     },
+    /// A number too large for the models' `f32` features.
+    #[error(
+        "{path}:{line}:{column}: `{value}` in column `{name}` is beyond the range of a 32-bit float (±3.4e38)"
+    )]
+    OutOfRange {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: u64,
+        /// 1-based column.
+        column: usize,
+        /// Column name.
+        name: String,
+        /// The value.
+        value: String,
+    },
     /// A category at predict time that training never saw.
     #[error(
         "{path}:{line}:{column}: category `{value}` of column `{name}` was never seen in training"

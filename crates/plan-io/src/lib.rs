@@ -59,6 +59,7 @@ mod model_file;
 mod npy;
 mod summary;
 
+pub use atomic::write as write_atomic;
 pub use chunked::fit_csv_chunked;
 pub use columns::{ColumnEncoding, Preprocessing};
 pub use csv_data::{CsvOptions, Target, UCI_HEART_COLUMNS, read_csv, read_features, read_labelled};

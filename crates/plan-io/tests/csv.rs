@@ -185,6 +185,32 @@ fn predict_time_errors_say_what_does_not_match() {
         read_features(&file("hdr", "a,colour\n"), &prep),
         Err(CsvError::HeaderOnly(_))
     ));
+    // Finite as f64, infinite as the f32 features: out of range, located.
+    let e = read_features(&file("big", "a,colour\n1,red\n1e39,blue\n"), &prep).unwrap_err();
+    assert!(
+        matches!(
+            &e,
+            CsvError::OutOfRange {
+                line: 3,
+                column: 1,
+                name,
+                ..
+            } if name == "a"
+        ),
+        "{e}"
+    );
+    let e = err("big", "a,y\n1,0\n1e400,1\n", &CsvOptions::target_name("y"));
+    assert!(
+        matches!(
+            e,
+            CsvError::OutOfRange {
+                line: 3,
+                column: 1,
+                ..
+            }
+        ),
+        "{e}"
+    );
 }
 
 #[test]

@@ -6,6 +6,9 @@ use crate::cli::ExplainArgs;
 use crate::error::CliError;
 
 pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
+    if let Some(png) = &a.png {
+        crate::paths::refuse_overwrite("--png", png, &[("--model", a.model.as_path())])?;
+    }
     let file = plan_io::ModelFile::load(&a.model)?;
     let model = super::plan_model(&file, &a.model)?;
     let s = summary(model, a.top);

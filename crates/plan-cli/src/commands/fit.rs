@@ -11,6 +11,11 @@ use crate::progress::Progress;
 
 pub(super) fn run(a: &FitArgs) -> Result<(), CliError> {
     check_options(a)?;
+    let mut inputs = vec![("--data", a.data.as_path())];
+    if let Some(t) = &a.test {
+        inputs.push(("--test", t.as_path()));
+    }
+    crate::paths::refuse_overwrite("--out", &a.out, &inputs)?;
     if let Some(n) = a.threads {
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)

@@ -10,17 +10,21 @@ use crate::cli::PredictArgs;
 use crate::error::CliError;
 
 pub(super) fn run(a: &PredictArgs) -> Result<(), CliError> {
+    if let Some(out) = &a.out {
+        crate::paths::refuse_overwrite(
+            "--out",
+            out,
+            &[("--data", a.data.as_path()), ("--model", a.model.as_path())],
+        )?;
+    }
     let (file, prep) = super::load_with_preprocessing(&a.model)?;
     let x = read_features(&a.data, &prep)?;
     let proba = file.model.predict_proba(&x)?;
     let classes = file.model.classes();
-    let mut out: Box<dyn Write> = match &a.out {
-        Some(p) => Box::new(
-            std::fs::File::create(p).map_err(|e| CliError(format!("{}: {e}", p.display())))?,
-        ),
-        None => Box::new(std::io::stdout().lock()),
-    };
-    let mut w = csv::Writer::from_writer(&mut out);
+    // Into memory, then written atomically: an interrupted run leaves the
+    // previous file (or none), never half of the predictions.
+    let mut buffer = Vec::new();
+    let mut w = csv::Writer::from_writer(&mut buffer);
     let mut header = vec!["predicted".to_owned()];
     header.extend(classes.labels().iter().map(|l| format!("p_{l}")));
     w.write_record(&header)?;
@@ -35,5 +39,11 @@ pub(super) fn run(a: &PredictArgs) -> Result<(), CliError> {
         w.write_record(&record)?;
     }
     w.flush()?;
+    drop(w);
+    match &a.out {
+        Some(p) => plan_io::write_atomic(p, &buffer)
+            .map_err(|e| CliError(format!("{}: {e}", p.display())))?,
+        None => std::io::stdout().lock().write_all(&buffer)?,
+    }
     Ok(())
 }
