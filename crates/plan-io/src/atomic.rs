@@ -1,30 +1,77 @@
 //! Atomic file writes: a temporary file in the same folder, synced, then
-//! renamed over the destination, so a crash leaves the old file or the new
-//! one, never half of either.
+//! renamed over the destination, and the folder synced, so a crash leaves
+//! the old file or the new one, never half of either.
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Distinguishes the temporary files of concurrent writes in one process
+/// (the process id distinguishes processes).
+static WRITES: AtomicU64 = AtomicU64::new(0);
 
 /// Writes `bytes` to `path` atomically: a reader sees the old file or the
-/// new one, whole, never a part (as model files are saved).
+/// new one, whole, never a part (as model files are saved). A `path` that
+/// is a symbolic link is written through (its target is replaced, the link
+/// kept); a link to nothing is an error, as is a folder in its place. On
+/// any error no temporary file is left behind and the old file is intact.
 pub fn write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let path = resolve(path)?;
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_owned(),
-        _ => std::path::PathBuf::from("."),
+        _ => PathBuf::from("."),
     };
+    if path.is_dir() {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::IsADirectory,
+            "a folder is in the way of the file",
+        ));
+    }
     let name = path
         .file_name()
         .map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let n = WRITES.fetch_add(1, Ordering::Relaxed);
+    let tmp = dir.join(format!(".{name}.{}.{n}.tmp", std::process::id()));
     let result = (|| {
         let mut file = std::fs::File::create(&tmp)?;
         file.write_all(bytes)?;
         file.sync_all()?;
-        std::fs::rename(&tmp, path)
+        std::fs::rename(&tmp, &path)?;
+        // The rename is durable once the folder's entry is on disk.
+        if let Ok(d) = std::fs::File::open(&dir) {
+            let _ = d.sync_all();
+        }
+        Ok(())
     })();
     if result.is_err() {
         // Leave no temporary behind; the original file is untouched.
         let _ = std::fs::remove_file(&tmp);
     }
     result
+}
+
+/// The file a write to `path` replaces: `path`, or the target of the
+/// symbolic link it is.
+fn resolve(path: &Path) -> std::io::Result<PathBuf> {
+    let Ok(meta) = std::fs::symlink_metadata(path) else {
+        return Ok(path.to_owned());
+    };
+    if !meta.file_type().is_symlink() {
+        return Ok(path.to_owned());
+    }
+    let target = std::fs::read_link(path)?;
+    let target = match path.parent() {
+        Some(dir) if target.is_relative() => dir.join(target),
+        _ => target,
+    };
+    if std::fs::metadata(&target).is_err() {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::NotFound,
+            format!(
+                "a symbolic link to {}, which does not exist",
+                target.display()
+            ),
+        ));
+    }
+    Ok(target)
 }
