@@ -8,12 +8,14 @@
 //! - `export-splits`: our splits and plain-fit accuracies, to compare with
 //!   the reference on identical data;
 //! - `golden-model-files`: the model files of the current format version
-//!   that every later build must load (`fixtures/model-files/`).
+//!   that every later build must load (`fixtures/model-files/`);
+//! - `fuzz`: the readers' fuzz harness with many cases.
 
 mod baselines;
 mod control;
 mod experiment;
 mod figures;
+mod fuzz;
 mod golden_models;
 mod peers;
 mod peers_control;
@@ -54,6 +56,12 @@ enum Task {
         #[arg(long, default_value = "fixtures/model-files")]
         out: PathBuf,
     },
+    /// Run the readers' fuzz harness (model files, .npy, CSV) with many cases, in release.
+    Fuzz {
+        /// Cases per target.
+        #[arg(long, default_value_t = 1_000_000)]
+        cases: u64,
+    },
     /// Check that a report.json is well formed and lists the given experiments.
     CheckReport {
         /// The report.json to check.
@@ -89,6 +97,7 @@ fn main() -> ExitCode {
         Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
         Task::BenchPeers(args) => peers::bench_peers(&args),
         Task::GoldenModelFiles { out } => golden_models::write(&out),
+        Task::Fuzz { cases } => fuzz::run(cases),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

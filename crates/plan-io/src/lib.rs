@@ -65,5 +65,5 @@ pub use columns::{ColumnEncoding, Preprocessing};
 pub use csv_data::{CsvOptions, Target, UCI_HEART_COLUMNS, read_csv, read_features, read_labelled};
 pub use error::{CsvError, ModelFileError};
 pub use model_file::{FORMAT_VERSION, MAGIC, ModelFile, SavedModel, TrainingMetadata};
-pub use npy::{export_npy, import_npy, npy_bytes, read_npy};
+pub use npy::{export_npy, import_npy, npy_bytes, npy_from_bytes, read_npy};
 pub use summary::{FeatureWeight, Summary, summary, summary_json};

@@ -49,6 +49,13 @@ pub fn read_npy(path: &Path) -> Result<Matrix, ModelFileError> {
         path: path.to_owned(),
         source,
     })?;
+    npy_from_bytes(&bytes, path)
+}
+
+/// [`read_npy`] of bytes already read; `path` names them in errors. It
+/// allocates nothing before the data's length matches the header's shape,
+/// so a header claiming 10¹² rows costs nothing.
+pub fn npy_from_bytes(bytes: &[u8], path: &Path) -> Result<Matrix, ModelFileError> {
     let bad = |reason: &str| ModelFileError::Npy {
         path: path.to_owned(),
         reason: reason.to_owned(),
@@ -97,7 +104,7 @@ pub fn read_npy(path: &Path) -> Result<Matrix, ModelFileError> {
         return Err(bad("the array must be 2-D (classes × features)"));
     };
     let data = &bytes[start + header_len..];
-    if data.len() != rows * cols * width {
+    if rows.checked_mul(cols).and_then(|n| n.checked_mul(width)) != Some(data.len()) {
         return Err(bad("data length does not match the shape"));
     }
     let values = match width {
