@@ -473,3 +473,44 @@ fn numbers_beyond_f32_are_located_by_line_column_and_name() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn predict_streams_long_files_chunk_by_chunk_to_the_same_answers() {
+    let dir = iris_dir("stream");
+    fit_cumulative(&dir);
+    let test = std::fs::read_to_string(dir.join("test.csv")).unwrap();
+    let mut lines = test.lines();
+    let header = lines.next().unwrap();
+    let rows: Vec<&str> = lines.collect();
+    // 20,010 rows: more than two of predict's chunks of 8,192.
+    let mut long = format!("{header}\n");
+    for i in 0..20_010 {
+        long.push_str(rows[i % rows.len()]);
+        long.push('\n');
+    }
+    std::fs::write(dir.join("long.csv"), long).unwrap();
+    let short = stdout(&plan(
+        &["predict", "--model", "m.plan", "--data", "test.csv"],
+        &dir,
+    ));
+    let short: Vec<&str> = short.lines().skip(1).collect();
+    stdout(&plan(
+        &[
+            "predict",
+            "--model",
+            "m.plan",
+            "--data",
+            "long.csv",
+            "--out",
+            "long-pred.csv",
+        ],
+        &dir,
+    ));
+    let out = std::fs::read_to_string(dir.join("long-pred.csv")).unwrap();
+    let predicted: Vec<&str> = out.lines().skip(1).collect();
+    assert_eq!(predicted.len(), 20_010);
+    for (i, p) in predicted.iter().enumerate() {
+        assert_eq!(*p, short[i % short.len()], "row {i}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

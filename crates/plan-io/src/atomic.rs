@@ -16,38 +16,98 @@ static WRITES: AtomicU64 = AtomicU64::new(0);
 /// kept); a link to nothing is an error, as is a folder in its place. On
 /// any error no temporary file is left behind and the old file is intact.
 pub fn write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let path = resolve(path)?;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_owned(),
-        _ => PathBuf::from("."),
-    };
-    if path.is_dir() {
-        return Err(std::io::Error::new(
-            std::io::ErrorKind::IsADirectory,
-            "a folder is in the way of the file",
-        ));
-    }
-    let name = path
-        .file_name()
-        .map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
-    let n = WRITES.fetch_add(1, Ordering::Relaxed);
-    let tmp = dir.join(format!(".{name}.{}.{n}.tmp", std::process::id()));
-    let result = (|| {
-        let mut file = std::fs::File::create(&tmp)?;
-        file.write_all(bytes)?;
-        file.sync_all()?;
-        std::fs::rename(&tmp, &path)?;
-        // The rename is durable once the folder's entry is on disk.
-        if let Ok(d) = std::fs::File::open(&dir) {
-            let _ = d.sync_all();
+    let mut file = AtomicFile::create(path)?;
+    file.write_all(bytes)?;
+    file.commit()
+}
+
+/// A file written in pieces that appears at its path only when
+/// [`AtomicFile::commit`] is called, whole; dropped before that (an error,
+/// a panic), it leaves no trace and the old file intact. [`write`] is one
+/// `write_all` and a commit.
+#[derive(Debug)]
+pub struct AtomicFile {
+    tmp: PathBuf,
+    path: PathBuf,
+    dir: PathBuf,
+    file: Option<std::io::BufWriter<std::fs::File>>,
+}
+
+impl AtomicFile {
+    /// Starts a file for `path` (see [`write`] for links and folders).
+    pub fn create(path: &Path) -> std::io::Result<Self> {
+        let path = resolve(path)?;
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_owned(),
+            _ => PathBuf::from("."),
+        };
+        if path.is_dir() {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::IsADirectory,
+                "a folder is in the way of the file",
+            ));
         }
-        Ok(())
-    })();
-    if result.is_err() {
-        // Leave no temporary behind; the original file is untouched.
-        let _ = std::fs::remove_file(&tmp);
+        let name = path
+            .file_name()
+            .map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
+        let n = WRITES.fetch_add(1, Ordering::Relaxed);
+        let tmp = dir.join(format!(".{name}.{}.{n}.tmp", std::process::id()));
+        let file = std::fs::File::create(&tmp)?;
+        Ok(Self {
+            tmp,
+            path,
+            dir,
+            file: Some(std::io::BufWriter::new(file)),
+        })
     }
-    result
+
+    /// Syncs the file, renames it over the path and syncs the folder.
+    pub fn commit(mut self) -> std::io::Result<()> {
+        let Some(writer) = self.file.take() else {
+            return Ok(());
+        };
+        let result = (|| {
+            let file = writer
+                .into_inner()
+                .map_err(std::io::IntoInnerError::into_error)?;
+            file.sync_all()?;
+            std::fs::rename(&self.tmp, &self.path)?;
+            // The rename is durable once the folder's entry is on disk.
+            if let Ok(d) = std::fs::File::open(&self.dir) {
+                let _ = d.sync_all();
+            }
+            Ok(())
+        })();
+        if result.is_err() {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+        result
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match &mut self.file {
+            Some(f) => f.write(buf),
+            None => Err(std::io::Error::other("the file was committed")),
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        match &mut self.file {
+            Some(f) => f.flush(),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if self.file.take().is_some() {
+            // Not committed: leave no temporary behind.
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
 }
 
 /// The file a write to `path` replaces: `path`, or the target of the

@@ -478,11 +478,59 @@ pub fn read_labelled(
     read_rows(path, preprocessing, true)
 }
 
+/// [`read_features`] a chunk of at most `chunk_rows` rows at a time, each
+/// handed to `each` as it is read, so that a file of any length is read in
+/// bounded memory (`plan predict` streams this way). Errors are those of
+/// [`read_features`], located the same way, or `each`'s.
+///
+/// ```
+/// # let dir = std::env::temp_dir().join(format!("chunks-{}", std::process::id()));
+/// # std::fs::create_dir_all(&dir)?;
+/// # let (train, new) = (dir.join("train.csv"), dir.join("new.csv"));
+/// std::fs::write(&train, "x,label\n1,a\n2,b\n3,a\n")?;
+/// std::fs::write(&new, "x\n1\n2\n3\n4\n5\n")?;
+/// let (_, prep) = plan_io::read_csv(&train, &plan_io::CsvOptions::target_name("label"))?;
+/// let mut sizes = Vec::new();
+/// plan_io::read_features_chunked(&new, &prep, 2, |x| {
+///     sizes.push(x.rows());
+///     Ok::<(), plan_io::CsvError>(())
+/// })?;
+/// assert_eq!(sizes, [2, 2, 1]);
+/// # std::fs::remove_dir_all(&dir)?;
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn read_features_chunked<E: From<CsvError>>(
+    path: &Path,
+    preprocessing: &Preprocessing,
+    chunk_rows: usize,
+    mut each: impl FnMut(Matrix) -> Result<(), E>,
+) -> Result<(), E> {
+    for_each_rows(path, preprocessing, false, chunk_rows, |x, _| each(x))
+}
+
 fn read_rows(
     path: &Path,
     preprocessing: &Preprocessing,
     labels: bool,
 ) -> Result<(Matrix, Vec<Label>), CsvError> {
+    let mut all = None;
+    for_each_rows(path, preprocessing, labels, usize::MAX, |x, y| {
+        all = Some((x, y));
+        Ok::<(), CsvError>(())
+    })?;
+    all.ok_or_else(|| CsvError::HeaderOnly(path.to_owned()))
+}
+
+/// The rows of a file encoded by `preprocessing`, `chunk_rows` at a time
+/// (with their labels when `labels`), to `each`.
+fn for_each_rows<E: From<CsvError>>(
+    path: &Path,
+    preprocessing: &Preprocessing,
+    labels: bool,
+    chunk_rows: usize,
+    mut each: impl FnMut(Matrix, Vec<Label>) -> Result<(), E>,
+) -> Result<(), E> {
+    let chunk_rows = chunk_rows.max(1);
     let mut r = reader(path, true)?;
     let header: Vec<String> = r
         .headers()
@@ -514,13 +562,15 @@ fn read_rows(
             path: path.to_owned(),
             missing,
             extra,
-        });
+        }
+        .into());
     }
     let order: Vec<usize> = wanted
         .iter()
         .filter_map(|w| header.iter().position(|h| h == w))
         .collect();
-    let (mut x, mut y, mut rows) = (Vec::new(), Vec::new(), 0);
+    let f = preprocessing.n_features();
+    let (mut x, mut y, mut rows, mut total) = (Vec::new(), Vec::new(), 0, 0u64);
     for record in r.records() {
         let record = record.map_err(|e| csv_err(path, &e))?;
         let line = line_of(&record);
@@ -530,7 +580,8 @@ fn read_rows(
                 line,
                 expected: header.len(),
                 found: record.len(),
-            });
+            }
+            .into());
         }
         preprocessing
             .encode(
@@ -544,9 +595,20 @@ fn read_rows(
             y.push(Label::parse(record.get(t).unwrap_or_default()));
         }
         rows += 1;
+        total += 1;
+        if rows == chunk_rows {
+            each(
+                matrix(path, rows, f, std::mem::take(&mut x))?,
+                std::mem::take(&mut y),
+            )?;
+            rows = 0;
+        }
     }
-    if rows == 0 {
-        return Err(CsvError::HeaderOnly(path.to_owned()));
+    if total == 0 {
+        return Err(CsvError::HeaderOnly(path.to_owned()).into());
     }
-    Ok((matrix(path, rows, preprocessing.n_features(), x)?, y))
+    if rows > 0 {
+        each(matrix(path, rows, f, x)?, y)?;
+    }
+    Ok(())
 }

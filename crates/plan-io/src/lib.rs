@@ -59,10 +59,13 @@ mod model_file;
 mod npy;
 mod summary;
 
-pub use atomic::write as write_atomic;
+pub use atomic::{AtomicFile, write as write_atomic};
 pub use chunked::fit_csv_chunked;
 pub use columns::{ColumnEncoding, Preprocessing};
-pub use csv_data::{CsvOptions, Target, UCI_HEART_COLUMNS, read_csv, read_features, read_labelled};
+pub use csv_data::{
+    CsvOptions, Target, UCI_HEART_COLUMNS, read_csv, read_features, read_features_chunked,
+    read_labelled,
+};
 pub use error::{CsvError, ModelFileError};
 pub use model_file::{FORMAT_VERSION, MAGIC, ModelFile, SavedModel, TrainingMetadata};
 pub use npy::{export_npy, import_npy, npy_bytes, npy_from_bytes, read_npy};

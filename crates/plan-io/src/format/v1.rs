@@ -245,6 +245,9 @@ impl TryFrom<File> for ModelFile {
             )));
         }
         let m = f.metadata;
+        if let Some(r) = &m.final_record {
+            r.check()?;
+        }
         Ok(ModelFile {
             model,
             preprocessing,
@@ -264,6 +267,33 @@ impl TryFrom<File> for ModelFile {
                 crate_version: m.crate_version,
             },
         })
+    }
+}
+
+impl Record {
+    /// A record as training writes them: finite numbers, an accuracy in
+    /// [0, 1], a loss and a time that are not negative.
+    fn check(&self) -> Result<(), FormatError> {
+        let finite = [
+            self.best_fitness,
+            self.mean_fitness,
+            self.accuracy,
+            self.loss,
+            self.elapsed_seconds,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
+        if finite
+            && (0.0..=1.0).contains(&self.accuracy)
+            && self.loss >= 0.0
+            && self.elapsed_seconds >= 0.0
+        {
+            Ok(())
+        } else {
+            Err(FormatError::Inconsistent(format!(
+                "the training record is not one training writes: {self:?}"
+            )))
+        }
     }
 }
 
@@ -586,6 +616,33 @@ mod tests {
             });
         });
         assert!(is_invalid(&e, "preprocessing makes 3 features"), "{e}");
+    }
+
+    #[test]
+    fn a_training_record_of_impossible_numbers_is_refused() {
+        let mut file = plan_file();
+        file.metadata = TrainingMetadata::of_run(
+            "cumulative",
+            0,
+            &[GenerationRecord {
+                generation: 0,
+                best_fitness: 1.0,
+                mean_fitness: 1.0,
+                accuracy: 0.5,
+                loss: 0.1,
+                potentiation_len: 1,
+                elapsed_seconds: 0.0,
+            }],
+        );
+        for change in [
+            (|r: &mut Record| r.accuracy = f64::NAN) as fn(&mut Record),
+            |r| r.accuracy = 1.5,
+            |r| r.loss = -1.0,
+            |r| r.best_fitness = f64::INFINITY,
+        ] {
+            let e = load_changed(&file, |f| change(f.metadata.final_record.as_mut().unwrap()));
+            assert!(is_invalid(&e, "training record"), "{e}");
+        }
     }
 
     #[test]
