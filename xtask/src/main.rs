@@ -9,7 +9,9 @@
 //!   the reference on identical data;
 //! - `golden-model-files`: the model files of the current format version
 //!   that every later build must load (`fixtures/model-files/`);
-//! - `fuzz`: the readers' fuzz harness with many cases.
+//! - `fuzz`: the readers' fuzz harness with many cases;
+//! - `load-held`: the out-of-core fit of a generated 10⁷-row CSV, its peak
+//!   memory, against the in-memory fit.
 
 mod baselines;
 mod control;
@@ -17,6 +19,7 @@ mod experiment;
 mod figures;
 mod fuzz;
 mod golden_models;
+mod load_held;
 mod peers;
 mod peers_control;
 mod report;
@@ -62,6 +65,18 @@ enum Task {
         #[arg(long, default_value_t = 1_000_000)]
         cases: u64,
     },
+    /// Fit a generated CSV of ROWS × 64 out of core, measure its peak memory, compare with the in-memory fit.
+    LoadHeld {
+        /// Rows of the generated file (about 450 bytes each).
+        #[arg(long, default_value_t = 10_000_000)]
+        rows: u64,
+        /// (Internal) the file the child process fits.
+        #[arg(long, hide = true, requires = "child_out")]
+        child_data: Option<PathBuf>,
+        /// (Internal) where the child process saves its model.
+        #[arg(long, hide = true)]
+        child_out: Option<PathBuf>,
+    },
     /// Check that a report.json is well formed and lists the given experiments.
     CheckReport {
         /// The report.json to check.
@@ -98,6 +113,14 @@ fn main() -> ExitCode {
         Task::BenchPeers(args) => peers::bench_peers(&args),
         Task::GoldenModelFiles { out } => golden_models::write(&out),
         Task::Fuzz { cases } => fuzz::run(cases),
+        Task::LoadHeld {
+            rows,
+            child_data,
+            child_out,
+        } => match (child_data, child_out) {
+            (Some(data), Some(out)) => load_held::child(&data, &out),
+            _ => load_held::run(rows),
+        },
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -60,8 +60,11 @@ impl InputTransform {
         }
     }
 
-    /// Samples per block for `n_features` features.
-    pub(crate) fn block_rows(n_features: usize) -> usize {
+    /// Samples per block of the fit's and the predictions' products for
+    /// `n_features` features: a block of input and its potentiation stay in
+    /// cache. Updating a model with chunks of whole blocks adds its sums in
+    /// the order of one fit of all the rows (the same bits).
+    pub fn block_rows(n_features: usize) -> usize {
         (BLOCK_VALUES / n_features.max(1)).max(16)
     }
 

@@ -117,8 +117,14 @@ impl PlanParams {
             None
         };
         let input = InputTransform::new(self.potentiation.clone(), scaler, self.auto_normalize);
-        let raw = products::class_sums(&input, data.x(), data.targets(), data.n_classes())?;
-        let raw = Matrix::new(data.n_classes(), data.n_features(), raw)?;
+        let mut raw = Matrix::zeros(data.n_classes(), data.n_features())?;
+        products::add_class_sums(
+            raw.as_mut_slice(),
+            &input,
+            data.x(),
+            data.targets(),
+            data.n_classes(),
+        )?;
         let mut model = PlanModel {
             input,
             weights: Matrix::zeros(raw.rows(), raw.cols())?,
@@ -287,7 +293,9 @@ impl PlanModel {
 
     /// Adds `data` to the raw class sums and renormalises. Because the raw
     /// sums are kept, `fit(A)` then `update(B)` equals `fit(A ∪ B)` (with the
-    /// scaler of `A`: it is fitted once and then kept). Labels of `data` must
+    /// scaler of `A`: it is fitted once and then kept), bit for bit when `A`
+    /// is a whole number of [`InputTransform::block_rows`] rows: the sums
+    /// are added block by block in the same order. Labels of `data` must
     /// be classes of the model.
     pub fn update(&mut self, data: &Dataset) -> Result<(), CoreError> {
         self.check_features(data.n_features())?;
@@ -299,10 +307,13 @@ impl PlanModel {
             .map(|l| self.classes.index_of(l))
             .collect::<Result<_, _>>()?;
         let targets: Vec<usize> = data.targets().iter().map(|&t| map[t]).collect();
-        let add = products::class_sums(&self.input, data.x(), &targets, self.classes.len())?;
-        for (r, a) in raw.as_mut_slice().iter_mut().zip(add) {
-            *r += a;
-        }
+        products::add_class_sums(
+            raw.as_mut_slice(),
+            &self.input,
+            data.x(),
+            &targets,
+            self.classes.len(),
+        )?;
         self.renormalize();
         Ok(())
     }

@@ -7,18 +7,21 @@ use crate::gemm;
 use crate::input::InputTransform;
 use crate::matrix::{Matrix, check_finite_rows};
 
-/// `Yᵀ · A(X)` as a `n_classes × n_features` matrix, for one-hot `Y` given
-/// by `targets`.
+/// `sums += Yᵀ · A(X)` (`sums` is `n_classes × n_features`), for one-hot
+/// `Y` given by `targets`.
 ///
-/// Blocks of samples are transformed and multiplied in parallel; their
-/// partial sums are added in block order, so the result is the same on any
-/// number of threads.
-pub(crate) fn class_sums(
+/// Blocks of samples ([`InputTransform::block_rows`] each) are transformed
+/// and multiplied in parallel; their partial sums are added to `sums` one
+/// after another in block order, so the result is the same on any number of
+/// threads, and adding a file chunk by chunk (chunks of whole blocks) gives
+/// the bits of adding it at once.
+pub(crate) fn add_class_sums(
+    sums: &mut [f32],
     transform: &InputTransform,
     x: &Matrix,
     targets: &[usize],
     n_classes: usize,
-) -> Result<Vec<f32>, CoreError> {
+) -> Result<(), CoreError> {
     let f = x.cols();
     let block = InputTransform::block_rows(f);
     let partials: Vec<Vec<f32>> = x
@@ -35,13 +38,12 @@ pub(crate) fn class_sums(
             },
         )
         .collect::<Result<_, CoreError>>()?;
-    let mut sums = vec![0.0f32; n_classes * f];
     for part in partials {
         for (s, p) in sums.iter_mut().zip(part) {
             *s += p;
         }
     }
-    Ok(sums)
+    Ok(())
 }
 
 /// What [`scores`] returns per sample.

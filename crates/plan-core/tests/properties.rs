@@ -310,3 +310,26 @@ fn kernels_and_shapes_refuse_what_does_not_fit_instead_of_panicking() {
     assert!(Matrix::zeros(usize::MAX, 2).is_err());
     assert!(gemm::transpose(&mut [], &[], usize::MAX, 2).is_err());
 }
+
+#[test]
+fn an_update_by_whole_blocks_gives_the_bits_of_one_fit() {
+    use plan_core::InputTransform;
+    // 64 features: blocks of 256 rows; 3 blocks, then 300 more rows.
+    let (f, first, rest) = (64usize, 3 * InputTransform::block_rows(64), 300usize);
+    let n = first + rest;
+    let x: Vec<f32> = (0..n * f)
+        .map(|i| ((i * 7919) % 1000) as f32 / 250.0 - 2.0)
+        .collect();
+    let labels: Vec<i64> = (0..n as i64).map(|i| i % 3).collect();
+    let all = Dataset::new(Matrix::new(n, f, x).unwrap(), labels).unwrap();
+    let params = PlanModel::params()
+        .potentiation("tanh+linear".parse().unwrap())
+        .standardize(false);
+    let whole = params.fit(&all).unwrap();
+    let head: Vec<usize> = (0..first).collect();
+    let tail: Vec<usize> = (first..n).collect();
+    let mut parts = params.fit(&all.subset(&head).unwrap()).unwrap();
+    parts.update(&all.subset(&tail).unwrap()).unwrap();
+    assert_eq!(parts.raw_weights(), whole.raw_weights());
+    assert_eq!(parts.weights(), whole.weights());
+}

@@ -14,9 +14,11 @@ use crate::error::CsvError;
 /// imputation values, the scaler's mean and variance (Welford) and the
 /// classes; the second adds each chunk's `Yᵀ·A(X)` to the raw sums. (A file
 /// with text columns is read once more in between, to count categories
-/// for the scaler.) PLAN's
-/// fit is a sum over samples, so the result equals the in-memory fit (up to
-/// floating-point summation order).
+/// for the scaler.) `chunk_rows` is rounded up to whole blocks of the
+/// products ([`InputTransform::block_rows`], 256 rows at 64 features), so
+/// the sums are added in the order of the in-memory fit: the result is the
+/// in-memory fit of the same rows, bit for bit (tested; `cargo xtask
+/// load-held` checks it on 10⁷ rows).
 ///
 /// ```
 /// # let dir = std::env::temp_dir().join(format!("plan-io-doc-{}", std::process::id()));
@@ -44,6 +46,8 @@ pub fn fit_csv_chunked(
     let n_features = scan.preprocessing().n_features();
     let mut model = PlanModel::empty(input, scan.classes().clone(), n_features)
         .map_err(CsvError::data(path))?;
+    let block = InputTransform::block_rows(n_features);
+    let chunk_rows = chunk_rows.div_ceil(block).saturating_mul(block);
     scan.for_each_chunk(chunk_rows, |x, t| {
         let chunk =
             Dataset::from_indices(x, t, scan.classes().clone()).map_err(CsvError::data(path))?;

@@ -268,14 +268,9 @@ fn the_chunked_fit_equals_the_in_memory_fit() {
     for chunk in [1, 7, 64, 10_000] {
         let (chunked, prep) = fit_csv_chunked(&p, &opts, &pot, chunk).unwrap();
         assert_eq!(prep.n_features(), 6);
-        for (a, b) in chunked
-            .weights()
-            .as_slice()
-            .iter()
-            .zip(memory.weights().as_slice())
-        {
-            assert!((a - b).abs() < 1e-4, "chunk {chunk}: {a} vs {b}");
-        }
+        // Chunks are whole blocks of the products: the in-memory bits.
+        assert_eq!(chunked.weights(), memory.weights(), "chunk {chunk}");
+        assert_eq!(chunked.raw_weights(), memory.raw_weights(), "chunk {chunk}");
         let (s1, s2) = (
             chunked.input().scaler().unwrap(),
             memory.input().scaler().unwrap(),
