@@ -7,19 +7,25 @@
 //!   raw data (weights and raw sums, potentiation, scaler, labels as given,
 //!   feature names, the CSV [`Preprocessing`]) and its [`TrainingMetadata`].
 //!   The file is magic bytes, a format version, the model kind, a length
-//!   and a CRC-32 over header and body, then a serde body (bincode 2, kept
-//!   behind one module). [`ModelFile::save`] is atomic (temporary file and
-//!   rename); [`ModelFile::load`] of an empty, truncated, bit-flipped,
-//!   foreign or newer-version file returns a typed [`ModelFileError`] that
-//!   says which, and never a model.
+//!   and a CRC-32 over header and body, then the body in the schema of its
+//!   version (`format/v1.rs`, its own types, converted through the models'
+//!   checking constructors; bincode 2, kept behind one module). Every
+//!   version ever written loads (golden files in `fixtures/model-files/`).
+//!   [`ModelFile::save`] is atomic (temporary file and rename, also for
+//!   [`write_atomic`] and [`AtomicFile`]); [`ModelFile::load`] of an
+//!   empty, truncated, bit-flipped, foreign, newer-version or inconsistent
+//!   file returns a typed [`ModelFileError`] that says which, and never a
+//!   model.
 //! - [`read_csv`]: a header row (or [`CsvOptions::column_names`] for
 //!   headerless files such as the UCI heart file), the target column by
 //!   name or index, numeric columns with missing values (empty, `?`, `NA`,
 //!   `NaN`) imputed by the training mean, text columns one-hot encoded,
-//!   labels numeric or text; [`read_features`] replays the encoding at
-//!   predict time. Every error names the file, line and column.
+//!   labels numeric or text; [`read_features`] (or, a chunk at a time,
+//!   [`read_features_chunked`]) replays the encoding at predict time. Every
+//!   error names the file, line and column.
 //! - [`fit_csv_chunked`]: the cumulative fit of a file larger than memory,
-//!   in two streaming passes with bounded memory.
+//!   in two streaming passes with bounded memory, to the bits of the
+//!   in-memory fit.
 //! - [`export_npy`] / [`import_npy`]: weights as numpy `.npy` (C×F float32,
 //!   the reference's layout) both ways; [`summary_json`]: shape,
 //!   potentiation, labels, feature names and each class's top features.

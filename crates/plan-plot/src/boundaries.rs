@@ -43,7 +43,9 @@ pub fn decision_boundaries(
         columns as i32 * (size + 10) + 10,
         rows as i32 * (size + head + 10) + 40,
     );
-    let root = BitMapBackend::new(path, (w as u32, h as u32)).into_drawing_area();
+    let out = crate::Output::new(path);
+    let tmp = out.tmp().to_owned();
+    let root = BitMapBackend::new(&tmp, (w as u32, h as u32)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(path, e))?;
     let style = ("sans-serif", 13)
         .into_text_style(&root)
@@ -111,5 +113,7 @@ pub fn decision_boundaries(
         ))
         .map_err(|e| plot_err(path, e))?;
     }
-    root.present().map_err(|e| plot_err(path, e))
+    root.present().map_err(|e| plot_err(path, e))?;
+    drop(root);
+    out.commit()
 }

@@ -68,6 +68,51 @@ fn plot_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
     }
 }
 
+/// A picture being drawn: plotters writes a temporary file beside `path`
+/// (ending in `.png`, which is how plotters picks the format), renamed over
+/// `path` by [`Output::commit`]; dropped before that, it removes the
+/// temporary. So a failed or interrupted drawing never leaves a partial
+/// picture, nor replaces the previous one.
+struct Output {
+    tmp: std::path::PathBuf,
+    path: std::path::PathBuf,
+    done: bool,
+}
+
+impl Output {
+    fn new(path: &Path) -> Self {
+        let name = path
+            .file_name()
+            .map_or_else(|| "picture".into(), |n| n.to_string_lossy().into_owned());
+        let tmp = path.with_file_name(format!(".{name}.{}.tmp.png", std::process::id()));
+        Self {
+            tmp,
+            path: path.to_owned(),
+            done: false,
+        }
+    }
+
+    fn tmp(&self) -> &Path {
+        &self.tmp
+    }
+
+    fn commit(mut self) -> Result<(), PlotError> {
+        self.done = true;
+        std::fs::rename(&self.tmp, &self.path).map_err(|e| {
+            let _ = std::fs::remove_file(&self.tmp);
+            plot_err(&self.path, e)
+        })
+    }
+}
+
+impl Drop for Output {
+    fn drop(&mut self) {
+        if !self.done {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}
+
 /// Registers the shipped DejaVu Sans as plotters' sans-serif font once.
 fn fonts() {
     static ONCE: Once = Once::new();

@@ -45,7 +45,9 @@ pub fn line_panels(
     let columns = columns.clamp(1, panels.len().max(1));
     let rows = panels.len().div_ceil(columns).max(1);
     let size = (500 * columns as u32, 420 * rows as u32 + 30);
-    let root = BitMapBackend::new(path, size).into_drawing_area();
+    let out = crate::Output::new(path);
+    let tmp = out.tmp().to_owned();
+    let root = BitMapBackend::new(&tmp, size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(path, e))?;
     let root = root
         .titled(title, ("sans-serif", 18))
@@ -53,7 +55,9 @@ pub fn line_panels(
     for (panel, area) in panels.iter().zip(root.split_evenly((rows, columns))) {
         draw_panel(panel, &area, path)?;
     }
-    root.present().map_err(|e| plot_err(path, e))
+    root.present().map_err(|e| plot_err(path, e))?;
+    drop(root);
+    out.commit()
 }
 
 fn draw_panel<DB: DrawingBackend>(

@@ -94,7 +94,9 @@ pub fn heatmap(
     let title_height = lines.len() as i32 * (title_size + 4);
     let top = title_height + 36;
     let height = (top + cell * c as i32 + bottom).max(top + 180);
-    let root = BitMapBackend::new(path, (width as u32, height as u32)).into_drawing_area();
+    let out = crate::Output::new(path);
+    let tmp = out.tmp().to_owned();
+    let root = BitMapBackend::new(&tmp, (width as u32, height as u32)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(path, e))?;
     let draw = |e: Result<(), DrawingAreaErrorKind<_>>| e.map_err(|e| plot_err(path, e));
     for (k, line) in lines.iter().enumerate() {
@@ -182,7 +184,9 @@ pub fn heatmap(
             (bar_x + bar_w + 7, y),
         ))?;
     }
-    root.present().map_err(|e| plot_err(path, e))
+    root.present().map_err(|e| plot_err(path, e))?;
+    drop(root);
+    out.commit()
 }
 
 /// Each class's weight row as a `w × h` image, side by side: what each
@@ -203,7 +207,9 @@ pub fn class_images(
     let (pad, caption) = (14u32, 24u32);
     let width = per_row as u32 * (tile_w + pad) + pad;
     let height = grid_rows as u32 * (tile_h + pad + caption) + pad + 30;
-    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
+    let out = crate::Output::new(path);
+    let tmp = out.tmp().to_owned();
+    let root = BitMapBackend::new(&tmp, (width, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(path, e))?;
     root.draw_text(
         "What each class looks like (PLAN weights: red positive, blue negative)",
@@ -231,7 +237,9 @@ pub fn class_images(
             root.draw(&rect).map_err(|e| plot_err(path, e))?;
         }
     }
-    root.present().map_err(|e| plot_err(path, e))
+    root.present().map_err(|e| plot_err(path, e))?;
+    drop(root);
+    out.commit()
 }
 
 #[cfg(test)]

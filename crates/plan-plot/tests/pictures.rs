@@ -123,5 +123,28 @@ fn every_picture_is_a_png() {
     )
     .unwrap_err();
     assert!(err.to_string().contains("cannot draw"), "{err}");
+    // Pictures are drawn into a temporary file renamed over the path: none
+    // is left behind, and a picture that cannot be drawn replaces nothing.
+    let before = std::fs::read(dir.join("h.png")).unwrap();
+    assert!(
+        heatmap(
+            &model,
+            &names,
+            &features,
+            Cells::Plain,
+            &dir.join("h.png/x.png")
+        )
+        .is_err()
+    );
+    assert_eq!(std::fs::read(dir.join("h.png")).unwrap(), before);
+    let names_in_dir: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(Result::ok)
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(
+        !names_in_dir.iter().any(|n| n.contains(".tmp")),
+        "{names_in_dir:?}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
