@@ -57,16 +57,39 @@ pub(crate) enum FieldError {
     UnseenCategory,
 }
 
-/// A field as a model feature: a finite `f32`, or why not. A number too
-/// large for `f32` is out of range, not text: `1e39` is finite as `f64`
-/// and infinite as `f32`, and `1e400` infinite as both. `inf` and `nan`
-/// (no digit) are text.
-pub(crate) fn parse_number(field: &str) -> Result<f32, FieldError> {
+/// A numeric field as the first pass of a CSV file reads it: its `f64`
+/// value (the imputation mean and the scaler are computed in `f64`), or why
+/// not. A number beyond the range of `f32` is out of range, not text:
+/// `1e39` is finite as `f64` and infinite as the models' `f32` features,
+/// and `1e400` infinite as both. `inf` and `nan` (no digit) are text.
+pub(crate) fn parse_number(field: &str) -> Result<f64, FieldError> {
     let f = field.trim();
     match f.parse::<f64>() {
-        Ok(v) if v.is_finite() && (v as f32).is_finite() => Ok(v as f32),
-        Ok(_) if f.bytes().any(|b| b.is_ascii_digit()) => Err(FieldError::OutOfRange),
-        _ => Err(FieldError::NotANumber),
+        Ok(v) if v.is_finite() && (v as f32).is_finite() => Ok(v),
+        Ok(_) => Err(not_finite(f)),
+        Err(_) => Err(FieldError::NotANumber),
+    }
+}
+
+/// A numeric field as a feature: parsed as `f32` directly (the nearest
+/// `f32` to the decimal, not the `f64` rounded again), with the errors of
+/// [`parse_number`].
+pub(crate) fn parse_feature(field: &str) -> Result<f32, FieldError> {
+    let f = field.trim();
+    match f.parse::<f32>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(not_finite(f)),
+        Err(_) => Err(FieldError::NotANumber),
+    }
+}
+
+/// A field that parsed to an infinity or NaN: out of range when it is
+/// written with digits, text (`inf`, `nan`) otherwise.
+fn not_finite(field: &str) -> FieldError {
+    if field.bytes().any(|b| b.is_ascii_digit()) {
+        FieldError::OutOfRange
+    } else {
+        FieldError::NotANumber
     }
 }
 
@@ -174,7 +197,7 @@ impl Preprocessing {
                     let v = if missing {
                         *fill
                     } else {
-                        parse_number(field).map_err(|e| (i, e))?
+                        parse_feature(field).map_err(|e| (i, e))?
                     };
                     out.push(v);
                 }

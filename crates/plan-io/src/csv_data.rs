@@ -195,7 +195,7 @@ pub(crate) fn scan(path: &Path, options: &CsvOptions) -> Result<Scan, CsvError> 
                 labels.insert(Label::parse(field));
             } else if !is_missing(field) {
                 match parse_number(field) {
-                    Ok(v) => col.push_number(f64::from(v)),
+                    Ok(v) => col.push_number(v),
                     Err(FieldError::OutOfRange) => {
                         return Err(field_error(
                             path,
