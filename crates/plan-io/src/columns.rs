@@ -57,23 +57,12 @@ pub(crate) enum FieldError {
     UnseenCategory,
 }
 
-/// A numeric field as the first pass of a CSV file reads it: its `f64`
-/// value (the imputation mean and the scaler are computed in `f64`), or why
-/// not. A number beyond the range of `f32` is out of range, not text:
-/// `1e39` is finite as `f64` and infinite as the models' `f32` features,
-/// and `1e400` infinite as both. `inf` and `nan` (no digit) are text.
-pub(crate) fn parse_number(field: &str) -> Result<f64, FieldError> {
-    let f = field.trim();
-    match f.parse::<f64>() {
-        Ok(v) if v.is_finite() && (v as f32).is_finite() => Ok(v),
-        Ok(_) => Err(not_finite(f)),
-        Err(_) => Err(FieldError::NotANumber),
-    }
-}
-
 /// A numeric field as a feature: parsed as `f32` directly (the nearest
-/// `f32` to the decimal, not the `f64` rounded again), with the errors of
-/// [`parse_number`].
+/// `f32` to the decimal), or why not. Both passes over a CSV file read
+/// numbers so, so the imputation means and a streaming fit's scaler are
+/// those of the very features the model sees. A number beyond the range of
+/// `f32` is out of range, not text (`1e39`, `1e400`); `inf` and `nan` (no
+/// digit) are text.
 pub(crate) fn parse_feature(field: &str) -> Result<f32, FieldError> {
     let f = field.trim();
     match f.parse::<f32>() {

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use plan_core::{Classes, Dataset, Label, Matrix, StandardScaler};
 
-use crate::columns::{ColumnEncoding, FieldError, Preprocessing, parse_number};
+use crate::columns::{ColumnEncoding, FieldError, Preprocessing, parse_feature};
 use crate::error::CsvError;
 
 /// The column holding the class labels.
@@ -194,8 +194,8 @@ pub(crate) fn scan(path: &Path, options: &CsvOptions) -> Result<Scan, CsvError> 
                 }
                 labels.insert(Label::parse(field));
             } else if !is_missing(field) {
-                match parse_number(field) {
-                    Ok(v) => col.push_number(v),
+                match parse_feature(field) {
+                    Ok(v) => col.push_number(f64::from(v)),
                     Err(FieldError::OutOfRange) => {
                         return Err(field_error(
                             path,
