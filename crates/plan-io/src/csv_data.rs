@@ -184,12 +184,11 @@ pub(crate) fn scan(path: &Path, options: &CsvOptions) -> Result<Scan, CsvError> 
         for (i, (field, col)) in record.iter().zip(&mut columns).enumerate() {
             if i == target {
                 if is_missing(field) {
-                    return Err(CsvError::Data {
+                    return Err(CsvError::MissingLabel {
                         path: path.to_owned(),
-                        source: plan_core::CoreError::InvalidParameter {
-                            name: "label",
-                            reason: format!("line {line}: the label is missing"),
-                        },
+                        line,
+                        column: i + 1,
+                        name: names.get(i).cloned().unwrap_or_default(),
                     });
                 }
                 labels.insert(Label::parse(field));

@@ -154,6 +154,18 @@ pub enum CsvError {
         /// The value.
         value: String,
     },
+    /// A row whose label (the target column) is missing.
+    #[error("{path}:{line}:{column}: the label (column `{name}`) is missing")]
+    MissingLabel {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: u64,
+        /// 1-based column.
+        column: usize,
+        /// The target column's name.
+        name: String,
+    },
     /// A number too large for the models' `f32` features.
     #[error(
         "{path}:{line}:{column}: `{value}` in column `{name}` is beyond the range of a 32-bit float (±3.4e38)"

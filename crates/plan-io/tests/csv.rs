@@ -137,7 +137,8 @@ fn every_error_names_the_file_line_and_column() {
 
     let e = err("nolabel", "a,y\n1,0\n2,\n", &opts);
     assert!(
-        e.to_string().contains("line 3: the label is missing"),
+        e.to_string()
+            .contains("nolabel.csv:3:2: the label (column `y`) is missing"),
         "{e}"
     );
 }
