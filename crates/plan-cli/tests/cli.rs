@@ -514,3 +514,31 @@ fn predict_streams_long_files_chunk_by_chunk_to_the_same_answers() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_reader_that_stops_reading_ends_the_command_quietly() {
+    let dir = iris_dir("pipe");
+    fit_cumulative(&dir);
+    let cases: [&[&str]; 4] = [
+        &["inspect", "m.plan"],
+        &["explain", "--model", "m.plan"],
+        &["evaluate", "--model", "m.plan", "--data", "test.csv"],
+        &["predict", "--model", "m.plan", "--data", "test.csv"],
+    ];
+    for args in cases {
+        // A pipe whose reading end is closed before the command writes:
+        // every write fails with EPIPE (the signal is ignored by Rust).
+        let (reader, writer) = std::io::pipe().unwrap();
+        drop(reader);
+        let o = Command::new(env!("CARGO_BIN_EXE_plan"))
+            .args(args)
+            .current_dir(&dir)
+            .stdout(writer)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(o.status.success(), "{args:?}: {err}");
+        assert!(err.is_empty(), "{args:?}: {err}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -5,7 +5,7 @@ use plan_core::Classifier;
 use plan_io::read_labelled;
 
 use crate::cli::EvaluateArgs;
-use crate::error::CliError;
+use crate::error::{CliError, out, outln};
 
 pub(super) fn run(a: &EvaluateArgs) -> Result<(), CliError> {
     let (file, mut prep) = super::load_with_preprocessing(&a.model)?;
@@ -36,33 +36,36 @@ pub(super) fn run(a: &EvaluateArgs) -> Result<(), CliError> {
             "accuracy": acc, "loss": loss, "n": targets.len(), "classes": names,
             "confusion": confusion, "per_class": per_class,
         });
-        println!("{}", serde_json::to_string(&out)?);
+        outln!("{}", serde_json::to_string(&out)?)?;
         return Ok(());
     }
-    println!(
+    outln!(
         "accuracy {acc:.4}  cross-entropy {loss:.4}  ({} samples)\n",
         targets.len()
-    );
+    )?;
     let width = names.iter().map(String::len).max().unwrap_or(5).max(5);
-    println!("{:>width$}  precision  recall     f1  support", "class");
+    outln!("{:>width$}  precision  recall     f1  support", "class")?;
     for (n, r) in names.iter().zip(&reports) {
-        println!(
+        outln!(
             "{n:>width$}  {:>9.4}  {:>6.4}  {:>5.4}  {:>7}",
-            r.precision, r.recall, r.f1, r.support
-        );
+            r.precision,
+            r.recall,
+            r.f1,
+            r.support
+        )?;
     }
-    println!("\nconfusion (rows: true class, columns: predicted)");
-    print!("{:>width$}", "");
+    outln!("\nconfusion (rows: true class, columns: predicted)")?;
+    out!("{:>width$}", "")?;
     for n in &names {
-        print!("  {n:>width$}");
+        out!("  {n:>width$}")?;
     }
-    println!();
+    outln!()?;
     for (n, row) in names.iter().zip(cm.rows()) {
-        print!("{n:>width$}");
+        out!("{n:>width$}")?;
         for c in row {
-            print!("  {c:>width$}");
+            out!("  {c:>width$}")?;
         }
-        println!();
+        outln!()?;
     }
     Ok(())
 }

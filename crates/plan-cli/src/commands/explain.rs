@@ -3,7 +3,7 @@
 use plan_io::summary;
 
 use crate::cli::ExplainArgs;
-use crate::error::CliError;
+use crate::error::{CliError, outln};
 
 pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
     if let Some(png) = &a.png {
@@ -12,14 +12,16 @@ pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
     let file = plan_io::ModelFile::load(&a.model)?;
     let model = super::plan_model(&file, &a.model)?;
     let s = summary(model, a.top);
-    println!(
+    outln!(
         "potentiation: {}  ({} classes × {} features)",
-        s.potentiation, s.n_classes, s.n_features
-    );
+        s.potentiation,
+        s.n_classes,
+        s.n_features
+    )?;
     for (label, top) in s.labels.iter().zip(&s.top_features) {
-        println!("\nclass {label}: strongest features");
+        outln!("\nclass {label}: strongest features")?;
         for fw in top {
-            println!("  {:>+8.4}  {}", fw.weight, fw.feature);
+            outln!("  {:>+8.4}  {}", fw.weight, fw.feature)?;
         }
     }
     if let Some(png) = &a.png {
@@ -44,7 +46,7 @@ pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
                 plan_plot::heatmap(model, &s.labels, &s.features, cells, png)?
             }
         }
-        println!("\nwrote {}", png.display());
+        outln!("\nwrote {}", png.display())?;
     }
     Ok(())
 }

@@ -6,7 +6,7 @@ use plan_core::{Classifier, Dataset, balance, train_test_split};
 use plan_io::{CsvOptions, ModelFile, SavedModel, TrainingMetadata, read_csv, read_labelled};
 
 use crate::cli::{FitArgs, GenomeArg};
-use crate::error::CliError;
+use crate::error::{CliError, outln};
 use crate::progress::Progress;
 
 pub(super) fn run(a: &FitArgs) -> Result<(), CliError> {
@@ -60,18 +60,18 @@ pub(super) fn run(a: &FitArgs) -> Result<(), CliError> {
     if a.quiet {
         return Ok(());
     }
-    println!("model: {} ({})", a.out.display(), describe(&file.model));
-    println!(
+    outln!("model: {} ({})", a.out.display(), describe(&file.model))?;
+    outln!(
         "train accuracy: {:.4} ({} samples)",
         accuracy_on(&file.model, &train)?,
         train.n_samples()
-    );
+    )?;
     if let Some(test) = test {
-        println!(
+        outln!(
             "test accuracy:  {:.4} ({} samples)",
             accuracy_on(&file.model, &test)?,
             test.n_samples()
-        );
+        )?;
     }
     Ok(())
 }

@@ -4,7 +4,7 @@ use plan_core::Classifier;
 use plan_io::{ModelFile, SavedModel};
 
 use crate::cli::InspectArgs;
-use crate::error::CliError;
+use crate::error::{CliError, outln};
 
 pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
     let file = ModelFile::load(&a.model)?;
@@ -38,35 +38,37 @@ pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
                 "final": meta.final_record, "crate_version": meta.crate_version,
             },
         });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        outln!("{}", serde_json::to_string_pretty(&out)?)?;
         return Ok(());
     }
-    println!("kind:         {kind}");
-    println!(
+    outln!("kind:         {kind}")?;
+    outln!(
         "shape:        {}",
         shape
             .iter()
             .map(ToString::to_string)
             .collect::<Vec<_>>()
             .join(" × ")
-    );
-    println!("activations:  {activations}");
-    println!("labels:       {}", labels.join(", "));
+    )?;
+    outln!("activations:  {activations}")?;
+    outln!("labels:       {}", labels.join(", "))?;
     if let Some(f) = features {
-        println!("features:     {}", f.join(", "));
+        outln!("features:     {}", f.join(", "))?;
     }
-    println!(
+    outln!(
         "trained:      mode {}, {} generations, seed {}",
         meta.mode.as_deref().unwrap_or("unknown"),
         meta.generations,
         meta.seed.map_or("none".into(), |s| s.to_string())
-    );
+    )?;
     if let Some(r) = &meta.final_record {
-        println!(
+        outln!(
             "final:        accuracy {:.4}, loss {:.4}, fitness {:.4}",
-            r.accuracy, r.loss, r.best_fitness
-        );
+            r.accuracy,
+            r.loss,
+            r.best_fitness
+        )?;
     }
-    println!("written by:   plan-io {}", meta.crate_version);
+    outln!("written by:   plan-io {}", meta.crate_version)?;
     Ok(())
 }

@@ -24,7 +24,8 @@ pub(super) fn run(a: &PredictArgs) -> Result<(), CliError> {
     let (file, prep) = super::load_with_preprocessing(&a.model)?;
     let out_error = |e: std::io::Error| match &a.out {
         Some(p) => CliError(format!("{}: {e}", p.display())),
-        None => CliError(format!("standard output: {e}")),
+        // A closed pipe is a quiet end (see `CliError::is_broken_pipe`).
+        None => CliError::from(e),
     };
     match &a.out {
         // Into a file that appears only when complete: an interrupted or
@@ -73,6 +74,8 @@ fn write_predictions<W: Write>(
         }
         Ok::<(), CliError>(())
     })?;
-    w.into_inner()
-        .map_err(|e| CliError(format!("writing predictions: {}", e.error())))
+    w.into_inner().map_err(|e| match e.into_error() {
+        io if io.kind() == std::io::ErrorKind::BrokenPipe => CliError::from(io),
+        io => CliError(format!("writing predictions: {io}")),
+    })
 }

@@ -3,7 +3,7 @@
 use plan_core::{Classifier, Label};
 
 use crate::cli::ReverseArgs;
-use crate::error::CliError;
+use crate::error::{CliError, outln};
 
 pub(super) fn run(a: &ReverseArgs) -> Result<(), CliError> {
     let file = plan_io::ModelFile::load(&a.model)?;
@@ -26,10 +26,10 @@ pub(super) fn run(a: &ReverseArgs) -> Result<(), CliError> {
         .feature_names()
         .map(<[String]>::to_vec)
         .unwrap_or_else(|| (0..x.len()).map(|i| format!("f{i}")).collect());
-    println!("estimated input of class {label} (data units):");
+    outln!("estimated input of class {label} (data units):")?;
     let width = names.iter().map(String::len).max().unwrap_or(0);
     for (n, v) in names.iter().zip(x) {
-        println!("  {n:<width$}  {v:>10.4}");
+        outln!("  {n:<width$}  {v:>10.4}")?;
     }
     Ok(())
 }
