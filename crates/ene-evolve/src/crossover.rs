@@ -6,6 +6,7 @@ use std::ops::Range;
 use plan_core::Matrix;
 use rand::Rng;
 
+use crate::error::EvolveError;
 use crate::genome::{ActivationGenes, Genome};
 use crate::params::EvolverParams;
 use crate::random;
@@ -99,21 +100,46 @@ fn cut(rng: &mut impl Rng, n: usize, f_u: Option<f64>) -> Range<usize> {
     }
 }
 
-/// `dominant` with `block` copied from `undominant` (same shapes).
-pub fn tpm_crossover(dominant: &Matrix, undominant: &Matrix, block: &Block) -> Matrix {
+/// `dominant` with `block` copied from `undominant`; an error when the two
+/// differ in shape or the block does not lie inside them.
+pub fn tpm_crossover(
+    dominant: &Matrix,
+    undominant: &Matrix,
+    block: &Block,
+) -> Result<Matrix, EvolveError> {
+    let (rows, cols) = (dominant.rows(), dominant.cols());
+    if (undominant.rows(), undominant.cols()) != (rows, cols) {
+        return Err(EvolveError::ShapeMismatch {
+            index: 1,
+            what: format!(
+                "the undominant matrix is {}×{}, the dominant {rows}×{cols}",
+                undominant.rows(),
+                undominant.cols()
+            ),
+        });
+    }
+    let inside = |r: &std::ops::Range<usize>, n: usize| r.start <= r.end && r.end <= n;
+    if !inside(&block.rows, rows) || !inside(&block.cols, cols) {
+        return Err(EvolveError::InvalidParameter {
+            name: "block",
+            reason: format!(
+                "rows {:?} × columns {:?} are not inside a {rows}×{cols} matrix",
+                block.rows, block.cols
+            ),
+        });
+    }
     let mut child = dominant.clone();
-    let cols = child.cols();
     let src = undominant.as_slice();
     let dst = child.as_mut_slice();
     for r in block.rows.clone() {
         let span = r * cols + block.cols.start..r * cols + block.cols.end;
         dst[span.clone()].copy_from_slice(&src[span]);
     }
-    child
+    Ok(child)
 }
 
-/// Eugenic crossover of two genomes of the same shape, with normalised
-/// fitness `nf_first` and `nf_second`.
+/// Eugenic crossover of two genomes of the same shape (an error otherwise),
+/// with normalised fitness `nf_first` and `nf_second`.
 ///
 /// The dominant parent (the first with probability `1 − bad_selection_prob`)
 /// gives the child its chromosomes; every weight matrix then takes a block
@@ -129,7 +155,10 @@ pub fn crossover<G: Genome>(
     nf_second: f64,
     params: &EvolverParams,
     rng: &mut impl Rng,
-) -> G {
+) -> Result<G, EvolveError> {
+    if let Some(what) = first.chromosomes().shape_difference(second.chromosomes()) {
+        return Err(EvolveError::ShapeMismatch { index: 1, what });
+    }
     let (dominant, undominant, f_u) = if first_parent_dominates(rng, params.bad_selection_prob) {
         (first, second, nf_second)
     } else {
@@ -141,7 +170,7 @@ pub fn crossover<G: Genome>(
         let chromosomes = child.chromosomes_mut();
         for (m, u) in chromosomes.matrices_mut().iter_mut().zip(und.matrices()) {
             let block = crossover_block(rng, m.rows(), m.cols(), f_u, params.fitness_bias);
-            *m = tpm_crossover(m, u, &block);
+            *m = tpm_crossover(m, u, &block)?;
         }
     }
     take_activations(
@@ -151,7 +180,7 @@ pub fn crossover<G: Genome>(
         params,
         rng,
     );
-    child
+    Ok(child)
 }
 
 fn take_activations(

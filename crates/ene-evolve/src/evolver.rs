@@ -85,14 +85,15 @@ impl Evolver {
             } else {
                 good[i]
             };
-            mutate(&population[source], nf[source], p, &mut rng)
+            Ok(mutate(&population[source], nf[source], p, &mut rng))
         };
         // Children, then mutants, in one parallel section: each waking of
         // the thread pool costs about as much as making a small genome.
+        // (The population's shapes were checked: no child fails.)
         let mut next: Vec<G> = (0..2 * half)
             .into_par_iter()
             .map(|j| if j < half { child(j) } else { mutant(j - half) })
-            .collect();
+            .collect::<Result<_, EvolveError>>()?;
         if p.save_best_genome {
             next[0] = population[best].clone();
         }

@@ -58,7 +58,7 @@ proptest! {
         prop_assert!(b.len() <= rows * cols / 2, "{b:?} in {rows}×{cols}");
         let dom = tagged(rows, cols, 1.0);
         let und = tagged(rows, cols, -1.0);
-        let child = tpm_crossover(&dom, &und, &b);
+        let child = tpm_crossover(&dom, &und, &b).unwrap();
         for r in 0..rows {
             for c in 0..cols {
                 let (got, d, u) = (child.row(r).unwrap()[c], dom.row(r).unwrap()[c], und.row(r).unwrap()[c]);
@@ -81,7 +81,7 @@ proptest! {
     ) {
         let a = Chromosomes::potentiated(tagged(rows, cols, 1.0), &Potentiation::linear());
         let b = Chromosomes::potentiated(tagged(rows, cols, -1.0), &"tanh+relu".parse().unwrap());
-        let child = crossover(&a, &b, nf1, nf2, &EvolverParams::default(), &mut ChaCha8Rng::seed_from_u64(seed));
+        let child = crossover(&a, &b, nf1, nf2, &EvolverParams::default(), &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
         let (w, wa, wb) = (child.weights().as_slice(), a.weights().as_slice(), b.weights().as_slice());
         prop_assert!(w.iter().zip(wa).zip(wb).all(|((x, y), z)| x == y || x == z));
         // One parent's weights form a single rectangle of at most half the
@@ -130,7 +130,7 @@ proptest! {
             .activation_mutate_prob(1.0).activation_add_prob(1.0).activation_delete_prob(1.0)
             .activation_selection_add_prob(1.0).build().unwrap();
         let m = mutate(&a, nf, &p, &mut rng);
-        let c = crossover(&a, &b, nf, nf2, &p, &mut rng);
+        let c = crossover(&a, &b, nf, nf2, &p, &mut rng).unwrap();
         prop_assert_eq!(m.genes().len(), 2);
         prop_assert_eq!(c.genes().len(), 2);
         for (g, orig) in [(&m, &a), (&c, &a)] {
@@ -179,7 +179,7 @@ fn one_by_one_matrices_take_no_block_and_thin_ones_work() {
     // A one-output policy (1 × F), the reference's endless loop.
     let a = common::plan(1, 6, &mut rng);
     let b = common::plan(1, 6, &mut rng);
-    let c = crossover(&a, &b, 1.0, 1.0, &EvolverParams::default(), &mut rng);
+    let c = crossover(&a, &b, 1.0, 1.0, &EvolverParams::default(), &mut rng).unwrap();
     assert_eq!((c.weights().rows(), c.weights().cols()), (1, 6));
 }
 
@@ -189,4 +189,28 @@ fn equal_fitness_normalises_to_one_half() {
     assert_eq!(normalize_fitness(&[0.0; 2]).unwrap(), vec![0.5; 2]);
     assert!(normalize_fitness(&[]).is_err());
     assert!(normalize_fitness(&[1.0, f64::NAN]).is_err());
+}
+
+#[test]
+fn operators_refuse_parents_of_other_shapes_instead_of_panicking() {
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let (a, b) = (common::plan(2, 3, &mut rng), common::plan(3, 2, &mut rng));
+    let p = EvolverParams::default();
+    assert!(matches!(
+        crossover(&a, &b, 0.5, 0.5, &p, &mut rng),
+        Err(ene_evolve::EvolveError::ShapeMismatch { .. })
+    ));
+    let m = common::mlp(&[3, 4, 2], &mut rng);
+    assert!(crossover(&a, &m, 0.5, 0.5, &p, &mut rng).is_err());
+    let (w23, w32) = (a.weights().clone(), b.weights().clone());
+    let inside = crossover_block(&mut rng, 2, 3, 1.0, 1.0);
+    assert!(tpm_crossover(&w23, &w32, &inside).is_err(), "other shapes");
+    let outside = ene_evolve::Block {
+        rows: 0..5,
+        cols: 0..1,
+    };
+    assert!(
+        tpm_crossover(&w23, &w23, &outside).is_err(),
+        "a block outside"
+    );
 }
