@@ -91,18 +91,6 @@ impl MlpModel {
         })
     }
 
-    /// Re-checks a model that did not come from [`MlpModel::new`] (e.g.
-    /// decoded from a file).
-    pub fn validate(&self) -> Result<(), CoreError> {
-        Self::new(
-            self.layers.clone(),
-            self.activations.clone(),
-            self.scaler.clone(),
-            self.classes.clone(),
-        )
-        .map(|_| ())
-    }
-
     /// The weight matrices, input layer first.
     pub fn layers(&self) -> &[Matrix] {
         &self.layers

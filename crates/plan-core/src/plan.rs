@@ -192,33 +192,6 @@ impl PlanModel {
         })
     }
 
-    /// Checks a model that did not come from this crate's constructors
-    /// (e.g. decoded from a file): weight, raw-sum and scaler shapes agree
-    /// with the classes and features, and every weight is finite.
-    pub fn validate(&self) -> Result<(), CoreError> {
-        if self.weights.rows() != self.classes.len() || self.weights.cols() == 0 {
-            return Err(CoreError::ShapeMismatch {
-                what: "weight rows (one per class)",
-                expected: self.classes.len(),
-                found: self.weights.rows(),
-            });
-        }
-        if let Some(raw) = &self.raw
-            && (raw.rows(), raw.cols()) != (self.weights.rows(), self.weights.cols())
-        {
-            return Err(CoreError::ShapeMismatch {
-                what: "raw sums (the weights' shape)",
-                expected: self.weights.len(),
-                found: raw.len(),
-            });
-        }
-        if let Some(names) = &self.feature_names {
-            self.check_features(names.len())?;
-        }
-        self.weights.check_finite()?;
-        self.input.check_features(self.n_features())
-    }
-
     /// A model from given weights (`n_classes × n_features`), e.g. an evolved
     /// genome or an imported matrix. It has no raw sums, so it cannot be
     /// [updated](PlanModel::update).
