@@ -32,10 +32,7 @@ impl TryFrom<MatrixParts> for Matrix {
 impl Matrix {
     /// A matrix from row-major data; an error when `data.len() != rows·cols`.
     pub fn new(rows: usize, cols: usize, data: Vec<f32>) -> Result<Self, CoreError> {
-        let expected = rows.checked_mul(cols).ok_or(CoreError::InvalidParameter {
-            name: "shape",
-            reason: format!("{rows} × {cols} overflows"),
-        })?;
+        let expected = checked_len(rows, cols)?;
         if data.len() != expected {
             return Err(CoreError::ShapeMismatch {
                 what: "matrix data",
@@ -48,14 +45,10 @@ impl Matrix {
 
     /// A matrix of zeros; an error when `rows × cols` overflows.
     pub fn zeros(rows: usize, cols: usize) -> Result<Self, CoreError> {
-        let len = rows.checked_mul(cols).ok_or(CoreError::InvalidParameter {
-            name: "shape",
-            reason: format!("{rows} × {cols} overflows"),
-        })?;
         Ok(Self {
             rows,
             cols,
-            data: vec![0.0; len],
+            data: vec![0.0; checked_len(rows, cols)?],
         })
     }
 
@@ -154,6 +147,14 @@ impl Matrix {
     pub fn max_abs(&self) -> f32 {
         self.data.iter().fold(0.0f32, |m, v| m.max(v.abs()))
     }
+}
+
+/// `rows × cols`, or an error when it overflows.
+fn checked_len(rows: usize, cols: usize) -> Result<usize, CoreError> {
+    rows.checked_mul(cols).ok_or(CoreError::InvalidParameter {
+        name: "shape",
+        reason: format!("{rows} × {cols} overflows"),
+    })
 }
 
 /// An error for the first NaN or infinity of row-major `values` whose first
