@@ -84,7 +84,11 @@ impl Output {
         let name = path
             .file_name()
             .map_or_else(|| "picture".into(), |n| n.to_string_lossy().into_owned());
-        let tmp = path.with_file_name(format!(".{name}.{}.tmp.png", std::process::id()));
+        // Process and write: two threads drawing one path never share a
+        // temporary (as in plan-io's atomic writes).
+        static WRITES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        let n = WRITES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let tmp = path.with_file_name(format!(".{name}.{}.{n}.tmp.png", std::process::id()));
         Self {
             tmp,
             path: path.to_owned(),
