@@ -78,34 +78,30 @@ pub(super) fn run(a: &FitArgs) -> Result<(), CliError> {
 
 /// Refuses the options of the other kind of model: none is silently ignored.
 fn check_options(a: &FitArgs) -> Result<(), CliError> {
-    let given = |set: bool, name: &str| set.then(|| name.to_owned());
-    let wrong: Vec<String> = match a.genome {
-        GenomeArg::Plan => [
-            given(!a.hidden.is_empty(), "--hidden"),
-            given(a.hidden_activation.is_some(), "--hidden-activation"),
-        ]
-        .into_iter()
-        .flatten()
-        .collect(),
-        GenomeArg::Mlp => [
-            given(a.mode.is_some(), "--mode"),
-            given(a.activations.is_some(), "--activations"),
-        ]
-        .into_iter()
-        .flatten()
-        .collect(),
+    let (options, applies_to) = match a.genome {
+        GenomeArg::Plan => (
+            [
+                (!a.hidden.is_empty(), "--hidden"),
+                (a.hidden_activation.is_some(), "--hidden-activation"),
+            ],
+            "--genome mlp",
+        ),
+        GenomeArg::Mlp => (
+            [
+                (a.mode.is_some(), "--mode"),
+                (a.activations.is_some(), "--activations"),
+            ],
+            "a PLAN model (--genome plan)",
+        ),
     };
-    match (wrong.is_empty(), a.genome) {
-        (true, _) => Ok(()),
-        (false, GenomeArg::Plan) => Err(CliError(format!(
-            "{} only apply to --genome mlp",
-            wrong.join(" and ")
-        ))),
-        (false, GenomeArg::Mlp) => Err(CliError(format!(
-            "{} only apply to a PLAN model (--genome plan)",
-            wrong.join(" and ")
-        ))),
+    let wrong: Vec<&str> = options.iter().filter(|o| o.0).map(|o| o.1).collect();
+    if wrong.is_empty() {
+        return Ok(());
     }
+    Err(CliError(format!(
+        "{} only apply to {applies_to}",
+        wrong.join(" and ")
+    )))
 }
 
 /// The shared options, whatever is trained.
