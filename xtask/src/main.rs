@@ -10,6 +10,8 @@
 //! - `golden-model-files`: the model files of the current format version
 //!   that every later build must load (`fixtures/model-files/`);
 //! - `fuzz`: the readers' fuzz harness with many cases;
+//! - `setup-mujoco`, `test-mujoco`: MuJoCo's library and gymnasium's model
+//!   files into target/mujoco/, and ene-mujoco's tests with them;
 //! - `load-held`: the out-of-core fit of a generated 10⁷-row CSV, its peak
 //!   memory, against the in-memory fit.
 
@@ -20,6 +22,7 @@ mod figures;
 mod fuzz;
 mod golden_models;
 mod load_held;
+mod mujoco_setup;
 mod peers;
 mod peers_control;
 mod report;
@@ -77,6 +80,18 @@ enum Task {
         #[arg(long, hide = true)]
         child_out: Option<PathBuf>,
     },
+    /// Fetch MuJoCo 3.17.0's library and gymnasium 1.4.0's MuJoCo model files into target/mujoco/ (once).
+    SetupMujoco {
+        /// The Python whose pip downloads the wheels.
+        #[arg(long, default_value = "python3")]
+        python: String,
+    },
+    /// Run the setup, then ene-mujoco's tests with MuJoCo linked (skipping counts as failing).
+    TestMujoco {
+        /// The Python whose pip downloads the wheels.
+        #[arg(long, default_value = "python3")]
+        python: String,
+    },
     /// Check that a report.json is well formed and lists the given experiments.
     CheckReport {
         /// The report.json to check.
@@ -109,6 +124,8 @@ fn main() -> ExitCode {
     let result = match cli.task {
         Task::ReproducePaper(args) => experiment::reproduce_paper(&args),
         Task::CheckReport { report, ids } => report::check(&report, &ids),
+        Task::SetupMujoco { python } => mujoco_setup::ensure(&python).map(|_| ()),
+        Task::TestMujoco { python } => mujoco_setup::test(&python),
         Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
         Task::BenchPeers(args) => peers::bench_peers(&args),
         Task::GoldenModelFiles { out } => golden_models::write(&out),

@@ -2,14 +2,15 @@
 
 use serde::Serialize;
 
+use crate::action_map::ActionMap;
 use crate::env::Environment;
 use crate::features::ObsFeatures;
 use crate::normalize::{ObsNormalizer, ObsStats};
 use crate::policy::{Actor, Policy, PolicyGenome};
 
 /// What training produces: a policy genome, the observation normaliser it
-/// was scored with (`None` when training did not normalise) and the
-/// features it reads.
+/// was scored with (`None` when training did not normalise), the features
+/// it reads and how its outputs become continuous actions.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Controller<G> {
     /// The policy genome.
@@ -18,6 +19,8 @@ pub struct Controller<G> {
     pub normalizer: Option<ObsNormalizer>,
     /// The inputs the genome reads.
     pub features: ObsFeatures,
+    /// How outputs become continuous actions.
+    pub action_map: ActionMap,
 }
 
 impl<G: PolicyGenome> Controller<G> {
@@ -27,6 +30,7 @@ impl<G: PolicyGenome> Controller<G> {
             genome,
             normalizer: None,
             features: ObsFeatures::Raw,
+            action_map: ActionMap::Tanh,
         }
     }
 
@@ -38,6 +42,7 @@ impl<G: PolicyGenome> Controller<G> {
             self.normalizer.clone(),
             self.features,
         )
+        .with_action_map(self.action_map)
     }
 
     /// Its mean return over episodes of `env` started from `seeds`.

@@ -12,7 +12,8 @@
 //! - Policies (SPEC §6): a [`PolicyGenome`] computes raw outputs —
 //!   [`PlanPolicy`] `W·A(obs)`, [`MlpPolicy`] the MLP's output layer — and
 //!   an [`Actor`] maps them to actions: argmax for discrete actions, `tanh`
-//!   scaled to the bounds for continuous ones, after an optional running
+//!   scaled to the bounds for continuous ones (or the reference's max-abs
+//!   normalisation, [`ActionMap`]), after an optional running
 //!   [`ObsNormalizer`] and the chosen [`ObsFeatures`] (the observation, or
 //!   it and its pairwise products).
 //! - [`train_control`] (PLAN), [`train_control_mlp`] and the general
@@ -46,6 +47,7 @@
 //! it; quadratic features bring PLAN closer (≈ −256 against the −200
 //! threshold) but not there.
 
+mod action_map;
 mod controller;
 mod env;
 pub mod envs;
@@ -57,6 +59,7 @@ mod plan_policy;
 mod policy;
 mod trainer;
 
+pub use action_map::ActionMap;
 pub use controller::{Controller, episode_return};
 pub use env::{Action, ActionSpace, Environment, Step};
 pub use error::ControlError;

@@ -3,6 +3,7 @@
 
 use ene_evolve::Genome;
 
+use crate::action_map::ActionMap;
 use crate::env::{Action, ActionSpace};
 use crate::features::ObsFeatures;
 use crate::normalize::ObsNormalizer;
@@ -30,13 +31,15 @@ pub trait PolicyGenome: Genome {
 /// A policy acting in an action space: the observation goes through the
 /// optional normaliser, then becomes the policy's inputs
 /// ([`ObsFeatures`]); the outputs become an action: argmax for discrete
-/// actions, `tanh` scaled to the bounds for continuous ones.
+/// actions, the [`ActionMap`] (default `tanh` scaled to the bounds) for
+/// continuous ones.
 #[derive(Debug, Clone)]
 pub struct Actor<P> {
     policy: P,
     space: ActionSpace,
     normalizer: Option<ObsNormalizer>,
     features: ObsFeatures,
+    action_map: ActionMap,
     normalized: Vec<f32>,
     inputs: Vec<f32>,
 }
@@ -55,9 +58,16 @@ impl<P: Policy> Actor<P> {
             space,
             normalizer,
             features,
+            action_map: ActionMap::Tanh,
             normalized: Vec::new(),
             inputs: Vec::new(),
         }
+    }
+
+    /// The same actor mapping continuous outputs with `map`.
+    pub fn with_action_map(mut self, map: ActionMap) -> Self {
+        self.action_map = map;
+        self
     }
 
     /// The action for observation `obs`.
@@ -80,9 +90,7 @@ impl<P: Policy> Actor<P> {
         match &self.space {
             ActionSpace::Discrete(_) => Action::Discrete(plan_activations::argmax(out)),
             ActionSpace::Continuous { low, high } => {
-                for ((o, lo), hi) in out.iter_mut().zip(low).zip(high) {
-                    *o = lo + (o.tanh() + 1.0) * 0.5 * (hi - lo);
-                }
+                self.action_map.apply(out, low, high);
                 Action::Continuous(out)
             }
         }

@@ -10,6 +10,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
+use crate::action_map::ActionMap;
 use crate::controller::{Controller, mean_return};
 use crate::env::Environment;
 use crate::error::ControlError;
@@ -29,13 +30,15 @@ pub struct ControlParams {
     held_out: Vec<u64>,
     normalize_observations: bool,
     features: ObsFeatures,
+    action_map: ActionMap,
     evolver: EvolverParams,
 }
 
 impl ControlParams {
     /// A builder with the defaults: population 50, 100 generations, 3
     /// episodes per genome, seed 0, no target return, no held-out seeds,
-    /// raw observations (not normalised), the evolver's defaults.
+    /// raw observations (not normalised), `tanh` actions, the evolver's
+    /// defaults.
     ///
     /// ```
     /// use ene_control::ControlParams;
@@ -88,6 +91,11 @@ impl ControlParams {
         self.features
     }
 
+    /// How outputs become continuous actions.
+    pub fn action_map(&self) -> ActionMap {
+        self.action_map
+    }
+
     /// The evolver's parameters.
     pub fn evolver(&self) -> &EvolverParams {
         &self.evolver
@@ -113,6 +121,7 @@ impl Default for ControlParamsBuilder {
                 held_out: Vec::new(),
                 normalize_observations: false,
                 features: ObsFeatures::Raw,
+                action_map: ActionMap::Tanh,
                 evolver: EvolverParams::default(),
             },
         }
@@ -172,6 +181,13 @@ impl ControlParamsBuilder {
     /// products (which PLAN needs for Pendulum-v1's swing-up). Default raw.
     pub fn features(mut self, features: ObsFeatures) -> Self {
         self.params.features = features;
+        self
+    }
+
+    /// How outputs become continuous actions (default `tanh` scaled to the
+    /// bounds; `ActionMap::MaxAbs` is the reference's).
+    pub fn action_map(mut self, map: ActionMap) -> Self {
+        self.params.action_map = map;
         self
     }
 
@@ -294,7 +310,8 @@ where
                     env.action_space(),
                     normalizer.clone(),
                     params.features,
-                );
+                )
+                .with_action_map(params.action_map);
                 let mut seen = params.normalize_observations.then(|| ObsStats::new(dim));
                 (mean_return(env, &mut actor, &s, seen.as_mut()), seen)
             })
@@ -305,6 +322,7 @@ where
             genome: search.ask()[best_i].clone(),
             normalizer: normalizer.clone(),
             features: params.features,
+            action_map: params.action_map,
         };
         let held_out =
             (!params.held_out.is_empty()).then(|| candidate.evaluate(env, &params.held_out));

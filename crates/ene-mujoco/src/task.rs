@@ -1,0 +1,127 @@
+//! What the three tasks share: the simulation, the step count and the
+//! observation, and the `Environment` implementation over them.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::sim::Sim;
+
+/// The state every task carries.
+#[derive(Debug, Clone)]
+pub(crate) struct Core {
+    pub(crate) sim: Sim,
+    pub(crate) steps: usize,
+    /// The last observation, in float64 as gymnasium returns it.
+    pub(crate) obs: Vec<f64>,
+}
+
+impl Core {
+    pub(crate) fn new(sim: Sim, dim: usize) -> Self {
+        Self {
+            sim,
+            steps: 0,
+            obs: vec![0.0; dim],
+        }
+    }
+}
+
+/// One task's rules: its start distribution, observation and reward.
+pub(crate) trait Task {
+    const NAME: &'static str;
+    const MAX_STEPS: usize;
+    fn core(&self) -> &Core;
+    fn core_mut(&mut self) -> &mut Core;
+    /// Draws a start state (positions, velocities) from `rng`.
+    fn draw_start(&self, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>);
+    /// Writes the observation of the current state into the core.
+    fn observe(&mut self);
+    /// Applies `action` (steps the simulation) and returns the reward and
+    /// whether the episode terminated.
+    fn advance(&mut self, action: &[f32]) -> (f64, bool);
+
+    /// The name, with the variant for tasks that have one.
+    fn name(&self) -> &'static str {
+        Self::NAME
+    }
+
+    fn reset_seeded(&mut self, seed: u64) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let (qpos, qvel) = self.draw_start(&mut rng);
+        self.start_from(&qpos, &qvel);
+    }
+
+    fn start_from(&mut self, qpos: &[f64], qvel: &[f64]) {
+        let core = self.core_mut();
+        core.sim.reset(qpos, qvel);
+        core.steps = 0;
+        self.observe();
+    }
+}
+
+/// Implements `ene_control::Environment` for a [`Task`], and the float64
+/// observation accessor.
+macro_rules! environment {
+    ($ty:ty) => {
+        impl $ty {
+            /// The last observation in float64, exactly as gymnasium
+            /// returns it (the `Environment` observation is its float32
+            /// rounding).
+            pub fn observation(&self) -> &[f64] {
+                &crate::task::Task::core(self).obs
+            }
+        }
+
+        impl ene_control::Environment for $ty {
+            fn name(&self) -> &'static str {
+                crate::task::Task::name(self)
+            }
+            fn observation_dim(&self) -> usize {
+                crate::task::Task::core(self).obs.len()
+            }
+            fn action_space(&self) -> ene_control::ActionSpace {
+                let (low, high) = crate::task::Task::core(self).sim.bounds().clone();
+                ene_control::ActionSpace::Continuous { low, high }
+            }
+            fn max_steps(&self) -> usize {
+                <$ty as crate::task::Task>::MAX_STEPS
+            }
+            fn reset(&mut self, seed: u64, obs: &mut [f32]) {
+                crate::task::Task::reset_seeded(self, seed);
+                crate::task::write_f32(self.observation(), obs);
+            }
+            fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) {
+                let (qpos, qvel) = crate::task::Task::core(self).sim.split_state(state);
+                crate::task::Task::start_from(self, qpos, qvel);
+                crate::task::write_f32(self.observation(), obs);
+            }
+            fn state(&self) -> Vec<f64> {
+                crate::task::Task::core(self).sim.state()
+            }
+            fn step(&mut self, action: ene_control::Action<'_>, obs: &mut [f32]) -> ene_control::Step {
+                let action = match action {
+                    ene_control::Action::Continuous(a) => a,
+                    ene_control::Action::Discrete(_) => &[],
+                };
+                let (reward, terminated) = crate::task::Task::advance(self, action);
+                crate::task::Task::observe(self);
+                let core = crate::task::Task::core_mut(self);
+                core.steps += 1;
+                let truncated = core.steps >= <$ty as crate::task::Task>::MAX_STEPS;
+                crate::task::write_f32(self.observation(), obs);
+                ene_control::Step {
+                    reward,
+                    terminated,
+                    truncated,
+                }
+            }
+        }
+    };
+}
+pub(crate) use environment;
+
+/// Rounds the float64 observation into the caller's float32 buffer.
+pub(crate) fn write_f32(obs: &[f64], out: &mut [f32]) {
+    for (o, v) in out.iter_mut().zip(obs) {
+        *o = *v as f32;
+    }
+}

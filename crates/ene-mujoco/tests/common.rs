@@ -1,0 +1,43 @@
+//! Shared by the MuJoCo tests: where the setup is, and skipping (with the
+//! reason printed) where it is absent, unless `ENE_MUJOCO_REQUIRED` says
+//! that absence is a failure (`cargo xtask test-mujoco` sets it).
+
+use std::path::PathBuf;
+
+/// The setup directory, or `None` (after saying why) if the tests cannot
+/// run here.
+pub fn setup() -> Option<PathBuf> {
+    let dir = ene_mujoco::setup_dir();
+    match ene_mujoco::library_present(&dir) {
+        Ok(()) => Some(dir),
+        Err(e) => skip(&e.to_string()),
+    }
+}
+
+/// Skips with `reason`, or fails if skipping is not allowed.
+pub fn skip<T>(reason: &str) -> Option<T> {
+    assert!(
+        std::env::var_os("ENE_MUJOCO_REQUIRED").is_none(),
+        "ENE_MUJOCO_REQUIRED is set but the MuJoCo tests cannot run: {reason}"
+    );
+    eprintln!("skipped: {reason}");
+    None
+}
+
+/// A golden file of fixtures/golden/mujoco/.
+pub fn golden(name: &str) -> serde_json::Value {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures/golden/mujoco")
+        .join(format!("{name}.json"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// A JSON array of numbers as f64.
+pub fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x.as_f64().unwrap_or_else(|| panic!("not a number: {x}")))
+        .collect()
+}
