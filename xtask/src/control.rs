@@ -94,9 +94,21 @@ pub(crate) struct ControlRun {
     pub(crate) solved_generation: Option<usize>,
     pub(crate) solved_seconds: Option<f64>,
     pub(crate) best_held_out: f64,
-    /// (seconds, held-out return of the generation's best genome).
+    /// Environment steps of the rollouts that scored genomes (held-out
+    /// evaluations not counted); absent for the reference's runs.
+    #[serde(default)]
+    pub(crate) env_steps: Option<u64>,
+    /// Per generation, its best genome's held-out return.
     #[serde(skip)]
-    pub(crate) curve: Vec<(f64, f64)>,
+    pub(crate) curve: Vec<Point>,
+}
+
+/// One generation of a run's curve.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub(crate) struct Point {
+    pub(crate) seconds: f64,
+    pub(crate) env_steps: u64,
+    pub(crate) held_out: f64,
 }
 
 /// What the runs of one case show.
@@ -141,7 +153,8 @@ pub(crate) struct ControlEntry {
     pub(crate) id: String,
     pub(crate) environment: String,
     pub(crate) method: String,
-    pub(crate) threshold: f64,
+    /// The solved threshold, where the task has one.
+    pub(crate) threshold: Option<f64>,
     pub(crate) budget: String,
     pub(crate) runs: Vec<ControlRun>,
     pub(crate) figures: Vec<String>,
@@ -209,20 +222,25 @@ fn train<E: Environment + Clone + Sync>(
     policy: PolicyKind,
     params: &ControlParams,
 ) -> Result<ControlRun, String> {
-    let (history, held_out, solved): (Vec<GenerationRecord>, Vec<f64>, Option<usize>) =
-        match policy {
-            PolicyKind::Plan => train_control(&env, params, &mut Silent)
-                .map(|r| (r.history, r.held_out_returns, r.solved_at)),
-            PolicyKind::Mlp => {
-                train_control_mlp(&env, &[16], Some(Activation::Tanh), params, &mut Silent)
-                    .map(|r| (r.history, r.held_out_returns, r.solved_at))
-            }
+    type Outcome = (Vec<GenerationRecord>, Vec<f64>, Option<usize>, Vec<u64>);
+    let (history, held_out, solved, steps): Outcome = match policy {
+        PolicyKind::Plan => train_control(&env, params, &mut Silent)
+            .map(|r| (r.history, r.held_out_returns, r.solved_at, r.env_steps)),
+        PolicyKind::Mlp => {
+            train_control_mlp(&env, &[16], Some(Activation::Tanh), params, &mut Silent)
+                .map(|r| (r.history, r.held_out_returns, r.solved_at, r.env_steps))
         }
-        .map_err(|e| e.to_string())?;
-    let curve: Vec<(f64, f64)> = history
+    }
+    .map_err(|e| e.to_string())?;
+    let curve: Vec<Point> = history
         .iter()
         .zip(&held_out)
-        .map(|(h, &r)| (h.elapsed_seconds, r))
+        .zip(&steps)
+        .map(|((h, &r), &n)| Point {
+            seconds: h.elapsed_seconds,
+            env_steps: n,
+            held_out: r,
+        })
         .collect();
     Ok(ControlRun {
         seed: params.seed(),
@@ -231,6 +249,7 @@ fn train<E: Environment + Clone + Sync>(
         solved_generation: solved,
         solved_seconds: solved.map(|g| history[g].elapsed_seconds),
         best_held_out: held_out.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        env_steps: steps.last().copied(),
         curve,
     })
 }
@@ -269,7 +288,7 @@ pub(crate) fn experiments(
                 .collect::<Result<Vec<_>, _>>()?;
             panel.series.extend(runs.iter().map(|r| Series {
                 name: policy.describe().into(),
-                points: r.curve.clone(),
+                points: r.curve.iter().map(|p| (p.seconds, p.held_out)).collect(),
                 colour,
             }));
             let unsolved = runs
@@ -280,7 +299,7 @@ pub(crate) fn experiments(
                 id,
                 environment: task.env.into(),
                 method: policy.describe().into(),
-                threshold: task.threshold,
+                threshold: Some(task.threshold),
                 budget: format!(
                     "pop {} × {} episodes, ≤ {} generations",
                     task.population, task.episodes, task.generations

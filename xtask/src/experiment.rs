@@ -12,7 +12,7 @@ use plan_core::{Classifier, Dataset, split_indices, train_test_split};
 use plan_fixtures::Fixture;
 
 use crate::report::{self, AccuracySummary, Entry};
-use crate::{ReproduceArgs, baselines, control, figures, toy_data};
+use crate::{ReproduceArgs, baselines, control, figures, mujoco, toy_data};
 
 /// A training method of the comparison.
 #[derive(Debug, Clone, Copy)]
@@ -154,7 +154,13 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     }
     // The control section runs 5 seeds (3 with --quick) unless told.
     let control_seeds = args.seeds.unwrap_or(if args.quick { 3 } else { 5 });
-    let control = control::experiments(control_seeds, args.quick, &args.out)?;
+    let mut control = control::experiments(control_seeds, args.quick, &args.out)?;
+    control.extend(mujoco::experiments(
+        control_seeds,
+        args.quick,
+        &args.python,
+        &args.out,
+    )?);
     print!("{}", report::markdown(&entries));
     print!("\n{}", report::control_markdown(&control));
     report::write(&args.out, &entries, &control)?;

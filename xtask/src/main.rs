@@ -22,9 +22,11 @@ mod figures;
 mod fuzz;
 mod golden_models;
 mod load_held;
+mod mujoco;
 mod mujoco_setup;
 mod peers;
 mod peers_control;
+mod peers_mujoco;
 mod report;
 mod toy_data;
 
@@ -98,6 +100,9 @@ enum Task {
         report: PathBuf,
         /// Experiment ids that must be present.
         ids: Vec<String>,
+        /// Experiment ids that must also have runs (not be skipped).
+        #[arg(long, num_args = 1..)]
+        ran: Vec<String>,
     },
 }
 
@@ -117,13 +122,17 @@ pub(crate) struct ReproduceArgs {
     /// either, the heart-disease rows are reported as skipped).
     #[arg(long)]
     pub(crate) data_dir: Option<PathBuf>,
+    /// The Python whose pip fetches MuJoCo for the MuJoCo rows (without
+    /// it they are reported as skipped).
+    #[arg(long, default_value = "python3")]
+    pub(crate) python: String,
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.task {
         Task::ReproducePaper(args) => experiment::reproduce_paper(&args),
-        Task::CheckReport { report, ids } => report::check(&report, &ids),
+        Task::CheckReport { report, ids, ran } => report::check(&report, &ids, &ran),
         Task::SetupMujoco { python } => mujoco_setup::ensure(&python).map(|_| ()),
         Task::TestMujoco { python } => mujoco_setup::test(&python),
         Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),

@@ -87,7 +87,10 @@ pub(crate) fn ensure(python: &str) -> Result<PathBuf, String> {
             ));
         }
         unpack(&path, wheel, dir)?;
-        eprintln!("[setup-mujoco] {}: hash checked, unpacked", wheel.requirement);
+        eprintln!(
+            "[setup-mujoco] {}: hash checked, unpacked",
+            wheel.requirement
+        );
     }
     // mujoco-rs links `-lmujoco`: the unversioned name, as a link.
     let link = dir.join("lib/libmujoco.so");
@@ -165,7 +168,15 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     eprintln!("[test-mujoco] cargo test -p ene-mujoco --features mujoco --release");
     let status = Command::new(cargo)
-        .args(["test", "--locked", "--release", "-p", "ene-mujoco", "--features", "mujoco"])
+        .args([
+            "test",
+            "--locked",
+            "--release",
+            "-p",
+            "ene-mujoco",
+            "--features",
+            "mujoco",
+        ])
         .env("ENE_MUJOCO_DIR", &dir)
         .env("ENE_MUJOCO_REQUIRED", "1")
         .status()

@@ -15,8 +15,8 @@ use rand::SeedableRng;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::peers_control;
 use crate::report::median;
+use crate::{peers_control, peers_mujoco};
 
 /// Options of `bench-peers`.
 #[derive(clap::Args)]
@@ -46,6 +46,12 @@ pub(crate) struct PeerArgs {
     /// Run only the control cases.
     #[arg(long)]
     control_only: bool,
+    /// Pusher runs per side in the MuJoCo cases; 0 skips the MuJoCo cases.
+    #[arg(long, default_value_t = 3)]
+    mujoco_seeds: u64,
+    /// Run only the MuJoCo cases.
+    #[arg(long)]
+    mujoco_only: bool,
     /// Run only the workloads whose name contains this text (e.g.
     /// `predict-linear`).
     #[arg(long)]
@@ -87,6 +93,14 @@ struct Workload {
 }
 
 pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
+    if args.mujoco_only {
+        let rows = peers_mujoco::compare(&args.python, args.mujoco_seeds, args.rounds)?;
+        peers_mujoco::print(&rows);
+        return write_json(
+            &serde_json::json!({ "mujoco": rows }),
+            "target/bench-peers-mujoco.json",
+        );
+    }
     let data_dir = args
         .data_dir
         .clone()
@@ -170,15 +184,27 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
         Vec::new()
     };
     peers_control::print(&control);
-    let json = serde_json::to_string_pretty(
-        &serde_json::json!({ "machine": machine, "workloads": rows, "control": control }),
-    )
-    .map_err(|e| e.to_string())?;
-    std::fs::write("target/bench-peers.json", json)
-        .map_err(|e| format!("cannot write target/bench-peers.json: {e}"))?;
-    eprintln!("[bench-peers] wrote target/bench-peers.json");
+    let mujoco = if args.mujoco_seeds > 0 && !args.control_only {
+        let rows = peers_mujoco::compare(&args.python, args.mujoco_seeds, args.rounds)?;
+        peers_mujoco::print(&rows);
+        Some(rows)
+    } else {
+        None
+    };
+    write_json(
+        &serde_json::json!({ "machine": machine, "workloads": rows, "control": control, "mujoco": mujoco }),
+        "target/bench-peers.json",
+    )?;
     draw(&rows, Path::new("target/bench-peers.png"))?;
     eprintln!("[bench-peers] drew target/bench-peers.png");
+    Ok(())
+}
+
+/// Writes `value` as pretty JSON to `path`.
+fn write_json(value: &serde_json::Value, path: &str) -> Result<(), String> {
+    let json = serde_json::to_string_pretty(value).map_err(|e| e.to_string())?;
+    std::fs::write(path, json).map_err(|e| format!("cannot write {path}: {e}"))?;
+    eprintln!("[bench-peers] wrote {path}");
     Ok(())
 }
 

@@ -153,7 +153,7 @@ pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
             e.environment,
             e.method,
             e.budget,
-            e.threshold,
+            show(e.threshold, 1),
             summary.solved,
             summary.runs,
             show(summary.median_generation_to_solve, 0),
@@ -166,8 +166,9 @@ pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
 }
 
 /// Parses `path` as a report (every field of every entry must be present)
-/// and checks that each of `ids` is among its experiments.
-pub(crate) fn check(path: &Path, ids: &[String]) -> Result<(), String> {
+/// and checks that each of `ids` is among its experiments, and that each
+/// of `ran` is among them with runs (not skipped).
+pub(crate) fn check(path: &Path, ids: &[String], ran: &[String]) -> Result<(), String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let report: Report =
@@ -196,11 +197,35 @@ pub(crate) fn check(path: &Path, ids: &[String]) -> Result<(), String> {
             ));
         }
     }
-    if let Some(bad) = report.control.iter().find(|e| e.runs.is_empty()) {
+    // A control row without runs must say why (MuJoCo not set up).
+    if let Some(bad) = report
+        .control
+        .iter()
+        .find(|e| e.runs.is_empty() && e.note.is_none())
+    {
         return Err(format!(
-            "{}: control experiment {} has no runs",
+            "{}: control experiment {} has no runs and no note",
             path.display(),
             bad.id
+        ));
+    }
+    let skipped: Vec<&String> = ran
+        .iter()
+        .filter(|id| {
+            !report
+                .control
+                .iter()
+                .any(|e| &e.id == *id && !e.runs.is_empty())
+                && !report
+                    .experiments
+                    .iter()
+                    .any(|e| &e.id == *id && e.accuracy.runs > 0)
+        })
+        .collect();
+    if !skipped.is_empty() {
+        return Err(format!(
+            "{}: experiments {skipped:?} must have run but did not",
+            path.display()
         ));
     }
     // A row without runs must say why (data not found, paper-only row).

@@ -47,25 +47,28 @@ impl<G: PolicyGenome> Controller<G> {
 
     /// Its mean return over episodes of `env` started from `seeds`.
     pub fn evaluate<E: Environment + Clone>(&self, env: &E, seeds: &[u64]) -> f64 {
-        mean_return(env, &mut self.actor(env), seeds, None)
+        mean_return(env, &mut self.actor(env), seeds, None).0
     }
 }
 
 /// The mean return of `actor` over episodes of (a copy of) `env` started
-/// from `seeds`, counting what it saw into `stats` if given.
+/// from `seeds`, and the steps they took, counting what it saw into
+/// `stats` if given.
 pub(crate) fn mean_return<E: Environment + Clone, P: Policy>(
     env: &E,
     actor: &mut Actor<P>,
     seeds: &[u64],
     mut stats: Option<&mut ObsStats>,
-) -> f64 {
+) -> (f64, u64) {
     let mut env = env.clone();
     let mut obs = vec![0.0f32; env.observation_dim()];
-    let total: f64 = seeds
-        .iter()
-        .map(|&s| episode_return(&mut env, actor, s, &mut obs, stats.as_deref_mut()))
-        .sum();
-    total / seeds.len().max(1) as f64
+    let (mut total, mut steps) = (0.0, 0);
+    for &s in seeds {
+        let (r, n) = episode(&mut env, actor, s, &mut obs, stats.as_deref_mut());
+        total += r;
+        steps += n;
+    }
+    (total / seeds.len().max(1) as f64, steps)
 }
 
 /// The return of one episode of `actor` in `env` from `seed`; if `stats`
@@ -75,19 +78,31 @@ pub fn episode_return<E: Environment, P: Policy>(
     actor: &mut Actor<P>,
     seed: u64,
     obs: &mut [f32],
-    mut stats: Option<&mut ObsStats>,
+    stats: Option<&mut ObsStats>,
 ) -> f64 {
+    episode(env, actor, seed, obs, stats).0
+}
+
+/// [`episode_return`] and the steps the episode took.
+fn episode<E: Environment, P: Policy>(
+    env: &mut E,
+    actor: &mut Actor<P>,
+    seed: u64,
+    obs: &mut [f32],
+    mut stats: Option<&mut ObsStats>,
+) -> (f64, u64) {
     env.reset(seed, obs);
-    let mut total = 0.0;
-    for _ in 0..env.max_steps() {
+    let (mut total, mut steps) = (0.0, 0);
+    while steps < env.max_steps() as u64 {
         if let Some(s) = stats.as_deref_mut() {
             s.push(obs);
         }
         let step = env.step(actor.act(obs), obs);
         total += step.reward;
+        steps += 1;
         if step.terminated || step.truncated {
             break;
         }
     }
-    total
+    (total, steps)
 }

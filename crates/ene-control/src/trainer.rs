@@ -241,6 +241,10 @@ pub struct ControlResult<G> {
     pub held_out_returns: Vec<f64>,
     /// The first generation that reached the target return.
     pub solved_at: Option<usize>,
+    /// Per generation, the environment steps the search has taken so far
+    /// (the rollouts that scored genomes; the held-out evaluations, which
+    /// only judge, are not counted).
+    pub env_steps: Vec<u64>,
 }
 
 /// Episode seeds of a generation, the same for every genome.
@@ -299,9 +303,10 @@ where
     let mut normalizer: Option<ObsNormalizer> = None;
     let mut best: Option<(Controller<G>, f64, f64)> = None;
     let (mut history, mut held_out_returns, mut solved_at) = (Vec::new(), Vec::new(), None);
+    let (mut env_steps, mut steps_so_far) = (Vec::new(), 0u64);
     for generation in 0..params.generations {
         let s = seeds(params.seed, generation as u64, params.episodes);
-        let scored: Vec<(f64, Option<ObsStats>)> = search
+        let scored: Vec<((f64, u64), Option<ObsStats>)> = search
             .ask()
             .par_iter()
             .map(|g| {
@@ -316,7 +321,9 @@ where
                 (mean_return(env, &mut actor, &s, seen.as_mut()), seen)
             })
             .collect();
-        let returns: Vec<f64> = scored.iter().map(|(r, _)| *r).collect();
+        let returns: Vec<f64> = scored.iter().map(|((r, _), _)| *r).collect();
+        steps_so_far += scored.iter().map(|((_, n), _)| n).sum::<u64>();
+        env_steps.push(steps_so_far);
         let best_i = (1..returns.len()).fold(0, |b, i| if returns[i] > returns[b] { i } else { b });
         let candidate = Controller {
             genome: search.ask()[best_i].clone(),
@@ -363,6 +370,7 @@ where
         history,
         held_out_returns,
         solved_at,
+        env_steps,
     })
 }
 

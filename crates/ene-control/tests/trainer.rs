@@ -205,3 +205,30 @@ fn bad_parameters_are_typed_errors() {
         "the policy has 3 inputs, but CartPole-v1 needs 4"
     );
 }
+
+#[test]
+fn env_steps_count_every_scoring_rollout() {
+    // Pendulum never terminates early: 200 steps an episode.
+    let params = ControlParams::builder()
+        .population(4)
+        .generations(3)
+        .episodes(2)
+        .held_out(held_out())
+        .build()
+        .unwrap();
+    let result = train_control(&Pendulum::new(), &params, &mut Silent).unwrap();
+    assert_eq!(result.env_steps, vec![1600, 3200, 4800]);
+    // CartPole's episodes end when the pole falls: fewer steps, counted.
+    let result = train_control(&CartPole::new(), &params, &mut Silent).unwrap();
+    let per_generation: Vec<u64> = std::iter::once(result.env_steps[0])
+        .chain(result.env_steps.windows(2).map(|w| w[1] - w[0]))
+        .collect();
+    assert!(
+        per_generation.iter().all(|&n| (8..=4000).contains(&n)),
+        "{per_generation:?}"
+    );
+    assert!(
+        per_generation.iter().any(|&n| n < 4000),
+        "{per_generation:?}"
+    );
+}

@@ -46,7 +46,11 @@ impl Humanoid {
         let file = model_file(dir, "humanoid.xml")?;
         let sim = Sim::load(&file, 5, None)?;
         let model = sim.model();
-        let (nq, nv, nbody) = (model.nq() as usize, model.nv() as usize, model.nbody() as usize);
+        let (nq, nv, nbody) = (
+            model.nq() as usize,
+            model.nv() as usize,
+            model.nbody() as usize,
+        );
         let dim = (nq - 2) + nv + (nbody - 1) * (10 + 6 + 6) + (nv - 6);
         let total_mass = sum(model.body_mass());
         Ok(Self {
@@ -64,7 +68,10 @@ impl Humanoid {
     /// The (x, y) of the centre of mass: gymnasium's `mass_center`, a
     /// multiply-then-add over bodies in order, over the total mass.
     fn mass_center(&self) -> [f64; 2] {
-        let (mass, xipos) = (self.core.sim.model().body_mass(), self.core.sim.data.xipos());
+        let (mass, xipos) = (
+            self.core.sim.model().body_mass(),
+            self.core.sim.data.xipos(),
+        );
         let mut num = [0.0f64; 2];
         for (m, x) in mass.iter().zip(xipos) {
             num[0] += m * x[0];
@@ -127,14 +134,11 @@ impl Task for Humanoid {
         let rewards = FORWARD_WEIGHT * velocity + if healthy { HEALTHY_REWARD } else { 0.0 };
         let data = &self.core.sim.data;
         let ctrl_cost = CTRL_COST_WEIGHT * sum_squares_f64(data.ctrl());
-        for (f, v) in self
-            .forces
-            .iter_mut()
-            .zip(data.cfrc_ext().iter().flatten())
-        {
+        for (f, v) in self.forces.iter_mut().zip(data.cfrc_ext().iter().flatten()) {
             *f = *v;
         }
-        let contact_cost = (CONTACT_COST_WEIGHT * sum_squares_f64(&self.forces)).min(CONTACT_COST_MAX);
+        let contact_cost =
+            (CONTACT_COST_WEIGHT * sum_squares_f64(&self.forces)).min(CONTACT_COST_MAX);
         (rewards - (ctrl_cost + contact_cost), !healthy)
     }
 }

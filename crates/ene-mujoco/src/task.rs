@@ -97,7 +97,11 @@ macro_rules! environment {
             fn state(&self) -> Vec<f64> {
                 crate::task::Task::core(self).sim.state()
             }
-            fn step(&mut self, action: ene_control::Action<'_>, obs: &mut [f32]) -> ene_control::Step {
+            fn step(
+                &mut self,
+                action: ene_control::Action<'_>,
+                obs: &mut [f32],
+            ) -> ene_control::Step {
                 let action = match action {
                     ene_control::Action::Continuous(a) => a,
                     ene_control::Action::Discrete(_) => &[],

@@ -16,9 +16,16 @@ use ene_mujoco::{CheetahVariant, HalfCheetah, Humanoid, Pusher};
 
 fn replay<E: Environment>(mut env: E, observation: impl Fn(&E) -> Vec<f64>, name: &str) {
     let g = golden(name);
-    assert_eq!(env.observation_dim(), g["observation_dim"].as_u64().unwrap() as usize);
-    assert_eq!(env.max_steps(), g["max_episode_steps"].as_u64().unwrap() as usize);
-    let as_f32 = |v: &serde_json::Value| floats(v).into_iter().map(|x| x as f32).collect::<Vec<_>>();
+    assert_eq!(
+        env.observation_dim(),
+        g["observation_dim"].as_u64().unwrap() as usize
+    );
+    assert_eq!(
+        env.max_steps(),
+        g["max_episode_steps"].as_u64().unwrap() as usize
+    );
+    let as_f32 =
+        |v: &serde_json::Value| floats(v).into_iter().map(|x| x as f32).collect::<Vec<_>>();
     assert_eq!(
         env.action_space(),
         ActionSpace::Continuous {
@@ -30,14 +37,22 @@ fn replay<E: Environment>(mut env: E, observation: impl Fn(&E) -> Vec<f64>, name
     state.extend(floats(&g["start_qvel"]));
     let mut obs = vec![0.0f32; env.observation_dim()];
     env.reset_to(&state, &mut obs);
-    assert_eq!(env.state(), state, "{name}: the start state is not the one given");
+    assert_eq!(
+        env.state(),
+        state,
+        "{name}: the start state is not the one given"
+    );
     for (k, step) in g["steps"].as_array().unwrap().iter().enumerate() {
         let action = as_f32(&step["action"]);
         let out = env.step(Action::Continuous(&action), &mut obs);
         let expected = floats(&step["obs"]);
         let ours = observation(&env);
         for (i, (a, b)) in ours.iter().zip(&expected).enumerate() {
-            assert_eq!(a.to_bits(), b.to_bits(), "{name} step {k}: observation {i} is {a}, gymnasium's {b}");
+            assert_eq!(
+                a.to_bits(),
+                b.to_bits(),
+                "{name} step {k}: observation {i} is {a}, gymnasium's {b}"
+            );
         }
         assert_eq!(ours.len(), expected.len());
         let reward = step["reward"].as_f64().unwrap();
@@ -46,8 +61,16 @@ fn replay<E: Environment>(mut env: E, observation: impl Fn(&E) -> Vec<f64>, name
             "{name} step {k}: reward {} against gymnasium's {reward}",
             out.reward
         );
-        assert_eq!(out.terminated, step["terminated"].as_bool().unwrap(), "{name} step {k}: terminated");
-        assert_eq!(out.truncated, k + 1 >= env.max_steps(), "{name} step {k}: truncated");
+        assert_eq!(
+            out.terminated,
+            step["terminated"].as_bool().unwrap(),
+            "{name} step {k}: terminated"
+        );
+        assert_eq!(
+            out.truncated,
+            k + 1 >= env.max_steps(),
+            "{name} step {k}: truncated"
+        );
         for (o, v) in obs.iter().zip(&ours) {
             assert_eq!(*o, *v as f32);
         }
@@ -76,13 +99,21 @@ fn the_papers_half_cheetah_replays_gymnasium_with_its_timestep() {
 #[test]
 fn pusher_replays_gymnasium() {
     let Some(dir) = dir() else { return };
-    replay(Pusher::load(&dir).unwrap(), |e| e.observation().to_vec(), "pusher");
+    replay(
+        Pusher::load(&dir).unwrap(),
+        |e| e.observation().to_vec(),
+        "pusher",
+    );
 }
 
 #[test]
 fn humanoid_replays_gymnasium() {
     let Some(dir) = dir() else { return };
-    replay(Humanoid::load(&dir).unwrap(), |e| e.observation().to_vec(), "humanoid");
+    replay(
+        Humanoid::load(&dir).unwrap(),
+        |e| e.observation().to_vec(),
+        "humanoid",
+    );
 }
 
 #[test]

@@ -25,11 +25,19 @@ fn compare<E: Environment>(mut env: E, name: &str) {
     assert_eq!(states[0].len(), mean.len());
     for i in 0..mean.len() {
         let ours_mean = states.iter().map(|s| s[i]).sum::<f64>() / n as f64;
-        let ours_std =
-            (states.iter().map(|s| (s[i] - ours_mean).powi(2)).sum::<f64>() / n as f64).sqrt();
+        let ours_std = (states
+            .iter()
+            .map(|s| (s[i] - ours_mean).powi(2))
+            .sum::<f64>()
+            / n as f64)
+            .sqrt();
         if std[i] == 0.0 {
             // A coordinate gymnasium never moves (Pusher's goal).
-            assert_eq!((ours_mean, ours_std), (mean[i], 0.0), "{name} coordinate {i}");
+            assert_eq!(
+                (ours_mean, ours_std),
+                (mean[i], 0.0),
+                "{name} coordinate {i}"
+            );
             continue;
         }
         // Two samples of n: the difference of means has a standard error of
@@ -53,7 +61,10 @@ fn compare<E: Environment>(mut env: E, name: &str) {
 #[test]
 fn half_cheetah_starts_like_gymnasium() {
     let Some(dir) = setup() else { return };
-    compare(HalfCheetah::load(&dir, CheetahVariant::V5).unwrap(), "half_cheetah");
+    compare(
+        HalfCheetah::load(&dir, CheetahVariant::V5).unwrap(),
+        "half_cheetah",
+    );
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! Shared by the MuJoCo tests: where the setup is, and skipping (with the
 //! reason printed) where it is absent, unless `ENE_MUJOCO_REQUIRED` says
 //! that absence is a failure (`cargo xtask test-mujoco` sets it).
+#![allow(clippy::panic, dead_code)]
 
 use std::path::PathBuf;
 

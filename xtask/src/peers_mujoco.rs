@@ -1,0 +1,279 @@
+//! The MuJoCo part of `bench-peers`: native steps per second (one thread
+//! and two) against gymnasium's `env.step`, one ENE generation on
+//! HalfCheetah-v5 against the reference's `ene.evolver` driving gymnasium,
+//! and Pusher-v5's held-out return against the reference's ENE at the
+//! same budget. Our side runs ene-mujoco's examples (MuJoCo cannot be
+//! linked into the xtask); the reference's side runs in a virtual
+//! environment of its own (benches/peers/mujoco-requirements.txt).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use serde::Serialize;
+
+use crate::control::{ControlRun, RunSummary};
+use crate::report::median;
+
+const VENV: &str = "target/peer-venv-mujoco";
+const TASKS: [&str; 3] = ["HalfCheetah-v5", "Pusher-v5", "Humanoid-v5"];
+/// Seconds each steps-per-second measurement runs.
+const STEP_SECONDS: f64 = 3.0;
+/// Pusher's budget on both sides.
+const PUSHER: (usize, usize, usize) = (50, 3, 100);
+
+#[derive(Debug, Serialize)]
+pub(crate) struct StepsRow {
+    env: &'static str,
+    gymnasium: f64,
+    ours_one_thread: f64,
+    ours_two_threads: f64,
+    /// Ours on one thread over gymnasium.
+    ratio: f64,
+    /// Ours on two threads over one.
+    scaling: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub(crate) struct MujocoRows {
+    steps: Vec<StepsRow>,
+    /// Seconds of one HalfCheetah generation (PLAN, pop 50, one episode
+    /// each): medians of alternating runs.
+    generation_reference_s: f64,
+    generation_ours_s: f64,
+    generation_ratio: f64,
+    pusher_ours: RunSummary,
+    pusher_reference: RunSummary,
+    pusher_ours_held_out: Vec<f64>,
+    pusher_reference_held_out: Vec<f64>,
+}
+
+/// Runs the MuJoCo cases, alternating the two sides, `seeds` Pusher runs
+/// each.
+pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoRows, String> {
+    let dir = crate::mujoco_setup::ensure(python)?;
+    let ours = build(&dir)?;
+    let reference = venv(python)?;
+    let mut steps = Vec::new();
+    for env in TASKS {
+        eprintln!("[bench-peers] mujoco: steps per second, {env}");
+        let (mut gym, mut one, mut two) = (Vec::new(), Vec::new(), Vec::new());
+        for _ in 0..rounds {
+            gym.push(number(Command::new(&reference).args([
+                "benches/peers/reference_mujoco.py",
+                "steps",
+                env,
+                &STEP_SECONDS.to_string(),
+            ]))?);
+            for (threads, into) in [(1, &mut one), (2, &mut two)] {
+                into.push(number(Command::new(ours.join("throughput")).args([
+                    "steps",
+                    env,
+                    &STEP_SECONDS.to_string(),
+                    &threads.to_string(),
+                ]))?);
+            }
+        }
+        let [gym, one, two] = [gym, one, two].map(|v| median(v).unwrap_or(f64::NAN));
+        steps.push(StepsRow {
+            env,
+            gymnasium: gym,
+            ours_one_thread: one,
+            ours_two_threads: two,
+            ratio: one / gym,
+            scaling: two / one,
+        });
+    }
+    eprintln!("[bench-peers] mujoco: one ENE generation on HalfCheetah-v5");
+    let (mut theirs, mut mine) = (Vec::new(), Vec::new());
+    for _ in 0..rounds {
+        theirs.push(number(Command::new(&reference).args([
+            "benches/peers/reference_mujoco.py",
+            "generation",
+            "3",
+        ]))?);
+        mine.push(number(
+            Command::new(ours.join("throughput")).args(["generation", "3"]),
+        )?);
+    }
+    let (generation_reference_s, generation_ours_s) = (
+        median(theirs).unwrap_or(f64::NAN),
+        median(mine).unwrap_or(f64::NAN),
+    );
+    eprintln!("[bench-peers] mujoco: Pusher-v5, {seeds} seeds a side");
+    let states_file = Path::new("target/pusher-held-out-states.json");
+    let status = Command::new(ours.join("train"))
+        .args(["--task", "pusher", "--held-out-states"])
+        .arg(states_file)
+        .status()
+        .map_err(|e| e.to_string())?;
+    if !status.success() {
+        return Err(format!(
+            "writing Pusher's held-out states failed ({status})"
+        ));
+    }
+    let states = std::fs::read_to_string(states_file).map_err(|e| e.to_string())?;
+    let (pop, episodes, generations) = PUSHER;
+    let (mut ours_runs, mut reference_runs) = (Vec::new(), Vec::new());
+    for seed in 0..seeds {
+        let json = Path::new("target/pusher-ours.json");
+        let status = Command::new(ours.join("train"))
+            .args([
+                "--task",
+                "pusher",
+                "--seeds",
+                "1",
+                "--first-seed",
+                &seed.to_string(),
+            ])
+            .args([
+                "--population",
+                &pop.to_string(),
+                "--episodes",
+                &episodes.to_string(),
+            ])
+            .args(["--generations", &generations.to_string(), "--json"])
+            .arg(json)
+            .stderr(std::process::Stdio::null())
+            .status()
+            .map_err(|e| e.to_string())?;
+        if !status.success() {
+            return Err(format!("our Pusher run failed ({status})"));
+        }
+        let text = std::fs::read_to_string(json).map_err(|e| e.to_string())?;
+        let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| e.to_string())?;
+        let run = &value["runs"][0];
+        ours_runs.push(ControlRun {
+            seed,
+            generations,
+            seconds: run["seconds"].as_f64().unwrap_or(f64::NAN),
+            solved_generation: None,
+            solved_seconds: None,
+            best_held_out: run["best_held_out"].as_f64().unwrap_or(f64::NAN),
+            env_steps: None,
+            curve: Vec::new(),
+        });
+        let out = Command::new(&reference)
+            .args(["benches/peers/reference_mujoco.py", "train", "Pusher-v5"])
+            .args([pop, episodes, generations].map(|v| v.to_string()))
+            .arg(seed.to_string())
+            .arg(&states)
+            .output()
+            .map_err(|e| e.to_string())?;
+        let text = String::from_utf8_lossy(&out.stdout);
+        reference_runs.push(
+            serde_json::from_str::<ControlRun>(text.trim()).map_err(|_| {
+                format!(
+                    "the reference's Pusher run printed {text:?} ({})",
+                    out.status
+                )
+            })?,
+        );
+    }
+    Ok(MujocoRows {
+        steps,
+        generation_ratio: generation_reference_s / generation_ours_s,
+        generation_reference_s,
+        generation_ours_s,
+        pusher_ours_held_out: ours_runs.iter().map(|r| r.best_held_out).collect(),
+        pusher_reference_held_out: reference_runs.iter().map(|r| r.best_held_out).collect(),
+        pusher_ours: RunSummary::of(&ours_runs),
+        pusher_reference: RunSummary::of(&reference_runs),
+    })
+}
+
+/// Prints the tables.
+pub(crate) fn print(rows: &MujocoRows) {
+    println!(
+        "\n| task | gymnasium steps/s | ours, 1 thread | ours, 2 threads | 1 thread / gymnasium | 2 threads / 1 |\n|---|---|---|---|---|---|"
+    );
+    for r in &rows.steps {
+        println!(
+            "| {} | {:.0} | {:.0} | {:.0} | {:.2}× | {:.2}× |",
+            r.env, r.gymnasium, r.ours_one_thread, r.ours_two_threads, r.ratio, r.scaling
+        );
+    }
+    println!(
+        "\nOne ENE generation on HalfCheetah-v5 (PLAN, pop 50, one episode each): reference {:.2} s, ours {:.3} s, {:.1}×",
+        rows.generation_reference_s, rows.generation_ours_s, rows.generation_ratio
+    );
+    println!(
+        "Pusher-v5, pop {} × {} episodes, {} generations, best held-out return: ours median {:.2} {:?}, reference median {:.2} {:?}",
+        PUSHER.0,
+        PUSHER.1,
+        PUSHER.2,
+        median(rows.pusher_ours_held_out.iter().copied()).unwrap_or(f64::NAN),
+        rows.pusher_ours_held_out,
+        median(rows.pusher_reference_held_out.iter().copied()).unwrap_or(f64::NAN),
+        rows.pusher_reference_held_out
+    );
+}
+
+/// Builds ene-mujoco's examples with MuJoCo linked; returns their folder.
+fn build(dir: &Path) -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .args([
+            "build",
+            "--quiet",
+            "--locked",
+            "--release",
+            "-p",
+            "ene-mujoco",
+        ])
+        .args(["--features", "mujoco", "--examples"])
+        .env("MUJOCO_DYNAMIC_LINK_DIR", dir.join("lib"))
+        .status()
+        .map_err(|e| e.to_string())?;
+    if status.success() {
+        Ok(PathBuf::from("target/release/examples"))
+    } else {
+        Err(format!("building ene-mujoco's examples failed ({status})"))
+    }
+}
+
+/// The reference's virtual environment with gymnasium's MuJoCo tasks.
+fn venv(python: &str) -> Result<PathBuf, String> {
+    let bin = Path::new(VENV).join("bin/python");
+    let ready = Path::new(VENV).join(".ready-1");
+    if ready.exists() {
+        return Ok(bin);
+    }
+    let run = |cmd: &mut Command, what: &str| -> Result<(), String> {
+        let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
+        if status.success() {
+            Ok(())
+        } else {
+            Err(format!("{what} failed ({status})"))
+        }
+    };
+    eprintln!("[bench-peers] creating {VENV} with the reference, gymnasium and MuJoCo");
+    run(
+        Command::new(python).args(["-m", "venv", VENV]),
+        &format!("bench-peers needs Python 3 with pip: `{python} -m venv`"),
+    )?;
+    let pip = Path::new(VENV).join("bin/pip");
+    run(
+        Command::new(&pip).args([
+            "install",
+            "-q",
+            "-r",
+            "benches/peers/mujoco-requirements.txt",
+        ]),
+        "pip install -r benches/peers/mujoco-requirements.txt",
+    )?;
+    run(
+        Command::new(&pip).args(["install", "-q", "--no-deps", "pyerualjetwork==6.0.8"]),
+        "pip install pyerualjetwork==6.0.8",
+    )?;
+    std::fs::write(&ready, "").map_err(|e| e.to_string())?;
+    Ok(bin)
+}
+
+/// Runs `cmd` and parses the number it prints.
+fn number(cmd: &mut Command) -> Result<f64, String> {
+    let out = cmd.output().map_err(|e| e.to_string())?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    text.trim()
+        .parse()
+        .map_err(|_| format!("{cmd:?} printed {text:?} ({})", out.status))
+}
