@@ -1,6 +1,6 @@
 //! Training control policies with the ENE evolver (ask/tell underneath).
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use ene_evolve::{AskTell, EvolveError, EvolverParams};
 use ene_fitness::GenerationRecord;
@@ -27,6 +27,7 @@ pub struct ControlParams {
     episodes: usize,
     seed: u64,
     target_return: Option<f64>,
+    time_limit: Option<Duration>,
     held_out: Vec<u64>,
     normalize_observations: bool,
     features: ObsFeatures,
@@ -76,6 +77,11 @@ impl ControlParams {
         self.target_return
     }
 
+    /// The wall-clock limit of the run, if any.
+    pub fn time_limit(&self) -> Option<Duration> {
+        self.time_limit
+    }
+
     /// Episode seeds of the held-out evaluation (empty: none).
     pub fn held_out(&self) -> &[u64] {
         &self.held_out
@@ -118,6 +124,7 @@ impl Default for ControlParamsBuilder {
                 episodes: 3,
                 seed: 0,
                 target_return: None,
+                time_limit: None,
                 held_out: Vec::new(),
                 normalize_observations: false,
                 features: ObsFeatures::Raw,
@@ -160,6 +167,15 @@ impl ControlParamsBuilder {
     /// return.
     pub fn target_return(mut self, target: f64) -> Self {
         self.params.target_return = Some(target);
+        self
+    }
+
+    /// Stop after the first generation that ends past this wall-clock time
+    /// (default none). A run so cut depends on the machine's speed, not
+    /// only on its seed: what it did up to then is the same on any number
+    /// of threads, how far it got is not.
+    pub fn time_limit(mut self, limit: Duration) -> Self {
+        self.params.time_limit = Some(limit);
         self
     }
 
@@ -351,6 +367,9 @@ where
         }
         if params.target_return.is_some_and(|t| judged >= t) {
             solved_at = Some(generation);
+            break;
+        }
+        if params.time_limit.is_some_and(|t| start.elapsed() >= t) {
             break;
         }
         search.tell(&returns)?;

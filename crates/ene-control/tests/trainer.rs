@@ -232,3 +232,15 @@ fn env_steps_count_every_scoring_rollout() {
         "{per_generation:?}"
     );
 }
+
+#[test]
+fn a_time_limit_stops_the_run_after_the_generation_that_passes_it() {
+    let params = ControlParams::builder()
+        .population(4)
+        .generations(1000)
+        .time_limit(std::time::Duration::ZERO)
+        .build()
+        .unwrap();
+    let result = train_control(&Pendulum::new(), &params, &mut Silent).unwrap();
+    assert_eq!(result.history.len(), 1);
+}

@@ -77,6 +77,9 @@ struct Args {
     /// Stop a run when its held-out return reaches this.
     #[arg(long)]
     target: Option<f64>,
+    /// Stop a run after the generation that ends past this many seconds.
+    #[arg(long)]
+    seconds: Option<f64>,
     /// How outputs become actions (default: max-abs for the paper's
     /// HalfCheetah, tanh otherwise).
     #[arg(long, value_enum)]
@@ -179,6 +182,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .held_out(HELD_OUT_START..HELD_OUT_START + args.held_out);
         if let Some(t) = args.target {
             builder = builder.target_return(t);
+        }
+        if let Some(s) = args.seconds {
+            builder = builder.time_limit(std::time::Duration::from_secs_f64(s));
         }
         // The paper's script: raw observations, max-abs actions.
         let paper = matches!(args.task, Task::HalfcheetahPaper);
