@@ -25,6 +25,9 @@ struct Experiment {
     generations: usize,
     quick_generations: usize,
     threshold: Option<f64>,
+    /// Wall-clock cap of a run in the full budget, seconds (a run stops
+    /// after the generation that passes it).
+    seconds: Option<f64>,
     /// Further arguments of the example.
     extra: &'static [&'static str],
     /// The figure it is drawn in.
@@ -43,6 +46,7 @@ const EXPERIMENTS: [Experiment; 6] = [
         generations: 100,
         quick_generations: 15,
         threshold: Some(3000.0),
+        seconds: Some(90.0),
         extra: &["--action-map", "max-abs", "--normalize", "false"],
         figure: "control-halfcheetah.png",
         note: None,
@@ -57,6 +61,7 @@ const EXPERIMENTS: [Experiment; 6] = [
         generations: 100,
         quick_generations: 15,
         threshold: Some(3000.0),
+        seconds: Some(45.0),
         extra: &[
             "--action-map",
             "max-abs",
@@ -78,6 +83,7 @@ const EXPERIMENTS: [Experiment; 6] = [
         generations: 100,
         quick_generations: 15,
         threshold: Some(4000.0),
+        seconds: Some(200.0),
         extra: &[],
         figure: "control-halfcheetah-paper.png",
         note: Some(
@@ -91,9 +97,10 @@ const EXPERIMENTS: [Experiment; 6] = [
         describe: "ENE + PLAN policy (no hidden layer)",
         population: 50,
         episodes: 3,
-        generations: 100,
+        generations: 50,
         quick_generations: 15,
         threshold: None,
+        seconds: None,
         extra: &[],
         figure: "control-pusher.png",
         note: None,
@@ -105,9 +112,10 @@ const EXPERIMENTS: [Experiment; 6] = [
         describe: "ENE + MLP policy (16 tanh hidden)",
         population: 50,
         episodes: 3,
-        generations: 100,
+        generations: 50,
         quick_generations: 15,
         threshold: None,
+        seconds: None,
         extra: &["--hidden", "16"],
         figure: "control-pusher.png",
         note: None,
@@ -119,9 +127,10 @@ const EXPERIMENTS: [Experiment; 6] = [
         describe: "ENE + PLAN policy (no hidden layer)",
         population: 50,
         episodes: 1,
-        generations: 40,
+        generations: 100,
         quick_generations: 8,
         threshold: None,
+        seconds: Some(45.0),
         extra: &[],
         figure: "control-humanoid.png",
         note: None,
@@ -161,7 +170,9 @@ pub(crate) fn experiments(
     out: &Path,
 ) -> Result<Vec<ControlEntry>, String> {
     let seeds = if quick { 1 } else { seeds.min(3) };
-    let binary = match crate::mujoco_setup::ensure(python).and_then(|dir| build(&dir)) {
+    let binary = match crate::mujoco_setup::ensure(python)
+        .and_then(|dir| crate::mujoco_setup::build_examples(&dir))
+    {
         Ok(binary) => binary,
         Err(reason) => {
             eprintln!("[reproduce-paper] MuJoCo rows skipped: {reason}");
@@ -188,7 +199,7 @@ pub(crate) fn experiments(
         } else {
             e.generations
         };
-        let mut cmd = Command::new(&binary);
+        let mut cmd = Command::new(binary.join("train"));
         cmd.args(["--task", e.task, "--policy", e.policy])
             .args(["--seeds", &seeds.to_string()])
             .args(["--population", &e.population.to_string()])
@@ -199,6 +210,9 @@ pub(crate) fn experiments(
             .arg(&json);
         if let Some(t) = e.threshold {
             cmd.args(["--target", &t.to_string()]);
+        }
+        if let (Some(limit), false) = (e.seconds, quick) {
+            cmd.args(["--seconds", &limit.to_string()]);
         }
         let status = cmd
             .status()
@@ -285,10 +299,14 @@ fn entry(
         method: e.describe.into(),
         threshold: e.threshold,
         budget: format!(
-            "pop {} × {} episode{}, ≤ {generations} generations",
+            "pop {} × {} episode{}, ≤ {generations} generations{}",
             e.population,
             e.episodes,
-            if e.episodes == 1 { "" } else { "s" }
+            if e.episodes == 1 { "" } else { "s" },
+            match (e.seconds, quick) {
+                (Some(limit), false) => format!(" or {limit:.0} s"),
+                _ => String::new(),
+            }
         ),
         figures: if runs.is_empty() {
             Vec::new()
@@ -298,29 +316,6 @@ fn entry(
         runs,
         note,
     }
-}
-
-/// Builds ene-mujoco's `train` example with MuJoCo linked; returns its path.
-fn build(dir: &Path) -> Result<std::path::PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    eprintln!("[reproduce-paper] building ene-mujoco's trainer with MuJoCo linked");
-    let status = Command::new(cargo)
-        .args([
-            "build",
-            "--quiet",
-            "--locked",
-            "--release",
-            "-p",
-            "ene-mujoco",
-        ])
-        .args(["--features", "mujoco", "--example", "train"])
-        .env("MUJOCO_DYNAMIC_LINK_DIR", dir.join("lib"))
-        .status()
-        .map_err(|e| e.to_string())?;
-    if !status.success() {
-        return Err(format!("building ene-mujoco with MuJoCo failed ({status})"));
-    }
-    Ok(Path::new("target/release/examples/train").to_path_buf())
 }
 
 /// One figure per task: held-out return of each generation's best against
@@ -357,7 +352,7 @@ fn figures(entries: &[ControlEntry], out: &Path) -> Result<(), String> {
                 first.environment
             ),
             &[
-                panel("environment steps", |p| p.env_steps as f64),
+                panel("environment steps (millions)", |p| p.env_steps as f64 / 1e6),
                 panel("seconds", |p| p.seconds),
             ],
             2,

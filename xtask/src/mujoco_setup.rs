@@ -161,6 +161,31 @@ fn unpack(wheel_path: &Path, wheel: &Wheel, dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// Builds ene-mujoco's examples (`train`, `throughput`) with MuJoCo
+/// linked against the setup in `dir`; returns the folder they are in.
+pub(crate) fn build_examples(dir: &Path) -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    eprintln!("[xtask] building ene-mujoco's examples with MuJoCo linked");
+    let status = Command::new(cargo)
+        .args([
+            "build",
+            "--quiet",
+            "--locked",
+            "--release",
+            "-p",
+            "ene-mujoco",
+        ])
+        .args(["--features", "mujoco", "--examples"])
+        .env("MUJOCO_DYNAMIC_LINK_DIR", dir.join("lib"))
+        .status()
+        .map_err(|e| e.to_string())?;
+    if status.success() {
+        Ok(PathBuf::from("target/release/examples"))
+    } else {
+        Err(format!("building ene-mujoco with MuJoCo failed ({status})"))
+    }
+}
+
 /// `test-mujoco`: the setup, then ene-mujoco's tests with MuJoCo linked,
 /// told that skipping is a failure.
 pub(crate) fn test(python: &str) -> Result<(), String> {

@@ -271,9 +271,30 @@ pub(crate) fn seconds(s: f64) -> String {
 
 /// The virtual environment with the reference, created on first use.
 fn venv(python: &str) -> Result<PathBuf, String> {
-    let bin = Path::new(VENV).join("bin/python");
-    // Bumped when the venv's contents change (gymnasium came later).
-    let ready = Path::new(VENV).join(".ready-2");
+    reference_venv(
+        python,
+        VENV,
+        // Bumped when the venv's contents change (gymnasium came later).
+        ".ready-2",
+        &[
+            &["-r", "benches/peers/requirements.txt"],
+            &["--no-deps", "pyerualjetwork==6.0.8"],
+            &["gymnasium==1.0.0"],
+        ],
+    )
+}
+
+/// The virtual environment `dir` made by `python`, with each of `installs`
+/// (the arguments of one `pip install`) run in it once; `ready` names the
+/// file that says it is complete. Returns its Python.
+pub(crate) fn reference_venv(
+    python: &str,
+    dir: &str,
+    ready: &str,
+    installs: &[&[&str]],
+) -> Result<PathBuf, String> {
+    let bin = Path::new(dir).join("bin/python");
+    let ready = Path::new(dir).join(ready);
     if ready.exists() {
         return Ok(bin);
     }
@@ -285,30 +306,23 @@ fn venv(python: &str) -> Result<PathBuf, String> {
             Err(format!("{what} failed ({status})"))
         }
     };
-    eprintln!("[bench-peers] creating {VENV} with the reference implementation");
+    eprintln!("[bench-peers] creating {dir} with the reference implementation");
     run(
-        Command::new(python).args(["-m", "venv", VENV]),
+        Command::new(python).args(["-m", "venv", dir]),
         &format!("bench-peers needs Python 3 with pip: `{python} -m venv`"),
     )?;
-    let pip = Path::new(VENV).join("bin/pip");
+    let pip = Path::new(dir).join("bin/pip");
     if !pip.exists() {
         return Err(format!(
-            "bench-peers needs Python 3 with pip: {} has no pip",
-            VENV
+            "bench-peers needs Python 3 with pip: {dir} has no pip"
         ));
     }
-    run(
-        Command::new(&pip).args(["install", "-q", "-r", "benches/peers/requirements.txt"]),
-        "pip install of the reference's dependencies",
-    )?;
-    run(
-        Command::new(&pip).args(["install", "-q", "--no-deps", "pyerualjetwork==6.0.8"]),
-        "pip install pyerualjetwork==6.0.8",
-    )?;
-    run(
-        Command::new(&pip).args(["install", "-q", "gymnasium==1.0.0"]),
-        "pip install gymnasium==1.0.0 (for the control cases)",
-    )?;
+    for args in installs {
+        run(
+            Command::new(&pip).args(["install", "-q"]).args(*args),
+            &format!("pip install {}", args.join(" ")),
+        )?;
+    }
     std::fs::write(&ready, "").map_err(|e| e.to_string())?;
     Ok(bin)
 }

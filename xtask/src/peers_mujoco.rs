@@ -51,7 +51,7 @@ pub(crate) struct MujocoRows {
 /// each.
 pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoRows, String> {
     let dir = crate::mujoco_setup::ensure(python)?;
-    let ours = build(&dir)?;
+    let ours = crate::mujoco_setup::build_examples(&dir)?;
     let reference = venv(python)?;
     let mut steps = Vec::new();
     for env in TASKS {
@@ -208,65 +208,17 @@ pub(crate) fn print(rows: &MujocoRows) {
     );
 }
 
-/// Builds ene-mujoco's examples with MuJoCo linked; returns their folder.
-fn build(dir: &Path) -> Result<PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .args([
-            "build",
-            "--quiet",
-            "--locked",
-            "--release",
-            "-p",
-            "ene-mujoco",
-        ])
-        .args(["--features", "mujoco", "--examples"])
-        .env("MUJOCO_DYNAMIC_LINK_DIR", dir.join("lib"))
-        .status()
-        .map_err(|e| e.to_string())?;
-    if status.success() {
-        Ok(PathBuf::from("target/release/examples"))
-    } else {
-        Err(format!("building ene-mujoco's examples failed ({status})"))
-    }
-}
-
 /// The reference's virtual environment with gymnasium's MuJoCo tasks.
 fn venv(python: &str) -> Result<PathBuf, String> {
-    let bin = Path::new(VENV).join("bin/python");
-    let ready = Path::new(VENV).join(".ready-1");
-    if ready.exists() {
-        return Ok(bin);
-    }
-    let run = |cmd: &mut Command, what: &str| -> Result<(), String> {
-        let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
-        if status.success() {
-            Ok(())
-        } else {
-            Err(format!("{what} failed ({status})"))
-        }
-    };
-    eprintln!("[bench-peers] creating {VENV} with the reference, gymnasium and MuJoCo");
-    run(
-        Command::new(python).args(["-m", "venv", VENV]),
-        &format!("bench-peers needs Python 3 with pip: `{python} -m venv`"),
-    )?;
-    let pip = Path::new(VENV).join("bin/pip");
-    run(
-        Command::new(&pip).args([
-            "install",
-            "-q",
-            "-r",
-            "benches/peers/mujoco-requirements.txt",
-        ]),
-        "pip install -r benches/peers/mujoco-requirements.txt",
-    )?;
-    run(
-        Command::new(&pip).args(["install", "-q", "--no-deps", "pyerualjetwork==6.0.8"]),
-        "pip install pyerualjetwork==6.0.8",
-    )?;
-    std::fs::write(&ready, "").map_err(|e| e.to_string())?;
-    Ok(bin)
+    crate::peers::reference_venv(
+        python,
+        VENV,
+        ".ready-1",
+        &[
+            &["-r", "benches/peers/mujoco-requirements.txt"],
+            &["--no-deps", "pyerualjetwork==6.0.8"],
+        ],
+    )
 }
 
 /// Runs `cmd` and parses the number it prints.

@@ -31,7 +31,7 @@ enum Task {
     /// HalfCheetah-v5.
     Halfcheetah,
     /// The paper's HalfCheetah: timestep 0.003 s, the reference's max-abs
-    /// action normalisation, raw observations.
+    /// action normalisation, raw observations, no activation additions.
     HalfcheetahPaper,
     /// Pusher-v5.
     Pusher,
@@ -98,6 +98,11 @@ struct Args {
     /// The evolver's probability of mutating activations.
     #[arg(long, default_value_t = 0.5)]
     activation_mutate_prob: f64,
+    /// The evolver's probabilities of appending an activation, in mutation
+    /// and in crossover (default 0.5; 0 for the paper's HalfCheetah, whose
+    /// script turns both off).
+    #[arg(long)]
+    activation_add_prob: Option<f64>,
     /// Where the runs' curves go, as JSON.
     #[arg(long)]
     json: Option<PathBuf>,
@@ -199,10 +204,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             Selection::Less => Strategy::LessSelective,
             Selection::More => Strategy::MoreSelective,
         };
+        let add = args
+            .activation_add_prob
+            .unwrap_or(if paper { 0.0 } else { 0.5 });
         let evolver = EvolverParams::builder()
             .strategy(strategy)
             .weight_mutate_threshold(args.weight_mutate_threshold)
             .activation_mutate_prob(args.activation_mutate_prob)
+            .activation_add_prob(add)
+            .activation_selection_add_prob(add)
             .build()?;
         let params = builder
             .action_map(map)

@@ -12,7 +12,7 @@ use crate::assets::{model_file, setup_dir};
 use crate::error::MujocoError;
 use crate::numpy::sum_squares_f32;
 use crate::sim::Sim;
-use crate::task::{Core, Task, environment};
+use crate::task::{Core, Task, environment, noisy_pose};
 
 /// Which HalfCheetah.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -90,13 +90,7 @@ impl Task for HalfCheetah {
     /// Positions uniform within ±0.1 of the default pose, velocities
     /// normal with standard deviation 0.1.
     fn draw_start(&self, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>) {
-        let qpos = self
-            .core
-            .sim
-            .qpos0()
-            .into_iter()
-            .map(|q| q + rng.random_range(-NOISE..NOISE))
-            .collect();
+        let qpos = noisy_pose(&self.core.sim, NOISE, rng);
         let qvel = (0..self.core.sim.nv())
             .map(|_| NOISE * rng.sample::<f64, _>(StandardNormal))
             .collect();

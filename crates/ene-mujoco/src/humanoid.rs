@@ -13,7 +13,7 @@ use crate::assets::{model_file, setup_dir};
 use crate::error::MujocoError;
 use crate::numpy::{sum, sum_squares_f64};
 use crate::sim::Sim;
-use crate::task::{Core, Task, environment};
+use crate::task::{Core, Task, environment, noisy_pose};
 
 const NOISE: f64 = 0.01;
 const FORWARD_WEIGHT: f64 = 1.25;
@@ -96,13 +96,7 @@ impl Task for Humanoid {
     /// Positions and velocities uniform within ±0.01 of the default pose
     /// and of rest.
     fn draw_start(&self, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>) {
-        let qpos = self
-            .core
-            .sim
-            .qpos0()
-            .into_iter()
-            .map(|q| q + rng.random_range(-NOISE..NOISE))
-            .collect();
+        let qpos = noisy_pose(&self.core.sim, NOISE, rng);
         let qvel = (0..self.core.sim.nv())
             .map(|_| rng.random_range(-NOISE..NOISE))
             .collect();

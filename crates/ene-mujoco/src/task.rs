@@ -1,7 +1,7 @@
 //! What the three tasks share: the simulation, the step count and the
 //! observation, and the `Environment` implementation over them.
 
-use rand::SeedableRng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::sim::Sim;
@@ -122,6 +122,16 @@ macro_rules! environment {
     };
 }
 pub(crate) use environment;
+
+/// The default pose with each coordinate moved uniformly within ±`scale`
+/// (gymnasium's `init_qpos + uniform(-scale, scale)`).
+pub(crate) fn noisy_pose(sim: &Sim, scale: f64, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    let mut qpos = sim.qpos0();
+    for q in &mut qpos {
+        *q += rng.random_range(-scale..scale);
+    }
+    qpos
+}
 
 /// Rounds the float64 observation into the caller's float32 buffer.
 pub(crate) fn write_f32(obs: &[f64], out: &mut [f32]) {

@@ -56,7 +56,14 @@ fn ene_improves_a_plan_policy_on_pusher() {
     let r = train_control(&Pusher::load(&dir).unwrap(), &params, &mut Silent).unwrap();
     let (first, best) = (
         r.held_out_returns[0],
-        r.held_out_returns.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        r.held_out_returns
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max),
     );
-    assert!(best > first + 5.0, "held-out returns {:?}", r.held_out_returns);
+    assert!(
+        best > first + 5.0,
+        "held-out returns {:?}",
+        r.held_out_returns
+    );
 }
