@@ -25,6 +25,19 @@ pub enum MujocoError {
         /// MuJoCo's message.
         reason: String,
     },
+    /// The model file is not the task's: its sizes differ from
+    /// gymnasium's model.
+    #[error("{} is not the task's model: it has {what} = {found}, the task needs {expected}", path.display())]
+    WrongModel {
+        /// The model file.
+        path: PathBuf,
+        /// `nq`, `nv`, `nu` or `nbody`.
+        what: &'static str,
+        /// gymnasium's model's.
+        expected: usize,
+        /// The file's.
+        found: usize,
+    },
     /// The model file lacks a body the task reads.
     #[error("{} has no body named {name:?}", path.display())]
     MissingBody {

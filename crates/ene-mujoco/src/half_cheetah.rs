@@ -54,7 +54,7 @@ impl HalfCheetah {
     pub fn load(dir: &Path, variant: CheetahVariant) -> Result<Self, MujocoError> {
         let file = model_file(dir, "half_cheetah.xml")?;
         let timestep = (variant == CheetahVariant::Paper).then_some(0.003);
-        let sim = Sim::load(&file, 5, timestep)?;
+        let sim = Sim::load(&file, 5, timestep, [9, 9, 6, 8])?;
         let dim = sim.qpos0().len() - 1 + sim.nv();
         Ok(Self {
             core: Core::new(sim, dim),

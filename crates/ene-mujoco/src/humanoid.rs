@@ -44,7 +44,7 @@ impl Humanoid {
     /// Humanoid-v5 from the model files in `dir` (`assets/humanoid.xml`).
     pub fn load(dir: &Path) -> Result<Self, MujocoError> {
         let file = model_file(dir, "humanoid.xml")?;
-        let sim = Sim::load(&file, 5, None)?;
+        let sim = Sim::load(&file, 5, None, [24, 23, 17, 14])?;
         let model = sim.model();
         let (nq, nv, nbody) = (
             model.nq() as usize,

@@ -36,7 +36,7 @@ impl Pusher {
     /// Pusher-v5 from the model files in `dir` (`assets/pusher_v5.xml`).
     pub fn load(dir: &Path) -> Result<Self, MujocoError> {
         let file = model_file(dir, "pusher_v5.xml")?;
-        let sim = Sim::load(&file, 5, None)?;
+        let sim = Sim::load(&file, 5, None, [11, 11, 7, 13])?;
         let (tips, object, goal) = (
             sim.body(&file, "tips_arm")?,
             sim.body(&file, "object")?,

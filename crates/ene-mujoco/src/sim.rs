@@ -17,17 +17,35 @@ pub(crate) struct Sim {
 }
 
 impl Sim {
-    /// Loads `file`, with `timestep` replacing the model's own if given.
+    /// Loads `file`, with `timestep` replacing the model's own if given,
+    /// and checks that its sizes are `sizes` (nq, nv, nu, nbody): the
+    /// tasks index the observation by them.
     pub(crate) fn load(
         file: &Path,
         frame_skip: usize,
         timestep: Option<f64>,
+        sizes: [usize; 4],
     ) -> Result<Self, MujocoError> {
         quiet_log_file();
         let mut model = MjModel::from_xml(file).map_err(|e| MujocoError::Load {
             path: file.to_path_buf(),
             reason: e.to_string(),
         })?;
+        let found = [model.nq(), model.nv(), model.nu(), model.nbody()].map(|n| n as usize);
+        for ((what, expected), found) in ["nq", "nv", "nu", "nbody"]
+            .into_iter()
+            .zip(sizes)
+            .zip(found)
+        {
+            if expected != found {
+                return Err(MujocoError::WrongModel {
+                    path: file.to_path_buf(),
+                    what,
+                    expected,
+                    found,
+                });
+            }
+        }
         if let Some(t) = timestep {
             model.opt_mut().timestep = t;
         }

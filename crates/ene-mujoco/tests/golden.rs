@@ -123,3 +123,22 @@ fn a_missing_setup_is_one_clear_error() {
     assert!(text.contains("half_cheetah.xml not found"), "{text}");
     assert!(text.contains("cargo xtask setup-mujoco"), "{text}");
 }
+
+#[test]
+fn a_model_of_another_task_is_refused() {
+    let Some(dir) = dir() else { return };
+    let other = std::env::temp_dir().join(format!("ene-mujoco-wrong-{}", std::process::id()));
+    std::fs::create_dir_all(other.join("assets")).unwrap();
+    std::fs::copy(
+        dir.join("assets/half_cheetah.xml"),
+        other.join("assets/pusher_v5.xml"),
+    )
+    .unwrap();
+    let err = Pusher::load(&other).unwrap_err();
+    std::fs::remove_dir_all(&other).unwrap();
+    let text = err.to_string();
+    assert!(
+        text.contains("is not the task's model: it has nq = 9, the task needs 11"),
+        "{text}"
+    );
+}
