@@ -27,6 +27,7 @@ mod mujoco_setup;
 mod peers;
 mod peers_control;
 mod peers_mujoco;
+mod rank_test;
 mod report;
 mod toy_data;
 

@@ -46,8 +46,9 @@ pub(crate) struct PeerArgs {
     /// Run only the control cases.
     #[arg(long)]
     control_only: bool,
-    /// Pusher runs per side in the MuJoCo cases; 0 skips the MuJoCo cases.
-    #[arg(long, default_value_t = 3)]
+    /// Pusher runs per side in the MuJoCo cases (at 5 a side the rank test
+    /// can reach p = 0.008; at 3, no less than 0.1); 0 skips them.
+    #[arg(long, default_value_t = 5)]
     mujoco_seeds: u64,
     /// Run only the MuJoCo cases.
     #[arg(long)]

@@ -45,6 +45,9 @@ pub(crate) struct MujocoRows {
     pusher_reference: RunSummary,
     pusher_ours_held_out: Vec<f64>,
     pusher_reference_held_out: Vec<f64>,
+    /// Two-sided Mann–Whitney p-value of the two sides' best held-out
+    /// returns.
+    pusher_p_value: Option<f64>,
 }
 
 /// Runs the MuJoCo cases, alternating the two sides, `seeds` Pusher runs
@@ -169,13 +172,18 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
             })?,
         );
     }
+    let (ours_held_out, reference_held_out): (Vec<f64>, Vec<f64>) = (
+        ours_runs.iter().map(|r| r.best_held_out).collect(),
+        reference_runs.iter().map(|r| r.best_held_out).collect(),
+    );
     Ok(MujocoRows {
         steps,
+        pusher_p_value: crate::rank_test::mann_whitney_p(&ours_held_out, &reference_held_out),
         generation_ratio: generation_reference_s / generation_ours_s,
         generation_reference_s,
         generation_ours_s,
-        pusher_ours_held_out: ours_runs.iter().map(|r| r.best_held_out).collect(),
-        pusher_reference_held_out: reference_runs.iter().map(|r| r.best_held_out).collect(),
+        pusher_ours_held_out: ours_held_out,
+        pusher_reference_held_out: reference_held_out,
         pusher_ours: RunSummary::of(&ours_runs),
         pusher_reference: RunSummary::of(&reference_runs),
     })
@@ -197,14 +205,16 @@ pub(crate) fn print(rows: &MujocoRows) {
         rows.generation_reference_s, rows.generation_ours_s, rows.generation_ratio
     );
     println!(
-        "Pusher-v5, pop {} × {} episodes, {} generations, best held-out return: ours median {:.2} {:?}, reference median {:.2} {:?}",
+        "Pusher-v5, pop {} × {} episodes, {} generations, best held-out return: ours median {:.2} {:?}, reference median {:.2} {:?}, rank test p = {}",
         PUSHER.0,
         PUSHER.1,
         PUSHER.2,
         median(rows.pusher_ours_held_out.iter().copied()).unwrap_or(f64::NAN),
         rows.pusher_ours_held_out,
         median(rows.pusher_reference_held_out.iter().copied()).unwrap_or(f64::NAN),
-        rows.pusher_reference_held_out
+        rows.pusher_reference_held_out,
+        rows.pusher_p_value
+            .map_or("—".to_owned(), |p| format!("{p:.3}"))
     );
 }
 
