@@ -33,13 +33,14 @@ pub(crate) fn mann_whitney_p(a: &[f64], b: &[f64]) -> Option<f64> {
         if mask.count_ones() as usize != n {
             continue;
         }
-        let (x, y): (Vec<(usize, f64)>, Vec<(usize, f64)>) = pooled
-            .iter()
-            .copied()
-            .enumerate()
-            .partition(|(i, _)| mask & (1 << i) != 0);
-        let x: Vec<f64> = x.into_iter().map(|(_, v)| v).collect();
-        let y: Vec<f64> = y.into_iter().map(|(_, v)| v).collect();
+        let (mut x, mut y) = (Vec::with_capacity(n), Vec::with_capacity(m));
+        for (i, &v) in pooled.iter().enumerate() {
+            if mask & (1 << i) != 0 {
+                x.push(v);
+            } else {
+                y.push(v);
+            }
+        }
         total += 1;
         if (u(&x, &y) - centre).abs() >= observed - 1e-9 {
             extreme += 1;
