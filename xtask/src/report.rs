@@ -148,7 +148,7 @@ pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
         let summary = RunSummary::of(&e.runs);
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {}/{} | {} | {} | {:.1} | {} |",
+            "| {} | {} | {} | {} | {} | {}/{} | {} | {} | {} | {} |",
             e.id,
             e.environment,
             e.method,
@@ -158,7 +158,7 @@ pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
             summary.runs,
             show(summary.median_generation_to_solve, 0),
             show(summary.median_seconds_to_solve, 3),
-            summary.mean_best_held_out,
+            show((summary.runs > 0).then_some(summary.mean_best_held_out), 1),
             e.note.as_deref().unwrap_or("")
         );
     }
