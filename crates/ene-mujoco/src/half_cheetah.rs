@@ -10,7 +10,7 @@ use rand_distr::StandardNormal;
 
 use crate::assets::{model_file, setup_dir};
 use crate::error::MujocoError;
-use crate::numpy::sum_squares_f32;
+use crate::numpy::sum_squares;
 use crate::sim::Sim;
 use crate::task::{Core, Task, environment, noisy_pose};
 
@@ -112,7 +112,7 @@ impl Task for HalfCheetah {
         let velocity = (sim.data.qpos()[0] - before) / sim.dt();
         // gymnasium's control cost is float32 arithmetic on the float32
         // action (numpy 2 keeps the weight a float32 scalar).
-        let ctrl_cost = CTRL_COST_WEIGHT * sum_squares_f32(action);
+        let ctrl_cost = CTRL_COST_WEIGHT * sum_squares(action);
         (velocity - f64::from(ctrl_cost), false)
     }
 }

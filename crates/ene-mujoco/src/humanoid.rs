@@ -11,7 +11,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::assets::{model_file, setup_dir};
 use crate::error::MujocoError;
-use crate::numpy::{sum, sum_squares_f64};
+use crate::numpy::{sum, sum_squares};
 use crate::sim::Sim;
 use crate::task::{Core, Task, environment, noisy_pose};
 
@@ -31,8 +31,6 @@ pub struct Humanoid {
     core: Core,
     /// `body_mass.sum()`, in numpy's order.
     total_mass: f64,
-    /// Scratch for the squared-sum of `cfrc_ext`.
-    forces: Vec<f64>,
 }
 
 impl Humanoid {
@@ -56,7 +54,6 @@ impl Humanoid {
         Ok(Self {
             core: Core::new(sim, dim),
             total_mass,
-            forces: vec![0.0; nbody * 6],
         })
     }
 
@@ -127,12 +124,11 @@ impl Task for Humanoid {
         let healthy = self.healthy();
         let rewards = FORWARD_WEIGHT * velocity + if healthy { HEALTHY_REWARD } else { 0.0 };
         let data = &self.core.sim.data;
-        let ctrl_cost = CTRL_COST_WEIGHT * sum_squares_f64(data.ctrl());
-        for (f, v) in self.forces.iter_mut().zip(data.cfrc_ext().iter().flatten()) {
-            *f = *v;
-        }
-        let contact_cost =
-            (CONTACT_COST_WEIGHT * sum_squares_f64(&self.forces)).min(CONTACT_COST_MAX);
+        let ctrl_cost = CTRL_COST_WEIGHT * sum_squares(data.ctrl());
+        // `np.sum` of the (nbody, 6) array runs over it as one contiguous
+        // array.
+        let contact_cost = (CONTACT_COST_WEIGHT * sum_squares(data.cfrc_ext().as_flattened()))
+            .min(CONTACT_COST_MAX);
         (rewards - (ctrl_cost + contact_cost), !healthy)
     }
 }

@@ -1,50 +1,50 @@
 //! The reductions gymnasium's reward terms run through numpy, in numpy's
-//! order, so that rewards agree to the last bit: `np.sum` adds up to eight
-//! values one by one and longer arrays in eight interleaved partial sums
-//! (its pairwise summation, which for the lengths here never splits
-//! further); float32 arrays are summed in float32.
+//! order, so that rewards agree to the last bit: `np.sum` is numpy's
+//! pairwise summation (fewer than 8 values one by one, up to 128 in eight
+//! interleaved partial sums, longer arrays split in two halves summed the
+//! same way); float32 arrays are summed in float32.
 
-/// `np.sum` of `values` as numpy computes it for arrays of up to 128
-/// contiguous values (longer ones are not needed here).
-pub fn sum<T: Copy + std::ops::Add<Output = T> + Default>(values: &[T]) -> T {
+use std::ops::{Add, Mul};
+
+/// `np.sum` of `values`, in numpy's order.
+pub fn sum<T: Copy + Add<Output = T> + Default>(values: &[T]) -> T {
+    pairwise(values, &|v| v)
+}
+
+/// `np.sum(np.square(values))`: each value squared in its own type (for a
+/// float32 action, float32, as gymnasium's control cost), then summed in
+/// numpy's order.
+pub fn sum_squares<T: Copy + Add<Output = T> + Mul<Output = T> + Default>(values: &[T]) -> T {
+    pairwise(values, &|v| v * v)
+}
+
+/// numpy's `pairwise_sum` of `map` of each value, without materialising
+/// the mapped array.
+fn pairwise<T: Copy + Add<Output = T> + Default>(values: &[T], map: &impl Fn(T) -> T) -> T {
     let n = values.len();
     if n < 8 {
-        return values.iter().fold(T::default(), |s, &v| s + v);
+        return values.iter().fold(T::default(), |s, &v| s + map(v));
+    }
+    if n > 128 {
+        // numpy splits at half the length, rounded down to a multiple of 8.
+        let half = n / 2 - (n / 2) % 8;
+        return pairwise(&values[..half], map) + pairwise(&values[half..], map);
     }
     let mut r = [T::default(); 8];
-    r.copy_from_slice(&values[..8]);
+    for (acc, &v) in r.iter_mut().zip(values) {
+        *acc = map(v);
+    }
     let blocks = n - n % 8;
     for chunk in values[8..blocks].chunks_exact(8) {
         for (acc, &v) in r.iter_mut().zip(chunk) {
-            *acc = *acc + v;
+            *acc = *acc + map(v);
         }
     }
     let mut total = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
     for &v in &values[blocks..] {
-        total = total + v;
+        total = total + map(v);
     }
     total
-}
-
-/// `np.sum(np.square(values))` for float32 values: squares and sum in
-/// float32, as gymnasium's control cost of a float32 action.
-pub fn sum_squares_f32(values: &[f32]) -> f32 {
-    let mut squares = [0.0f32; 128];
-    let n = values.len().min(squares.len());
-    for (s, v) in squares.iter_mut().zip(values) {
-        *s = v * v;
-    }
-    sum(&squares[..n])
-}
-
-/// `np.sum(np.square(values))` for float64 values.
-pub fn sum_squares_f64(values: &[f64]) -> f64 {
-    let mut squares = [0.0f64; 128];
-    let n = values.len().min(squares.len());
-    for (s, v) in squares.iter_mut().zip(values) {
-        *s = v * v;
-    }
-    sum(&squares[..n])
 }
 
 #[cfg(test)]
@@ -75,6 +75,17 @@ mod tests {
     fn squares_in_float32() {
         let v = [0.1f32, 0.2, 0.3];
         let expected = 0.1f32 * 0.1 + 0.2 * 0.2 + 0.3 * 0.3;
-        assert_eq!(sum_squares_f32(&v), expected);
+        assert_eq!(sum_squares(&v), expected);
+    }
+
+    #[test]
+    fn arrays_past_128_values_split_in_halves_as_numpy_does() {
+        // np.sum of this array under numpy 2.4.6 is -4.5648012345790235e19;
+        // one pass of eight partial sums, or an in-order sum, differ.
+        let v: Vec<f64> = (0..300)
+            .map(|i: i32| f64::from((i * 7919) % 1000 - 500) * 10f64.powi(i % 19))
+            .collect();
+        assert_eq!(sum(&v), -4.5648012345790235e19);
+        assert_ne!(v.iter().sum::<f64>(), -4.5648012345790235e19);
     }
 }

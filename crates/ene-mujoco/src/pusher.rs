@@ -9,7 +9,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::assets::{model_file, setup_dir};
 use crate::error::MujocoError;
-use crate::numpy::sum_squares_f32;
+use crate::numpy::sum_squares;
 use crate::sim::Sim;
 use crate::task::{Core, Task, environment};
 
@@ -111,7 +111,7 @@ impl Task for Pusher {
         let near = -norm(sub(&xpos[self.object], &xpos[self.tips])) * NEAR_WEIGHT;
         let dist = -norm(sub(&xpos[self.object], &xpos[self.goal]));
         // float32, as gymnasium computes it from the float32 action.
-        let ctrl = -sum_squares_f32(action) * CTRL_WEIGHT;
+        let ctrl = -sum_squares(action) * CTRL_WEIGHT;
         (dist + f64::from(ctrl) + near, false)
     }
 }
