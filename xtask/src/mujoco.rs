@@ -137,6 +137,17 @@ const EXPERIMENTS: [Experiment; 6] = [
     },
 ];
 
+impl Experiment {
+    /// The generation budget, full or quick.
+    fn generations(&self, quick: bool) -> usize {
+        if quick {
+            self.quick_generations
+        } else {
+            self.generations
+        }
+    }
+}
+
 /// The example's JSON (ene-mujoco/examples/train.rs).
 #[derive(Deserialize)]
 struct Output {
@@ -194,11 +205,7 @@ pub(crate) fn experiments(
     for e in &EXPERIMENTS {
         eprintln!("[reproduce-paper] {}: {seeds} seeds", e.id);
         let json = out.join(format!("{}.json", e.id));
-        let generations = if quick {
-            e.quick_generations
-        } else {
-            e.generations
-        };
+        let generations = e.generations(quick);
         let mut cmd = Command::new(binary.join("train"));
         cmd.args(["--task", e.task, "--policy", e.policy])
             .args(["--seeds", &seeds.to_string()])
@@ -220,21 +227,8 @@ pub(crate) fn experiments(
         if !status.success() {
             return Err(format!("{}: the MuJoCo run failed ({status})", e.id));
         }
-        let text =
-            std::fs::read_to_string(&json).map_err(|err| format!("{}: {err}", json.display()))?;
-        let output: Output =
-            serde_json::from_str(&text).map_err(|err| format!("{}: {err}", json.display()))?;
+        let (env, runs, best_training) = read_train_output(&json)?;
         let _ = std::fs::remove_file(&json);
-        let best_training: Vec<f64> = output
-            .runs
-            .iter()
-            .map(|r| {
-                r.curve
-                    .iter()
-                    .map(|g| g.best_training)
-                    .fold(f64::NEG_INFINITY, f64::max)
-            })
-            .collect();
         let note = [
             e.note.map(str::to_owned),
             Some(format!(
@@ -250,11 +244,35 @@ pub(crate) fn experiments(
         .flatten()
         .collect::<Vec<_>>()
         .join("; ");
-        let runs = output.runs.iter().map(run).collect();
-        entries.push(entry(e, output.env, runs, Some(note), quick));
+        entries.push(entry(e, env, runs, Some(note), quick));
     }
     figures(&entries, out)?;
     Ok(entries)
+}
+
+/// The JSON that ene-mujoco's `train` example wrote to `path`: the
+/// environment's name, the runs, and each run's best training episode.
+pub(crate) fn read_train_output(
+    path: &Path,
+) -> Result<(String, Vec<ControlRun>, Vec<f64>), String> {
+    let text = std::fs::read_to_string(path).map_err(|err| format!("{}: {err}", path.display()))?;
+    let output: Output =
+        serde_json::from_str(&text).map_err(|err| format!("{}: {err}", path.display()))?;
+    let best_training = output
+        .runs
+        .iter()
+        .map(|r| {
+            r.curve
+                .iter()
+                .map(|g| g.best_training)
+                .fold(f64::NEG_INFINITY, f64::max)
+        })
+        .collect();
+    Ok((
+        output.env,
+        output.runs.iter().map(run).collect(),
+        best_training,
+    ))
 }
 
 fn run(r: &Run) -> ControlRun {
@@ -288,11 +306,7 @@ fn entry(
     note: Option<String>,
     quick: bool,
 ) -> ControlEntry {
-    let generations = if quick {
-        e.quick_generations
-    } else {
-        e.generations
-    };
+    let generations = e.generations(quick);
     ControlEntry {
         id: e.id.into(),
         environment: if env.is_empty() { e.task.into() } else { env },

@@ -142,19 +142,7 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
         if !status.success() {
             return Err(format!("our Pusher run failed ({status})"));
         }
-        let text = std::fs::read_to_string(json).map_err(|e| e.to_string())?;
-        let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| e.to_string())?;
-        let run = &value["runs"][0];
-        ours_runs.push(ControlRun {
-            seed,
-            generations,
-            seconds: run["seconds"].as_f64().unwrap_or(f64::NAN),
-            solved_generation: None,
-            solved_seconds: None,
-            best_held_out: run["best_held_out"].as_f64().unwrap_or(f64::NAN),
-            env_steps: None,
-            curve: Vec::new(),
-        });
+        ours_runs.extend(crate::mujoco::read_train_output(json)?.1);
         let out = Command::new(&reference)
             .args(["benches/peers/reference_mujoco.py", "train", "Pusher-v5"])
             .args([pop, episodes, generations].map(|v| v.to_string()))
