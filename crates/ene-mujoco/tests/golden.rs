@@ -77,20 +77,16 @@ fn replay<E: Environment>(mut env: E, observation: impl Fn(&E) -> Vec<f64>, name
     }
 }
 
-fn dir() -> Option<std::path::PathBuf> {
-    setup()
-}
-
 #[test]
 fn half_cheetah_replays_gymnasium() {
-    let Some(dir) = dir() else { return };
+    let Some(dir) = setup() else { return };
     let env = HalfCheetah::load(&dir, CheetahVariant::V5).unwrap();
     replay(env, |e| e.observation().to_vec(), "half_cheetah");
 }
 
 #[test]
 fn the_papers_half_cheetah_replays_gymnasium_with_its_timestep() {
-    let Some(dir) = dir() else { return };
+    let Some(dir) = setup() else { return };
     let env = HalfCheetah::load(&dir, CheetahVariant::Paper).unwrap();
     assert_eq!(env.name(), "HalfCheetah-paper");
     replay(env, |e| e.observation().to_vec(), "half_cheetah_paper");
@@ -98,7 +94,7 @@ fn the_papers_half_cheetah_replays_gymnasium_with_its_timestep() {
 
 #[test]
 fn pusher_replays_gymnasium() {
-    let Some(dir) = dir() else { return };
+    let Some(dir) = setup() else { return };
     replay(
         Pusher::load(&dir).unwrap(),
         |e| e.observation().to_vec(),
@@ -108,7 +104,7 @@ fn pusher_replays_gymnasium() {
 
 #[test]
 fn humanoid_replays_gymnasium() {
-    let Some(dir) = dir() else { return };
+    let Some(dir) = setup() else { return };
     replay(
         Humanoid::load(&dir).unwrap(),
         |e| e.observation().to_vec(),
@@ -126,7 +122,7 @@ fn a_missing_setup_is_one_clear_error() {
 
 #[test]
 fn a_model_of_another_task_is_refused() {
-    let Some(dir) = dir() else { return };
+    let Some(dir) = setup() else { return };
     let other = std::env::temp_dir().join(format!("ene-mujoco-wrong-{}", std::process::id()));
     std::fs::create_dir_all(other.join("assets")).unwrap();
     std::fs::copy(
