@@ -12,7 +12,7 @@ use plan_core::{Classifier, Dataset, split_indices, train_test_split};
 use plan_fixtures::Fixture;
 
 use crate::report::{self, AccuracySummary, Entry};
-use crate::{ReproduceArgs, baselines, control, figures, mujoco, toy_data};
+use crate::{ReproduceArgs, baselines, box2d, control, figures, mujoco, toy_data};
 
 /// A training method of the comparison.
 #[derive(Debug, Clone, Copy)]
@@ -156,6 +156,12 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     let control_seeds = args.seeds.unwrap_or(if args.quick { 3 } else { 5 });
     let mut control = control::experiments(control_seeds, args.quick, &args.out)?;
     control.extend(mujoco::experiments(
+        control_seeds,
+        args.quick,
+        &args.python,
+        &args.out,
+    )?);
+    control.extend(box2d::experiments(
         control_seeds,
         args.quick,
         &args.python,

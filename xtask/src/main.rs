@@ -12,10 +12,17 @@
 //! - `fuzz`: the readers' fuzz harness with many cases;
 //! - `setup-mujoco`, `test-mujoco`: MuJoCo's library and gymnasium's model
 //!   files into target/mujoco/, and ene-mujoco's tests with them;
+//! - `setup-box2d`, `test-box2d`, `cargo-box2d`: cmake for Box2D's build
+//!   into target/box2d/, ene-box2d's tests with Box2D, and any cargo
+//!   command with cmake provided;
+//! - `cross-check-lunarlander`: a natively trained LunarLander policy
+//!   scored in gymnasium;
 //! - `load-held`: the out-of-core fit of a generated 10⁷-row CSV, its peak
 //!   memory, against the in-memory fit.
 
 mod baselines;
+mod box2d;
+mod box2d_setup;
 mod control;
 mod experiment;
 mod figures;
@@ -24,8 +31,10 @@ mod golden_models;
 mod load_held;
 mod mujoco;
 mod mujoco_setup;
+mod native;
 mod peers;
 mod peers_control;
+mod peers_lunarlander;
 mod peers_mujoco;
 mod rank_test;
 mod report;
@@ -95,6 +104,33 @@ enum Task {
         #[arg(long, default_value = "python3")]
         python: String,
     },
+    /// Install cmake (from its wheel, hash-checked) into target/box2d/ for Box2D's build (once).
+    SetupBox2d {
+        /// The Python whose pip installs cmake.
+        #[arg(long, default_value = "python3")]
+        python: String,
+    },
+    /// Run the setup, then ene-box2d's tests with Box2D (skipping counts as failing).
+    TestBox2d {
+        /// The Python whose pip installs cmake.
+        #[arg(long, default_value = "python3")]
+        python: String,
+    },
+    /// Run `cargo ARGS…` with cmake provided for Box2D's build (e.g. `cargo xtask cargo-box2d clippy -p ene-box2d --features box2d`).
+    CargoBox2d {
+        /// The Python whose pip installs cmake.
+        #[arg(long, default_value = "python3")]
+        python: String,
+        /// The cargo arguments.
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true, required = true)]
+        args: Vec<String>,
+    },
+    /// Train a LunarLander policy natively, score it in gymnasium (a venv it creates), compare the means.
+    CrossCheckLunarlander {
+        /// The Python that creates the venv.
+        #[arg(long, default_value = "python3")]
+        python: String,
+    },
     /// Check that a report.json is well formed and lists the given experiments.
     CheckReport {
         /// The report.json to check.
@@ -136,6 +172,10 @@ fn main() -> ExitCode {
         Task::CheckReport { report, ids, ran } => report::check(&report, &ids, &ran),
         Task::SetupMujoco { python } => mujoco_setup::ensure(&python).map(|_| ()),
         Task::TestMujoco { python } => mujoco_setup::test(&python),
+        Task::SetupBox2d { python } => box2d_setup::ensure(&python).map(|_| ()),
+        Task::TestBox2d { python } => box2d_setup::test(&python),
+        Task::CargoBox2d { python, args } => box2d_setup::cargo(&python, &args),
+        Task::CrossCheckLunarlander { python } => box2d::cross_check(&python),
         Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
         Task::BenchPeers(args) => peers::bench_peers(&args),
         Task::GoldenModelFiles { out } => golden_models::write(&out),

@@ -16,7 +16,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::report::median;
-use crate::{peers_control, peers_mujoco};
+use crate::{peers_control, peers_lunarlander, peers_mujoco};
 
 /// Options of `bench-peers`.
 #[derive(clap::Args)]
@@ -53,6 +53,9 @@ pub(crate) struct PeerArgs {
     /// Run only the MuJoCo cases.
     #[arg(long)]
     mujoco_only: bool,
+    /// Run only the LunarLander cases.
+    #[arg(long)]
+    lunarlander_only: bool,
     /// Run only the workloads whose name contains this text (e.g.
     /// `predict-linear`).
     #[arg(long)]
@@ -94,6 +97,14 @@ struct Workload {
 }
 
 pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
+    if args.lunarlander_only {
+        let rows = peers_lunarlander::compare(&args.python, args.rounds)?;
+        peers_lunarlander::print(&rows);
+        return write_json(
+            &serde_json::json!({ "lunarlander": rows }),
+            "target/bench-peers-lunarlander.json",
+        );
+    }
     if args.mujoco_only {
         let rows = peers_mujoco::compare(&args.python, args.mujoco_seeds, args.rounds)?;
         peers_mujoco::print(&rows);
@@ -192,8 +203,15 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
     } else {
         None
     };
+    let lunarlander = if args.control_only {
+        None
+    } else {
+        let rows = peers_lunarlander::compare(&args.python, args.rounds)?;
+        peers_lunarlander::print(&rows);
+        Some(rows)
+    };
     write_json(
-        &serde_json::json!({ "machine": machine, "workloads": rows, "control": control, "mujoco": mujoco }),
+        &serde_json::json!({ "machine": machine, "workloads": rows, "control": control, "mujoco": mujoco, "lunarlander": lunarlander }),
         "target/bench-peers.json",
     )?;
     draw(&rows, Path::new("target/bench-peers.png"))?;
@@ -307,7 +325,7 @@ pub(crate) fn reference_venv(
             Err(format!("{what} failed ({status})"))
         }
     };
-    eprintln!("[bench-peers] creating {dir} with the reference implementation");
+    eprintln!("[xtask] creating the Python environment {dir}");
     run(
         Command::new(python).args(["-m", "venv", dir]),
         &format!("bench-peers needs Python 3 with pip: `{python} -m venv`"),

@@ -23,7 +23,7 @@ const PUSHER: (usize, usize, usize) = (50, 3, 100);
 
 #[derive(Debug, Serialize)]
 pub(crate) struct StepsRow {
-    env: &'static str,
+    env: String,
     gymnasium: f64,
     ours_one_thread: f64,
     ours_two_threads: f64,
@@ -56,35 +56,24 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
     let dir = crate::mujoco_setup::ensure(python)?;
     let ours = crate::mujoco_setup::build_examples(&dir)?;
     let reference = venv(python)?;
+    let seconds = STEP_SECONDS.to_string();
     let mut steps = Vec::new();
     for env in TASKS {
         eprintln!("[bench-peers] mujoco: steps per second, {env}");
-        let (mut gym, mut one, mut two) = (Vec::new(), Vec::new(), Vec::new());
-        for _ in 0..rounds {
-            gym.push(number(Command::new(&reference).args([
-                "benches/peers/reference_mujoco.py",
-                "steps",
-                env,
-                &STEP_SECONDS.to_string(),
-            ]))?);
-            for (threads, into) in [(1, &mut one), (2, &mut two)] {
-                into.push(number(Command::new(ours.join("throughput")).args([
-                    "steps",
-                    env,
-                    &STEP_SECONDS.to_string(),
-                    &threads.to_string(),
-                ]))?);
-            }
-        }
-        let [gym, one, two] = [gym, one, two].map(|v| median(v).unwrap_or(f64::NAN));
-        steps.push(StepsRow {
+        steps.push(steps_row(
             env,
-            gymnasium: gym,
-            ours_one_thread: one,
-            ours_two_threads: two,
-            ratio: one / gym,
-            scaling: two / one,
-        });
+            rounds,
+            || {
+                let mut cmd = Command::new(&reference);
+                cmd.args(["benches/peers/reference_mujoco.py", "steps", env, &seconds]);
+                cmd
+            },
+            |threads| {
+                let mut cmd = Command::new(ours.join("throughput"));
+                cmd.args(["steps", env, &seconds, &threads.to_string()]);
+                cmd
+            },
+        )?);
     }
     eprintln!("[bench-peers] mujoco: one ENE generation on HalfCheetah-v5");
     let (mut theirs, mut mine) = (Vec::new(), Vec::new());
@@ -142,7 +131,12 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
         if !status.success() {
             return Err(format!("our Pusher run failed ({status})"));
         }
-        ours_runs.extend(crate::mujoco::read_train_output(json)?.1);
+        ours_runs.extend(
+            crate::native::read_train_log(json)?
+                .runs
+                .iter()
+                .map(crate::native::control_run),
+        );
         let out = Command::new(&reference)
             .args(["benches/peers/reference_mujoco.py", "train", "Pusher-v5"])
             .args([pop, episodes, generations].map(|v| v.to_string()))
@@ -177,17 +171,48 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
     })
 }
 
-/// Prints the tables.
-pub(crate) fn print(rows: &MujocoRows) {
+/// Measures steps per second of `env`: gymnasium's (the number
+/// `gym()` prints) and ours on 1 and 2 threads (`ours(threads)`),
+/// alternating, `rounds` times; medians.
+pub(crate) fn steps_row(
+    env: &str,
+    rounds: usize,
+    gym: impl Fn() -> Command,
+    ours: impl Fn(usize) -> Command,
+) -> Result<StepsRow, String> {
+    let (mut g, mut one, mut two) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..rounds {
+        g.push(number(&mut gym())?);
+        one.push(number(&mut ours(1))?);
+        two.push(number(&mut ours(2))?);
+    }
+    let [g, one, two] = [g, one, two].map(|v| median(v).unwrap_or(f64::NAN));
+    Ok(StepsRow {
+        env: env.into(),
+        gymnasium: g,
+        ours_one_thread: one,
+        ours_two_threads: two,
+        ratio: one / g,
+        scaling: two / one,
+    })
+}
+
+/// Prints a steps-per-second table.
+pub(crate) fn print_steps(steps: &[StepsRow]) {
     println!(
         "\n| task | gymnasium steps/s | ours, 1 thread | ours, 2 threads | 1 thread / gymnasium | 2 threads / 1 |\n|---|---|---|---|---|---|"
     );
-    for r in &rows.steps {
+    for r in steps {
         println!(
             "| {} | {:.0} | {:.0} | {:.0} | {:.2}× | {:.2}× |",
             r.env, r.gymnasium, r.ours_one_thread, r.ours_two_threads, r.ratio, r.scaling
         );
     }
+}
+
+/// Prints the tables.
+pub(crate) fn print(rows: &MujocoRows) {
+    print_steps(&rows.steps);
     println!(
         "\nOne ENE generation on HalfCheetah-v5 (PLAN, pop 50, one episode each): reference {:.2} s, ours {:.3} s, {:.1}×",
         rows.generation_reference_s, rows.generation_ours_s, rows.generation_ratio
@@ -220,7 +245,7 @@ fn venv(python: &str) -> Result<PathBuf, String> {
 }
 
 /// Runs `cmd` and parses the number it prints.
-fn number(cmd: &mut Command) -> Result<f64, String> {
+pub(crate) fn number(cmd: &mut Command) -> Result<f64, String> {
     let out = cmd.output().map_err(|e| e.to_string())?;
     let text = String::from_utf8_lossy(&out.stdout);
     text.trim()

@@ -48,6 +48,8 @@
 //! threshold) but not there.
 
 mod action_map;
+#[cfg(feature = "cli")]
+pub mod cli;
 mod controller;
 mod env;
 pub mod envs;
@@ -57,6 +59,7 @@ mod mlp_policy;
 mod normalize;
 mod plan_policy;
 mod policy;
+mod run_log;
 mod trainer;
 
 pub use action_map::ActionMap;
@@ -68,6 +71,7 @@ pub use mlp_policy::MlpPolicy;
 pub use normalize::{ObsNormalizer, ObsStats};
 pub use plan_policy::PlanPolicy;
 pub use policy::{Actor, Policy, PolicyGenome};
+pub use run_log::{CurvePoint, RunLog, TrainLog};
 /// The control guide's example, compiled as a doctest.
 #[cfg(doctest)]
 #[doc = include_str!("../../../docs/CONTROL.md")]

@@ -96,6 +96,9 @@ pub struct ObsNormalizer {
 }
 
 impl ObsNormalizer {
+    /// The bound normalised values are clipped to.
+    pub const CLIP: f32 = CLIP;
+
     /// Per-value means.
     pub fn mean(&self) -> &[f32] {
         &self.mean

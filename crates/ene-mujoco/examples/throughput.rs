@@ -11,9 +11,14 @@
 
 use std::time::Instant;
 
-use ene_control::{Action, ControlParams, Environment, train_control};
+use ene_control::cli::steps_per_second;
+use ene_control::{ControlParams, train_control};
 use ene_mujoco::{HalfCheetah, Humanoid, Pusher};
-use rayon::prelude::*;
+
+/// The fixed action: 0.3 on every actuator.
+fn fixed(_: &[f32], action: &mut [f32]) {
+    action.fill(0.3);
+}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -26,9 +31,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ["steps", env, seconds, threads] => {
             let (seconds, threads): (f64, usize) = (seconds.parse()?, threads.parse()?);
             let rate = match *env {
-                "HalfCheetah-v5" => steps(HalfCheetah::new()?, seconds, threads)?,
-                "Pusher-v5" => steps(Pusher::new()?, seconds, threads)?,
-                "Humanoid-v5" => steps(Humanoid::new()?, seconds, threads)?,
+                "HalfCheetah-v5" => {
+                    steps_per_second(&HalfCheetah::new()?, seconds, threads, fixed)?
+                }
+                "Pusher-v5" => steps_per_second(&Pusher::new()?, seconds, threads, fixed)?,
+                "Humanoid-v5" => steps_per_second(&Humanoid::new()?, seconds, threads, fixed)?,
                 other => return Err(format!("no task {other}").into()),
             };
             println!("{rate}");
@@ -48,39 +55,4 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         _ => return Err("usage: throughput steps ENV SECONDS THREADS | generation N".into()),
     }
     Ok(())
-}
-
-/// Steps per second over `threads` copies of `env` stepping for `seconds`.
-fn steps<E: Environment + Clone + Sync>(
-    env: E,
-    seconds: f64,
-    threads: usize,
-) -> Result<f64, rayon::ThreadPoolBuildError> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()?;
-    let start = Instant::now();
-    let total: u64 = pool.install(|| {
-        (0..threads)
-            .into_par_iter()
-            .map(|t| {
-                let mut env = env.clone();
-                let mut obs = vec![0.0f32; env.observation_dim()];
-                let action = vec![0.3f32; env.action_space().outputs()];
-                env.reset(t as u64, &mut obs);
-                let mut n = 0u64;
-                while start.elapsed().as_secs_f64() < seconds {
-                    for _ in 0..100 {
-                        let step = env.step(Action::Continuous(&action), &mut obs);
-                        n += 1;
-                        if step.terminated || step.truncated {
-                            env.reset(n, &mut obs);
-                        }
-                    }
-                }
-                n
-            })
-            .sum()
-    });
-    Ok(total as f64 / start.elapsed().as_secs_f64())
 }

@@ -1,0 +1,321 @@
+//! The command line shared by the native-task `train` examples
+//! (ene-mujoco's, ene-box2d's): the budget, the policy and the evolver's
+//! settings as flags, turned into [`ControlParams`], and a run of them
+//! with progress on stderr. Behind the `cli` feature (it needs clap).
+
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use clap::ValueEnum;
+use ene_evolve::{EvolverParams, Strategy};
+use ene_train::{GenerationRecord, MlpGenome, PlanGenome};
+use plan_activations::Activation;
+
+use rayon::prelude::*;
+
+use crate::action_map::ActionMap;
+use crate::controller::Controller;
+use crate::env::{Action, Environment};
+use crate::error::ControlError;
+use crate::run_log::{RunLog, TrainLog};
+use crate::trainer::{ControlParams, train_control, train_control_mlp};
+
+/// Held-out seeds start here, far from the training seeds.
+pub const HELD_OUT_START: u64 = 1_000_000;
+
+/// The policy a run evolves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PolicyKind {
+    /// PLAN: no hidden layer.
+    Plan,
+    /// An MLP with `--hidden` tanh units per hidden layer.
+    Mlp,
+}
+
+/// How outputs become actions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MapKind {
+    /// `tanh`, scaled to the bounds.
+    Tanh,
+    /// The reference's division by the largest magnitude.
+    MaxAbs,
+}
+
+/// The evolver's selection preset.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Selection {
+    /// `normal_selective`.
+    #[value(name = "normal-selective")]
+    Normal,
+    /// `less_selective`.
+    #[value(name = "less-selective")]
+    Less,
+    /// `more_selective`.
+    #[value(name = "more-selective")]
+    More,
+}
+
+/// A task's defaults where the flags say nothing.
+#[derive(Debug, Clone, Copy)]
+pub struct TaskDefaults {
+    /// The action map.
+    pub action_map: ActionMap,
+    /// Whether observations are normalised.
+    pub normalize: bool,
+    /// The probability of appending an activation (mutation and
+    /// crossover).
+    pub activation_add_prob: f64,
+}
+
+impl Default for TaskDefaults {
+    fn default() -> Self {
+        Self {
+            action_map: ActionMap::Tanh,
+            normalize: true,
+            activation_add_prob: 0.5,
+        }
+    }
+}
+
+/// The flags of a `train` example.
+#[derive(Debug, Clone, clap::Args)]
+pub struct TrainArgs {
+    /// The policy.
+    #[arg(long, value_enum, default_value = "plan")]
+    pub policy: PolicyKind,
+    /// Hidden units per layer of the MLP policy.
+    #[arg(long, value_delimiter = ',', default_value = "16")]
+    pub hidden: Vec<usize>,
+    /// Runs, with seeds `first_seed`, `first_seed + 1`, …
+    #[arg(long, default_value_t = 1)]
+    pub seeds: u64,
+    /// The first seed.
+    #[arg(long, default_value_t = 0)]
+    pub first_seed: u64,
+    /// Genomes per generation.
+    #[arg(long, default_value_t = 50)]
+    pub population: usize,
+    /// The generation budget.
+    #[arg(long, default_value_t = 100)]
+    pub generations: usize,
+    /// Episodes per genome per generation (the same seeds for all).
+    #[arg(long, default_value_t = 1)]
+    pub episodes: usize,
+    /// Held-out episodes on which each generation's best is judged.
+    #[arg(long, default_value_t = 10)]
+    pub held_out: u64,
+    /// Stop a run when its held-out return reaches this.
+    #[arg(long)]
+    pub target: Option<f64>,
+    /// Stop a run after the generation that ends past this many seconds.
+    #[arg(long)]
+    pub seconds: Option<f64>,
+    /// How outputs become actions (default: the task's).
+    #[arg(long, value_enum)]
+    pub action_map: Option<MapKind>,
+    /// Normalise observations with running statistics (default: the
+    /// task's).
+    #[arg(long)]
+    pub normalize: Option<bool>,
+    /// The evolver's selection preset.
+    #[arg(long, value_enum, default_value = "more-selective")]
+    pub strategy: Selection,
+    /// The evolver's weight mutations: threshold / normalised fitness
+    /// elements per mutant.
+    #[arg(long, default_value_t = 16.0)]
+    pub weight_mutate_threshold: f64,
+    /// The evolver's probability of mutating activations.
+    #[arg(long, default_value_t = 0.5)]
+    pub activation_mutate_prob: f64,
+    /// The evolver's probabilities of appending an activation, in
+    /// mutation and in crossover (default: the task's).
+    #[arg(long)]
+    pub activation_add_prob: Option<f64>,
+    /// Where the runs' curves go, as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+/// A run's log and its best controller.
+#[derive(Debug, Clone)]
+pub enum Trained {
+    /// A PLAN run.
+    Plan(RunLog, Controller<PlanGenome>),
+    /// An MLP run.
+    Mlp(RunLog, Controller<MlpGenome>),
+}
+
+impl Trained {
+    /// The run's log.
+    pub fn log(&self) -> &RunLog {
+        match self {
+            Trained::Plan(log, _) | Trained::Mlp(log, _) => log,
+        }
+    }
+}
+
+impl TrainArgs {
+    /// The seeds of the runs.
+    pub fn run_seeds(&self) -> Range<u64> {
+        self.first_seed..self.first_seed + self.seeds
+    }
+
+    /// The held-out episode seeds.
+    pub fn held_out_seeds(&self) -> Range<u64> {
+        HELD_OUT_START..HELD_OUT_START + self.held_out
+    }
+
+    /// The parameters of the run of `seed`, the task's `defaults` where
+    /// the flags are silent.
+    pub fn params(&self, seed: u64, defaults: TaskDefaults) -> Result<ControlParams, ControlError> {
+        let mut builder = ControlParams::builder()
+            .population(self.population)
+            .generations(self.generations)
+            .episodes(self.episodes)
+            .seed(seed)
+            .held_out(self.held_out_seeds());
+        if let Some(t) = self.target {
+            builder = builder.target_return(t);
+        }
+        if let Some(s) = self.seconds {
+            builder = builder.time_limit(Duration::from_secs_f64(s));
+        }
+        let map = match self.action_map {
+            Some(MapKind::MaxAbs) => ActionMap::MaxAbs,
+            Some(MapKind::Tanh) => ActionMap::Tanh,
+            None => defaults.action_map,
+        };
+        let strategy = match self.strategy {
+            Selection::Normal => Strategy::NormalSelective,
+            Selection::Less => Strategy::LessSelective,
+            Selection::More => Strategy::MoreSelective,
+        };
+        let add = self
+            .activation_add_prob
+            .unwrap_or(defaults.activation_add_prob);
+        let evolver = EvolverParams::builder()
+            .strategy(strategy)
+            .weight_mutate_threshold(self.weight_mutate_threshold)
+            .activation_mutate_prob(self.activation_mutate_prob)
+            .activation_add_prob(add)
+            .activation_selection_add_prob(add)
+            .build()?;
+        builder
+            .action_map(map)
+            .normalize_observations(self.normalize.unwrap_or(defaults.normalize))
+            .evolver(evolver)
+            .build()
+    }
+
+    /// Trains on `env` with `params`, printing each generation's best
+    /// training return to stderr, and the run's summary at the end.
+    pub fn train<E: Environment + Clone + Sync>(
+        &self,
+        env: &E,
+        params: &ControlParams,
+    ) -> Result<Trained, ControlError> {
+        let start = Instant::now();
+        let mut progress = |r: &GenerationRecord| {
+            eprintln!(
+                "  generation {:>3}: best training return {:>9.1} ({:.0} s)",
+                r.generation,
+                r.best_fitness,
+                start.elapsed().as_secs_f64()
+            );
+        };
+        let seed = params.seed();
+        let trained = match self.policy {
+            PolicyKind::Plan => {
+                let r = train_control(env, params, &mut progress)?;
+                Trained::Plan(RunLog::new(seed, &r), r.best)
+            }
+            PolicyKind::Mlp => {
+                let r = train_control_mlp(
+                    env,
+                    &self.hidden,
+                    Some(Activation::Tanh),
+                    params,
+                    &mut progress,
+                )?;
+                Trained::Mlp(RunLog::new(seed, &r), r.best)
+            }
+        };
+        let log = trained.log();
+        eprintln!(
+            "seed {seed}: best held-out return {:.1} in {:.0} s{}",
+            log.best_held_out,
+            log.seconds,
+            log.solved_generation
+                .map(|g| format!(", target reached at generation {g}"))
+                .unwrap_or_default()
+        );
+        Ok(trained)
+    }
+
+    /// The log of `runs` of `task` (the example's name for it) on `env`.
+    pub fn log(&self, task: &str, env: &str, runs: Vec<RunLog>) -> TrainLog {
+        TrainLog {
+            task: task.into(),
+            env: env.into(),
+            policy: match self.policy {
+                PolicyKind::Plan => "plan".into(),
+                PolicyKind::Mlp => "mlp".into(),
+            },
+            hidden: self.hidden.clone(),
+            population: self.population,
+            generations: self.generations,
+            episodes: self.episodes,
+            held_out: self.held_out,
+            target: self.target,
+            runs,
+        }
+    }
+}
+
+/// Writes `value` as JSON to `path` through a temporary file and a rename.
+pub fn write_json(path: &Path, value: &impl serde::Serialize) -> std::io::Result<()> {
+    let tmp = path.with_extension("json.tmp");
+    let bytes = serde_json::to_vec_pretty(value).map_err(std::io::Error::other)?;
+    std::fs::write(&tmp, bytes)?;
+    std::fs::rename(&tmp, path)
+}
+
+/// Steps per second of `threads` copies of `env`, each stepping for
+/// `seconds` with the action `policy` writes for each observation
+/// (episodes reset as they end): the throughput examples' measure.
+pub fn steps_per_second<E: Environment + Clone + Sync>(
+    env: &E,
+    seconds: f64,
+    threads: usize,
+    policy: impl Fn(&[f32], &mut [f32]) + Sync,
+) -> Result<f64, rayon::ThreadPoolBuildError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?;
+    let start = Instant::now();
+    let total: u64 = pool.install(|| {
+        (0..threads)
+            .into_par_iter()
+            .map(|t| {
+                let mut env = env.clone();
+                let mut obs = vec![0.0f32; env.observation_dim()];
+                let mut action = vec![0.0f32; env.action_space().outputs()];
+                env.reset(t as u64, &mut obs);
+                let mut n = 0u64;
+                while start.elapsed().as_secs_f64() < seconds {
+                    for _ in 0..100 {
+                        policy(&obs, &mut action);
+                        let step = env.step(Action::Continuous(&action), &mut obs);
+                        n += 1;
+                        if step.terminated || step.truncated {
+                            env.reset(n, &mut obs);
+                        }
+                    }
+                }
+                n
+            })
+            .sum()
+    });
+    Ok(total as f64 / start.elapsed().as_secs_f64())
+}

@@ -1,0 +1,231 @@
+//! LunarLanderContinuous-v3 in `reproduce-paper` and its cross-check
+//! against gymnasium. The runs go through ene-box2d's `train_lunarlander` example,
+//! built with Box2D once cmake is set up (`setup-box2d`); without Python
+//! or pip the rows say they were skipped, why and how to fix it.
+
+use std::path::Path;
+use std::process::Command;
+
+use serde::Deserialize;
+
+use crate::control::ControlEntry;
+use crate::native::{self, Experiment};
+
+/// The paper's two setups, judged as its test is: on 100 held-out
+/// episodes, against gymnasium's "solved" 200 (the paper's 300 in the
+/// note).
+const EXPERIMENTS: [Experiment; 2] = [
+    Experiment {
+        id: "control-lunarlander-plan",
+        task: "lunarlander",
+        policy: "plan",
+        describe: "ENE + PLAN policy (no hidden layer), pop 300",
+        population: 300,
+        episodes: 3,
+        generations: 200,
+        quick_generations: 5,
+        held_out: 100,
+        max_seeds: 5,
+        threshold: Some(200.0),
+        seconds: Some(120.0),
+        extra: &["--normalize", "false"],
+        figure: "control-lunarlander.png",
+        note: Some(
+            "paper: \"over 300 within minutes\", 324 \"within seconds\" with 300 individuals and no hidden layer, scored on one fixed episode seed (75) as the best training episode",
+        ),
+    },
+    Experiment {
+        id: "control-lunarlander-mlp-expert",
+        task: "lunarlander",
+        policy: "mlp",
+        describe: "ENE + MLP 256×256 tanh, the paper's expert setup (pop 300, 10 shared episode seeds a generation, max-abs actions, raw observations)",
+        population: 300,
+        episodes: 10,
+        generations: 30,
+        quick_generations: 2,
+        held_out: 100,
+        max_seeds: 1,
+        threshold: Some(200.0),
+        seconds: None,
+        extra: &[
+            "--hidden",
+            "256,256",
+            "--action-map",
+            "max-abs",
+            "--normalize",
+            "false",
+            "--activation-add-prob",
+            "0",
+        ],
+        figure: "control-lunarlander-expert.png",
+        note: Some(
+            "paper (figure 12): the expert's test over 100 episodes, shown as a figure (its text gives no mean)",
+        ),
+    },
+];
+
+/// The LunarLander rows: up to 5 seeds of the PLAN setup and one of the
+/// expert MLP (30 generations of 3000 episodes), or one run each on the
+/// quick budgets if `quick`.
+pub(crate) fn experiments(
+    seeds: u64,
+    quick: bool,
+    python: &str,
+    out: &Path,
+) -> Result<Vec<ControlEntry>, String> {
+    match crate::box2d_setup::ensure(python)
+        .and_then(|cmake| crate::box2d_setup::build_examples(&cmake))
+    {
+        Ok(binary) => native::run(
+            &EXPERIMENTS,
+            &binary.join("train_lunarlander"),
+            seeds,
+            quick,
+            out,
+        ),
+        Err(reason) => {
+            eprintln!("[reproduce-paper] LunarLander rows skipped: {reason}");
+            Ok(native::skipped(&EXPERIMENTS, &reason, quick))
+        }
+    }
+}
+
+/// The gymnasium side of the cross-check: a venv with gymnasium 1.4.0 and
+/// its Box2D (the golden episodes' versions).
+const VENV: &str = "target/lunarlander-venv";
+const DIR: &str = "target/lunarlander-cross-check";
+
+/// What `benches/peers/score_lunarlander.py` prints.
+#[derive(Deserialize)]
+struct Scored {
+    returns: Vec<f64>,
+}
+
+/// `cross-check-lunarlander`: trains an MLP policy natively (normalised
+/// observations, tanh actions, its activations fixed so that the script
+/// needs only tanh), exports it, scores it in gymnasium on the same 100
+/// held-out seeds, and fails unless gymnasium's mean is within 2 % of
+/// ours or within the 95 % confidence interval of their difference.
+pub(crate) fn cross_check(python: &str) -> Result<(), String> {
+    let cmake = crate::box2d_setup::ensure(python)?;
+    let binary = crate::box2d_setup::build_examples(&cmake)?.join("train_lunarlander");
+    let gym = crate::peers::reference_venv(
+        python,
+        VENV,
+        ".ready-1",
+        &[&[
+            "--only-binary=:all:",
+            "--require-hashes",
+            "-r",
+            "fixtures/golden/lunarlander-requirements.txt",
+        ]],
+    )?;
+    std::fs::create_dir_all(DIR).map_err(|e| format!("{DIR}: {e}"))?;
+    let policy = Path::new(DIR).join("policy.json");
+    eprintln!("[cross-check] training an MLP policy natively");
+    let status = Command::new(&binary)
+        .args(["--policy", "mlp", "--hidden", "16", "--population", "100"])
+        .args([
+            "--episodes",
+            "3",
+            "--generations",
+            "40",
+            "--held-out",
+            "100",
+        ])
+        .args([
+            "--activation-mutate-prob",
+            "0",
+            "--activation-add-prob",
+            "0",
+        ])
+        .arg("--export")
+        .arg(&policy)
+        .status()
+        .map_err(|e| format!("{}: {e}", binary.display()))?;
+    if !status.success() {
+        return Err(format!("training the policy failed ({status})"));
+    }
+    let ours: Exported = serde_json::from_str(
+        &std::fs::read_to_string(&policy).map_err(|e| format!("{}: {e}", policy.display()))?,
+    )
+    .map_err(|e| format!("{}: {e}", policy.display()))?;
+    eprintln!("[cross-check] scoring it in gymnasium");
+    let out = Command::new(&gym)
+        .arg("benches/peers/score_lunarlander.py")
+        .arg(&policy)
+        .output()
+        .map_err(|e| e.to_string())?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let theirs: Scored = serde_json::from_str(text.trim()).map_err(|_| {
+        format!(
+            "score_lunarlander.py printed {text:?} ({}): {}",
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        )
+    })?;
+    let verdict = compare(&ours.held_out_returns, &theirs.returns);
+    println!("{}", verdict.line);
+    std::fs::write(Path::new(DIR).join("result.txt"), &verdict.line).map_err(|e| e.to_string())?;
+    if verdict.agree {
+        Ok(())
+    } else {
+        Err("the policy's return in gymnasium differs from ours".into())
+    }
+}
+
+#[derive(Deserialize)]
+struct Exported {
+    held_out_returns: Vec<f64>,
+}
+
+struct Verdict {
+    agree: bool,
+    line: String,
+}
+
+/// Means, the difference and its 95 % interval (paired: the same seeds
+/// are the same episodes on both sides).
+fn compare(ours: &[f64], theirs: &[f64]) -> Verdict {
+    let n = ours.len().min(theirs.len()).max(1) as f64;
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+    let (m_ours, m_theirs) = (mean(ours), mean(theirs));
+    let diffs: Vec<f64> = ours.iter().zip(theirs).map(|(o, t)| t - o).collect();
+    let m_diff = mean(&diffs);
+    let var = diffs.iter().map(|d| (d - m_diff).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+    let half = 1.96 * (var / n).sqrt();
+    let within_2 = (m_theirs - m_ours).abs() <= 0.02 * m_ours.abs();
+    let within_ci = m_diff.abs() <= half;
+    let same = ours
+        .iter()
+        .zip(theirs)
+        .filter(|(o, t)| (*o - *t).abs() <= 0.01 * t.abs().max(1.0))
+        .count();
+    Verdict {
+        agree: ours.len() == theirs.len() && (within_2 || within_ci),
+        line: format!(
+            "cross-check: {} held-out episodes, mean return ours {m_ours:.2}, gymnasium {m_theirs:.2} (difference {m_diff:+.2} ± {half:.2}, {:.2} %); {same} episodes within 1 %: {}",
+            ours.len(),
+            100.0 * (m_theirs - m_ours) / m_ours.abs().max(f64::MIN_POSITIVE),
+            if within_2 || within_ci {
+                "agree"
+            } else {
+                "DISAGREE"
+            }
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn equal_returns_agree_and_shifted_ones_do_not() {
+        let ours: Vec<f64> = (0..100).map(|i| 200.0 + f64::from(i % 7)).collect();
+        assert!(compare(&ours, &ours).agree);
+        let shifted: Vec<f64> = ours.iter().map(|r| r * 1.1).collect();
+        assert!(!compare(&ours, &shifted).agree);
+        assert!(!compare(&ours, &ours[..50]).agree);
+    }
+}

@@ -1,0 +1,105 @@
+//! The LunarLander part of `bench-peers`: native steps per second (one
+//! thread and two; the lander in flight, and landing under a fixed
+//! controller) against gymnasium's `env.step`, and one ENE generation
+//! against the reference's `ene.evolver` driving gymnasium. Our side runs
+//! ene-box2d's `throughput_lunarlander` example (Box2D is not linked into the xtask);
+//! the reference's side runs in a virtual environment of its own
+//! (benches/peers/lunarlander-requirements.txt).
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use serde::Serialize;
+
+use crate::peers_mujoco::{StepsRow, number, print_steps, steps_row};
+use crate::report::median;
+
+const VENV: &str = "target/peer-venv-lunarlander";
+const SCRIPT: &str = "benches/peers/reference_lunarlander.py";
+/// Seconds each steps-per-second measurement runs.
+const STEP_SECONDS: f64 = 3.0;
+/// Generations timed per measurement (their median is taken).
+const GENERATIONS: &str = "3";
+
+#[derive(Debug, Serialize)]
+pub(crate) struct LunarLanderRows {
+    steps: Vec<StepsRow>,
+    /// Seconds of one generation (PLAN, pop 300, one episode each, raw
+    /// observations, max-abs actions): medians of alternating runs.
+    generation_reference_s: f64,
+    generation_ours_s: f64,
+    generation_ratio: f64,
+}
+
+/// Runs the cases, alternating the two sides `rounds` times.
+pub(crate) fn compare(python: &str, rounds: usize) -> Result<LunarLanderRows, String> {
+    let cmake = crate::box2d_setup::ensure(python)?;
+    let ours = crate::box2d_setup::build_examples(&cmake)?.join("throughput_lunarlander");
+    let reference = venv(python)?;
+    let seconds = STEP_SECONDS.to_string();
+    let mut steps = Vec::new();
+    for (workload, command) in [
+        ("in flight, action (0.3, 0.3)", "steps"),
+        ("landing, linear controller", "landing"),
+    ] {
+        eprintln!("[bench-peers] lunarlander: steps per second, {workload}");
+        steps.push(steps_row(
+            &format!("LunarLanderContinuous-v3, {workload}"),
+            rounds,
+            || {
+                let mut cmd = Command::new(&reference);
+                cmd.args([SCRIPT, command, &seconds]);
+                cmd
+            },
+            |threads| {
+                let mut cmd = Command::new(&ours);
+                cmd.args([command, &seconds, &threads.to_string()]);
+                cmd
+            },
+        )?);
+    }
+    eprintln!("[bench-peers] lunarlander: one ENE generation");
+    let (mut theirs, mut mine) = (Vec::new(), Vec::new());
+    for _ in 0..rounds {
+        theirs.push(number(Command::new(&reference).args([
+            SCRIPT,
+            "generation",
+            GENERATIONS,
+        ]))?);
+        mine.push(number(
+            Command::new(&ours).args(["generation", GENERATIONS]),
+        )?);
+    }
+    let (generation_reference_s, generation_ours_s) = (
+        median(theirs).unwrap_or(f64::NAN),
+        median(mine).unwrap_or(f64::NAN),
+    );
+    Ok(LunarLanderRows {
+        steps,
+        generation_ratio: generation_reference_s / generation_ours_s,
+        generation_reference_s,
+        generation_ours_s,
+    })
+}
+
+/// Prints the tables.
+pub(crate) fn print(rows: &LunarLanderRows) {
+    print_steps(&rows.steps);
+    println!(
+        "\nOne ENE generation on LunarLanderContinuous-v3 (PLAN, pop 300, one episode each): reference {:.2} s, ours {:.3} s, {:.1}×",
+        rows.generation_reference_s, rows.generation_ours_s, rows.generation_ratio
+    );
+}
+
+/// The reference's virtual environment with gymnasium's Box2D tasks.
+fn venv(python: &str) -> Result<PathBuf, String> {
+    crate::peers::reference_venv(
+        python,
+        VENV,
+        ".ready-1",
+        &[
+            &["-r", "benches/peers/lunarlander-requirements.txt"],
+            &["--no-deps", "pyerualjetwork==6.0.8"],
+        ],
+    )
+}
