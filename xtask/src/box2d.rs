@@ -9,7 +9,7 @@ use std::process::Command;
 use serde::Deserialize;
 
 use crate::control::ControlEntry;
-use crate::native::{self, Experiment};
+use crate::native::{self, Experiment, Stop};
 
 /// The paper's two setups, judged as its test is: on 100 held-out
 /// episodes, against gymnasium's "solved" 200 (the paper's 300 in the
@@ -27,7 +27,8 @@ const EXPERIMENTS: [Experiment; 2] = [
         held_out: 100,
         max_seeds: 5,
         threshold: Some(200.0),
-        seconds: Some(120.0),
+        stop: Stop::At(300.0),
+        seconds: Some(150.0),
         extra: &["--normalize", "false"],
         figure: "control-lunarlander.png",
         note: Some(
@@ -46,6 +47,7 @@ const EXPERIMENTS: [Experiment; 2] = [
         held_out: 100,
         max_seeds: 1,
         threshold: Some(200.0),
+        stop: Stop::Never,
         seconds: None,
         extra: &[
             "--hidden",
@@ -73,21 +75,15 @@ pub(crate) fn experiments(
     python: &str,
     out: &Path,
 ) -> Result<Vec<ControlEntry>, String> {
-    match crate::box2d_setup::ensure(python)
-        .and_then(|cmake| crate::box2d_setup::build_examples(&cmake))
-    {
-        Ok(binary) => native::run(
-            &EXPERIMENTS,
-            &binary.join("train_lunarlander"),
-            seeds,
-            quick,
-            out,
-        ),
-        Err(reason) => {
-            eprintln!("[reproduce-paper] LunarLander rows skipped: {reason}");
-            Ok(native::skipped(&EXPERIMENTS, &reason, quick))
-        }
-    }
+    let examples = crate::box2d_setup::ensure(python)
+        .and_then(|cmake| crate::box2d_setup::build_examples(&cmake));
+    native::run_or_skip(
+        &EXPERIMENTS,
+        examples,
+        "train_lunarlander",
+        (seeds, quick),
+        out,
+    )
 }
 
 /// The gymnasium side of the cross-check: a venv with gymnasium 1.4.0 and
@@ -109,7 +105,7 @@ struct Scored {
 pub(crate) fn cross_check(python: &str) -> Result<(), String> {
     let cmake = crate::box2d_setup::ensure(python)?;
     let binary = crate::box2d_setup::build_examples(&cmake)?.join("train_lunarlander");
-    let gym = crate::peers::reference_venv(
+    let gym = crate::peers::python_venv(
         python,
         VENV,
         ".ready-1",

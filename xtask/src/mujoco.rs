@@ -8,7 +8,7 @@
 use std::path::Path;
 
 use crate::control::ControlEntry;
-use crate::native::{self, Experiment};
+use crate::native::{self, Experiment, Stop};
 
 const EXPERIMENTS: [Experiment; 6] = [
     Experiment {
@@ -22,6 +22,7 @@ const EXPERIMENTS: [Experiment; 6] = [
         quick_generations: 15,
         held_out: 10,
         max_seeds: 3,
+        stop: Stop::AtThreshold,
         threshold: Some(3000.0),
         seconds: Some(90.0),
         extra: &["--action-map", "max-abs", "--normalize", "false"],
@@ -39,6 +40,7 @@ const EXPERIMENTS: [Experiment; 6] = [
         quick_generations: 15,
         held_out: 10,
         max_seeds: 3,
+        stop: Stop::AtThreshold,
         threshold: Some(3000.0),
         seconds: Some(45.0),
         extra: &[
@@ -63,6 +65,7 @@ const EXPERIMENTS: [Experiment; 6] = [
         quick_generations: 15,
         held_out: 10,
         max_seeds: 3,
+        stop: Stop::AtThreshold,
         threshold: Some(4000.0),
         seconds: Some(200.0),
         extra: &[],
@@ -82,6 +85,7 @@ const EXPERIMENTS: [Experiment; 6] = [
         quick_generations: 15,
         held_out: 10,
         max_seeds: 3,
+        stop: Stop::AtThreshold,
         threshold: None,
         seconds: None,
         extra: &[],
@@ -99,6 +103,7 @@ const EXPERIMENTS: [Experiment; 6] = [
         quick_generations: 15,
         held_out: 10,
         max_seeds: 3,
+        stop: Stop::AtThreshold,
         threshold: None,
         seconds: None,
         extra: &["--hidden", "16"],
@@ -116,6 +121,7 @@ const EXPERIMENTS: [Experiment; 6] = [
         quick_generations: 8,
         held_out: 10,
         max_seeds: 3,
+        stop: Stop::AtThreshold,
         threshold: None,
         seconds: Some(45.0),
         extra: &[],
@@ -132,13 +138,7 @@ pub(crate) fn experiments(
     python: &str,
     out: &Path,
 ) -> Result<Vec<ControlEntry>, String> {
-    match crate::mujoco_setup::ensure(python)
-        .and_then(|dir| crate::mujoco_setup::build_examples(&dir))
-    {
-        Ok(binary) => native::run(&EXPERIMENTS, &binary.join("train"), seeds, quick, out),
-        Err(reason) => {
-            eprintln!("[reproduce-paper] MuJoCo rows skipped: {reason}");
-            Ok(native::skipped(&EXPERIMENTS, &reason, quick))
-        }
-    }
+    let examples = crate::mujoco_setup::ensure(python)
+        .and_then(|dir| crate::mujoco_setup::build_examples(&dir));
+    native::run_or_skip(&EXPERIMENTS, examples, "train", (seeds, quick), out)
 }

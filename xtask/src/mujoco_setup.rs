@@ -10,6 +10,8 @@ use std::process::Command;
 
 use sha2::{Digest, Sha256};
 
+use crate::native::NativeCrate;
+
 /// Where everything goes (ene-mujoco's `setup_dir` default).
 pub(crate) const DIR: &str = "target/mujoco";
 
@@ -166,45 +168,28 @@ fn unpack(wheel_path: &Path, wheel: &Wheel, dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// `cargo SUBCOMMAND -p ene-mujoco --features mujoco --locked --release`
-/// against the setup in `dir` (its library to link, its model files to
-/// load).
-fn cargo_with_mujoco(subcommand: &str, dir: &Path) -> Command {
-    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.args([subcommand, "--locked", "--release", "-p", "ene-mujoco"])
-        .args(["--features", "mujoco"])
-        .env("MUJOCO_DYNAMIC_LINK_DIR", dir.join("lib"))
-        .env("ENE_MUJOCO_DIR", dir);
-    cmd
+/// ene-mujoco with MuJoCo linked against the setup in `dir` (its library
+/// to link, its model files to load).
+fn native(dir: &Path) -> NativeCrate {
+    NativeCrate {
+        package: "ene-mujoco",
+        feature: "mujoco",
+        env: vec![
+            ("MUJOCO_DYNAMIC_LINK_DIR", dir.join("lib")),
+            ("ENE_MUJOCO_DIR", dir.to_path_buf()),
+        ],
+        hint: "",
+    }
 }
 
 /// Builds ene-mujoco's examples (`train`, `throughput`) with MuJoCo
 /// linked against the setup in `dir`; returns the folder they are in.
 pub(crate) fn build_examples(dir: &Path) -> Result<PathBuf, String> {
-    eprintln!("[xtask] building ene-mujoco's examples with MuJoCo linked");
-    let status = cargo_with_mujoco("build", dir)
-        .args(["--quiet", "--examples"])
-        .status()
-        .map_err(|e| e.to_string())?;
-    if status.success() {
-        Ok(PathBuf::from("target/release/examples"))
-    } else {
-        Err(format!("building ene-mujoco with MuJoCo failed ({status})"))
-    }
+    native(dir).build_examples()
 }
 
 /// `test-mujoco`: the setup, then ene-mujoco's tests with MuJoCo linked,
 /// told that skipping is a failure.
 pub(crate) fn test(python: &str) -> Result<(), String> {
-    let dir = ensure(python)?;
-    eprintln!("[test-mujoco] cargo test -p ene-mujoco --features mujoco --release");
-    let status = cargo_with_mujoco("test", &dir)
-        .env("ENE_MUJOCO_REQUIRED", "1")
-        .status()
-        .map_err(|e| e.to_string())?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("ene-mujoco's tests failed ({status})"))
-    }
+    native(&ensure(python)?).test("ENE_MUJOCO_REQUIRED")
 }

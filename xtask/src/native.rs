@@ -3,7 +3,7 @@
 //! library by the xtask (which itself must build without it), and its
 //! JSON (`ene_control::TrainLog`) becomes a report row and a figure.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use ene_control::{RunLog, TrainLog};
@@ -26,7 +26,11 @@ pub(crate) struct Experiment {
     pub(crate) held_out: u64,
     /// At most this many seeds (these runs take minutes).
     pub(crate) max_seeds: u64,
+    /// The return a run counts as solved at (judged on the held-out
+    /// curve).
     pub(crate) threshold: Option<f64>,
+    /// When a run stops early.
+    pub(crate) stop: Stop,
     /// Wall-clock cap of a run in the full budget, seconds (a run stops
     /// after the generation that passes it).
     pub(crate) seconds: Option<f64>,
@@ -35,6 +39,17 @@ pub(crate) struct Experiment {
     /// The figure it is drawn in.
     pub(crate) figure: &'static str,
     pub(crate) note: Option<&'static str>,
+}
+
+/// When a run stops before its budget (the example's `--target`).
+pub(crate) enum Stop {
+    /// When its held-out return reaches the threshold.
+    AtThreshold,
+    /// When it reaches this higher bar: the run shows how far past the
+    /// threshold it goes.
+    At(f64),
+    /// Never: the whole budget runs.
+    Never,
 }
 
 impl Experiment {
@@ -48,8 +63,89 @@ impl Experiment {
     }
 }
 
+/// A crate whose feature links a native library the xtask cannot link:
+/// how to build its examples and run its tests with it.
+pub(crate) struct NativeCrate {
+    pub(crate) package: &'static str,
+    pub(crate) feature: &'static str,
+    /// What the build and the tests need (library paths, tools).
+    pub(crate) env: Vec<(&'static str, PathBuf)>,
+    /// What a failed build most likely lacks.
+    pub(crate) hint: &'static str,
+}
+
+impl NativeCrate {
+    /// `cargo SUBCOMMAND --locked --release -p PACKAGE --features FEATURE`.
+    fn cargo(&self, subcommand: &str) -> Command {
+        let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+        cmd.args([subcommand, "--locked", "--release", "-p", self.package])
+            .args(["--features", self.feature])
+            .envs(self.env.iter().map(|(k, v)| (k, v)));
+        cmd
+    }
+
+    /// Builds the crate's examples; returns the folder they are in.
+    pub(crate) fn build_examples(&self) -> Result<PathBuf, String> {
+        eprintln!(
+            "[xtask] building {}'s examples with its `{}` feature",
+            self.package, self.feature
+        );
+        let status = self
+            .cargo("build")
+            .args(["--quiet", "--examples"])
+            .status()
+            .map_err(|e| e.to_string())?;
+        if status.success() {
+            Ok(PathBuf::from("target/release/examples"))
+        } else {
+            Err(format!(
+                "building {} with `{}` failed ({status}){}",
+                self.package, self.feature, self.hint
+            ))
+        }
+    }
+
+    /// Runs the crate's tests with `required` set, which makes a test
+    /// that would skip fail instead.
+    pub(crate) fn test(&self, required: &str) -> Result<(), String> {
+        eprintln!(
+            "[xtask] cargo test -p {} --features {} --release",
+            self.package, self.feature
+        );
+        let status = self
+            .cargo("test")
+            .env(required, "1")
+            .status()
+            .map_err(|e| e.to_string())?;
+        if status.success() {
+            Ok(())
+        } else {
+            Err(format!("{}'s tests failed ({status})", self.package))
+        }
+    }
+}
+
+/// `experiments` run through the `train` example `binary` in the folder
+/// that `examples` names, or all reported as skipped with the reason the
+/// folder could not be had.
+pub(crate) fn run_or_skip(
+    experiments: &[Experiment],
+    examples: Result<PathBuf, String>,
+    binary: &str,
+    (seeds, quick): (u64, bool),
+    out: &Path,
+) -> Result<Vec<ControlEntry>, String> {
+    match examples {
+        Ok(dir) => run(experiments, &dir.join(binary), seeds, quick, out),
+        Err(reason) => {
+            eprintln!("[reproduce-paper] {binary} rows skipped: {reason}");
+            Ok(skipped(experiments, &reason, quick))
+        }
+    }
+}
+
 /// Every experiment reported as skipped, with `reason`.
-pub(crate) fn skipped(experiments: &[Experiment], reason: &str, quick: bool) -> Vec<ControlEntry> {
+fn skipped(experiments: &[Experiment], reason: &str, quick: bool) -> Vec<ControlEntry> {
     experiments
         .iter()
         .map(|e| {
@@ -66,7 +162,7 @@ pub(crate) fn skipped(experiments: &[Experiment], reason: &str, quick: bool) -> 
 
 /// Runs `experiments` through the `train` example at `binary`: `seeds`
 /// runs each (capped per experiment), or one run on the quick budgets.
-pub(crate) fn run(
+fn run(
     experiments: &[Experiment],
     binary: &Path,
     seeds: u64,
@@ -88,7 +184,12 @@ pub(crate) fn run(
             .args(e.extra)
             .arg("--json")
             .arg(&json);
-        if let Some(t) = e.threshold {
+        let target = match e.stop {
+            Stop::AtThreshold => e.threshold,
+            Stop::At(t) => Some(t),
+            Stop::Never => None,
+        };
+        if let Some(t) = target {
             cmd.args(["--target", &t.to_string()]);
         }
         if let (Some(limit), false) = (e.seconds, quick) {
@@ -117,7 +218,11 @@ pub(crate) fn run(
         .flatten()
         .collect::<Vec<_>>()
         .join("; ");
-        let runs = log.runs.iter().map(control_run).collect();
+        let runs = log
+            .runs
+            .iter()
+            .map(|r| control_run(r, e.threshold))
+            .collect();
         entries.push(entry(e, log.env, runs, Some(note), quick));
     }
     figures(experiments, &entries, out)?;
@@ -130,17 +235,16 @@ pub(crate) fn read_train_log(path: &Path) -> Result<TrainLog, String> {
     serde_json::from_str(&text).map_err(|err| format!("{}: {err}", path.display()))
 }
 
-/// A run of a log as a report row's run.
-pub(crate) fn control_run(r: &RunLog) -> ControlRun {
+/// A run of a log as a report row's run, solved at the first generation
+/// whose held-out return reaches `threshold`.
+pub(crate) fn control_run(r: &RunLog, threshold: Option<f64>) -> ControlRun {
+    let solved = threshold.and_then(|t| r.curve.iter().position(|g| g.held_out >= t));
     ControlRun {
         seed: r.seed,
         generations: r.curve.len(),
         seconds: r.seconds,
-        solved_generation: r.solved_generation,
-        solved_seconds: r
-            .solved_generation
-            .and_then(|g| r.curve.get(g))
-            .map(|g| g.seconds),
+        solved_generation: solved,
+        solved_seconds: solved.and_then(|g| r.curve.get(g)).map(|g| g.seconds),
         best_held_out: r.best_held_out,
         env_steps: r.curve.last().map(|g| g.env_steps),
         curve: r

@@ -290,7 +290,7 @@ pub(crate) fn seconds(s: f64) -> String {
 
 /// The virtual environment with the reference, created on first use.
 fn venv(python: &str) -> Result<PathBuf, String> {
-    reference_venv(
+    python_venv(
         python,
         VENV,
         // Bumped when the venv's contents change (gymnasium came later).
@@ -306,7 +306,7 @@ fn venv(python: &str) -> Result<PathBuf, String> {
 /// The virtual environment `dir` made by `python`, with each of `installs`
 /// (the arguments of one `pip install`) run in it once; `ready` names the
 /// file that says it is complete. Returns its Python.
-pub(crate) fn reference_venv(
+pub(crate) fn python_venv(
     python: &str,
     dir: &str,
     ready: &str,
@@ -328,18 +328,19 @@ pub(crate) fn reference_venv(
     eprintln!("[xtask] creating the Python environment {dir}");
     run(
         Command::new(python).args(["-m", "venv", dir]),
-        &format!("bench-peers needs Python 3 with pip: `{python} -m venv`"),
+        &format!("this needs Python 3 with pip: `{python} -m venv`"),
     )?;
     let pip = Path::new(dir).join("bin/pip");
     if !pip.exists() {
-        return Err(format!(
-            "bench-peers needs Python 3 with pip: {dir} has no pip"
-        ));
+        return Err(format!("this needs Python 3 with pip: {dir} has no pip"));
     }
     for args in installs {
         run(
             Command::new(&pip).args(["install", "-q"]).args(*args),
-            &format!("pip install {}", args.join(" ")),
+            &format!(
+                "pip install {} (is the Python package registry reachable?)",
+                args.join(" ")
+            ),
         )?;
     }
     std::fs::write(&ready, "").map_err(|e| e.to_string())?;

@@ -93,7 +93,7 @@ pub(crate) fn print(rows: &LunarLanderRows) {
 
 /// The reference's virtual environment with gymnasium's Box2D tasks.
 fn venv(python: &str) -> Result<PathBuf, String> {
-    crate::peers::reference_venv(
+    crate::peers::python_venv(
         python,
         VENV,
         ".ready-1",

@@ -135,7 +135,7 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
             crate::native::read_train_log(json)?
                 .runs
                 .iter()
-                .map(crate::native::control_run),
+                .map(|r| crate::native::control_run(r, None)),
         );
         let out = Command::new(&reference)
             .args(["benches/peers/reference_mujoco.py", "train", "Pusher-v5"])
@@ -233,7 +233,7 @@ pub(crate) fn print(rows: &MujocoRows) {
 
 /// The reference's virtual environment with gymnasium's MuJoCo tasks.
 fn venv(python: &str) -> Result<PathBuf, String> {
-    crate::peers::reference_venv(
+    crate::peers::python_venv(
         python,
         VENV,
         ".ready-1",

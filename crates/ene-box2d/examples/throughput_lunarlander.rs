@@ -12,11 +12,9 @@
 //! ```
 //! Prints one JSON number.
 
-use std::time::Instant;
-
 use ene_box2d::LunarLander;
-use ene_control::cli::steps_per_second;
-use ene_control::{ActionMap, ControlParams, train_control};
+use ene_control::cli::{seconds_per_generation, steps_per_second};
+use ene_control::{ActionMap, ControlParams};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -45,9 +43,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .normalize_observations(false)
                 .action_map(ActionMap::MaxAbs)
                 .build()?;
-            let start = Instant::now();
-            train_control(&LunarLander::new(), &params, &mut ene_train::Silent)?;
-            println!("{}", start.elapsed().as_secs_f64() / generations as f64);
+            println!("{}", seconds_per_generation(&LunarLander::new(), &params)?);
         }
         _ => {
             return Err(

@@ -80,17 +80,12 @@ struct Export {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args = Args::parse();
     let env = LunarLander::new();
-    let (mut runs, mut last) = (Vec::new(), None);
-    for seed in args.train.run_seeds() {
-        let params = args.train.params(seed, TaskDefaults::default())?;
-        let trained = args.train.train(&env, &params)?;
-        runs.push(trained.log().clone());
-        last = Some(trained);
-    }
+    let trained = args.train.train_all(&env, TaskDefaults::default())?;
     if let Some(path) = &args.train.json {
+        let runs = trained.iter().map(|t| t.log().clone()).collect();
         write_json(path, &args.train.log("lunarlander", env.name(), runs))?;
     }
-    if let (Some(path), Some(trained)) = (&args.export, &last) {
+    if let (Some(path), Some(trained)) = (&args.export, trained.last()) {
         let seeds: Vec<u64> = args.train.held_out_seeds().collect();
         let export = match trained {
             Trained::Plan(_, c) => {

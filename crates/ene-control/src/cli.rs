@@ -253,6 +253,18 @@ impl TrainArgs {
         Ok(trained)
     }
 
+    /// One run per seed of [`TrainArgs::run_seeds`] on `env`, the task's
+    /// `defaults` where the flags are silent.
+    pub fn train_all<E: Environment + Clone + Sync>(
+        &self,
+        env: &E,
+        defaults: TaskDefaults,
+    ) -> Result<Vec<Trained>, ControlError> {
+        self.run_seeds()
+            .map(|seed| self.train(env, &self.params(seed, defaults)?))
+            .collect()
+    }
+
     /// The log of `runs` of `task` (the example's name for it) on `env`.
     pub fn log(&self, task: &str, env: &str, runs: Vec<RunLog>) -> TrainLog {
         TrainLog {
@@ -271,6 +283,18 @@ impl TrainArgs {
             runs,
         }
     }
+}
+
+/// Seconds per generation of `generations` generations of PLAN genomes on
+/// `env` with `params`, all threads: the throughput examples' measure of
+/// a generation.
+pub fn seconds_per_generation<E: Environment + Clone + Sync>(
+    env: &E,
+    params: &ControlParams,
+) -> Result<f64, ControlError> {
+    let start = Instant::now();
+    train_control(env, params, &mut ene_train::Silent)?;
+    Ok(start.elapsed().as_secs_f64() / params.generations().max(1) as f64)
 }
 
 /// Writes `value` as JSON to `path` through a temporary file and a rename.

@@ -9,10 +9,8 @@
 //! ```
 //! Prints one JSON number.
 
-use std::time::Instant;
-
-use ene_control::cli::steps_per_second;
-use ene_control::{ControlParams, train_control};
+use ene_control::ControlParams;
+use ene_control::cli::{seconds_per_generation, steps_per_second};
 use ene_mujoco::{HalfCheetah, Humanoid, Pusher};
 
 /// The fixed action: 0.3 on every actuator.
@@ -47,10 +45,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .episodes(1)
                 .generations(generations)
                 .build()?;
-            let env = HalfCheetah::new()?;
-            let start = Instant::now();
-            train_control(&env, &params, &mut ene_train::Silent)?;
-            println!("{}", start.elapsed().as_secs_f64() / generations as f64);
+            println!("{}", seconds_per_generation(&HalfCheetah::new()?, &params)?);
         }
         _ => return Err("usage: throughput steps ENV SECONDS THREADS | generation N".into()),
     }

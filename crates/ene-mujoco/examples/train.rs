@@ -15,8 +15,8 @@
 use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
-use ene_control::cli::{TaskDefaults, TrainArgs, write_json};
-use ene_control::{ActionMap, Environment};
+use ene_control::cli::{TaskDefaults, TrainArgs, Trained, write_json};
+use ene_control::{ActionMap, ControlError, Environment};
 use ene_mujoco::{HalfCheetah, Humanoid, Pusher};
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -67,34 +67,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         },
         _ => TaskDefaults::default(),
     };
-    let (mut runs, mut env_name) = (Vec::new(), "");
-    for seed in args.train.run_seeds() {
-        let params = args.train.params(seed, defaults)?;
-        let trained = match args.task {
-            Task::Halfcheetah => {
-                let env = HalfCheetah::new()?;
-                env_name = env.name();
-                args.train.train(&env, &params)?
-            }
-            Task::HalfcheetahPaper => {
-                let env = HalfCheetah::paper()?;
-                env_name = env.name();
-                args.train.train(&env, &params)?
-            }
-            Task::Pusher => {
-                let env = Pusher::new()?;
-                env_name = env.name();
-                args.train.train(&env, &params)?
-            }
-            Task::Humanoid => {
-                let env = Humanoid::new()?;
-                env_name = env.name();
-                args.train.train(&env, &params)?
-            }
-        };
-        runs.push(trained.log().clone());
-    }
+    let (trained, env_name) = match args.task {
+        Task::Halfcheetah => train(HalfCheetah::new()?, &args.train, defaults)?,
+        Task::HalfcheetahPaper => train(HalfCheetah::paper()?, &args.train, defaults)?,
+        Task::Pusher => train(Pusher::new()?, &args.train, defaults)?,
+        Task::Humanoid => train(Humanoid::new()?, &args.train, defaults)?,
+    };
     if let Some(path) = &args.train.json {
+        let runs = trained.iter().map(|t| t.log().clone()).collect();
         let name = Task::to_possible_value(&args.task).map(|v| v.get_name().to_owned());
         write_json(
             path,
@@ -102,6 +82,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         )?;
     }
     Ok(())
+}
+
+/// Every run on `env`, and the environment's name.
+fn train<E: Environment + Clone + Sync>(
+    env: E,
+    args: &TrainArgs,
+    defaults: TaskDefaults,
+) -> Result<(Vec<Trained>, &'static str), ControlError> {
+    Ok((args.train_all(&env, defaults)?, env.name()))
 }
 
 /// The start states of the episodes of `seeds`.

@@ -3,8 +3,6 @@
 //! is a failure (`cargo xtask test-box2d` sets it), and the golden files.
 #![allow(clippy::panic, dead_code)]
 
-use std::path::PathBuf;
-
 /// Skips with `reason`, or fails if skipping is not allowed.
 pub fn skip(reason: &str) {
     assert!(
@@ -16,20 +14,12 @@ pub fn skip(reason: &str) {
 
 /// A golden file of fixtures/golden/lunarlander/.
 pub fn golden(name: &str) -> serde_json::Value {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures/golden/lunarlander")
-        .join(format!("{name}.json"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    plan_fixtures::golden_json("lunarlander", name).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// A JSON array of numbers as f64.
 pub fn floats(v: &serde_json::Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap_or_else(|| panic!("not an array: {v}"))
-        .iter()
-        .map(|x| x.as_f64().unwrap_or_else(|| panic!("not a number: {x}")))
-        .collect()
+    plan_fixtures::json_floats(v).unwrap_or_else(|| panic!("not an array of numbers: {v}"))
 }
 
 /// The golden files' linear controller: `clip(M · obs + b, −1, 1)` in

@@ -27,18 +27,10 @@ pub fn skip<T>(reason: &str) -> Option<T> {
 
 /// A golden file of fixtures/golden/mujoco/.
 pub fn golden(name: &str) -> serde_json::Value {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures/golden/mujoco")
-        .join(format!("{name}.json"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    plan_fixtures::golden_json("mujoco", name).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// A JSON array of numbers as f64.
 pub fn floats(v: &serde_json::Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap_or_else(|| panic!("not an array: {v}"))
-        .iter()
-        .map(|x| x.as_f64().unwrap_or_else(|| panic!("not a number: {x}")))
-        .collect()
+    plan_fixtures::json_floats(v).unwrap_or_else(|| panic!("not an array of numbers: {v}"))
 }
