@@ -28,7 +28,7 @@ const EXPERIMENTS: [Experiment; 2] = [
         max_seeds: 5,
         threshold: Some(200.0),
         stop: Stop::At(300.0),
-        seconds: Some(150.0),
+        seconds: Some(300.0),
         extra: &["--normalize", "false"],
         figure: "control-lunarlander.png",
         note: Some(
@@ -66,9 +66,9 @@ const EXPERIMENTS: [Experiment; 2] = [
     },
 ];
 
-/// The LunarLander rows: up to 5 seeds of the PLAN setup and one of the
-/// expert MLP (30 generations of 3000 episodes), or one run each on the
-/// quick budgets if `quick`.
+/// The LunarLander rows: up to 5 seeds of the PLAN setup (each at most
+/// 5 minutes) and one of the expert MLP (30 generations of 3000 episodes,
+/// about 8 minutes), or one run each on the quick budgets if `quick`.
 pub(crate) fn experiments(
     seeds: u64,
     quick: bool,
@@ -97,25 +97,17 @@ struct Scored {
     returns: Vec<f64>,
 }
 
-/// `cross-check-lunarlander`: trains an MLP policy natively (normalised
-/// observations, tanh actions, its activations fixed so that the script
+/// `cross-check-lunarlander`: trains an MLP policy natively (16 tanh
+/// units, raw observations, max-abs actions: it lands in most episodes,
+/// so contacts are checked too; its activations fixed so that the script
 /// needs only tanh), exports it, scores it in gymnasium on the same 100
 /// held-out seeds, and fails unless gymnasium's mean is within 2 % of
 /// ours or within the 95 % confidence interval of their difference.
 pub(crate) fn cross_check(python: &str) -> Result<(), String> {
     let cmake = crate::box2d_setup::ensure(python)?;
     let binary = crate::box2d_setup::build_examples(&cmake)?.join("train_lunarlander");
-    let gym = crate::peers::python_venv(
-        python,
-        VENV,
-        ".ready-1",
-        &[&[
-            "--only-binary=:all:",
-            "--require-hashes",
-            "-r",
-            "fixtures/golden/lunarlander-requirements.txt",
-        ]],
-    )?;
+    let gym =
+        crate::peers::pinned_venv(python, VENV, "fixtures/golden/lunarlander-requirements.txt")?;
     std::fs::create_dir_all(DIR).map_err(|e| format!("{DIR}: {e}"))?;
     let policy = Path::new(DIR).join("policy.json");
     eprintln!("[cross-check] training an MLP policy natively");
@@ -135,6 +127,7 @@ pub(crate) fn cross_check(python: &str) -> Result<(), String> {
             "--activation-add-prob",
             "0",
         ])
+        .args(["--normalize", "false", "--action-map", "max-abs"])
         .arg("--export")
         .arg(&policy)
         .status()

@@ -13,17 +13,7 @@ const REQUIREMENTS: &str = "xtask/box2d-requirements.txt";
 
 /// The cmake to build Box2D with, installing it first if needed.
 pub(crate) fn ensure(python: &str) -> Result<PathBuf, String> {
-    crate::peers::python_venv(
-        python,
-        VENV,
-        ".ready-1",
-        &[&[
-            "--only-binary=:all:",
-            "--require-hashes",
-            "-r",
-            REQUIREMENTS,
-        ]],
-    )?;
+    crate::peers::pinned_venv(python, VENV, REQUIREMENTS)?;
     std::path::absolute(Path::new(VENV).join("bin/cmake")).map_err(|e| e.to_string())
 }
 

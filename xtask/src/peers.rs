@@ -303,6 +303,23 @@ fn venv(python: &str) -> Result<PathBuf, String> {
     )
 }
 
+/// The virtual environment `dir` made by `python` with the hash-pinned
+/// wheels of `requirements` installed (binaries only, hashes checked by
+/// pip), once. Returns its Python.
+pub(crate) fn pinned_venv(python: &str, dir: &str, requirements: &str) -> Result<PathBuf, String> {
+    python_venv(
+        python,
+        dir,
+        ".ready-1",
+        &[&[
+            "--only-binary=:all:",
+            "--require-hashes",
+            "-r",
+            requirements,
+        ]],
+    )
+}
+
 /// The virtual environment `dir` made by `python`, with each of `installs`
 /// (the arguments of one `pip install`) run in it once; `ready` names the
 /// file that says it is complete. Returns its Python.
