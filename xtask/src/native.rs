@@ -206,7 +206,15 @@ fn run(
         let note = [
             e.note.map(str::to_owned),
             Some(format!(
-                "best training return of a generation (the paper's measure): {}",
+                "{}: {}",
+                if e.episodes == 1 {
+                    "best training episode of a generation (the paper's measure)".to_owned()
+                } else {
+                    format!(
+                        "best mean training return of a generation ({} episodes)",
+                        e.episodes
+                    )
+                },
                 log.runs
                     .iter()
                     .map(|r| format!("{:.0}", r.best_training()))

@@ -38,8 +38,9 @@ const START_VALUES: usize = DRAWS + 2;
 /// are made before an episode).
 pub struct LunarLander {
     /// A `Mutex` only to make the value `Sync` for the trainer, which
-    /// shares a template across threads and clones it; every use goes
-    /// through `&mut self` (`get_mut`), so it is never locked.
+    /// shares a template across threads and clones it. Resetting and
+    /// stepping go through `&mut self` (`get_mut`, no lock); only the
+    /// `&self` accessors and `clone` lock it.
     episode: Mutex<Episode>,
 }
 
@@ -108,7 +109,8 @@ impl Clone for LunarLander {
     fn clone(&self) -> Self {
         let e = self.shared();
         let mut copy = Episode::start(e.terrain.clone(), e.force, e.start_rng.clone());
-        for a in &e.actions[1..] {
+        // The first action is the reset's own, which `start` takes again.
+        for a in e.actions.iter().skip(1) {
             copy.step(*a);
         }
         Self::from_episode(copy)
