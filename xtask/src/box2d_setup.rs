@@ -4,7 +4,6 @@
 //! besides a C++ compiler. `test-box2d` runs ene-box2d's tests with it.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use crate::native::NativeCrate;
 
@@ -44,14 +43,8 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
 /// clippy -p ene-box2d --features box2d`).
 pub(crate) fn cargo(python: &str, args: &[String]) -> Result<(), String> {
     let cmake = ensure(python)?;
-    let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-        .args(args)
-        .env("CMAKE", &cmake)
-        .status()
-        .map_err(|e| e.to_string())?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("cargo {} failed ({status})", args.join(" ")))
-    }
+    crate::native::succeed(
+        native(&cmake).cargo_command().args(args),
+        &format!("cargo {}", args.join(" ")),
+    )
 }

@@ -36,6 +36,7 @@ mod peers;
 mod peers_control;
 mod peers_lunarlander;
 mod peers_mujoco;
+mod peers_steps;
 mod rank_test;
 mod report;
 mod toy_data;

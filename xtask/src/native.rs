@@ -74,13 +74,29 @@ pub(crate) struct NativeCrate {
     pub(crate) hint: &'static str,
 }
 
+/// Runs `cmd`; an error naming `what` unless it succeeds.
+pub(crate) fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
+    let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{what} failed ({status})"))
+    }
+}
+
 impl NativeCrate {
+    /// `cargo` with what the crate's build needs in its environment.
+    pub(crate) fn cargo_command(&self) -> Command {
+        let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+        cmd.envs(self.env.iter().map(|(k, v)| (k, v)));
+        cmd
+    }
+
     /// `cargo SUBCOMMAND --locked --release -p PACKAGE --features FEATURE`.
     fn cargo(&self, subcommand: &str) -> Command {
-        let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+        let mut cmd = self.cargo_command();
         cmd.args([subcommand, "--locked", "--release", "-p", self.package])
-            .args(["--features", self.feature])
-            .envs(self.env.iter().map(|(k, v)| (k, v)));
+            .args(["--features", self.feature]);
         cmd
     }
 
@@ -112,16 +128,10 @@ impl NativeCrate {
             "[xtask] cargo test -p {} --features {} --release",
             self.package, self.feature
         );
-        let status = self
-            .cargo("test")
-            .env(required, "1")
-            .status()
-            .map_err(|e| e.to_string())?;
-        if status.success() {
-            Ok(())
-        } else {
-            Err(format!("{}'s tests failed ({status})", self.package))
-        }
+        succeed(
+            self.cargo("test").env(required, "1"),
+            &format!("{}'s tests", self.package),
+        )
     }
 }
 

@@ -15,6 +15,7 @@ use rand::SeedableRng;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::native::succeed;
 use crate::report::median;
 use crate::{peers_control, peers_lunarlander, peers_mujoco};
 
@@ -334,16 +335,8 @@ pub(crate) fn python_venv(
     if ready.exists() {
         return Ok(bin);
     }
-    let run = |cmd: &mut Command, what: &str| -> Result<(), String> {
-        let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
-        if status.success() {
-            Ok(())
-        } else {
-            Err(format!("{what} failed ({status})"))
-        }
-    };
     eprintln!("[xtask] creating the Python environment {dir}");
-    run(
+    succeed(
         Command::new(python).args(["-m", "venv", dir]),
         &format!("this needs Python 3 with pip: `{python} -m venv`"),
     )?;
@@ -352,7 +345,7 @@ pub(crate) fn python_venv(
         return Err(format!("this needs Python 3 with pip: {dir} has no pip"));
     }
     for args in installs {
-        run(
+        succeed(
             Command::new(&pip).args(["install", "-q"]).args(*args),
             &format!(
                 "pip install {} (is the Python package registry reachable?)",

@@ -11,7 +11,7 @@ use std::process::Command;
 
 use serde::Serialize;
 
-use crate::peers_mujoco::{StepsRow, number, print_steps, steps_row};
+use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
 use crate::report::median;
 
 const VENV: &str = "target/peer-venv-lunarlander";

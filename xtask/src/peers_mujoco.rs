@@ -12,6 +12,7 @@ use std::process::Command;
 use serde::Serialize;
 
 use crate::control::{ControlRun, RunSummary};
+use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
 use crate::report::median;
 
 const VENV: &str = "target/peer-venv-mujoco";
@@ -20,18 +21,6 @@ const TASKS: [&str; 3] = ["HalfCheetah-v5", "Pusher-v5", "Humanoid-v5"];
 const STEP_SECONDS: f64 = 3.0;
 /// Pusher's budget on both sides.
 const PUSHER: (usize, usize, usize) = (50, 3, 100);
-
-#[derive(Debug, Serialize)]
-pub(crate) struct StepsRow {
-    env: String,
-    gymnasium: f64,
-    ours_one_thread: f64,
-    ours_two_threads: f64,
-    /// Ours on one thread over gymnasium.
-    ratio: f64,
-    /// Ours on two threads over one.
-    scaling: f64,
-}
 
 #[derive(Debug, Serialize)]
 pub(crate) struct MujocoRows {
@@ -171,45 +160,6 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
     })
 }
 
-/// Measures steps per second of `env`: gymnasium's (the number
-/// `gym()` prints) and ours on 1 and 2 threads (`ours(threads)`),
-/// alternating, `rounds` times; medians.
-pub(crate) fn steps_row(
-    env: &str,
-    rounds: usize,
-    gym: impl Fn() -> Command,
-    ours: impl Fn(usize) -> Command,
-) -> Result<StepsRow, String> {
-    let (mut g, mut one, mut two) = (Vec::new(), Vec::new(), Vec::new());
-    for _ in 0..rounds {
-        g.push(number(&mut gym())?);
-        one.push(number(&mut ours(1))?);
-        two.push(number(&mut ours(2))?);
-    }
-    let [g, one, two] = [g, one, two].map(|v| median(v).unwrap_or(f64::NAN));
-    Ok(StepsRow {
-        env: env.into(),
-        gymnasium: g,
-        ours_one_thread: one,
-        ours_two_threads: two,
-        ratio: one / g,
-        scaling: two / one,
-    })
-}
-
-/// Prints a steps-per-second table.
-pub(crate) fn print_steps(steps: &[StepsRow]) {
-    println!(
-        "\n| task | gymnasium steps/s | ours, 1 thread | ours, 2 threads | 1 thread / gymnasium | 2 threads / 1 |\n|---|---|---|---|---|---|"
-    );
-    for r in steps {
-        println!(
-            "| {} | {:.0} | {:.0} | {:.0} | {:.2}× | {:.2}× |",
-            r.env, r.gymnasium, r.ours_one_thread, r.ours_two_threads, r.ratio, r.scaling
-        );
-    }
-}
-
 /// Prints the tables.
 pub(crate) fn print(rows: &MujocoRows) {
     print_steps(&rows.steps);
@@ -242,13 +192,4 @@ fn venv(python: &str) -> Result<PathBuf, String> {
             &["--no-deps", "pyerualjetwork==6.0.8"],
         ],
     )
-}
-
-/// Runs `cmd` and parses the number it prints.
-pub(crate) fn number(cmd: &mut Command) -> Result<f64, String> {
-    let out = cmd.output().map_err(|e| e.to_string())?;
-    let text = String::from_utf8_lossy(&out.stdout);
-    text.trim()
-        .parse()
-        .map_err(|_| format!("{cmd:?} printed {text:?} ({})", out.status))
 }
