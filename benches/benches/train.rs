@@ -3,27 +3,21 @@
 //! weights-fit-start) and digits (1438×64, 10 classes, pop 26, 20
 //! generations).
 //!
-//! Heart disease is read from `$PLAN_DATA_DIR/heart-splits/heart-0.2-train.csv`
-//! (the reference's exact split; default `../shared/datasets`); without it
-//! a synthetic set of the same size stands in, and the bench says so.
+//! Heart disease is the reference's exact 20 % split, shipped in
+//! `fixtures/datasets/heart-splits/`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use ene_train::{Mode, Silent, TrainParams, train_plan};
 use plan_benches::synthetic;
 use plan_core::{Dataset, train_test_split};
-use plan_fixtures::Fixture;
+use plan_fixtures::{Fixture, HeartSplit};
 use std::hint::black_box;
-use std::path::PathBuf;
 
 fn heart() -> Dataset {
-    let dir = std::env::var_os("PLAN_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/datasets"));
-    let path = dir.join("heart-splits/heart-0.2-train.csv");
-    match plan_fixtures::load_labelled_csv(&path, "target") {
-        Ok(d) => d,
+    match HeartSplit::Test20.load() {
+        Ok((train, _)) => train,
         Err(e) => {
-            eprintln!("heart data not found ({e}); timing a synthetic 216×13 set instead");
+            eprintln!("heart data unreadable ({e}); timing a synthetic 216×13 set instead");
             synthetic(216, 13, 2)
         }
     }

@@ -1,5 +1,6 @@
-//! The paper's baselines, from smartcore: logistic regression and a random
-//! forest, on standard-scaled features (as the paper's script scales them).
+//! The paper's baselines, from smartcore, set up as scikit-learn's defaults
+//! (what the paper ran): logistic regression and a random forest, on
+//! standard-scaled features (as the paper's script scales them).
 
 use plan_core::{Dataset, Matrix, StandardScaler};
 use smartcore::ensemble::random_forest_classifier::{
@@ -7,6 +8,9 @@ use smartcore::ensemble::random_forest_classifier::{
 };
 use smartcore::linalg::basic::matrix::DenseMatrix;
 use smartcore::linear::logistic_regression::{LogisticRegression, LogisticRegressionParameters};
+
+/// scikit-learn's default inverse regularisation strength.
+const SKLEARN_C: f64 = 1.0;
 
 fn dense(x: &Matrix, scaler: &StandardScaler) -> Result<DenseMatrix<f64>, String> {
     let scaled = scaler.transform(x).map_err(|e| e.to_string())?;
@@ -27,14 +31,18 @@ fn accuracy(predicted: &[i32], test: &Dataset) -> f64 {
     hits as f64 / test.n_samples() as f64
 }
 
-/// Test accuracy of L2 logistic regression (smartcore's defaults).
+/// Test accuracy of scikit-learn's default logistic regression: L2 with
+/// C = 1, softmax over the classes, by L-BFGS. scikit-learn minimises
+/// `C·Σ loss + ½‖w‖²` and smartcore `Σ loss + ½·alpha·‖w‖²` (neither
+/// penalises the intercept), so alpha = 1/C gives the same minimiser.
+/// (smartcore's own default, alpha = 0, is unregularised.)
 pub(crate) fn logistic_regression(train: &Dataset, test: &Dataset) -> Result<f64, String> {
     let scaler = StandardScaler::fit(train.x()).map_err(|e| e.to_string())?;
     let (xtr, xte) = (dense(train.x(), &scaler)?, dense(test.x(), &scaler)?);
     let model = LogisticRegression::fit(
         &xtr,
         &labels(train),
-        LogisticRegressionParameters::default(),
+        LogisticRegressionParameters::default().with_alpha(1.0 / SKLEARN_C),
     )
     .map_err(|e| e.to_string())?;
     let predicted: Vec<i32> = model.predict(&xte).map_err(|e| e.to_string())?;

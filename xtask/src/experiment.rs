@@ -3,13 +3,13 @@
 //! heart-disease splits (the reference's exact split, when the data
 //! directory has it).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 use ene_train::{Mode, Silent, TrainParams, train_mlp, train_plan};
 use plan_activations::Activation;
 use plan_core::{Classifier, Dataset, split_indices, train_test_split};
-use plan_fixtures::Fixture;
+use plan_fixtures::{Fixture, HeartSplit};
 
 use crate::report::{self, AccuracySummary, Entry};
 use crate::{ReproduceArgs, baselines, box2d, control, figures, mujoco, toy_data};
@@ -111,13 +111,10 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     if seeds == 0 {
         return Err("--seeds must be at least 1".into());
     }
-    let data_dir = args
-        .data_dir
-        .clone()
-        .or_else(|| std::env::var_os("PLAN_DATA_DIR").map(PathBuf::from));
+    let data_dir = crate::data_dir(args.data_dir.as_deref());
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
-    let mut entries = heart_disease(data_dir.as_deref(), seeds, &args.out)?;
+    let mut entries = heart_disease(&data_dir, seeds, &args.out)?;
     for fixture in Fixture::ALL {
         entries.extend(fixture_experiments(fixture, seeds)?);
     }
@@ -237,23 +234,17 @@ fn fixture_experiments(fixture: Fixture, seeds: u64) -> Result<Vec<Entry>, Strin
 /// The paper's heart-disease table (SPEC §7): PLAN in every mode and ENE +
 /// MLP on the reference's exact 20 % and 90 % test splits, beside the
 /// paper's figures.
-fn heart_disease(data_dir: Option<&Path>, seeds: u64, out: &Path) -> Result<Vec<Entry>, String> {
+fn heart_disease(data_dir: &Path, seeds: u64, out: &Path) -> Result<Vec<Entry>, String> {
     // (split, the paper's PLAN figure and range, then its MLP, LR, RF and XGBoost figures)
     let splits = [
         ("0.2", 0.95, "0.8833–0.9500", 0.93, 0.8833, 0.9000, 0.8833),
         ("0.9", 0.8235, "0.8235", 0.4596, 0.7353, 0.7757, 0.7647),
     ];
     let mut entries = Vec::new();
-    for (split, paper_plan, plan_range, paper_mlp, paper_lr, paper_rf, paper_xgb) in splits {
-        let loaded = data_dir
-            .ok_or_else(|| "no data directory given".to_owned())
-            .and_then(|dir| {
-                let path = |part: &str| dir.join(format!("heart-splits/heart-{split}-{part}.csv"));
-                let load = |p: PathBuf| {
-                    plan_fixtures::load_labelled_csv(&p, "target").map_err(|e| e.to_string())
-                };
-                Ok((load(path("train"))?, load(path("test"))?))
-            });
+    for (heart, (split, paper_plan, plan_range, paper_mlp, paper_lr, paper_rf, paper_xgb)) in
+        HeartSplit::ALL.into_iter().zip(splits)
+    {
+        let loaded = heart.load_from(data_dir);
         for method in Method::ALL {
             let id = format!("heart-{split}-{}", method.id());
             let paper = match method {
@@ -305,8 +296,8 @@ fn heart_disease(data_dir: Option<&Path>, seeds: u64, out: &Path) -> Result<Vec<
                 }
                 Err(why) => {
                     entry.note = Some(format!(
-                        "skipped: {why}. Point --data-dir or PLAN_DATA_DIR at a folder with heart-splits/ \
-                         (UCI Heart Disease, Cleveland, split as the reference's script does)"
+                        "skipped: {why}. The splits ship in fixtures/datasets/heart-splits/; \
+                         --data-dir or PLAN_DATA_DIR names another folder holding heart-splits/"
                     ));
                 }
             }

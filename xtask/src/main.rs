@@ -33,6 +33,7 @@ mod mujoco;
 mod mujoco_setup;
 mod native;
 mod peers;
+mod peers_baselines;
 mod peers_control;
 mod peers_lunarlander;
 mod peers_mujoco;
@@ -156,14 +157,22 @@ pub(crate) struct ReproduceArgs {
     /// Seeds per experiment (default 10, or 3 with --quick).
     #[arg(long)]
     pub(crate) seeds: Option<u64>,
-    /// Directory holding heart-splits/ (default: $PLAN_DATA_DIR; without
-    /// either, the heart-disease rows are reported as skipped).
+    /// Directory holding heart-splits/ (default: $PLAN_DATA_DIR, else the
+    /// shipped fixtures/datasets/).
     #[arg(long)]
     pub(crate) data_dir: Option<PathBuf>,
     /// The Python whose pip fetches MuJoCo for the MuJoCo rows (without
     /// it they are reported as skipped).
     #[arg(long, default_value = "python3")]
     pub(crate) python: String,
+}
+
+/// The folder holding heart-splits/: the flag, else `PLAN_DATA_DIR`, else
+/// the splits shipped in fixtures/datasets/.
+pub(crate) fn data_dir(flag: Option<&std::path::Path>) -> PathBuf {
+    flag.map(PathBuf::from)
+        .or_else(|| std::env::var_os("PLAN_DATA_DIR").map(PathBuf::from))
+        .unwrap_or_else(plan_fixtures::datasets_dir)
 }
 
 fn main() -> ExitCode {

@@ -17,7 +17,7 @@ use serde::Serialize;
 
 use crate::native::succeed;
 use crate::report::median;
-use crate::{peers_control, peers_lunarlander, peers_mujoco};
+use crate::{peers_baselines, peers_control, peers_lunarlander, peers_mujoco};
 
 /// Options of `bench-peers`.
 #[derive(clap::Args)]
@@ -31,7 +31,8 @@ pub(crate) struct PeerArgs {
     /// Skip the 10⁶-row workloads.
     #[arg(long)]
     quick: bool,
-    /// Directory holding heart-splits/ (default: $PLAN_DATA_DIR).
+    /// Directory holding heart-splits/ (default: $PLAN_DATA_DIR, else the
+    /// shipped fixtures/datasets/).
     #[arg(long)]
     data_dir: Option<PathBuf>,
     /// The Python 3 used to create the virtual environment.
@@ -57,6 +58,10 @@ pub(crate) struct PeerArgs {
     /// Run only the LunarLander cases.
     #[arg(long)]
     lunarlander_only: bool,
+    /// Run only the classification baselines against scikit-learn's
+    /// (fails when our logistic regression is more than 0.01 off).
+    #[arg(long)]
+    baselines_only: bool,
     /// Run only the workloads whose name contains this text (e.g.
     /// `predict-linear`).
     #[arg(long)]
@@ -106,6 +111,14 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
             "target/bench-peers-lunarlander.json",
         );
     }
+    if args.baselines_only {
+        let rows = peers_baselines::compare(&args.python, &crate::data_dir(args.data_dir.as_deref()))?;
+        write_json(
+            &serde_json::json!({ "baselines": rows }),
+            "target/bench-peers-baselines.json",
+        )?;
+        return peers_baselines::print(&rows);
+    }
     if args.mujoco_only {
         let rows = peers_mujoco::compare(&args.python, args.mujoco_seeds, args.rounds)?;
         peers_mujoco::print(&rows);
@@ -114,14 +127,11 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
             "target/bench-peers-mujoco.json",
         );
     }
-    let data_dir = args
-        .data_dir
-        .clone()
-        .or_else(|| std::env::var_os("PLAN_DATA_DIR").map(PathBuf::from));
+    let data_dir = crate::data_dir(args.data_dir.as_deref());
     let list = if args.control_only {
         Vec::new()
     } else {
-        workloads(args.quick, data_dir.as_deref())?
+        workloads(args.quick, &data_dir)?
     };
     let list: Vec<Workload> = list
         .into_iter()
@@ -155,7 +165,7 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
                 (w.run)()?;
                 ours.push(t.elapsed().as_secs_f64());
             }
-            theirs.extend(reference(&python, &w.name, args.reps, data_dir.as_deref())?);
+            theirs.extend(reference(&python, &w.name, args.reps, &data_dir)?);
         }
         let (o, r) = (
             median(ours).unwrap_or(f64::NAN),
@@ -191,6 +201,15 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
             r.ours_over_floor
         );
     }
+    let baselines = if args.control_only {
+        None
+    } else {
+        let rows = peers_baselines::compare(&args.python, &data_dir)?;
+        if let Err(e) = peers_baselines::print(&rows) {
+            eprintln!("[bench-peers] {e}");
+        }
+        Some(rows)
+    };
     let control = if args.control_seeds > 0 {
         peers_control::compare(&python, args.control_seeds, args.control_budget)?
     } else {
@@ -212,7 +231,7 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
         Some(rows)
     };
     write_json(
-        &serde_json::json!({ "machine": machine, "workloads": rows, "control": control, "mujoco": mujoco, "lunarlander": lunarlander }),
+        &serde_json::json!({ "machine": machine, "workloads": rows, "baselines": baselines, "control": control, "mujoco": mujoco, "lunarlander": lunarlander }),
         "target/bench-peers.json",
     )?;
     draw(&rows, Path::new("target/bench-peers.png"))?;
@@ -362,11 +381,9 @@ fn reference(
     python: &Path,
     name: &str,
     reps: usize,
-    data_dir: Option<&Path>,
+    data_dir: &Path,
 ) -> Result<Vec<f64>, String> {
-    let dir = data_dir
-        .map(|d| d.display().to_string())
-        .unwrap_or_default();
+    let dir = data_dir.display().to_string();
     let out = Command::new(python)
         .args([
             "benches/peers/workloads.py",
@@ -465,7 +482,7 @@ fn lane_sums(values: &[f32]) -> [f32; 16] {
     })
 }
 
-fn workloads(quick: bool, data_dir: Option<&Path>) -> Result<Vec<Workload>, String> {
+fn workloads(quick: bool, data_dir: &Path) -> Result<Vec<Workload>, String> {
     let mut list = Vec::new();
     let sizes: &[usize] = if quick {
         &[1_000, 10_000, 100_000]
@@ -529,16 +546,10 @@ fn workloads(quick: bool, data_dir: Option<&Path>) -> Result<Vec<Workload>, Stri
             flops: 0.0,
         });
     }
-    let heart = data_dir.and_then(|d| {
-        plan_fixtures::load_labelled_csv(&d.join("heart-splits/heart-0.2-train.csv"), "target").ok()
-    });
-    if let Some(heart) = heart {
-        list.push(training("learn-heart", heart, 100, 100)?);
-    } else {
-        eprintln!(
-            "[bench-peers] no heart-splits/ (set --data-dir or PLAN_DATA_DIR): skipping learn-heart"
-        );
-    }
+    let (heart, _) = plan_fixtures::HeartSplit::Test20
+        .load_from(data_dir)
+        .map_err(|e| e.to_string())?;
+    list.push(training("learn-heart", heart, 100, 100)?);
     let digits = plan_fixtures::Fixture::Digits
         .load()
         .map_err(|e| e.to_string())?;

@@ -67,9 +67,7 @@ impl Fixture {
             Fixture::BreastCancer => "breast_cancer.csv",
             Fixture::Digits => "digits.csv",
         };
-        Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../fixtures/datasets")
-            .join(file)
+        datasets_dir().join(file)
     }
 
     /// Loads the data set.
@@ -84,9 +82,61 @@ impl Fixture {
     }
 }
 
+/// The repository's `fixtures/datasets/`, which holds the shipped data sets
+/// and `heart-splits/`.
+pub fn datasets_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/datasets")
+}
+
+/// The reference's exact splits of the UCI Cleveland heart-disease data
+/// (mean-filled, target binarised, split with seed 42, the training part
+/// balanced), shipped in `fixtures/datasets/heart-splits/`: the data of the
+/// paper's heart-disease table.
+///
+/// ```
+/// use plan_fixtures::HeartSplit;
+/// let (train, test) = HeartSplit::Test20.load()?;
+/// assert_eq!((train.n_samples(), test.n_samples(), train.n_features()), (216, 60, 13));
+/// # Ok::<(), plan_fixtures::FixtureError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum HeartSplit {
+    /// 20 % of the rows for testing.
+    Test20,
+    /// 90 % of the rows for testing.
+    Test90,
+}
+
+impl HeartSplit {
+    /// Both splits.
+    pub const ALL: [HeartSplit; 2] = [HeartSplit::Test20, HeartSplit::Test90];
+
+    /// The test fraction as the file names spell it: `0.2` or `0.9`.
+    pub fn name(self) -> &'static str {
+        match self {
+            HeartSplit::Test20 => "0.2",
+            HeartSplit::Test90 => "0.9",
+        }
+    }
+
+    /// The shipped (train, test) pair.
+    pub fn load(self) -> Result<(Dataset, Dataset), FixtureError> {
+        self.load_from(&datasets_dir())
+    }
+
+    /// The (train, test) pair from `dir/heart-splits/heart-{name}-{train,test}.csv`.
+    pub fn load_from(self, dir: &Path) -> Result<(Dataset, Dataset), FixtureError> {
+        let part = |p: &str| {
+            let path = dir.join(format!("heart-splits/heart-{}-{p}.csv", self.name()));
+            load_labelled_csv(&path, "target")
+        };
+        Ok((part("train")?, part("test")?))
+    }
+}
+
 /// Reads a CSV with a header row whose column `target` holds the class
 /// labels, every other column a feature named by the header: the layout
-/// of the reference's heart-disease splits that `PLAN_DATA_DIR` points to.
+/// of the reference's heart-disease splits ([`HeartSplit`]).
 /// It is `plan_io::read_csv`, the reader of the `plan` command, keeping the
 /// data set only.
 pub fn load_labelled_csv(path: &Path, target: &str) -> Result<Dataset, FixtureError> {

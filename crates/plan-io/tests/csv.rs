@@ -232,16 +232,11 @@ fn headerless_files_take_given_names() {
         1.5,
         "missing `ca` is the mean of 0 and 3"
     );
-    // The real file, when the data directory is at hand.
-    let dir = std::env::var_os("PLAN_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("../../../shared/datasets"));
-    let real = dir.join("heart-cleveland.data");
-    if real.exists() {
-        let (heart, _) = read_csv(&real, &opts).unwrap();
-        assert_eq!((heart.n_samples(), heart.n_features()), (303, 13));
-        assert_eq!(heart.n_classes(), 5);
-    }
+    // The real file, shipped in fixtures/.
+    let real = plan_fixtures::datasets_dir().join("heart-cleveland.data");
+    let (heart, _) = read_csv(&real, &opts).unwrap();
+    assert_eq!((heart.n_samples(), heart.n_features()), (303, 13));
+    assert_eq!(heart.n_classes(), 5);
 }
 
 #[test]

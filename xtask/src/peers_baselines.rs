@@ -1,0 +1,160 @@
+//! `bench-peers --baselines-only`: our logistic regression and random
+//! forest (smartcore, set up as scikit-learn's defaults) beside
+//! scikit-learn's own on the same splits: the heart-disease splits of the
+//! paper's table and the 80/20 split of seed 0 of every shipped data set.
+
+use std::path::Path;
+use std::process::Command;
+
+use plan_core::{Dataset, split_indices};
+use plan_fixtures::{Fixture, HeartSplit};
+use serde::Serialize;
+
+use crate::baselines;
+use crate::peers::pinned_venv;
+
+const VENV: &str = "target/peer-venv-sklearn";
+const REQUIREMENTS: &str = "benches/peers/sklearn-requirements.txt";
+const CASES: &str = "target/baseline-splits.json";
+/// How far from scikit-learn's accuracy ours may be.
+pub(crate) const TOLERANCE: f64 = 0.01;
+/// Forest seeds per split (each side's median is compared).
+const FOREST_SEEDS: u64 = 5;
+
+/// One split's accuracies, ours and scikit-learn's.
+#[derive(Debug, Serialize)]
+pub(crate) struct BaselineRow {
+    name: String,
+    lr_ours: f64,
+    lr_sklearn: f64,
+    rf_ours_median: f64,
+    rf_sklearn_median: f64,
+    lr_within: bool,
+    rf_within: bool,
+}
+
+/// The splits compared: (name, train, test).
+fn splits(data_dir: &Path) -> Result<Vec<(String, Dataset, Dataset)>, String> {
+    let mut out = Vec::new();
+    for heart in HeartSplit::ALL {
+        let (train, test) = heart.load_from(data_dir).map_err(|e| e.to_string())?;
+        out.push((format!("heart-{}", heart.name()), train, test));
+    }
+    for fixture in Fixture::ALL {
+        let data = fixture.load().map_err(|e| e.to_string())?;
+        let (tr, te) = split_indices(&data, 0.2, 0, true).map_err(|e| e.to_string())?;
+        let subset = |i: &[usize]| data.subset(i).map_err(|e| e.to_string());
+        out.push((fixture.name().to_owned(), subset(&tr)?, subset(&te)?));
+    }
+    Ok(out)
+}
+
+fn rows(d: &Dataset) -> Vec<Vec<f32>> {
+    (0..d.n_samples())
+        .filter_map(|i| d.x().row(i).map(<[f32]>::to_vec))
+        .collect()
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n == 0 {
+        f64::NAN
+    } else if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        (v[n / 2 - 1] + v[n / 2]) / 2.0
+    }
+}
+
+/// Runs both sides and returns a row per split.
+pub(crate) fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>, String> {
+    let python = pinned_venv(python, VENV, REQUIREMENTS)?;
+    let splits = splits(data_dir)?;
+    let seeds: Vec<u64> = (0..FOREST_SEEDS).collect();
+    let cases: Vec<_> = splits
+        .iter()
+        .map(|(name, train, test)| {
+            serde_json::json!({
+                "name": name,
+                "train": rows(train), "train_y": train.targets(),
+                "test": rows(test), "test_y": test.targets(),
+                "seeds": seeds,
+            })
+        })
+        .collect();
+    let text = serde_json::to_string(&cases).map_err(|e| e.to_string())?;
+    std::fs::write(CASES, text).map_err(|e| format!("cannot write {CASES}: {e}"))?;
+    eprintln!("[bench-peers] scikit-learn's baselines on {} splits", splits.len());
+    let out = Command::new(&python)
+        .args(["benches/peers/sklearn_baselines.py", CASES])
+        .output()
+        .map_err(|e| format!("running scikit-learn: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "scikit-learn's baselines failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    let theirs: Vec<serde_json::Value> =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("scikit-learn's output: {e}"))?;
+    let mut result = Vec::new();
+    for ((name, train, test), t) in splits.iter().zip(&theirs) {
+        let lr_ours = baselines::logistic_regression(train, test)?;
+        let rf_ours = seeds
+            .iter()
+            .map(|&s| baselines::random_forest(train, test, s))
+            .collect::<Result<Vec<_>, _>>()?;
+        let lr_sklearn = t["logistic_regression"].as_f64().unwrap_or(f64::NAN);
+        let rf_sklearn: Vec<f64> = t["random_forest"]
+            .as_array()
+            .map(|a| a.iter().filter_map(serde_json::Value::as_f64).collect())
+            .unwrap_or_default();
+        let (rf_ours_median, rf_sklearn_median) = (median(rf_ours), median(rf_sklearn));
+        result.push(BaselineRow {
+            name: name.clone(),
+            lr_ours,
+            lr_sklearn,
+            rf_ours_median,
+            rf_sklearn_median,
+            lr_within: (lr_ours - lr_sklearn).abs() <= TOLERANCE,
+            rf_within: (rf_ours_median - rf_sklearn_median).abs() <= TOLERANCE,
+        });
+    }
+    Ok(result)
+}
+
+/// The table, and an error when our logistic regression is not within
+/// [`TOLERANCE`] of scikit-learn's on every split (the forests' draws
+/// differ, so theirs is reported, not required).
+pub(crate) fn print(rows: &[BaselineRow]) -> Result<(), String> {
+    println!(
+        "\n| split | LR ours | LR scikit-learn | RF ours (median of {FOREST_SEEDS}) | RF scikit-learn |\n|---|---|---|---|---|"
+    );
+    let mark = |ok: bool| if ok { "" } else { " ✗" };
+    for r in rows {
+        println!(
+            "| {} | {:.4} | {:.4}{} | {:.4} | {:.4}{} |",
+            r.name,
+            r.lr_ours,
+            r.lr_sklearn,
+            mark(r.lr_within),
+            r.rf_ours_median,
+            r.rf_sklearn_median,
+            mark(r.rf_within)
+        );
+    }
+    let off: Vec<&str> = rows
+        .iter()
+        .filter(|r| !r.lr_within)
+        .map(|r| r.name.as_str())
+        .collect();
+    if off.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "logistic regression is more than {TOLERANCE} from scikit-learn's on {}",
+            off.join(", ")
+        ))
+    }
+}
