@@ -50,12 +50,17 @@ impl Block {
 /// fitness 0 nothing. The block never holds more than `⌊R·C/2⌋` elements:
 /// an oversized draw is redrawn a few times, then shrunk. A 1×1 matrix
 /// takes no block.
+///
+/// With [`Deviations::scaled_blocks`](crate::Deviations) off the cut points
+/// are never scaled; with `bounded_blocks` off a draw is accepted by the
+/// reference's test, `(r1 − 2·r0 − 1) + (c1 − 2·c0 − 1) ≤ ⌊R·C/2⌋`, and
+/// after the redraws the block is empty.
 pub fn crossover_block(
     rng: &mut impl Rng,
     rows: usize,
     cols: usize,
     f_u: f64,
-    fitness_bias: f64,
+    params: &EvolverParams,
 ) -> Block {
     let max = rows * cols / 2;
     let empty = Block {
@@ -66,15 +71,27 @@ pub fn crossover_block(
         return empty;
     }
     let f_u = f_u.clamp(0.0, 1.0);
-    let mut block = empty;
+    let d = params.deviations;
+    let fits = |b: &Block| {
+        if d.bounded_blocks {
+            b.len() <= max
+        } else {
+            let side = |r: &Range<usize>| r.end as i64 - 2 * r.start as i64 - 1;
+            side(&b.rows) + side(&b.cols) <= max as i64
+        }
+    };
+    let mut block = empty.clone();
     for _ in 0..MAX_REDRAWS {
-        let scale = random::chance(rng, fitness_bias);
+        let scale = random::chance(rng, params.fitness_bias) && d.scaled_blocks;
         let r = cut(rng, rows, scale.then_some(f_u));
         let c = cut(rng, cols, scale.then_some(f_u));
         block = Block { rows: r, cols: c };
-        if block.len() <= max {
+        if fits(&block) {
             return block;
         }
+    }
+    if !d.bounded_blocks {
+        return empty;
     }
     // Still too large after the redraws: shrink rows, then columns.
     while block.len() > max && block.rows.len() > 1 {
@@ -169,7 +186,7 @@ pub fn crossover<G: Genome>(
     if params.weight_evolve {
         let chromosomes = child.chromosomes_mut();
         for (m, u) in chromosomes.matrices_mut().iter_mut().zip(und.matrices()) {
-            let block = crossover_block(rng, m.rows(), m.cols(), f_u, params.fitness_bias);
+            let block = crossover_block(rng, m.rows(), m.cols(), f_u, params);
             *m = tpm_crossover(m, u, &block)?;
         }
     }
@@ -196,15 +213,16 @@ fn take_activations(
     }
     let k = ((genes.len() as f64 / (params.activation_selection_threshold / f_u)).ceil() as usize)
         .max(1);
+    let uniform = params.deviations.uniform_indices;
     if genes.can_grow() && random::chance(rng, params.activation_selection_add_prob) {
         for _ in 0..k {
-            genes.push(donor[random::index(rng, donor.len())]);
+            genes.push(donor[random::pick(rng, donor.len(), uniform)]);
         }
     }
     if random::chance(rng, params.activation_selection_change_prob) {
         for _ in 0..k {
-            let at = random::index(rng, genes.len());
-            genes.as_mut_slice()[at] = donor[random::index(rng, donor.len())];
+            let at = random::pick(rng, genes.len(), uniform);
+            genes.as_mut_slice()[at] = donor[random::pick(rng, donor.len(), uniform)];
         }
     }
 }

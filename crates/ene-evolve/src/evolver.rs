@@ -62,21 +62,17 @@ impl Evolver {
         let best = good[half - 1];
         let (p, seed, generation) = (&self.params, self.seed, self.generation);
 
-        let child = |i: usize| {
+        let uniform = p.deviations.uniform_indices;
+        // Child i's parents (positions in the population) and the stream
+        // its crossover goes on drawing from.
+        let parents = |i: usize| {
             let mut rng = random::stream(seed, generation, i, Purpose::Child);
             let first = match p.policy {
                 ParentPolicy::Aggressive => best,
                 ParentPolicy::Explorer => good[i],
             };
-            let second = select_second_parent(&mut rng, good, bad, p.bad_selection_prob);
-            crossover(
-                &population[first],
-                &population[second],
-                nf[first],
-                nf[second],
-                p,
-                &mut rng,
-            )
+            let second = select_second_parent(&mut rng, good, bad, p.bad_selection_prob, uniform);
+            (rng, first, second)
         };
         let mutant = |i: usize| {
             let mut rng = random::stream(seed, generation, i, Purpose::Mutant);
@@ -85,15 +81,57 @@ impl Evolver {
             } else {
                 good[i]
             };
-            Ok(mutate(&population[source], nf[source], p, &mut rng))
+            (source, mutate(&population[source], nf[source], p, &mut rng))
         };
-        // Children, then mutants, in one parallel section: each waking of
-        // the thread pool costs about as much as making a small genome.
-        // (The population's shapes were checked: no child fails.)
-        let mut next: Vec<G> = (0..2 * half)
-            .into_par_iter()
-            .map(|j| if j < half { child(j) } else { mutant(j - half) })
-            .collect::<Result<_, EvolveError>>()?;
+        let mut next: Vec<G> = if p.deviations.mutate_copies {
+            // Children, then mutants, in one parallel section: each waking
+            // of the thread pool costs about as much as making a small
+            // genome. (The population's shapes were checked: no child
+            // fails.)
+            (0..2 * half)
+                .into_par_iter()
+                .map(|j| {
+                    if j < half {
+                        let (mut rng, a, b) = parents(j);
+                        let (pa, pb) = (&population[a], &population[b]);
+                        crossover(pa, pb, nf[a], nf[b], p, &mut rng)
+                    } else {
+                        Ok(mutant(j - half).1)
+                    }
+                })
+                .collect::<Result<_, EvolveError>>()?
+        } else {
+            // The reference makes child i, then mutant i, in place, for i
+            // in order: child i sees the genomes mutants 0..i changed. Each
+            // genome is the source of at most one mutant (bad[i] or
+            // good[i]), so the mutants can be made first, in parallel.
+            let mutants: Vec<(usize, G)> = (0..half).into_par_iter().map(mutant).collect();
+            let mut mutated_by = vec![usize::MAX; population.len()];
+            for (k, (source, _)) in mutants.iter().enumerate() {
+                mutated_by[*source] = k;
+            }
+            let seen = |g: usize, i: usize| match mutated_by[g] {
+                k if k < i => &mutants[k].1,
+                _ => &population[g],
+            };
+            let children: Vec<G> = (0..half)
+                .into_par_iter()
+                .map(|i| {
+                    let (mut rng, a, b) = parents(i);
+                    // The aggressive first parent is the reference's copy
+                    // of the best, taken before any mutation.
+                    let pa = match p.policy {
+                        ParentPolicy::Aggressive => &population[a],
+                        ParentPolicy::Explorer => seen(a, i),
+                    };
+                    crossover(pa, seen(b, i), nf[a], nf[b], p, &mut rng)
+                })
+                .collect::<Result<_, EvolveError>>()?;
+            children
+                .into_iter()
+                .chain(mutants.into_iter().map(|(_, m)| m))
+                .collect()
+        };
         if p.save_best_genome {
             next[0] = population[best].clone();
         }

@@ -82,6 +82,6 @@ pub use evolver::{AskTell, Evolver, check_population, evaluate_parallel};
 pub use genome::{ActivationGenes, Chromosomes, Genome};
 pub use mutation::{mutate, mutate_activations, mutate_weights, weight_mutations};
 pub use normalize::normalize_fitness;
-pub use params::{EvolverParams, EvolverParamsBuilder, ParentPolicy, Strategy};
+pub use params::{Deviations, EvolverParams, EvolverParamsBuilder, ParentPolicy, Strategy};
 pub use random::{activation as random_activation, weight as random_weight};
 pub use selection::{first_parent_dominates, select_second_parent};

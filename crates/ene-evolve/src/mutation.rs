@@ -29,7 +29,8 @@ pub fn mutate_weights(matrix: &mut Matrix, nf: f64, threshold: f64, rng: &mut im
 
 /// `max(1, ⌈len / (threshold / (nf + ε))⌉)` rounds; in each, with their
 /// probabilities: delete a random activation (never the last), append a
-/// random pool activation, change a random one. Per-layer genes (MLP) are
+/// random pool activation, change a random one (the picks as
+/// [`Deviations::uniform_indices`](crate::Deviations) says). Per-layer genes (MLP) are
 /// only changed.
 pub fn mutate_activations(
     genes: &mut ActivationGenes,
@@ -43,6 +44,7 @@ pub fn mutate_activations(
     let rounds =
         (genes.len() as f64 / (params.activation_mutate_threshold / (nf + f64::EPSILON))).ceil();
     let rounds = (rounds as usize).max(1);
+    let uniform = params.deviations.uniform_indices;
     for _ in 0..rounds {
         if genes.can_grow() {
             if random::chance(rng, params.activation_delete_prob) {
@@ -50,12 +52,12 @@ pub fn mutate_activations(
                 genes.remove(at);
             }
             if random::chance(rng, params.activation_add_prob) {
-                genes.push(random::activation(rng));
+                genes.push(random::pool_activation(rng, uniform));
             }
         }
         if random::chance(rng, params.activation_change_prob) {
-            let at = random::index(rng, genes.len());
-            genes.as_mut_slice()[at] = random::activation(rng);
+            let at = random::pick(rng, genes.len(), uniform);
+            genes.as_mut_slice()[at] = random::pool_activation(rng, uniform);
         }
     }
 }

@@ -39,6 +39,66 @@ impl Strategy {
     }
 }
 
+/// Where ENE's operators depart from the reference implementation's
+/// (docs/DEVIATIONS.md #7, #8, #10 and #11), each switchable, so that the
+/// reference's semantics can be run and compared. `true` is our
+/// behaviour; [`Deviations::REFERENCE`] is the reference's throughout.
+/// (#9, the reference's endless loop on one-row matrices, is always fixed.)
+///
+/// ```
+/// use ene_evolve::{Deviations, EvolverParams};
+/// let reference = EvolverParams::builder().deviations(Deviations::REFERENCE).build()?;
+/// assert!(!reference.deviations().scaled_blocks);
+/// // One deviation switched off alone, as the ablations do:
+/// let ablated = Deviations { mutate_copies: false, ..Deviations::OURS };
+/// let p = EvolverParams::builder().deviations(ablated).build()?;
+/// assert_eq!(p.deviations(), ablated);
+/// # Ok::<(), ene_evolve::EvolveError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Deviations {
+    /// #7: the crossover block's cut points are scaled by the undominant
+    /// parent's fitness (with probability `fitness_bias`). The reference
+    /// overwrites the scaled values before use, so there they never act.
+    pub scaled_blocks: bool,
+    /// #8: a block holds at most `⌊R·C/2⌋` elements. The reference's test
+    /// is `(r1 − 2·r0 − 1) + (c1 − 2·c0 − 1) ≤ ⌊R·C/2⌋`, which lets nearly
+    /// any block through.
+    pub bounded_blocks: bool,
+    /// #10: mutants are mutated copies. The reference mutates the chosen
+    /// genome in place, so a later child of the same generation may take
+    /// it, already mutated, as its second (or explorer first) parent.
+    pub mutate_copies: bool,
+    /// #11: random picks (second parent, activations of the pool and of a
+    /// genome) are uniform over all `n`. The reference draws
+    /// `⌊U(0, n−1)⌋`, so the last one is never picked.
+    pub uniform_indices: bool,
+}
+
+impl Deviations {
+    /// Ours: every deviation on (the default).
+    pub const OURS: Deviations = Deviations {
+        scaled_blocks: true,
+        bounded_blocks: true,
+        mutate_copies: true,
+        uniform_indices: true,
+    };
+
+    /// The reference's semantics: every deviation off.
+    pub const REFERENCE: Deviations = Deviations {
+        scaled_blocks: false,
+        bounded_blocks: false,
+        mutate_copies: false,
+        uniform_indices: false,
+    };
+}
+
+impl Default for Deviations {
+    fn default() -> Self {
+        Deviations::OURS
+    }
+}
+
 /// Validated evolver parameters. Build with [`EvolverParams::builder`];
 /// every field has the reference's default.
 ///
@@ -71,6 +131,7 @@ pub struct EvolverParams {
     pub(crate) activation_selection_threshold: f64,
     pub(crate) weight_evolve: bool,
     pub(crate) save_best_genome: bool,
+    pub(crate) deviations: Deviations,
 }
 
 impl Default for EvolverParams {
@@ -93,6 +154,7 @@ impl Default for EvolverParams {
             activation_selection_threshold: 20.0,
             weight_evolve: true,
             save_best_genome: true,
+            deviations: Deviations::OURS,
         }
     }
 }
@@ -152,6 +214,9 @@ fields! {
     /// Whether the best genome is carried unchanged into position 0
     /// (default true).
     save_best_genome: bool;
+    /// Which of our departures from the reference's operators are on
+    /// (default all: [`Deviations::OURS`]).
+    deviations: Deviations;
 }
 
 impl EvolverParams {

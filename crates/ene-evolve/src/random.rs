@@ -33,6 +33,22 @@ pub(crate) fn index(rng: &mut impl Rng, n: usize) -> usize {
     rng.random_range(0..n)
 }
 
+/// An index in `0..n` as a pick of the operators draws it: uniform over
+/// all `n`, or (`uniform` off, the reference's `int(uniform(0, n−1))`)
+/// `⌊U·(n−1)⌋`, which never picks the last.
+pub(crate) fn pick(rng: &mut impl Rng, n: usize, uniform: bool) -> usize {
+    if uniform {
+        index(rng, n)
+    } else {
+        ((rng.random::<f64>() * (n.saturating_sub(1)) as f64) as usize).min(n.saturating_sub(1))
+    }
+}
+
+/// An activation of the pool, picked as [`pick`] does.
+pub(crate) fn pool_activation(rng: &mut impl Rng, uniform: bool) -> Activation {
+    Activation::ALL[pick(rng, Activation::ALL.len(), uniform)]
+}
+
 /// A uniform weight in [−1, 1), the draw of a random genome's weights.
 pub fn weight(rng: &mut impl Rng) -> f32 {
     rng.random_range(-1.0f32..1.0)
@@ -40,5 +56,5 @@ pub fn weight(rng: &mut impl Rng) -> f32 {
 
 /// A uniform activation of the pool, the draw of a random gene.
 pub fn activation(rng: &mut impl Rng) -> Activation {
-    Activation::ALL[index(rng, Activation::ALL.len())]
+    pool_activation(rng, true)
 }

@@ -8,7 +8,8 @@ mod common;
 use common::Parts;
 
 use ene_evolve::{
-    AskTell, Chromosomes, EvolveError, Evolver, EvolverParams, Genome, ParentPolicy, Strategy,
+    AskTell, Chromosomes, Deviations, EvolveError, Evolver, EvolverParams, Genome, ParentPolicy,
+    Strategy,
 };
 use plan_core::Matrix;
 use proptest::prelude::*;
@@ -106,11 +107,57 @@ fn mutants_come_from_the_bad_half_at_the_configured_rate() {
     );
 }
 
+/// #10: with mutants as copies every child's weight is a weight of the
+/// population it was made from; with the reference's in-place mutation,
+/// later children take parents that earlier mutants changed, so some hold
+/// weights that only the mutants have.
+#[test]
+fn in_place_mutation_shows_through_to_later_children() {
+    let pop = population(40, 6, 6, 3);
+    // Low fitness everywhere but one: many mutations per mutant.
+    let mut fit = vec![0.0; 40];
+    fit[7] = 1.0;
+    let known: std::collections::HashSet<u32> = pop
+        .iter()
+        .flat_map(|g| g.weights().as_slice().iter().map(|w| w.to_bits()))
+        .collect();
+    let foreign_in_children = |deviations: Deviations| {
+        let p = EvolverParams::builder()
+            .deviations(deviations)
+            .policy(ParentPolicy::Explorer)
+            .bad_selection_prob(0.5)
+            .build()
+            .unwrap();
+        let next = Evolver::new(p, 9).next_generation(&pop, &fit).unwrap();
+        next[..20]
+            .iter()
+            .flat_map(|g| g.weights().as_slice().iter())
+            .filter(|w| !known.contains(&w.to_bits()))
+            .count()
+    };
+    assert_eq!(foreign_in_children(Deviations::OURS), 0);
+    let in_place = Deviations {
+        mutate_copies: false,
+        ..Deviations::OURS
+    };
+    assert!(foreign_in_children(in_place) > 0);
+}
+
 #[test]
 fn a_run_is_the_same_on_one_and_two_threads() {
+    for deviations in [Deviations::OURS, Deviations::REFERENCE] {
+        same_on_one_and_two_threads(deviations);
+    }
+}
+
+fn same_on_one_and_two_threads(deviations: Deviations) {
+    let params = EvolverParams::builder()
+        .deviations(deviations)
+        .build()
+        .unwrap();
     let run = || {
         let mut pop = population(26, 10, 8, 5);
-        let mut ev = Evolver::new(EvolverParams::default(), 11);
+        let mut ev = Evolver::new(params.clone(), 11);
         for _ in 0..10 {
             let fit = fitness_of(&pop);
             pop = ev.next_generation(&pop, &fit).unwrap();
@@ -129,7 +176,7 @@ fn a_run_is_the_same_on_one_and_two_threads() {
         .install(run);
     assert_eq!(one, two);
     // And a different seed gives a different run.
-    let mut ev = Evolver::new(EvolverParams::default(), 12);
+    let mut ev = Evolver::new(params.clone(), 12);
     let pop = population(26, 10, 8, 5);
     assert_ne!(ev.next_generation(&pop, &fitness_of(&pop)).unwrap(), run());
 }

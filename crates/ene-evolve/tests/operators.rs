@@ -8,7 +8,7 @@ mod common;
 use common::Parts;
 
 use ene_evolve::{
-    ActivationGenes, Chromosomes, EvolverParams, crossover, crossover_block, mutate,
+    ActivationGenes, Chromosomes, Deviations, EvolverParams, crossover, crossover_block, mutate,
     mutate_activations, mutate_weights, normalize_fitness, tpm_crossover, weight_mutations,
 };
 use plan_activations::{Activation, Potentiation};
@@ -25,6 +25,11 @@ fn tagged(rows: usize, cols: usize, tag: f32) -> Matrix {
         (0..rows * cols).map(|i| tag + i as f32 * 1e-3).collect(),
     )
     .unwrap()
+}
+
+/// Default parameters with this fitness bias.
+fn with_bias(bias: f64) -> EvolverParams {
+    EvolverParams::builder().fitness_bias(bias).build().unwrap()
 }
 
 /// Whether the marked cells form one (possibly empty) rectangle of at most
@@ -52,7 +57,7 @@ proptest! {
         rows in 1usize..12, cols in 1usize..12, f_u in 0.0f64..=1.0, bias in 0.0f64..=1.0, seed in any::<u64>(),
     ) {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let b = crossover_block(&mut rng, rows, cols, f_u, bias);
+        let b = crossover_block(&mut rng, rows, cols, f_u, &with_bias(bias));
         prop_assert!(b.rows.start <= b.rows.end && b.rows.end <= rows);
         prop_assert!(b.cols.start <= b.cols.end && b.cols.end <= cols);
         prop_assert!(b.len() <= rows * cols / 2, "{b:?} in {rows}×{cols}");
@@ -72,7 +77,7 @@ proptest! {
         rows in 1usize..12, cols in 1usize..12, seed in any::<u64>(),
     ) {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        prop_assert!(crossover_block(&mut rng, rows, cols, 0.0, 1.0).is_empty());
+        prop_assert!(crossover_block(&mut rng, rows, cols, 0.0, &with_bias(1.0)).is_empty());
     }
 
     #[test]
@@ -169,11 +174,11 @@ fn mutation_leaves_the_parent_alone() {
 #[test]
 fn one_by_one_matrices_take_no_block_and_thin_ones_work() {
     let mut rng = ChaCha8Rng::seed_from_u64(0);
-    assert!(crossover_block(&mut rng, 1, 1, 1.0, 0.0).is_empty());
+    assert!(crossover_block(&mut rng, 1, 1, 1.0, &with_bias(0.0)).is_empty());
     for _ in 0..1000 {
-        let b = crossover_block(&mut rng, 1, 9, 1.0, 0.0);
+        let b = crossover_block(&mut rng, 1, 9, 1.0, &with_bias(0.0));
         assert!(b.len() <= 4 && b.rows == (0..1));
-        let b = crossover_block(&mut rng, 9, 1, 1.0, 0.0);
+        let b = crossover_block(&mut rng, 9, 1, 1.0, &with_bias(0.0));
         assert!(b.len() <= 4 && b.cols == (0..1));
     }
     // A one-output policy (1 × F), the reference's endless loop.
@@ -181,6 +186,61 @@ fn one_by_one_matrices_take_no_block_and_thin_ones_work() {
     let b = common::plan(1, 6, &mut rng);
     let c = crossover(&a, &b, 1.0, 1.0, &EvolverParams::default(), &mut rng).unwrap();
     assert_eq!((c.weights().rows(), c.weights().cols()), (1, 6));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// #7 off: the reference's blocks ignore the undominant fitness, so a
+    /// parent of fitness 0 still passes on genes; #8 off: its size test
+    /// lets blocks of more than half the genes through.
+    #[test]
+    fn reference_blocks_ignore_fitness_and_may_exceed_half(
+        rows in 2usize..10, cols in 2usize..10, seed in any::<u64>(),
+    ) {
+        let unscaled = EvolverParams::builder()
+            .deviations(Deviations { scaled_blocks: false, ..Deviations::OURS })
+            .build()
+            .unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let taken = (0..64)
+            .map(|_| crossover_block(&mut rng, rows, cols, 0.0, &unscaled))
+            .filter(|b| !b.is_empty())
+            .count();
+        prop_assert!(taken > 0, "fitness 0, yet unscaled blocks are never empty");
+        let reference = EvolverParams::builder().deviations(Deviations::REFERENCE).build().unwrap();
+        let max = rows * cols / 2;
+        let mut largest = 0;
+        for _ in 0..256 {
+            let b = crossover_block(&mut rng, rows, cols, 0.3, &reference);
+            prop_assert!(b.rows.end <= rows && b.cols.end <= cols);
+            let side = |r: &std::ops::Range<usize>| r.end as i64 - 2 * r.start as i64 - 1;
+            prop_assert!(b.is_empty() || side(&b.rows) + side(&b.cols) <= max as i64);
+            largest = largest.max(b.len());
+        }
+        prop_assert!(largest > max, "the reference's test never let more than half through");
+    }
+
+    /// #11 off: a pick never draws the last of `n` (here: the last
+    /// activation of the pool is never added by mutation).
+    #[test]
+    fn reference_picks_never_draw_the_last(seed in any::<u64>()) {
+        let p = EvolverParams::builder()
+            .deviations(Deviations { uniform_indices: false, ..Deviations::OURS })
+            .activation_add_prob(1.0)
+            .activation_delete_prob(0.0)
+            .activation_change_prob(0.0)
+            .build()
+            .unwrap();
+        let last = *Activation::ALL.last().unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut genes = ActivationGenes::Potentiation(vec![Activation::Linear]);
+        for _ in 0..200 {
+            mutate_activations(&mut genes, 0.0, &p, &mut rng);
+        }
+        prop_assert!(genes.len() > 200);
+        prop_assert!(!genes.as_slice().contains(&last));
+    }
 }
 
 #[test]
@@ -203,7 +263,7 @@ fn operators_refuse_parents_of_other_shapes_instead_of_panicking() {
     let m = common::mlp(&[3, 4, 2], &mut rng);
     assert!(crossover(&a, &m, 0.5, 0.5, &p, &mut rng).is_err());
     let (w23, w32) = (a.weights().clone(), b.weights().clone());
-    let inside = crossover_block(&mut rng, 2, 3, 1.0, 1.0);
+    let inside = crossover_block(&mut rng, 2, 3, 1.0, &with_bias(1.0));
     assert!(tpm_crossover(&w23, &w32, &inside).is_err(), "other shapes");
     let outside = ene_evolve::Block {
         rows: 0..5,
