@@ -10,6 +10,7 @@ use crate::mutation::mutate;
 use crate::normalize::normalize_fitness;
 use crate::params::{EvolverParams, ParentPolicy};
 use crate::random::{self, Purpose};
+use crate::search::Search;
 use crate::selection::select_second_parent;
 
 /// Makes generation after generation from a population and its fitness.
@@ -210,6 +211,8 @@ pub struct AskTell<G: Genome> {
     evolver: Evolver,
     population: Vec<G>,
     best: Option<(G, f64)>,
+    last_best: Option<G>,
+    evaluations: u64,
 }
 
 impl<G: Genome> AskTell<G> {
@@ -222,6 +225,8 @@ impl<G: Genome> AskTell<G> {
             evolver: Evolver::new(params, seed),
             population,
             best: None,
+            last_best: None,
+            evaluations: 0,
         })
     }
 
@@ -234,15 +239,20 @@ impl<G: Genome> AskTell<G> {
     /// makes the next generation.
     pub fn tell(&mut self, fitness: &[f64]) -> Result<(), EvolveError> {
         check_population(&self.population, fitness)?;
+        let next = self.evolver.next_generation(&self.population, fitness)?;
+        // The first of the best, as the trainers pick it.
         if let Some((i, &f)) = fitness
             .iter()
             .enumerate()
             .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(&a.0)))
-            && self.best.as_ref().is_none_or(|(_, b)| f > *b)
         {
-            self.best = Some((self.population[i].clone(), f));
+            if self.best.as_ref().is_none_or(|(_, b)| f > *b) {
+                self.best = Some((self.population[i].clone(), f));
+            }
+            self.last_best = Some(self.population[i].clone());
         }
-        self.population = self.evolver.next_generation(&self.population, fitness)?;
+        self.evaluations += self.population.len() as u64;
+        self.population = next;
         Ok(())
     }
 
@@ -254,5 +264,36 @@ impl<G: Genome> AskTell<G> {
     /// Generations told so far.
     pub fn generation(&self) -> u64 {
         self.evolver.generation()
+    }
+
+    /// Genomes told so far.
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+}
+
+impl<G: Genome> Search<G> for AskTell<G> {
+    fn name(&self) -> String {
+        "ene".into()
+    }
+
+    fn ask(&self) -> &[G] {
+        AskTell::ask(self)
+    }
+
+    fn tell(&mut self, fitness: &[f64]) -> Result<(), EvolveError> {
+        AskTell::tell(self, fitness)
+    }
+
+    fn recommend(&self) -> Option<G> {
+        self.last_best.clone()
+    }
+
+    fn generation(&self) -> u64 {
+        AskTell::generation(self)
+    }
+
+    fn evaluations(&self) -> u64 {
+        self.evaluations
     }
 }

@@ -116,6 +116,56 @@ impl Chromosomes {
         &self.activations
     }
 
+    /// Number of weights, over every matrix.
+    pub fn n_weights(&self) -> usize {
+        self.matrices.iter().map(|m| m.as_slice().len()).sum()
+    }
+
+    /// Every weight, matrix after matrix (each row-major): the vector that
+    /// strategies over weight vectors (CMA-ES, ARS) search.
+    pub fn flat_weights(&self) -> Vec<f32> {
+        let mut out = Vec::with_capacity(self.n_weights());
+        for m in &self.matrices {
+            out.extend_from_slice(m.as_slice());
+        }
+        out
+    }
+
+    /// Writes `flat` (in [`Chromosomes::flat_weights`]' order) into the
+    /// matrices; an error unless it has [`Chromosomes::n_weights`] values.
+    ///
+    /// ```
+    /// use ene_evolve::{ActivationGenes, Chromosomes};
+    /// use plan_core::Matrix;
+    /// let mut c = Chromosomes::new(
+    ///     vec![Matrix::zeros(2, 2)?, Matrix::zeros(1, 2)?],
+    ///     ActivationGenes::PerLayer(vec![]),
+    /// )?;
+    /// c.set_flat_weights(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0])?;
+    /// assert_eq!(c.matrices()[1].as_slice(), &[5.0, 6.0]);
+    /// assert!(c.set_flat_weights(&[1.0]).is_err());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn set_flat_weights(&mut self, flat: &[f32]) -> Result<(), EvolveError> {
+        if flat.len() != self.n_weights() {
+            return Err(EvolveError::InvalidParameter {
+                name: "weights",
+                reason: format!(
+                    "{} values for a genome of {} weights",
+                    flat.len(),
+                    self.n_weights()
+                ),
+            });
+        }
+        let mut at = 0;
+        for m in &mut self.matrices {
+            let dst = m.as_mut_slice();
+            dst.copy_from_slice(&flat[at..at + dst.len()]);
+            at += dst.len();
+        }
+        Ok(())
+    }
+
     /// The weight matrices, to change in place (shapes must stay).
     pub(crate) fn matrices_mut(&mut self) -> &mut [Matrix] {
         &mut self.matrices

@@ -21,6 +21,11 @@
 //! - [`Evolver::next_generation`] makes the next population (SPEC §4);
 //!   [`AskTell`] is the same loop for callers who own the evaluation, and
 //!   [`evaluate_parallel`] scores a population with rayon.
+//! - [`Search`] is the one ask/tell interface of every strategy: ENE's
+//!   `AskTell` implements it, and `ene-baselines` adds CMA-ES and ARS over
+//!   [`Chromosomes::flat_weights`], so a caller switches with one line.
+//!   [`Deviations`] switches each of our departures from the reference's
+//!   operators, to run the reference's semantics.
 //! - [`EvolverParams`] is built by a builder with the paper's defaults and
 //!   validated by `build()`; [`Strategy`] presets the selection
 //!   probabilities and [`ParentPolicy`] picks the first parent.
@@ -74,6 +79,7 @@ mod mutation;
 mod normalize;
 mod params;
 mod random;
+mod search;
 mod selection;
 
 pub use crossover::{Block, crossover, crossover_block, tpm_crossover};
@@ -84,4 +90,5 @@ pub use mutation::{mutate, mutate_activations, mutate_weights, weight_mutations}
 pub use normalize::normalize_fitness;
 pub use params::{Deviations, EvolverParams, EvolverParamsBuilder, ParentPolicy, Strategy};
 pub use random::{activation as random_activation, weight as random_weight};
+pub use search::Search;
 pub use selection::{first_parent_dominates, select_second_parent};
