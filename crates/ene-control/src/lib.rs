@@ -17,7 +17,8 @@
 //!   [`ObsNormalizer`] and the chosen [`ObsFeatures`] (the observation, or
 //!   it and its pairwise products).
 //! - [`train_control`] (PLAN), [`train_control_mlp`] and the general
-//!   [`train_population`]: the ENE evolver (ask/tell) on mean episode
+//!   [`train_population`] (and [`train_search`], for any
+//!   [`ene_evolve::Search`] strategy): the ENE evolver (ask/tell) on mean episode
 //!   returns, every genome of a generation on the same episode seeds,
 //!   rollouts in parallel, the same history and observer as
 //!   classification, and optional held-out seeds on which "solved" is
@@ -79,5 +80,5 @@ struct ControlGuideExample;
 
 pub use trainer::{
     ControlParams, ControlParamsBuilder, ControlResult, train_control, train_control_mlp,
-    train_population,
+    train_population, train_search,
 };

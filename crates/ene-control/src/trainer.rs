@@ -2,7 +2,7 @@
 
 use std::time::{Duration, Instant};
 
-use ene_evolve::{AskTell, EvolveError, EvolverParams};
+use ene_evolve::{AskTell, EvolveError, EvolverParams, Search};
 use ene_fitness::GenerationRecord;
 use ene_train::{MlpGenome, Observer, PlanGenome};
 use plan_activations::Activation;
@@ -28,6 +28,7 @@ pub struct ControlParams {
     seed: u64,
     target_return: Option<f64>,
     time_limit: Option<Duration>,
+    env_step_budget: Option<u64>,
     held_out: Vec<u64>,
     normalize_observations: bool,
     features: ObsFeatures,
@@ -82,6 +83,11 @@ impl ControlParams {
         self.time_limit
     }
 
+    /// The environment steps after which the run stops, if any.
+    pub fn env_step_budget(&self) -> Option<u64> {
+        self.env_step_budget
+    }
+
     /// Episode seeds of the held-out evaluation (empty: none).
     pub fn held_out(&self) -> &[u64] {
         &self.held_out
@@ -125,6 +131,7 @@ impl Default for ControlParamsBuilder {
                 seed: 0,
                 target_return: None,
                 time_limit: None,
+                env_step_budget: None,
                 held_out: Vec::new(),
                 normalize_observations: false,
                 features: ObsFeatures::Raw,
@@ -176,6 +183,14 @@ impl ControlParamsBuilder {
     /// of threads, how far it got is not.
     pub fn time_limit(mut self, limit: Duration) -> Self {
         self.params.time_limit = Some(limit);
+        self
+    }
+
+    /// Stop after the first generation whose rollouts bring the run's
+    /// environment steps to `steps` or more (default none): the budget of
+    /// equal-cost comparisons between strategies.
+    pub fn env_step_budget(mut self, steps: u64) -> Self {
+        self.params.env_step_budget = Some(steps);
         self
     }
 
@@ -247,7 +262,10 @@ pub struct ControlResult<G> {
     /// The best controller: by held-out return if there were held-out
     /// seeds, else by training return.
     pub best: Controller<G>,
-    /// The best controller's mean return on the episodes it was trained on.
+    /// The best training return of the generation the best controller
+    /// comes from (with ENE, the best controller's own mean return on the
+    /// episodes it was trained on; a distribution search's mean was not
+    /// itself played).
     pub best_return: f64,
     /// One record per generation: fitness is the mean episode return
     /// (accuracy and loss do not apply to control and are 0).
@@ -298,9 +316,9 @@ fn check<E: Environment, G: PolicyGenome>(
     Ok(())
 }
 
-/// Evolves `population` for `env`: the general entry point, for any
-/// [`PolicyGenome`]. Rollouts of a generation run in parallel; the run is
-/// the same for a seed on any number of threads.
+/// Evolves `population` for `env` with ENE: the general entry point, for
+/// any [`PolicyGenome`]. Rollouts of a generation run in parallel; the run
+/// is the same for a seed on any number of threads.
 pub fn train_population<E, G>(
     env: &E,
     params: &ControlParams,
@@ -312,9 +330,32 @@ where
     G: PolicyGenome,
 {
     check(env, params, &population)?;
+    let mut search = AskTell::new(population, params.evolver.clone(), params.seed)?;
+    train_search(env, params, &mut search, observer)
+}
+
+/// Trains policies for `env` with any [`Search`] strategy (ENE's
+/// [`AskTell`], or `ene-baselines`' CMA-ES and ARS): each generation the
+/// search's genomes play the generation's episodes, their mean returns are
+/// told, and the search's [`Search::recommend`]ation is the generation's
+/// controller, judged on the held-out seeds. `params`' population and
+/// evolver settings are the caller's business here (the search has its
+/// own); its generations, episodes, seed, stops, observations and actions
+/// apply.
+pub fn train_search<E, G, S>(
+    env: &E,
+    params: &ControlParams,
+    search: &mut S,
+    observer: &mut dyn Observer,
+) -> Result<ControlResult<G>, ControlError>
+where
+    E: Environment + Clone + Sync,
+    G: PolicyGenome,
+    S: Search<G> + ?Sized,
+{
+    check(env, params, search.ask())?;
     let start = Instant::now();
     let dim = env.observation_dim();
-    let mut search = AskTell::new(population, params.evolver.clone(), params.seed)?;
     let mut stats = ObsStats::new(dim);
     let mut normalizer: Option<ObsNormalizer> = None;
     let mut best: Option<(Controller<G>, f64, f64)> = None;
@@ -341,8 +382,10 @@ where
         steps_so_far += scored.iter().map(|((_, n), _)| n).sum::<u64>();
         env_steps.push(steps_so_far);
         let best_i = (1..returns.len()).fold(0, |b, i| if returns[i] > returns[b] { i } else { b });
+        search.tell(&returns)?;
+        let genome = search.recommend().ok_or(EvolveError::EmptyPopulation)?;
         let candidate = Controller {
-            genome: search.ask()[best_i].clone(),
+            genome,
             normalizer: normalizer.clone(),
             features: params.features,
             action_map: params.action_map,
@@ -369,10 +412,11 @@ where
             solved_at = Some(generation);
             break;
         }
-        if params.time_limit.is_some_and(|t| start.elapsed() >= t) {
+        if params.time_limit.is_some_and(|t| start.elapsed() >= t)
+            || params.env_step_budget.is_some_and(|b| steps_so_far >= b)
+        {
             break;
         }
-        search.tell(&returns)?;
         if params.normalize_observations {
             // In genome order, whatever thread ran each rollout.
             scored

@@ -8,7 +8,7 @@
 use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
 use ene_control::{
     Action, ActionSpace, ControlError, ControlParams, Controller, Environment, ObsFeatures,
-    train_control, train_control_mlp, train_population,
+    train_control, train_control_mlp, train_population, train_search,
 };
 use ene_evolve::EvolveError;
 use ene_fitness::GenerationRecord;
@@ -243,4 +243,40 @@ fn a_time_limit_stops_the_run_after_the_generation_that_passes_it() {
         .unwrap();
     let result = train_control(&Pendulum::new(), &params, &mut Silent).unwrap();
     assert_eq!(result.history.len(), 1);
+}
+
+/// Another strategy through the same trainer: CMA-ES and ARS on PLAN
+/// genomes of a fixed (linear) potentiation solve CartPole, and the
+/// environment-step budget stops a run after the generation that spends it.
+#[test]
+fn other_strategies_train_through_the_same_loop_within_a_step_budget() {
+    use ene_baselines::{Ars, ArsParams, CmaEs, CmaEsParams};
+    let env = CartPole::new();
+    let start = PlanGenome::new(
+        plan_core::Matrix::zeros(2, 4).unwrap(),
+        &plan_activations::Potentiation::linear(),
+    );
+    let params = ControlParams::builder()
+        .generations(60)
+        .target_return(475.0)
+        .held_out(held_out())
+        .build()
+        .unwrap();
+    let mut cma = CmaEs::new(start.clone(), CmaEsParams::default().seed(1)).unwrap();
+    let result = train_search(&env, &params, &mut cma, &mut Silent).unwrap();
+    assert!(result.solved_at.is_some(), "CMA-ES: {:?}", result.held_out_returns);
+    let mut ars = Ars::new(start.clone(), ArsParams::default().seed(1)).unwrap();
+    let result = train_search(&env, &params, &mut ars, &mut Silent).unwrap();
+    assert!(result.solved_at.is_some(), "ARS: {:?}", result.held_out_returns);
+
+    let budget = ControlParams::builder()
+        .generations(1000)
+        .env_step_budget(5_000)
+        .build()
+        .unwrap();
+    let mut ars = Ars::new(start, ArsParams::default()).unwrap();
+    let result = train_search(&env, &budget, &mut ars, &mut Silent).unwrap();
+    let steps = &result.env_steps;
+    assert!(steps[steps.len() - 1] >= 5_000);
+    assert!(steps.len() < 2 || steps[steps.len() - 2] < 5_000, "ran past the budget");
 }
