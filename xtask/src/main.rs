@@ -39,6 +39,7 @@ mod peers_lunarlander;
 mod peers_mujoco;
 mod peers_steps;
 mod rank_test;
+mod stats;
 mod report;
 mod toy_data;
 

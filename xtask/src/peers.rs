@@ -39,8 +39,9 @@ pub(crate) struct PeerArgs {
     #[arg(long, default_value = "python3")]
     python: String,
     /// Seeds per control case (ENE on our environments against the
-    /// reference's ENE on gymnasium); 0 skips the control cases.
-    #[arg(long, default_value_t = 3)]
+    /// reference's ENE on gymnasium; the quality comparison's rank test
+    /// wants 10); 0 skips the control cases.
+    #[arg(long, default_value_t = 10)]
     control_seeds: u64,
     /// Seconds after which a reference control run stops unsolved.
     #[arg(long, default_value_t = 300.0)]

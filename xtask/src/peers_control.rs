@@ -1,6 +1,11 @@
 //! The control part of `bench-peers`: ENE on our native environments
 //! against the reference's ENE on gymnasium, same genomes, population,
-//! episodes, normaliser and held-out judging, timed to solve.
+//! episodes, normaliser and held-out judging: timed to solve, and judged
+//! on quality at equal generations (the best held-out return within the
+//! generation budget, capped at the threshold since a solved run stops
+//! there: median, bootstrap 95 % interval and a Mann–Whitney rank test).
+//! The reference's runs are cached in `target/peer-control-cache/` by
+//! case, seed and budget, so a change on our side re-runs only ours.
 
 use std::path::Path;
 use std::process::Command;
@@ -8,6 +13,10 @@ use std::process::Command;
 use serde::Serialize;
 
 use crate::control::{self, ControlRun, PolicyKind, RunSummary, Task};
+use crate::rank_test::mann_whitney_p;
+use crate::stats::MedianCi;
+
+const CACHE: &str = "target/peer-control-cache";
 
 /// The cases compared: CartPole with PLAN genomes; Pendulum with MLP
 /// genomes (which can solve it) and with PLAN genomes (which cannot, so
@@ -50,6 +59,43 @@ pub(crate) struct ControlRow {
     solve_ratio: Option<f64>,
     /// Reference seconds per generation over ours (medians).
     generation_ratio: f64,
+    quality: Quality,
+}
+
+/// Quality at equal generations: each run's best held-out return within
+/// the budget, capped at the threshold.
+#[derive(Debug, Serialize)]
+pub(crate) struct Quality {
+    ours: MedianCi,
+    reference: MedianCi,
+    ours_scores: Vec<f64>,
+    reference_scores: Vec<f64>,
+    /// Two-sided Mann–Whitney p-value of ours against the reference's.
+    p_value: Option<f64>,
+    /// Ours lower at p < 0.05: the failure the search-quality issue
+    /// forbids.
+    ours_significantly_worse: bool,
+}
+
+impl Quality {
+    fn of(task: &Task, ours: &[ControlRun], reference: &[ControlRun]) -> Self {
+        let score = |runs: &[ControlRun]| -> Vec<f64> {
+            runs.iter()
+                .map(|r| r.best_held_out.min(task.threshold))
+                .collect()
+        };
+        let (o, r) = (score(ours), score(reference));
+        let p_value = mann_whitney_p(&o, &r);
+        let (mo, mr) = (MedianCi::of(&o), MedianCi::of(&r));
+        Self {
+            ours_significantly_worse: p_value.is_some_and(|p| p < 0.05) && mo.median < mr.median,
+            ours: mo,
+            reference: mr,
+            ours_scores: o,
+            reference_scores: r,
+            p_value,
+        }
+    }
 }
 
 /// Runs every case `seeds` times on each side, alternating, the reference
@@ -72,8 +118,10 @@ pub(crate) fn compare(python: &Path, seeds: u64, budget: f64) -> Result<Vec<Cont
             ours.push(control::run(task, *policy, seed)?);
             theirs.push(reference(python, task, *policy, seed, budget, &states)?);
         }
+        let quality = Quality::of(task, &ours, &theirs);
         let (ours, reference) = (RunSummary::of(&ours), RunSummary::of(&theirs));
         rows.push(ControlRow {
+            quality,
             case,
             solve_ratio: reference
                 .median_seconds_to_solve
@@ -88,6 +136,8 @@ pub(crate) fn compare(python: &Path, seeds: u64, budget: f64) -> Result<Vec<Cont
     Ok(rows)
 }
 
+/// The reference's run of a case and seed: from the cache, else run and
+/// cached.
 fn reference(
     python: &Path,
     task: &Task,
@@ -96,6 +146,34 @@ fn reference(
     budget: f64,
     held_out_states: &str,
 ) -> Result<ControlRun, String> {
+    let key = format!(
+        "{}-{}-p{}-e{}-g{}-s{seed}-b{budget}.json",
+        task.env,
+        policy.name(),
+        task.population,
+        task.episodes,
+        task.generations
+    );
+    let cached = Path::new(CACHE).join(key);
+    if let Ok(text) = std::fs::read_to_string(&cached)
+        && let Ok(run) = serde_json::from_str::<ControlRun>(&text)
+    {
+        return Ok(run);
+    }
+    let text = run_reference(python, task, policy, seed, budget, held_out_states)?;
+    std::fs::create_dir_all(CACHE).map_err(|e| format!("cannot create {CACHE}: {e}"))?;
+    plan_io::write_atomic(&cached, text.as_bytes()).map_err(|e| e.to_string())?;
+    serde_json::from_str(&text).map_err(|e| e.to_string())
+}
+
+fn run_reference(
+    python: &Path,
+    task: &Task,
+    policy: PolicyKind,
+    seed: u64,
+    budget: f64,
+    held_out_states: &str,
+) -> Result<String, String> {
     let out = Command::new(python)
         .arg("benches/peers/reference_control.py")
         .args([task.env, policy.name()])
@@ -107,15 +185,16 @@ fn reference(
         ])
         .output()
         .map_err(|e| format!("running the reference: {e}"))?;
-    let text = String::from_utf8_lossy(&out.stdout);
-    serde_json::from_str(text.trim()).map_err(|_| {
-        format!(
+    let text = String::from_utf8_lossy(&out.stdout).trim().to_owned();
+    match serde_json::from_str::<ControlRun>(&text) {
+        Ok(_) => Ok(text),
+        Err(_) => Err(format!(
             "the reference's {} {} run printed {text:?} (exit {})",
             task.env,
             policy.name(),
             out.status
-        )
-    })
+        )),
+    }
 }
 
 /// The Markdown table of the rows.
@@ -143,6 +222,22 @@ pub(crate) fn print(rows: &[ControlRow]) {
             r.case,
             r.solve_ratio.map_or("—".into(), |x| format!("{x:.0}×")),
             r.generation_ratio
+        );
+    }
+    println!(
+        "\nQuality at equal generations: best held-out return within the budget, capped at the threshold \
+         (median [bootstrap 95 % interval]; two-sided Mann–Whitney p).\n\n\
+         | control case | reference | ours | p | ours significantly worse |\n|---|---|---|---|---|"
+    );
+    for r in rows {
+        let q = &r.quality;
+        println!(
+            "| {} | {} | {} | {} | {} |",
+            r.case,
+            q.reference.show(1),
+            q.ours.show(1),
+            q.p_value.map_or("—".into(), |p| format!("{p:.3}")),
+            if q.ours_significantly_worse { "**yes**" } else { "no" }
         );
     }
 }
