@@ -5,7 +5,6 @@
 
 use std::path::Path;
 
-use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
 use ene_control::{ControlParams, Environment, train_control, train_control_mlp};
 use ene_train::{GenerationRecord, Silent};
 use plan_activations::Activation;
@@ -166,25 +165,26 @@ macro_rules! on_env {
     ($name:expr, |$env:ident| $body:expr) => {
         match $name {
             "CartPole-v1" => {
-                let $env = CartPole::new();
+                let $env = ene_control::envs::CartPole::new();
                 $body
             }
             "Acrobot-v1" => {
-                let $env = Acrobot::new();
+                let $env = ene_control::envs::Acrobot::new();
                 $body
             }
             "MountainCarContinuous-v0" => {
-                let $env = MountainCarContinuous::new();
+                let $env = ene_control::envs::MountainCarContinuous::new();
                 $body
             }
             "Pendulum-v1" => {
-                let $env = Pendulum::new();
+                let $env = ene_control::envs::Pendulum::new();
                 $body
             }
             other => Err(format!("no native environment {other}")),
         }
     };
 }
+pub(crate) use on_env;
 
 /// Trains `policy` for `task` from `seed` with observation normalisation,
 /// judging "solved" on the held-out seeds each generation.
@@ -279,6 +279,7 @@ pub(crate) fn experiments(
             x_label: "seconds".into(),
             series: Vec::new(),
             reference: Some(("solved".into(), task.threshold)),
+            bands: Vec::new(),
         };
         for (colour, policy) in [PolicyKind::Plan, PolicyKind::Mlp].into_iter().enumerate() {
             let id = format!("control-{}-{}", short(task.env), policy.name());

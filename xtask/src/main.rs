@@ -23,6 +23,9 @@
 mod baselines;
 mod box2d;
 mod box2d_setup;
+mod compare;
+mod compare_strategy;
+mod compare_task;
 mod control;
 mod experiment;
 mod figures;
@@ -69,6 +72,8 @@ enum Task {
         #[arg(long, default_value = "target/splits.json")]
         out: PathBuf,
     },
+    /// Compare ENE's search with the reference's semantics, our ablations, CMA-ES and ARS at equal budgets.
+    CompareStrategies(compare::CompareArgs),
     /// Time the same workloads through the reference (in a venv it creates) and ours, side by side.
     BenchPeers(peers::PeerArgs),
     /// Write the golden model files of the current format version (run once per version).
@@ -189,6 +194,7 @@ fn main() -> ExitCode {
         Task::CrossCheckLunarlander { python } => box2d::cross_check(&python),
         Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
         Task::BenchPeers(args) => peers::bench_peers(&args),
+        Task::CompareStrategies(args) => compare::compare_strategies(&args),
         Task::GoldenModelFiles { out } => golden_models::write(&out),
         Task::Fuzz { cases } => fuzz::run(cases),
         Task::LoadHeld {

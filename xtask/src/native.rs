@@ -337,6 +337,7 @@ fn figures(experiments: &[Experiment], entries: &[ControlEntry], out: &Path) -> 
                 })
                 .collect(),
             reference: first.threshold.map(|t| ("threshold".into(), t)),
+            bands: Vec::new(),
         };
         eprintln!("[reproduce-paper] figure: {figure}");
         line_panels(

@@ -23,6 +23,7 @@ pub fn history(records: &[GenerationRecord], title: &str, path: &Path) -> Result
         x_label: "generation".into(),
         series,
         reference: None,
+        bands: Vec::new(),
     };
     let panels = [
         panel(

@@ -48,7 +48,7 @@ use thiserror::Error;
 pub use bars::{Bar, ratio_bars};
 pub use boundaries::{Panel, decision_boundaries};
 pub use history::history;
-pub use lines::{LinePanel, Series, line_panels};
+pub use lines::{Band, LinePanel, Series, line_panels};
 pub use weights::{Cells, class_images, heatmap};
 
 /// A picture that could not be drawn or written.

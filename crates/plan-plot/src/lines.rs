@@ -31,6 +31,18 @@ pub struct LinePanel {
     pub series: Vec<Series>,
     /// A horizontal reference line (a threshold), with its legend text.
     pub reference: Option<(String, f64)>,
+    /// Shaded bands (an interquartile range, say), drawn under the lines.
+    pub bands: Vec<Band>,
+}
+
+/// A shaded band of a [`LinePanel`]: between `lo` and `hi` at each `x`,
+/// in a light shade of a palette colour (match it to its line's).
+#[derive(Debug, Clone, Default)]
+pub struct Band {
+    /// Index into the palette, as [`Series::colour`].
+    pub colour: usize,
+    /// (x, lo, hi), in x order.
+    pub points: Vec<(f64, f64, f64)>,
 }
 
 /// Draws `panels` in a grid of `columns` columns under `title` into the
@@ -68,7 +80,18 @@ fn draw_panel<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let points = || panel.series.iter().flat_map(|s| s.points.iter());
+    let band_points: Vec<(f64, f64)> = panel
+        .bands
+        .iter()
+        .flat_map(|b| b.points.iter().flat_map(|&(x, lo, hi)| [(x, lo), (x, hi)]))
+        .collect();
+    let points = || {
+        panel
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .chain(band_points.iter())
+    };
     let bounds = |f: fn(&(f64, f64)) -> f64, extra: Option<f64>| {
         points()
             .map(f)
@@ -101,6 +124,19 @@ where
         .label_style(("sans-serif", 12))
         .draw()
         .map_err(|e| plot_err(path, e))?;
+    for b in &panel.bands {
+        let shade = PALETTE[b.colour % PALETTE.len()].mix(0.18);
+        let outline: Vec<(f64, f64)> = b
+            .points
+            .iter()
+            .map(|&(x, _, hi)| (x, hi))
+            .chain(b.points.iter().rev().map(|&(x, lo, _)| (x, lo)))
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
+        chart
+            .draw_series(std::iter::once(Polygon::new(outline, shade.filled())))
+            .map_err(|e| plot_err(path, e))?;
+    }
     let mut named = Vec::new();
     for s in &panel.series {
         let colour = PALETTE[s.colour % PALETTE.len()];

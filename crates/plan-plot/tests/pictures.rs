@@ -73,6 +73,10 @@ fn every_picture_is_a_png() {
                 line("a", vec![(0.2, 1.0)]),
             ],
             reference: Some(("threshold".into(), 1.0)),
+            bands: vec![plan_plot::Band {
+                colour: 0,
+                points: vec![(0.0, -4.0, -2.0), (1.5, 1.0, 3.0)],
+            }],
         },
         LinePanel {
             series: vec![line("one point", vec![(2.0, 2.0)])],

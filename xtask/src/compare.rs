@@ -1,0 +1,286 @@
+//! `cargo xtask compare-strategies`: how good ENE's search is per
+//! evaluation, against the reference's operator semantics, our ablations,
+//! CMA-ES and ARS, at equal budgets (docs/ENE.md reads the result).
+
+use std::path::{Path, PathBuf};
+
+use plan_plot::{Band, LinePanel, Series, line_panels};
+use serde::Serialize;
+
+use crate::compare_strategy::Strategy;
+use crate::compare_task::{self, Run, TASKS, Task};
+use crate::rank_test::mann_whitney_p;
+use crate::report::median;
+use crate::stats::MedianCi;
+
+/// Options of `compare-strategies`.
+#[derive(clap::Args)]
+pub(crate) struct CompareArgs {
+    /// Three seeds and no ablations (the main four strategies).
+    #[arg(long)]
+    quick: bool,
+    /// Seeds per task and strategy (default 10, or 3 with --quick).
+    #[arg(long)]
+    seeds: Option<u64>,
+    /// Where report.md, report.json and the figures go.
+    #[arg(long, default_value = "target/compare-strategies")]
+    out: PathBuf,
+    /// Only the tasks whose id contains this text (e.g. `pendulum`).
+    #[arg(long)]
+    only: Option<String>,
+}
+
+/// What a strategy's runs on a task show.
+#[derive(Debug, Serialize)]
+struct StrategyResult {
+    id: String,
+    strategy: String,
+    /// Final score: median over seeds and bootstrap 95 % interval.
+    score: MedianCi,
+    /// Runs that reached the threshold (control).
+    reached: Option<usize>,
+    /// Median evaluations and environment steps to the threshold, over the
+    /// runs that reached it.
+    evaluations_to_threshold: Option<f64>,
+    env_steps_to_threshold: Option<f64>,
+    /// The budget actually spent (median; a run stops at the end of the
+    /// generation that spends the budget).
+    evaluations: f64,
+    env_steps: Option<f64>,
+    seconds: f64,
+    /// Two-sided Mann–Whitney p of this strategy's final scores against
+    /// ENE's (none for ENE itself).
+    p_vs_ene: Option<f64>,
+    runs: Vec<Run>,
+}
+
+/// One task's results.
+#[derive(Debug, Serialize)]
+struct TaskResult {
+    id: String,
+    budget: String,
+    measure: String,
+    threshold: Option<f64>,
+    strategies: Vec<StrategyResult>,
+    figure: String,
+}
+
+pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
+    let seeds = args.seeds.unwrap_or(if args.quick { 3 } else { 10 });
+    if seeds == 0 {
+        return Err("--seeds must be at least 1".into());
+    }
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    let tasks: Vec<&Task> = TASKS
+        .iter()
+        .filter(|t| args.only.as_ref().is_none_or(|o| t.id.contains(o.as_str())))
+        .collect();
+    if tasks.is_empty() {
+        return Err(format!("no task's id contains {:?}", args.only));
+    }
+    let strategies = Strategy::all(args.quick);
+    let mut results = Vec::new();
+    for task in tasks {
+        let mut per_strategy = Vec::new();
+        for &strategy in &strategies {
+            eprintln!(
+                "[compare-strategies] {} · {}: {seeds} seeds",
+                task.id,
+                strategy.id()
+            );
+            let runs = (0..seeds)
+                .map(|seed| compare_task::run(task, strategy, seed))
+                .collect::<Result<Vec<_>, _>>()?;
+            per_strategy.push((strategy, runs));
+        }
+        let ene_scores: Vec<f64> = per_strategy
+            .first()
+            .map(|(_, r)| r.iter().map(|r| r.score).collect())
+            .unwrap_or_default();
+        let figure = figure(task, &per_strategy, &args.out)?;
+        let strategies = per_strategy
+            .into_iter()
+            .map(|(s, runs)| summarise(task, s, runs, &ene_scores))
+            .collect();
+        results.push(TaskResult {
+            id: task.id.into(),
+            budget: task.budget(),
+            measure: task.measure().into(),
+            threshold: task.threshold(),
+            strategies,
+            figure,
+        });
+    }
+    let json = serde_json::to_string_pretty(&serde_json::json!({
+        "seeds": seeds,
+        "quick": args.quick,
+        "tasks": results,
+    }))
+    .map_err(|e| e.to_string())?;
+    write(&args.out.join("report.json"), &json)?;
+    let md = markdown(&results, seeds);
+    write(&args.out.join("report.md"), &md)?;
+    println!("{md}");
+    Ok(())
+}
+
+fn write(path: &Path, text: &str) -> Result<(), String> {
+    plan_io::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())?;
+    eprintln!("[compare-strategies] wrote {}", path.display());
+    Ok(())
+}
+
+fn summarise(task: &Task, strategy: Strategy, runs: Vec<Run>, ene: &[f64]) -> StrategyResult {
+    let scores: Vec<f64> = runs.iter().map(|r| r.score).collect();
+    let reached: Vec<&Run> = runs.iter().filter(|r| r.reached.is_some()).collect();
+    StrategyResult {
+        id: strategy.id(),
+        strategy: strategy.describe(),
+        score: MedianCi::of(&scores),
+        reached: task.threshold().map(|_| reached.len()),
+        evaluations_to_threshold: median(
+            reached
+                .iter()
+                .filter_map(|r| r.reached.map(|p| p.evaluations as f64)),
+        ),
+        env_steps_to_threshold: median(
+            reached
+                .iter()
+                .filter_map(|r| r.reached.and_then(|p| p.env_steps.map(|s| s as f64))),
+        ),
+        evaluations: median(runs.iter().map(|r| r.evaluations as f64)).unwrap_or(0.0),
+        env_steps: median(runs.iter().filter_map(|r| r.env_steps.map(|s| s as f64))),
+        seconds: median(runs.iter().map(|r| r.seconds)).unwrap_or(0.0),
+        p_vs_ene: (strategy != Strategy::Ene)
+            .then(|| mann_whitney_p(&scores, ene))
+            .flatten(),
+        runs,
+    }
+}
+
+/// The last score at or before `x` of a run's curve (NaN before its first
+/// point).
+fn at(run: &Run, x: f64) -> f64 {
+    run.curve
+        .iter()
+        .take_while(|p| p.x() <= x)
+        .last()
+        .map_or(f64::NAN, |p| p.score)
+}
+
+/// The quantile `q` of finite values (linear between order statistics).
+fn quantile(values: &mut [f64], q: f64) -> Option<f64> {
+    values.sort_by(f64::total_cmp);
+    let n = values.len();
+    (n > 0).then(|| {
+        let pos = q * (n - 1) as f64;
+        let (lo, hi) = (pos.floor() as usize, pos.ceil() as usize);
+        values[lo] + (values[hi] - values[lo]) * (pos - lo as f64)
+    })
+}
+
+/// The task's curve figure: per strategy, the median score over seeds
+/// against the budget spent, with the interquartile band.
+fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<String, String> {
+    const POINTS: usize = 60;
+    let scale = if matches!(task.kind, compare_task::Kind::Control { .. }) {
+        1e6
+    } else {
+        1.0
+    };
+    let mut panel = LinePanel {
+        caption: format!("{}: {}", task.id, task.measure()),
+        x_label: if scale > 1.0 {
+            format!("{} (millions)", task.x_label())
+        } else {
+            task.x_label().into()
+        },
+        reference: task.threshold().map(|t| ("threshold".into(), t)),
+        ..LinePanel::default()
+    };
+    // The main four only: the ablations' curves sit on ENE's.
+    for (colour, (strategy, runs)) in per
+        .iter()
+        .filter(|(s, _)| Strategy::MAIN.contains(s))
+        .enumerate()
+    {
+        let (mut line, mut band) = (Vec::new(), Vec::new());
+        for i in 1..=POINTS {
+            let x = task.x_budget() * i as f64 / POINTS as f64;
+            let mut v: Vec<f64> = runs.iter().map(|r| at(r, x)).filter(|v| v.is_finite()).collect();
+            if v.len() * 2 < runs.len().max(1) {
+                continue;
+            }
+            let (q1, q2, q3) = (
+                quantile(&mut v, 0.25),
+                quantile(&mut v, 0.5),
+                quantile(&mut v, 0.75),
+            );
+            if let (Some(q1), Some(q2), Some(q3)) = (q1, q2, q3) {
+                line.push((x / scale, q2));
+                band.push((x / scale, q1, q3));
+            }
+        }
+        panel.series.push(Series {
+            name: strategy.describe(),
+            points: line,
+            colour,
+        });
+        panel.bands.push(Band {
+            colour,
+            points: band,
+        });
+    }
+    let name = format!("compare-{}.png", task.id);
+    line_panels(
+        &format!(
+            "{}: median over seeds and interquartile band, at equal budgets",
+            task.id
+        ),
+        &[panel],
+        1,
+        &out.join(&name),
+    )
+    .map_err(|e| e.to_string())?;
+    Ok(name)
+}
+
+fn markdown(results: &[TaskResult], seeds: u64) -> String {
+    let mut s = format!(
+        "# compare-strategies\n\nEqual budgets per task; {seeds} seeds per strategy. Score: the final \
+         answer's score (ENE: the best genome of the last generation; CMA-ES and ARS: their mean), \
+         median over seeds with a bootstrap 95 % interval; p: two-sided Mann–Whitney rank test \
+         against ENE's scores.\n"
+    );
+    for t in results {
+        s.push_str(&format!(
+            "\n## {}\n\nBudget: {}. Score: {}.{}\n\n![{}]({})\n\n",
+            t.id,
+            t.budget,
+            t.measure,
+            t.threshold
+                .map_or(String::new(), |x| format!(" Threshold: {x}.")),
+            t.id,
+            t.figure
+        ));
+        s.push_str("| strategy | score | p vs ENE | reached threshold | evaluations to it | env steps to it | evaluations | seconds |\n|---|---|---|---|---|---|---|---|\n");
+        let decimals = if t.threshold.is_some() { 1 } else { 4 };
+        for r in &t.strategies {
+            let opt = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.0}"));
+            s.push_str(&format!(
+                "| {} | {} | {} | {} | {} | {} | {:.0} | {:.2} |\n",
+                r.strategy,
+                r.score.show(decimals),
+                r.p_vs_ene.map_or("—".into(), |p| format!("{p:.3}")),
+                r.reached
+                    .map_or("—".into(), |n| format!("{n}/{}", r.runs.len())),
+                opt(r.evaluations_to_threshold),
+                opt(r.env_steps_to_threshold),
+                r.evaluations,
+                r.seconds
+            ));
+        }
+    }
+    s
+}

@@ -1,0 +1,416 @@
+//! The tasks of `compare-strategies` and one run of a strategy on one:
+//! control tasks at an equal budget of environment steps, classification
+//! at an equal budget of genome evaluations, each judged on data it never
+//! trained on (held-out episodes; the test split).
+
+use std::time::Instant;
+
+use ene_control::{ControlParams, Environment, PolicyGenome, train_search};
+use ene_evolve::Search;
+use ene_fitness::{WalsWeights, wals};
+use ene_train::{MlpGenome, PlanGenome, Silent};
+use plan_activations::{Activation, Potentiation};
+use plan_core::{Dataset, Matrix, StandardScaler, split_indices};
+use plan_fixtures::{Fixture, HeartSplit};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::compare_strategy::{Strategy, zeroed};
+use crate::control::{HELD_OUT, on_env};
+
+/// What a policy genome is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Policy {
+    /// PLAN: one weight row per action output, no hidden layer.
+    Plan,
+    /// An MLP with 16 tanh hidden units.
+    Mlp,
+}
+
+/// The data of a classification task.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Data {
+    Heart(HeartSplit),
+    /// The 80/20 stratified split of seed 0.
+    Fixture(Fixture),
+}
+
+/// One task and its budget.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Kind {
+    Control {
+        env: &'static str,
+        policy: Policy,
+        threshold: f64,
+        /// ENE's population (the others have their own sizes).
+        population: usize,
+        episodes: usize,
+        /// Environment steps of the search, every strategy.
+        steps: u64,
+    },
+    Classify {
+        data: Data,
+        population: usize,
+        /// Genome evaluations, every strategy.
+        evaluations: u64,
+    },
+}
+
+/// A task of the comparison.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Task {
+    pub(crate) id: &'static str,
+    pub(crate) kind: Kind,
+}
+
+const fn control(
+    id: &'static str,
+    env: &'static str,
+    policy: Policy,
+    threshold: f64,
+    population: usize,
+    episodes: usize,
+    steps: u64,
+) -> Task {
+    Task {
+        id,
+        kind: Kind::Control {
+            env,
+            policy,
+            threshold,
+            population,
+            episodes,
+            steps,
+        },
+    }
+}
+
+const fn classify(id: &'static str, data: Data, population: usize, evaluations: u64) -> Task {
+    Task {
+        id,
+        kind: Kind::Classify {
+            data,
+            population,
+            evaluations,
+        },
+    }
+}
+
+/// Every task, with ENE's population and episodes of reproduce-paper's
+/// control rows (pop 50 × 3 episodes; Pendulum 100 × 10) and the paper's
+/// heart-disease budget (pop 100 × 100 generations).
+pub(crate) const TASKS: [Task; 11] = [
+    control("cartpole", "CartPole-v1", Policy::Plan, 475.0, 50, 3, 1_500_000),
+    control("acrobot", "Acrobot-v1", Policy::Plan, -100.0, 50, 3, 1_500_000),
+    control(
+        "mountaincar",
+        "MountainCarContinuous-v0",
+        Policy::Plan,
+        90.0,
+        50,
+        3,
+        3_000_000,
+    ),
+    control("pendulum-mlp", "Pendulum-v1", Policy::Mlp, -200.0, 100, 10, 20_000_000),
+    control("pendulum-plan", "Pendulum-v1", Policy::Plan, -200.0, 100, 10, 10_000_000),
+    classify("heart-0.2", Data::Heart(HeartSplit::Test20), 100, 10_000),
+    classify("heart-0.9", Data::Heart(HeartSplit::Test90), 100, 10_000),
+    classify("iris", Data::Fixture(Fixture::Iris), 50, 5_000),
+    classify("wine", Data::Fixture(Fixture::Wine), 50, 5_000),
+    classify("breast_cancer", Data::Fixture(Fixture::BreastCancer), 50, 5_000),
+    classify("digits", Data::Fixture(Fixture::Digits), 50, 5_000),
+];
+
+impl Task {
+    /// The threshold a control task is solved at.
+    pub(crate) fn threshold(&self) -> Option<f64> {
+        match self.kind {
+            Kind::Control { threshold, .. } => Some(threshold),
+            Kind::Classify { .. } => None,
+        }
+    }
+
+    /// The budget, for the report.
+    pub(crate) fn budget(&self) -> String {
+        match self.kind {
+            Kind::Control {
+                steps, episodes, ..
+            } => format!("{steps} environment steps ({episodes} episodes an evaluation)"),
+            Kind::Classify { evaluations, .. } => format!("{evaluations} evaluations"),
+        }
+    }
+
+    /// What the score is.
+    pub(crate) fn measure(&self) -> &'static str {
+        match self.kind {
+            Kind::Control { .. } => "mean return over 10 held-out episodes",
+            Kind::Classify { .. } => "test accuracy",
+        }
+    }
+
+    /// What the x axis of its curve counts.
+    pub(crate) fn x_label(&self) -> &'static str {
+        match self.kind {
+            Kind::Control { .. } => "environment steps",
+            Kind::Classify { .. } => "genome evaluations",
+        }
+    }
+
+    /// The budget on that axis.
+    pub(crate) fn x_budget(&self) -> f64 {
+        match self.kind {
+            Kind::Control { steps, .. } => steps as f64,
+            Kind::Classify { evaluations, .. } => evaluations as f64,
+        }
+    }
+}
+
+/// One point of a run's curve: after `evaluations` genome evaluations
+/// (`env_steps` steps, for control), the score of the strategy's answer.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub(crate) struct Point {
+    pub(crate) evaluations: u64,
+    pub(crate) env_steps: Option<u64>,
+    pub(crate) score: f64,
+}
+
+impl Point {
+    /// Its position on the task's x axis.
+    pub(crate) fn x(&self) -> f64 {
+        self.env_steps.unwrap_or(self.evaluations) as f64
+    }
+}
+
+/// One run of one strategy on one task.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct Run {
+    pub(crate) seed: u64,
+    /// The score of the answer after the whole budget.
+    pub(crate) score: f64,
+    /// The first point at or past the threshold, if any.
+    pub(crate) reached: Option<Point>,
+    pub(crate) evaluations: u64,
+    pub(crate) env_steps: Option<u64>,
+    pub(crate) seconds: f64,
+    #[serde(skip)]
+    pub(crate) curve: Vec<Point>,
+}
+
+impl Run {
+    fn of(seed: u64, curve: Vec<Point>, threshold: Option<f64>, seconds: f64) -> Self {
+        let last = curve.last().copied().unwrap_or(Point {
+            evaluations: 0,
+            env_steps: None,
+            score: f64::NAN,
+        });
+        Self {
+            seed,
+            score: last.score,
+            reached: threshold.and_then(|t| curve.iter().find(|p| p.score >= t).copied()),
+            evaluations: last.evaluations,
+            env_steps: last.env_steps,
+            seconds,
+            curve,
+        }
+    }
+}
+
+/// Runs `strategy` on `task` from `seed`.
+pub(crate) fn run(task: &Task, strategy: Strategy, seed: u64) -> Result<Run, String> {
+    match task.kind {
+        Kind::Control {
+            env,
+            policy,
+            threshold,
+            population,
+            episodes,
+            steps,
+        } => {
+            let params = ControlParams::builder()
+                .population(population)
+                .generations(1_000_000)
+                .episodes(episodes)
+                .seed(seed)
+                .held_out(HELD_OUT)
+                .normalize_observations(true)
+                .env_step_budget(steps)
+                .build()
+                .map_err(|e| e.to_string())?;
+            on_env!(env, |e| control_run(
+                &e, policy, &params, strategy, threshold
+            ))
+        }
+        Kind::Classify {
+            data,
+            population,
+            evaluations,
+        } => {
+            let (train, test) = load(data)?;
+            classify_run(&train, &test, population, evaluations, strategy, seed)
+        }
+    }
+}
+
+fn control_run<E: Environment + Clone + Sync>(
+    env: &E,
+    policy: Policy,
+    params: &ControlParams,
+    strategy: Strategy,
+    threshold: f64,
+) -> Result<Run, String> {
+    let mut rng = ChaCha8Rng::seed_from_u64(params.seed());
+    let outputs = env.action_space().outputs();
+    let inputs = params.features().dim(env.observation_dim());
+    let err = |e: &dyn std::fmt::Display| e.to_string();
+    match policy {
+        Policy::Plan => {
+            let population = (0..params.population())
+                .map(|_| PlanGenome::random(outputs, inputs, &mut rng))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| err(&e))?;
+            let start = PlanGenome::new(
+                Matrix::zeros(outputs, inputs).map_err(|e| err(&e))?,
+                &Potentiation::linear(),
+            );
+            control_with(env, params, strategy, population, start, threshold)
+        }
+        Policy::Mlp => {
+            let sizes = [inputs, 16, outputs];
+            let population = (0..params.population())
+                .map(|_| MlpGenome::random(&sizes, Some(&[Activation::Tanh]), &mut rng))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| err(&e))?;
+            let start = zeroed(population[0].clone())?;
+            control_with(env, params, strategy, population, start, threshold)
+        }
+    }
+}
+
+fn control_with<E, G>(
+    env: &E,
+    params: &ControlParams,
+    strategy: Strategy,
+    population: Vec<G>,
+    start: G,
+    threshold: f64,
+) -> Result<Run, String>
+where
+    E: Environment + Clone + Sync,
+    G: PolicyGenome + 'static,
+{
+    let t = Instant::now();
+    let mut search = strategy.search(population, start, params.seed())?;
+    let per_generation = search.ask().len() as u64;
+    let result =
+        train_search(env, params, search.as_mut(), &mut Silent).map_err(|e| e.to_string())?;
+    let curve = result
+        .held_out_returns
+        .iter()
+        .zip(&result.env_steps)
+        .enumerate()
+        .map(|(g, (&score, &steps))| Point {
+            evaluations: (g as u64 + 1) * per_generation,
+            env_steps: Some(steps),
+            score,
+        })
+        .collect();
+    Ok(Run::of(
+        params.seed(),
+        curve,
+        Some(threshold),
+        t.elapsed().as_secs_f64(),
+    ))
+}
+
+/// The (train, test) split of a data set.
+fn load(data: Data) -> Result<(Dataset, Dataset), String> {
+    match data {
+        Data::Heart(split) => split.load().map_err(|e| e.to_string()),
+        Data::Fixture(f) => {
+            let d = f.load().map_err(|e| e.to_string())?;
+            let (tr, te) = split_indices(&d, 0.2, 0, true).map_err(|e| e.to_string())?;
+            let part = |i: &[usize]| d.subset(i).map_err(|e| e.to_string());
+            Ok((part(&tr)?, part(&te)?))
+        }
+    }
+}
+
+/// A data set on standard-scaled inputs (the scaler fitted on training).
+struct Scaled {
+    x: Matrix,
+    targets: Vec<usize>,
+}
+
+/// PLAN's class scores of `genome` on `data`, class-major.
+fn class_major(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> Option<Vec<f32>> {
+    let model = genome.to_model(None, classes.clone()).ok()?;
+    let logits = model.logits(&data.x).ok()?;
+    let (n, k) = (logits.rows(), logits.cols());
+    let flat = logits.as_slice();
+    Some((0..k).flat_map(|c| (0..n).map(move |i| flat[i * k + c])).collect())
+}
+
+/// WALS on the training data (the fitness ENE trains PLAN on); a genome
+/// whose logits overflow scores 0.
+fn fitness(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> f64 {
+    class_major(genome, data, classes)
+        .and_then(|z| ene_fitness::crossentropy_from_logits(&z, classes.len(), &data.targets).ok())
+        .map_or(0.0, |(hits, loss)| {
+            let n = data.targets.len() as f64;
+            wals(hits as f64 / n, loss / n, WalsWeights::default())
+        })
+}
+
+/// Accuracy on `data`.
+fn accuracy(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> f64 {
+    class_major(genome, data, classes)
+        .and_then(|z| ene_fitness::crossentropy_from_logits(&z, classes.len(), &data.targets).ok())
+        .map_or(0.0, |(hits, _)| hits as f64 / data.targets.len() as f64)
+}
+
+fn classify_run(
+    train: &Dataset,
+    test: &Dataset,
+    population: usize,
+    evaluations: u64,
+    strategy: Strategy,
+    seed: u64,
+) -> Result<Run, String> {
+    let t = Instant::now();
+    let err = |e: &dyn std::fmt::Display| e.to_string();
+    let scaler = StandardScaler::fit(train.x()).map_err(|e| err(&e))?;
+    let scaled = |d: &Dataset| -> Result<Scaled, String> {
+        Ok(Scaled {
+            x: scaler.transform(d.x()).map_err(|e| err(&e))?,
+            targets: d.targets().to_vec(),
+        })
+    };
+    let (tr, te) = (scaled(train)?, scaled(test)?);
+    let classes = train.classes();
+    let (k, f) = (train.n_classes(), train.n_features());
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let genomes = (0..population)
+        .map(|_| PlanGenome::random(k, f, &mut rng))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| err(&e))?;
+    let start = PlanGenome::new(Matrix::zeros(k, f).map_err(|e| err(&e))?, &Potentiation::linear());
+    let mut search: Box<dyn Search<PlanGenome>> = strategy.search(genomes, start, seed)?;
+    let mut curve = Vec::new();
+    while search.evaluations() < evaluations {
+        let scores: Vec<f64> = search
+            .ask()
+            .par_iter()
+            .map(|g| fitness(g, &tr, classes))
+            .collect();
+        search.tell(&scores).map_err(|e| err(&e))?;
+        let answer = search.recommend().ok_or("no answer after a tell")?;
+        curve.push(Point {
+            evaluations: search.evaluations(),
+            env_steps: None,
+            score: accuracy(&answer, &te, classes),
+        });
+    }
+    Ok(Run::of(seed, curve, None, t.elapsed().as_secs_f64()))
+}
