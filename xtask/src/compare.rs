@@ -8,7 +8,7 @@ use plan_plot::{Band, LinePanel, Series, line_panels};
 use serde::Serialize;
 
 use crate::compare_strategy::Strategy;
-use crate::compare_task::{self, Run, TASKS, Task};
+use crate::compare_task::{self, Natives, Run, TASKS, Task};
 use crate::rank_test::mann_whitney_p;
 use crate::report::median;
 use crate::stats::MedianCi;
@@ -28,6 +28,11 @@ pub(crate) struct CompareArgs {
     /// Only the tasks whose id contains this text (e.g. `pendulum`).
     #[arg(long)]
     only: Option<String>,
+    /// The Python whose pip fetches MuJoCo and cmake for the native tasks
+    /// (Pusher, LunarLander; not run with --quick unless --only names
+    /// them).
+    #[arg(long, default_value = "python3")]
+    python: String,
 }
 
 /// What a strategy's runs on a task show.
@@ -62,7 +67,10 @@ struct TaskResult {
     measure: String,
     threshold: Option<f64>,
     strategies: Vec<StrategyResult>,
-    figure: String,
+    figure: Option<String>,
+    /// Why the task did not run (a native library that could not be set
+    /// up).
+    skipped: Option<String>,
 }
 
 pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
@@ -72,33 +80,51 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
     }
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    let native = |t: &Task| matches!(t.kind, compare_task::Kind::Native { .. });
     let tasks: Vec<&Task> = TASKS
         .iter()
-        .filter(|t| args.only.as_ref().is_none_or(|o| t.id.contains(o.as_str())))
+        .filter(|t| match &args.only {
+            Some(o) => t.id.contains(o.as_str()),
+            None => !(args.quick && native(t)),
+        })
         .collect();
     if tasks.is_empty() {
         return Err(format!("no task's id contains {:?}", args.only));
     }
-    let strategies = Strategy::all(args.quick);
+    let mut natives = Natives::new(&args.python);
     let mut results = Vec::new();
     for task in tasks {
+        let strategies: Vec<Strategy> = Strategy::all(args.quick)
+            .into_iter()
+            .filter(|s| !native(task) || s.cli_name().is_some())
+            .collect();
         let mut per_strategy = Vec::new();
+        let mut skipped = None;
         for &strategy in &strategies {
             eprintln!(
-                "[compare-strategies] {} · {}: {seeds} seeds",
+                "[compare-strategies] {} · {}: {} seeds",
                 task.id,
-                strategy.id()
+                strategy.id(),
+                if native(task) { seeds.min(compare_task::NATIVE_SEEDS) } else { seeds }
             );
-            let runs = (0..seeds)
-                .map(|seed| compare_task::run(task, strategy, seed))
-                .collect::<Result<Vec<_>, _>>()?;
-            per_strategy.push((strategy, runs));
+            match compare_task::runs(task, strategy, seeds, &mut natives, &args.out)? {
+                Ok(runs) => per_strategy.push((strategy, runs)),
+                Err(why) => {
+                    eprintln!("[compare-strategies] {} skipped: {why}", task.id);
+                    skipped = Some(why);
+                    break;
+                }
+            }
         }
         let ene_scores: Vec<f64> = per_strategy
             .first()
             .map(|(_, r)| r.iter().map(|r| r.score).collect())
             .unwrap_or_default();
-        let figure = figure(task, &per_strategy, &args.out)?;
+        let figure = if skipped.is_none() {
+            Some(figure(task, &per_strategy, &args.out)?)
+        } else {
+            None
+        };
         let strategies = per_strategy
             .into_iter()
             .map(|(s, runs)| summarise(task, s, runs, &ene_scores))
@@ -110,6 +136,7 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
             threshold: task.threshold(),
             strategies,
             figure,
+            skipped,
         });
     }
     let json = serde_json::to_string_pretty(&serde_json::json!({
@@ -184,7 +211,7 @@ fn quantile(values: &mut [f64], q: f64) -> Option<f64> {
 /// against the budget spent, with the interquartile band.
 fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<String, String> {
     const POINTS: usize = 60;
-    let scale = if matches!(task.kind, compare_task::Kind::Control { .. }) {
+    let scale = if task.is_control() {
         1e6
     } else {
         1.0
@@ -255,17 +282,22 @@ fn markdown(results: &[TaskResult], seeds: u64) -> String {
     );
     for t in results {
         s.push_str(&format!(
-            "\n## {}\n\nBudget: {}. Score: {}.{}\n\n![{}]({})\n\n",
+            "\n## {}\n\nBudget: {}. Score: {}.{}\n\n",
             t.id,
             t.budget,
             t.measure,
             t.threshold
                 .map_or(String::new(), |x| format!(" Threshold: {x}.")),
-            t.id,
-            t.figure
         ));
+        if let Some(why) = &t.skipped {
+            s.push_str(&format!("Skipped: {why}.\n"));
+            continue;
+        }
+        if let Some(f) = &t.figure {
+            s.push_str(&format!("![{}]({f})\n\n", t.id));
+        }
         s.push_str("| strategy | score | p vs ENE | reached threshold | evaluations to it | env steps to it | evaluations | seconds |\n|---|---|---|---|---|---|---|---|\n");
-        let decimals = if t.threshold.is_some() { 1 } else { 4 };
+        let decimals = if t.measure.contains("return") { 1 } else { 4 };
         for r in &t.strategies {
             let opt = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.0}"));
             s.push_str(&format!(

@@ -100,6 +100,18 @@ impl Strategy {
         }
     }
 
+    /// Its `--search` in the native `train` examples (the ablations are
+    /// not flags there).
+    pub(crate) fn cli_name(self) -> Option<&'static str> {
+        match self {
+            Strategy::Ene => Some("ene"),
+            Strategy::EneReference => Some("ene-reference"),
+            Strategy::Cmaes => Some("cmaes"),
+            Strategy::Ars => Some("ars"),
+            Strategy::EneWithout(_) => None,
+        }
+    }
+
     /// Whether it is ENE (searches activations too, from a random
     /// population) rather than a weight-vector strategy (from `start`).
     fn evolver_params(self) -> Option<EvolverParams> {

@@ -3,6 +3,8 @@
 //! at an equal budget of genome evaluations, each judged on data it never
 //! trained on (held-out episodes; the test split).
 
+use std::path::{Path, PathBuf};
+use std::process::Command;
 use std::time::Instant;
 
 use ene_control::{ControlParams, Environment, PolicyGenome, train_search};
@@ -56,6 +58,69 @@ pub(crate) enum Kind {
         /// Genome evaluations, every strategy.
         evaluations: u64,
     },
+    /// A task whose physics links a native library: run through its
+    /// crate's `train` example (built by the xtask after its setup).
+    Native {
+        engine: Engine,
+        /// The example's `--task`.
+        task: &'static str,
+        threshold: Option<f64>,
+        population: usize,
+        episodes: usize,
+        steps: u64,
+        /// Further arguments of the example.
+        extra: &'static [&'static str],
+    },
+}
+
+/// The native library of a [`Kind::Native`] task.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Engine {
+    Mujoco,
+    Box2d,
+}
+
+impl Engine {
+    /// The crate's `train` example.
+    fn binary(self) -> &'static str {
+        match self {
+            Engine::Mujoco => "train",
+            Engine::Box2d => "train_lunarlander",
+        }
+    }
+}
+
+/// At most this many seeds of a native task (its runs take minutes).
+pub(crate) const NATIVE_SEEDS: u64 = 3;
+
+/// The native crates' example folders, built on first use.
+pub(crate) struct Natives {
+    python: String,
+    built: Vec<(Engine, Result<PathBuf, String>)>,
+}
+
+impl Natives {
+    pub(crate) fn new(python: &str) -> Self {
+        Self {
+            python: python.into(),
+            built: Vec::new(),
+        }
+    }
+
+    /// The folder of `engine`'s examples, or why there is none.
+    fn examples(&mut self, engine: Engine) -> Result<PathBuf, String> {
+        if let Some((_, r)) = self.built.iter().find(|(e, _)| *e == engine) {
+            return r.clone();
+        }
+        let r = match engine {
+            Engine::Mujoco => crate::mujoco_setup::ensure(&self.python)
+                .and_then(|dir| crate::mujoco_setup::build_examples(&dir)),
+            Engine::Box2d => crate::box2d_setup::ensure(&self.python)
+                .and_then(|cmake| crate::box2d_setup::build_examples(&cmake)),
+        };
+        self.built.push((engine, r.clone()));
+        r
+    }
 }
 
 /// A task of the comparison.
@@ -99,9 +164,11 @@ const fn classify(id: &'static str, data: Data, population: usize, evaluations: 
 }
 
 /// Every task, with ENE's population and episodes of reproduce-paper's
-/// control rows (pop 50 × 3 episodes; Pendulum 100 × 10) and the paper's
-/// heart-disease budget (pop 100 × 100 generations).
-pub(crate) const TASKS: [Task; 11] = [
+/// control rows (pop 50 × 3 episodes; Pendulum 100 × 10; Pusher 50 × 3
+/// for 50 generations; LunarLander's PLAN setup, 300 × 3, raw
+/// observations) and the paper's heart-disease budget (pop 100 × 100
+/// generations).
+pub(crate) const TASKS: [Task; 13] = [
     control("cartpole", "CartPole-v1", Policy::Plan, 475.0, 50, 3, 1_500_000),
     control("acrobot", "Acrobot-v1", Policy::Plan, -100.0, 50, 3, 1_500_000),
     control(
@@ -121,6 +188,30 @@ pub(crate) const TASKS: [Task; 11] = [
     classify("wine", Data::Fixture(Fixture::Wine), 50, 5_000),
     classify("breast_cancer", Data::Fixture(Fixture::BreastCancer), 50, 5_000),
     classify("digits", Data::Fixture(Fixture::Digits), 50, 5_000),
+    Task {
+        id: "pusher",
+        kind: Kind::Native {
+            engine: Engine::Mujoco,
+            task: "pusher",
+            threshold: None,
+            population: 50,
+            episodes: 3,
+            steps: 750_000,
+            extra: &[],
+        },
+    },
+    Task {
+        id: "lunarlander-plan",
+        kind: Kind::Native {
+            engine: Engine::Box2d,
+            task: "lunarlander",
+            threshold: Some(200.0),
+            population: 300,
+            episodes: 3,
+            steps: 15_000_000,
+            extra: &["--normalize", "false"],
+        },
+    },
 ];
 
 impl Task {
@@ -128,14 +219,23 @@ impl Task {
     pub(crate) fn threshold(&self) -> Option<f64> {
         match self.kind {
             Kind::Control { threshold, .. } => Some(threshold),
+            Kind::Native { threshold, .. } => threshold,
             Kind::Classify { .. } => None,
         }
+    }
+
+    /// Whether it is scored on returns (a control task).
+    pub(crate) fn is_control(&self) -> bool {
+        !matches!(self.kind, Kind::Classify { .. })
     }
 
     /// The budget, for the report.
     pub(crate) fn budget(&self) -> String {
         match self.kind {
             Kind::Control {
+                steps, episodes, ..
+            }
+            | Kind::Native {
                 steps, episodes, ..
             } => format!("{steps} environment steps ({episodes} episodes an evaluation)"),
             Kind::Classify { evaluations, .. } => format!("{evaluations} evaluations"),
@@ -145,23 +245,24 @@ impl Task {
     /// What the score is.
     pub(crate) fn measure(&self) -> &'static str {
         match self.kind {
-            Kind::Control { .. } => "mean return over 10 held-out episodes",
+            Kind::Control { .. } | Kind::Native { .. } => "mean return over 10 held-out episodes",
             Kind::Classify { .. } => "test accuracy",
         }
     }
 
     /// What the x axis of its curve counts.
     pub(crate) fn x_label(&self) -> &'static str {
-        match self.kind {
-            Kind::Control { .. } => "environment steps",
-            Kind::Classify { .. } => "genome evaluations",
+        if self.is_control() {
+            "environment steps"
+        } else {
+            "genome evaluations"
         }
     }
 
     /// The budget on that axis.
     pub(crate) fn x_budget(&self) -> f64 {
         match self.kind {
-            Kind::Control { steps, .. } => steps as f64,
+            Kind::Control { steps, .. } | Kind::Native { steps, .. } => steps as f64,
             Kind::Classify { evaluations, .. } => evaluations as f64,
         }
     }
@@ -217,8 +318,72 @@ impl Run {
     }
 }
 
+/// The runs of `strategy` on `task`, seeds `0..seeds` (at most
+/// [`NATIVE_SEEDS`] for a native task); a native task whose library could
+/// not be set up is an `Ok(Err(why))`.
+pub(crate) fn runs(
+    task: &Task,
+    strategy: Strategy,
+    seeds: u64,
+    natives: &mut Natives,
+    out: &Path,
+) -> Result<Result<Vec<Run>, String>, String> {
+    if let Kind::Native {
+        engine,
+        task: name,
+        threshold,
+        population,
+        episodes,
+        steps,
+        extra,
+    } = task.kind
+    {
+        let dir = match natives.examples(engine) {
+            Ok(dir) => dir,
+            Err(why) => return Ok(Err(why)),
+        };
+        let search = match strategy.cli_name() {
+            Some(s) => s,
+            None => return Ok(Err(format!("{} is not a flag of the train examples", strategy.id()))),
+        };
+        let json = out.join(format!("{}-{}.json", task.id, strategy.id()));
+        let mut cmd = Command::new(dir.join(engine.binary()));
+        cmd.args(["--task", name, "--policy", "plan", "--search", search])
+            .args(["--seeds", &seeds.min(NATIVE_SEEDS).to_string()])
+            .args(["--population", &population.to_string()])
+            .args(["--episodes", &episodes.to_string()])
+            .args(["--generations", "1000000", "--held-out", "10"])
+            .args(["--steps", &steps.to_string()])
+            .args(extra)
+            .arg("--json")
+            .arg(&json);
+        if let Err(why) = crate::native::succeed(&mut cmd, &format!("{} · {}", task.id, strategy.id())) {
+            return Ok(Err(why));
+        }
+        let log = crate::native::read_train_log(&json)?;
+        let _ = std::fs::remove_file(&json);
+        return Ok(Ok(log
+            .runs
+            .iter()
+            .map(|r| {
+                let curve = r
+                    .curve
+                    .iter()
+                    .map(|p| Point {
+                        evaluations: 0,
+                        env_steps: Some(p.env_steps),
+                        score: p.held_out,
+                    })
+                    .collect();
+                Run::of(r.seed, curve, threshold, r.seconds)
+            })
+            .collect()));
+    }
+    Ok((0..seeds).map(|seed| run(task, strategy, seed)).collect())
+}
+
 /// Runs `strategy` on `task` from `seed`.
-pub(crate) fn run(task: &Task, strategy: Strategy, seed: u64) -> Result<Run, String> {
+fn run(task: &Task, strategy: Strategy, seed: u64) -> Result<Run, String> {
     match task.kind {
         Kind::Control {
             env,
@@ -250,6 +415,7 @@ pub(crate) fn run(task: &Task, strategy: Strategy, seed: u64) -> Result<Run, Str
             let (train, test) = load(data)?;
             classify_run(&train, &test, population, evaluations, strategy, seed)
         }
+        Kind::Native { .. } => Err(format!("{} runs through its crate's example", task.id)),
     }
 }
 

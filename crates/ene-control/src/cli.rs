@@ -8,9 +8,13 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use clap::ValueEnum;
-use ene_evolve::{EvolverParams, Strategy};
+use ene_baselines::{Ars, ArsParams, CmaEs, CmaEsParams};
+use ene_evolve::{Deviations, EvolveError, EvolverParams, Genome, Search, Strategy};
 use ene_train::{GenerationRecord, MlpGenome, PlanGenome};
-use plan_activations::Activation;
+use plan_activations::{Activation, Potentiation};
+use plan_core::Matrix;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
 
 use rayon::prelude::*;
 
@@ -19,7 +23,8 @@ use crate::controller::Controller;
 use crate::env::{Action, Environment};
 use crate::error::ControlError;
 use crate::run_log::{RunLog, TrainLog};
-use crate::trainer::{ControlParams, train_control, train_control_mlp};
+use crate::policy::PolicyGenome;
+use crate::trainer::{ControlParams, ControlResult, train_control, train_control_mlp, train_search};
 
 /// Held-out seeds start here, far from the training seeds.
 pub const HELD_OUT_START: u64 = 1_000_000;
@@ -54,6 +59,23 @@ pub enum Selection {
     /// `more_selective`.
     #[value(name = "more-selective")]
     More,
+}
+
+/// The search strategy of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SearchKind {
+    /// ENE, our operators.
+    Ene,
+    /// ENE with the reference's operator semantics (docs/DEVIATIONS.md
+    /// #7, #8, #10 and #11 off).
+    EneReference,
+    /// CMA-ES from zero weights (σ₀ 0.5, Hansen's default λ); PLAN's
+    /// potentiation fixed at linear.
+    Cmaes,
+    /// ARS V1-t (V2-t with normalised observations) from zero weights:
+    /// 8 directions, the best 4, α 0.02, ν 0.03; PLAN's potentiation fixed
+    /// at linear.
+    Ars,
 }
 
 /// A task's defaults where the flags say nothing.
@@ -111,6 +133,13 @@ pub struct TrainArgs {
     /// Stop a run after the generation that ends past this many seconds.
     #[arg(long)]
     pub seconds: Option<f64>,
+    /// Stop a run after the generation whose rollouts bring its
+    /// environment steps to this many (an equal budget for comparisons).
+    #[arg(long)]
+    pub steps: Option<u64>,
+    /// The search strategy (the evolver's flags apply to ENE only).
+    #[arg(long, value_enum, default_value = "ene")]
+    pub search: SearchKind,
     /// How outputs become actions (default: the task's).
     #[arg(long, value_enum)]
     pub action_map: Option<MapKind>,
@@ -181,6 +210,9 @@ impl TrainArgs {
         if let Some(s) = self.seconds {
             builder = builder.time_limit(Duration::from_secs_f64(s));
         }
+        if let Some(n) = self.steps {
+            builder = builder.env_step_budget(n);
+        }
         let map = match self.action_map {
             Some(MapKind::MaxAbs) => ActionMap::MaxAbs,
             Some(MapKind::Tanh) => ActionMap::Tanh,
@@ -200,6 +232,11 @@ impl TrainArgs {
             .activation_mutate_prob(self.activation_mutate_prob)
             .activation_add_prob(add)
             .activation_selection_add_prob(add)
+            .deviations(if self.search == SearchKind::EneReference {
+                Deviations::REFERENCE
+            } else {
+                Deviations::OURS
+            })
             .build()?;
         builder
             .action_map(map)
@@ -225,19 +262,42 @@ impl TrainArgs {
             );
         };
         let seed = params.seed();
+        let inputs = params.features().dim(env.observation_dim());
+        let outputs = env.action_space().outputs();
+        let ene = matches!(self.search, SearchKind::Ene | SearchKind::EneReference);
         let trained = match self.policy {
             PolicyKind::Plan => {
-                let r = train_control(env, params, &mut progress)?;
+                let r = if ene {
+                    train_control(env, params, &mut progress)?
+                } else {
+                    let start = PlanGenome::new(
+                        Matrix::zeros(outputs, inputs).map_err(EvolveError::from)?,
+                        &Potentiation::linear(),
+                    );
+                    self.train_weights(env, params, start, &mut progress)?
+                };
                 Trained::Plan(RunLog::new(seed, &r), r.best)
             }
             PolicyKind::Mlp => {
-                let r = train_control_mlp(
-                    env,
-                    &self.hidden,
-                    Some(Activation::Tanh),
-                    params,
-                    &mut progress,
-                )?;
+                let r = if ene {
+                    train_control_mlp(
+                        env,
+                        &self.hidden,
+                        Some(Activation::Tanh),
+                        params,
+                        &mut progress,
+                    )?
+                } else {
+                    let mut sizes = vec![inputs];
+                    sizes.extend(&self.hidden);
+                    sizes.push(outputs);
+                    let tanh = vec![Activation::Tanh; self.hidden.len()];
+                    let mut rng = ChaCha8Rng::seed_from_u64(0);
+                    let mut start = MlpGenome::random(&sizes, Some(&tanh), &mut rng)?;
+                    let zeros = vec![0.0; start.chromosomes().n_weights()];
+                    start.chromosomes_mut().set_flat_weights(&zeros)?;
+                    self.train_weights(env, params, start, &mut progress)?
+                };
                 Trained::Mlp(RunLog::new(seed, &r), r.best)
             }
         };
@@ -251,6 +311,30 @@ impl TrainArgs {
                 .unwrap_or_default()
         );
         Ok(trained)
+    }
+
+    /// A run of CMA-ES or ARS from `start` (its weights; its activations
+    /// stay).
+    fn train_weights<E: Environment + Clone + Sync, G: PolicyGenome + 'static>(
+        &self,
+        env: &E,
+        params: &ControlParams,
+        start: G,
+        progress: &mut dyn ene_train::Observer,
+    ) -> Result<ControlResult<G>, ControlError> {
+        let invalid = |e: ene_baselines::BaselineError| ControlError::InvalidParameter {
+            name: "search",
+            reason: e.to_string(),
+        };
+        let mut search: Box<dyn Search<G>> = match self.search {
+            SearchKind::Cmaes => Box::new(
+                CmaEs::new(start, CmaEsParams::default().seed(params.seed())).map_err(invalid)?,
+            ),
+            _ => Box::new(
+                Ars::new(start, ArsParams::default().top(4).seed(params.seed())).map_err(invalid)?,
+            ),
+        };
+        train_search(env, params, search.as_mut(), progress)
     }
 
     /// One run per seed of [`TrainArgs::run_seeds`] on `env`, the task's
