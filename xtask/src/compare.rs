@@ -105,7 +105,11 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
                 "[compare-strategies] {} · {}: {} seeds",
                 task.id,
                 strategy.id(),
-                if native(task) { seeds.min(compare_task::NATIVE_SEEDS) } else { seeds }
+                if native(task) {
+                    seeds.min(compare_task::NATIVE_SEEDS)
+                } else {
+                    seeds
+                }
             );
             match compare_task::runs(task, strategy, seeds, &mut natives, &args.out)? {
                 Ok(runs) => per_strategy.push((strategy, runs)),
@@ -211,11 +215,7 @@ fn quantile(values: &mut [f64], q: f64) -> Option<f64> {
 /// against the budget spent, with the interquartile band.
 fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<String, String> {
     const POINTS: usize = 60;
-    let scale = if task.is_control() {
-        1e6
-    } else {
-        1.0
-    };
+    let scale = if task.is_control() { 1e6 } else { 1.0 };
     let mut panel = LinePanel {
         caption: format!("{}: {}", task.id, task.measure()),
         x_label: if scale > 1.0 {
@@ -235,7 +235,11 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
         let (mut line, mut band) = (Vec::new(), Vec::new());
         for i in 1..=POINTS {
             let x = task.x_budget() * i as f64 / POINTS as f64;
-            let mut v: Vec<f64> = runs.iter().map(|r| at(r, x)).filter(|v| v.is_finite()).collect();
+            let mut v: Vec<f64> = runs
+                .iter()
+                .map(|r| at(r, x))
+                .filter(|v| v.is_finite())
+                .collect();
             if v.len() * 2 < runs.len().max(1) {
                 continue;
             }
@@ -315,4 +319,37 @@ fn markdown(results: &[TaskResult], seeds: u64) -> String {
         }
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::compare_task::Point;
+
+    #[test]
+    fn a_curve_is_read_at_the_last_point_before_x_and_quantiles_interpolate() {
+        let point = |evaluations, score| Point {
+            evaluations,
+            env_steps: None,
+            score,
+        };
+        let run = Run {
+            seed: 0,
+            score: 3.0,
+            reached: None,
+            evaluations: 30,
+            env_steps: None,
+            seconds: 0.0,
+            curve: vec![point(10, 1.0), point(20, 2.0), point(30, 3.0)],
+        };
+        assert!(at(&run, 5.0).is_nan());
+        assert_eq!(
+            (at(&run, 10.0), at(&run, 25.0), at(&run, 99.0)),
+            (1.0, 2.0, 3.0)
+        );
+        let mut v = vec![4.0, 1.0, 3.0, 2.0];
+        assert_eq!(quantile(&mut v, 0.5), Some(2.5));
+        assert_eq!(quantile(&mut v, 0.25), Some(1.75));
+        assert_eq!(quantile(&mut [], 0.5), None);
+    }
 }

@@ -133,16 +133,14 @@ impl Strategy {
     ) -> Result<Box<dyn Search<G>>, String> {
         let err = |e: &dyn std::fmt::Display| e.to_string();
         Ok(match self {
-            Strategy::Cmaes => Box::new(
-                CmaEs::new(start, CmaEsParams::default().seed(seed)).map_err(|e| err(&e))?,
-            ),
+            Strategy::Cmaes => {
+                Box::new(CmaEs::new(start, CmaEsParams::default().seed(seed)).map_err(|e| err(&e))?)
+            }
             Strategy::Ars => Box::new(
                 Ars::new(start, ArsParams::default().top(4).seed(seed)).map_err(|e| err(&e))?,
             ),
             ene => {
-                let params = ene
-                    .evolver_params()
-                    .ok_or("ENE's parameters")?;
+                let params = ene.evolver_params().ok_or("ENE's parameters")?;
                 Box::new(AskTell::new(population, params, seed).map_err(|e| err(&e))?)
             }
         })

@@ -169,8 +169,24 @@ const fn classify(id: &'static str, data: Data, population: usize, evaluations: 
 /// observations) and the paper's heart-disease budget (pop 100 × 100
 /// generations).
 pub(crate) const TASKS: [Task; 13] = [
-    control("cartpole", "CartPole-v1", Policy::Plan, 475.0, 50, 3, 1_500_000),
-    control("acrobot", "Acrobot-v1", Policy::Plan, -100.0, 50, 3, 1_500_000),
+    control(
+        "cartpole",
+        "CartPole-v1",
+        Policy::Plan,
+        475.0,
+        50,
+        3,
+        1_500_000,
+    ),
+    control(
+        "acrobot",
+        "Acrobot-v1",
+        Policy::Plan,
+        -100.0,
+        50,
+        3,
+        1_500_000,
+    ),
     control(
         "mountaincar",
         "MountainCarContinuous-v0",
@@ -180,13 +196,34 @@ pub(crate) const TASKS: [Task; 13] = [
         3,
         3_000_000,
     ),
-    control("pendulum-mlp", "Pendulum-v1", Policy::Mlp, -200.0, 100, 10, 20_000_000),
-    control("pendulum-plan", "Pendulum-v1", Policy::Plan, -200.0, 100, 10, 10_000_000),
+    control(
+        "pendulum-mlp",
+        "Pendulum-v1",
+        Policy::Mlp,
+        -200.0,
+        100,
+        10,
+        20_000_000,
+    ),
+    control(
+        "pendulum-plan",
+        "Pendulum-v1",
+        Policy::Plan,
+        -200.0,
+        100,
+        10,
+        10_000_000,
+    ),
     classify("heart-0.2", Data::Heart(HeartSplit::Test20), 100, 10_000),
     classify("heart-0.9", Data::Heart(HeartSplit::Test90), 100, 10_000),
     classify("iris", Data::Fixture(Fixture::Iris), 50, 5_000),
     classify("wine", Data::Fixture(Fixture::Wine), 50, 5_000),
-    classify("breast_cancer", Data::Fixture(Fixture::BreastCancer), 50, 5_000),
+    classify(
+        "breast_cancer",
+        Data::Fixture(Fixture::BreastCancer),
+        50,
+        5_000,
+    ),
     classify("digits", Data::Fixture(Fixture::Digits), 50, 5_000),
     Task {
         id: "pusher",
@@ -344,7 +381,12 @@ pub(crate) fn runs(
         };
         let search = match strategy.cli_name() {
             Some(s) => s,
-            None => return Ok(Err(format!("{} is not a flag of the train examples", strategy.id()))),
+            None => {
+                return Ok(Err(format!(
+                    "{} is not a flag of the train examples",
+                    strategy.id()
+                )));
+            }
         };
         let json = out.join(format!("{}-{}.json", task.id, strategy.id()));
         let mut cmd = Command::new(dir.join(engine.binary()));
@@ -357,7 +399,9 @@ pub(crate) fn runs(
             .args(extra)
             .arg("--json")
             .arg(&json);
-        if let Err(why) = crate::native::succeed(&mut cmd, &format!("{} · {}", task.id, strategy.id())) {
+        if let Err(why) =
+            crate::native::succeed(&mut cmd, &format!("{} · {}", task.id, strategy.id()))
+        {
             return Ok(Err(why));
         }
         let log = crate::native::read_train_log(&json)?;
@@ -510,12 +554,20 @@ struct Scaled {
 }
 
 /// PLAN's class scores of `genome` on `data`, class-major.
-fn class_major(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> Option<Vec<f32>> {
+fn class_major(
+    genome: &PlanGenome,
+    data: &Scaled,
+    classes: &plan_core::Classes,
+) -> Option<Vec<f32>> {
     let model = genome.to_model(None, classes.clone()).ok()?;
     let logits = model.logits(&data.x).ok()?;
     let (n, k) = (logits.rows(), logits.cols());
     let flat = logits.as_slice();
-    Some((0..k).flat_map(|c| (0..n).map(move |i| flat[i * k + c])).collect())
+    Some(
+        (0..k)
+            .flat_map(|c| (0..n).map(move |i| flat[i * k + c]))
+            .collect(),
+    )
 }
 
 /// WALS on the training data (the fitness ENE trains PLAN on); a genome
@@ -561,7 +613,10 @@ fn classify_run(
         .map(|_| PlanGenome::random(k, f, &mut rng))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| err(&e))?;
-    let start = PlanGenome::new(Matrix::zeros(k, f).map_err(|e| err(&e))?, &Potentiation::linear());
+    let start = PlanGenome::new(
+        Matrix::zeros(k, f).map_err(|e| err(&e))?,
+        &Potentiation::linear(),
+    );
     let mut search: Box<dyn Search<PlanGenome>> = strategy.search(genomes, start, seed)?;
     let mut curve = Vec::new();
     while search.evaluations() < evaluations {
@@ -579,4 +634,52 @@ fn classify_run(
         });
     }
     Ok(Run::of(seed, curve, None, t.elapsed().as_secs_f64()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_strategy_spends_the_budget_and_repeats_for_a_seed() {
+        let task = classify("iris", Data::Fixture(Fixture::Iris), 10, 200);
+        for strategy in Strategy::all(false) {
+            let a = run(&task, strategy, 3).unwrap_or_else(|e| panic!("{e}"));
+            assert!(a.evaluations >= 200, "{}: {}", strategy.id(), a.evaluations);
+            assert!((0.0..=1.0).contains(&a.score));
+            assert!(
+                a.curve
+                    .windows(2)
+                    .all(|w| w[0].evaluations < w[1].evaluations)
+            );
+            let b = run(&task, strategy, 3).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(a.score, b.score, "{}", strategy.id());
+        }
+    }
+
+    #[test]
+    fn a_control_run_stops_at_its_step_budget_and_finds_the_threshold() {
+        let task = control(
+            "cartpole",
+            "CartPole-v1",
+            Policy::Plan,
+            475.0,
+            20,
+            2,
+            60_000,
+        );
+        let r = run(&task, Strategy::Cmaes, 0).unwrap_or_else(|e| panic!("{e}"));
+        let steps: Vec<u64> = r.curve.iter().filter_map(|p| p.env_steps).collect();
+        assert!(steps.last().is_some_and(|&s| s >= 60_000));
+        assert!(steps.len() < 2 || steps[steps.len() - 2] < 60_000);
+        if let Some(p) = r.reached {
+            assert!(p.score >= 475.0);
+            assert!(
+                r.curve
+                    .iter()
+                    .take_while(|q| q.evaluations < p.evaluations)
+                    .all(|q| q.score < 475.0)
+            );
+        }
+    }
 }

@@ -42,8 +42,8 @@ mod peers_lunarlander;
 mod peers_mujoco;
 mod peers_steps;
 mod rank_test;
-mod stats;
 mod report;
+mod stats;
 mod toy_data;
 
 use std::path::PathBuf;

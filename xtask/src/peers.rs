@@ -113,7 +113,8 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
         );
     }
     if args.baselines_only {
-        let rows = peers_baselines::compare(&args.python, &crate::data_dir(args.data_dir.as_deref()))?;
+        let rows =
+            peers_baselines::compare(&args.python, &crate::data_dir(args.data_dir.as_deref()))?;
         write_json(
             &serde_json::json!({ "baselines": rows }),
             "target/bench-peers-baselines.json",
@@ -378,12 +379,7 @@ pub(crate) fn python_venv(
 }
 
 /// The reference's timings of `name`, `reps` runs.
-fn reference(
-    python: &Path,
-    name: &str,
-    reps: usize,
-    data_dir: &Path,
-) -> Result<Vec<f64>, String> {
+fn reference(python: &Path, name: &str, reps: usize, data_dir: &Path) -> Result<Vec<f64>, String> {
     let dir = data_dir.display().to_string();
     let out = Command::new(python)
         .args([

@@ -85,7 +85,10 @@ pub(crate) fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>,
         .collect();
     let text = serde_json::to_string(&cases).map_err(|e| e.to_string())?;
     std::fs::write(CASES, text).map_err(|e| format!("cannot write {CASES}: {e}"))?;
-    eprintln!("[bench-peers] scikit-learn's baselines on {} splits", splits.len());
+    eprintln!(
+        "[bench-peers] scikit-learn's baselines on {} splits",
+        splits.len()
+    );
     let out = Command::new(&python)
         .args(["benches/peers/sklearn_baselines.py", CASES])
         .output()

@@ -2,8 +2,9 @@
 //! against the reference's ENE on gymnasium, same genomes, population,
 //! episodes, normaliser and held-out judging: timed to solve, and judged
 //! on quality at equal generations (the best held-out return within the
-//! generation budget, capped at the threshold since a solved run stops
-//! there: median, bootstrap 95 % interval and a Mann–Whitney rank test).
+//! generations both runs of a seed reached, capped at the threshold since
+//! a solved run stops there: median, bootstrap 95 % interval and a
+//! Mann–Whitney rank test).
 //! The reference's runs are cached in `target/peer-control-cache/` by
 //! case, seed and budget, so a change on our side re-runs only ours.
 
@@ -63,7 +64,9 @@ pub(crate) struct ControlRow {
 }
 
 /// Quality at equal generations: each run's best held-out return within
-/// the budget, capped at the threshold.
+/// the generations the reference's run of the same seed reached (its
+/// wall-clock budget may cut it short of the generation budget), capped at
+/// the threshold.
 #[derive(Debug, Serialize)]
 pub(crate) struct Quality {
     ours: MedianCi,
@@ -79,12 +82,22 @@ pub(crate) struct Quality {
 
 impl Quality {
     fn of(task: &Task, ours: &[ControlRun], reference: &[ControlRun]) -> Self {
-        let score = |runs: &[ControlRun]| -> Vec<f64> {
-            runs.iter()
-                .map(|r| r.best_held_out.min(task.threshold))
-                .collect()
-        };
-        let (o, r) = (score(ours), score(reference));
+        let r: Vec<f64> = reference
+            .iter()
+            .map(|r| r.best_held_out.min(task.threshold))
+            .collect();
+        let o: Vec<f64> = ours
+            .iter()
+            .zip(reference)
+            .map(|(o, r)| {
+                o.curve
+                    .iter()
+                    .take(r.generations.max(1))
+                    .map(|p| p.held_out)
+                    .fold(f64::NEG_INFINITY, f64::max)
+                    .min(task.threshold)
+            })
+            .collect();
         let p_value = mann_whitney_p(&o, &r);
         let (mo, mr) = (MedianCi::of(&o), MedianCi::of(&r));
         Self {
@@ -237,7 +250,11 @@ pub(crate) fn print(rows: &[ControlRow]) {
             q.reference.show(1),
             q.ours.show(1),
             q.p_value.map_or("—".into(), |p| format!("{p:.3}")),
-            if q.ours_significantly_worse { "**yes**" } else { "no" }
+            if q.ours_significantly_worse {
+                "**yes**"
+            } else {
+                "no"
+            }
         );
     }
 }

@@ -56,7 +56,11 @@ pub(crate) fn mann_whitney_p(a: &[f64], b: &[f64]) -> Option<f64> {
 /// Abramowitz–Stegun 7.1.26 rational approximation, |error| < 1.5e−7).
 fn normal_approximation(a: &[f64], b: &[f64]) -> f64 {
     let (n, m) = (a.len() as f64, b.len() as f64);
-    let mut pooled: Vec<(f64, bool)> = a.iter().map(|&v| (v, true)).chain(b.iter().map(|&v| (v, false))).collect();
+    let mut pooled: Vec<(f64, bool)> = a
+        .iter()
+        .map(|&v| (v, true))
+        .chain(b.iter().map(|&v| (v, false)))
+        .collect();
     pooled.sort_by(|x, y| x.0.total_cmp(&y.0));
     // Mid-ranks, and the tie term Σ (t³ − t).
     let (mut rank_sum_a, mut ties, mut i) = (0.0, 0.0, 0);
@@ -79,8 +83,10 @@ fn normal_approximation(a: &[f64], b: &[f64]) -> f64 {
     }
     let z = ((u - n * m / 2.0).abs() / var.sqrt()) / std::f64::consts::SQRT_2;
     let t = 1.0 / (1.0 + 0.327_591_1 * z);
-    let poly = t * (0.254_829_592
-        + t * (-0.284_496_736 + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
+    let poly = t
+        * (0.254_829_592
+            + t * (-0.284_496_736
+                + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
     (poly * (-z * z).exp()).min(1.0)
 }
 

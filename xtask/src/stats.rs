@@ -41,7 +41,8 @@ impl MedianCi {
             })
             .collect();
         medians.sort_by(f64::total_cmp);
-        let at = |q: f64| medians[((q * (RESAMPLES - 1) as f64).round() as usize).min(RESAMPLES - 1)];
+        let at =
+            |q: f64| medians[((q * (RESAMPLES - 1) as f64).round() as usize).min(RESAMPLES - 1)];
         Self {
             median: m,
             lo: at(0.025),

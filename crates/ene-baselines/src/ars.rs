@@ -216,10 +216,7 @@ impl<G: Genome> Search<G> for Ars<G> {
             .into_iter()
             .take(self.params.top_b())
             .collect();
-        let used: Vec<f64> = top
-            .iter()
-            .flat_map(|&k| [pairs[k].0, pairs[k].1])
-            .collect();
+        let used: Vec<f64> = top.iter().flat_map(|&k| [pairs[k].0, pairs[k].1]).collect();
         let mean = used.iter().sum::<f64>() / used.len() as f64;
         let sd = (used.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / used.len() as f64).sqrt();
         // Equal returns say nothing about the direction: no step.

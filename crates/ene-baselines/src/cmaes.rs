@@ -257,12 +257,12 @@ impl<G: Genome> CmaEs<G> {
     fn decompose(&mut self) -> Result<(), EvolveError> {
         let n = self.mean.len();
         let sym = Mat::from_fn(n, n, |i, j| 0.5 * (self.c[(i, j)] + self.c[(j, i)]));
-        let evd = sym
-            .self_adjoint_eigen(Side::Lower)
-            .map_err(|e| EvolveError::InvalidParameter {
-                name: "covariance",
-                reason: format!("eigendecomposition failed: {e:?}"),
-            })?;
+        let evd =
+            sym.self_adjoint_eigen(Side::Lower)
+                .map_err(|e| EvolveError::InvalidParameter {
+                    name: "covariance",
+                    reason: format!("eigendecomposition failed: {e:?}"),
+                })?;
         self.b = evd.U().to_owned();
         let s = evd.S().column_vector();
         self.d = (0..n).map(|i| s[i].max(1e-20).sqrt()).collect();

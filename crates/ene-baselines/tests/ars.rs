@@ -47,19 +47,18 @@ fn the_update_is_the_papers_over_the_top_b_directions() {
     ars.tell(&fitness).unwrap();
     for (t, d) in ars.theta().iter().zip(&deltas[2]) {
         let expected = 0.5 / (1.0 * 2.0) * (5.0 - 1.0) * d;
-        assert!((t - expected).abs() < 1e-4 * expected.abs().max(1.0), "{t} vs {expected}");
+        assert!(
+            (t - expected).abs() < 1e-4 * expected.abs().max(1.0),
+            "{t} vs {expected}"
+        );
     }
 }
 
 #[test]
 fn ars_climbs_a_smooth_task_and_equal_returns_do_not_move_it() {
     let target = [0.5, -0.25, 1.0, 0.0, -0.75, 0.3];
-    let distance = |g: &Chromosomes| -> f64 {
-        x(g).iter()
-            .zip(&target)
-            .map(|(a, b)| (a - b).powi(2))
-            .sum()
-    };
+    let distance =
+        |g: &Chromosomes| -> f64 { x(g).iter().zip(&target).map(|(a, b)| (a - b).powi(2)).sum() };
     let mut ars = Ars::new(zeros(6), ArsParams::default().top(4).step_size(0.05)).unwrap();
     for _ in 0..150 {
         let f: Vec<f64> = ars.ask().iter().map(|g| -distance(g)).collect();

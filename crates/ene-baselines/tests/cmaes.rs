@@ -76,7 +76,10 @@ fn sphere_10d_is_solved_in_under_2500_evaluations() {
             10_000,
         );
         // Default λ = 10: about 1700 evaluations (the tutorial's figure).
-        assert!(best < 1e-10 && evals < 2500, "seed {seed}: {best} after {evals}");
+        assert!(
+            best < 1e-10 && evals < 2500,
+            "seed {seed}: {best} after {evals}"
+        );
     }
 }
 

@@ -22,9 +22,11 @@ use crate::action_map::ActionMap;
 use crate::controller::Controller;
 use crate::env::{Action, Environment};
 use crate::error::ControlError;
-use crate::run_log::{RunLog, TrainLog};
 use crate::policy::PolicyGenome;
-use crate::trainer::{ControlParams, ControlResult, train_control, train_control_mlp, train_search};
+use crate::run_log::{RunLog, TrainLog};
+use crate::trainer::{
+    ControlParams, ControlResult, train_control, train_control_mlp, train_search,
+};
 
 /// Held-out seeds start here, far from the training seeds.
 pub const HELD_OUT_START: u64 = 1_000_000;
@@ -331,7 +333,8 @@ impl TrainArgs {
                 CmaEs::new(start, CmaEsParams::default().seed(params.seed())).map_err(invalid)?,
             ),
             _ => Box::new(
-                Ars::new(start, ArsParams::default().top(4).seed(params.seed())).map_err(invalid)?,
+                Ars::new(start, ArsParams::default().top(4).seed(params.seed()))
+                    .map_err(invalid)?,
             ),
         };
         train_search(env, params, search.as_mut(), progress)

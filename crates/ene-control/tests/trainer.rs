@@ -264,10 +264,18 @@ fn other_strategies_train_through_the_same_loop_within_a_step_budget() {
         .unwrap();
     let mut cma = CmaEs::new(start.clone(), CmaEsParams::default().seed(1)).unwrap();
     let result = train_search(&env, &params, &mut cma, &mut Silent).unwrap();
-    assert!(result.solved_at.is_some(), "CMA-ES: {:?}", result.held_out_returns);
+    assert!(
+        result.solved_at.is_some(),
+        "CMA-ES: {:?}",
+        result.held_out_returns
+    );
     let mut ars = Ars::new(start.clone(), ArsParams::default().seed(1)).unwrap();
     let result = train_search(&env, &params, &mut ars, &mut Silent).unwrap();
-    assert!(result.solved_at.is_some(), "ARS: {:?}", result.held_out_returns);
+    assert!(
+        result.solved_at.is_some(),
+        "ARS: {:?}",
+        result.held_out_returns
+    );
 
     let budget = ControlParams::builder()
         .generations(1000)
@@ -278,5 +286,8 @@ fn other_strategies_train_through_the_same_loop_within_a_step_budget() {
     let result = train_search(&env, &budget, &mut ars, &mut Silent).unwrap();
     let steps = &result.env_steps;
     assert!(steps[steps.len() - 1] >= 5_000);
-    assert!(steps.len() < 2 || steps[steps.len() - 2] < 5_000, "ran past the budget");
+    assert!(
+        steps.len() < 2 || steps[steps.len() - 2] < 5_000,
+        "ran past the budget"
+    );
 }
