@@ -304,8 +304,13 @@ fn markdown(results: &[TaskResult], seeds: u64) -> String {
         let decimals = if t.measure.contains("return") { 1 } else { 4 };
         for r in &t.strategies {
             let opt = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.0}"));
+            let evaluations = if r.evaluations > 0.0 {
+                format!("{:.0}", r.evaluations)
+            } else {
+                "—".into()
+            };
             s.push_str(&format!(
-                "| {} | {} | {} | {} | {} | {} | {:.0} | {:.2} |\n",
+                "| {} | {} | {} | {} | {} | {} | {evaluations} | {:.2} |\n",
                 r.strategy,
                 r.score.show(decimals),
                 r.p_vs_ene.map_or("—".into(), |p| format!("{p:.3}")),
@@ -313,7 +318,6 @@ fn markdown(results: &[TaskResult], seeds: u64) -> String {
                     .map_or("—".into(), |n| format!("{n}/{}", r.runs.len())),
                 opt(r.evaluations_to_threshold),
                 opt(r.env_steps_to_threshold),
-                r.evaluations,
                 r.seconds
             ));
         }
