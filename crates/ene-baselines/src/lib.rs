@@ -11,6 +11,14 @@
 //!   (the best b of N directions); V2's state normalisation is the
 //!   policy's (ene-control's observation normaliser).
 //!
+//! Why not the registry's `cmaes` crate (0.2.2): it calls the objective
+//! itself (`CMAES::run` / `next` with a closure), where the trainers here
+//! own the evaluation (parallel rollouts, a running observation normaliser,
+//! held-out judging) and need ask/tell; and it brings nalgebra and, by
+//! default, plotters and FreeType. Hansen's tutorial is short enough to
+//! follow exactly, with faer (the workspace's dense algebra) for the
+//! eigendecomposition.
+//!
 //! Both search the flattened weights of a genome
 //! ([`ene_evolve::Chromosomes::flat_weights`]) and leave its activation
 //! genes as the starting genome has them: for PLAN, a fixed potentiation.

@@ -92,3 +92,8 @@ pub use params::{Deviations, EvolverParams, EvolverParamsBuilder, ParentPolicy, 
 pub use random::{activation as random_activation, weight as random_weight};
 pub use search::Search;
 pub use selection::{first_parent_dominates, select_second_parent};
+
+/// The deviations page's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/DEVIATIONS.md")]
+struct DeviationsExample;
