@@ -196,7 +196,7 @@ proptest! {
     /// lets blocks of more than half the genes through.
     #[test]
     fn reference_blocks_ignore_fitness_and_may_exceed_half(
-        rows in 2usize..10, cols in 2usize..10, seed in any::<u64>(),
+        rows in 2usize..6, cols in 2usize..6, seed in any::<u64>(),
     ) {
         let unscaled = EvolverParams::builder()
             .deviations(Deviations { scaled_blocks: false, ..Deviations::OURS })
@@ -211,7 +211,9 @@ proptest! {
         let reference = EvolverParams::builder().deviations(Deviations::REFERENCE).build().unwrap();
         let max = rows * cols / 2;
         let mut largest = 0;
-        for _ in 0..256 {
+        // On these shapes at least 1.7 % of draws exceed half: 1000 draws
+        // without one would happen with probability below e^−17.
+        for _ in 0..1000 {
             let b = crossover_block(&mut rng, rows, cols, 0.3, &reference);
             prop_assert!(b.rows.end <= rows && b.cols.end <= cols);
             let side = |r: &std::ops::Range<usize>| r.end as i64 - 2 * r.start as i64 - 1;
