@@ -129,7 +129,16 @@ pub(crate) fn compare(python: &Path, seeds: u64, budget: f64) -> Result<Vec<Cont
         let (mut ours, mut theirs) = (Vec::new(), Vec::new());
         for seed in 0..seeds {
             ours.push(control::run(task, *policy, seed)?);
-            theirs.push(reference(python, task, *policy, seed, budget, &states)?);
+            theirs.push(reference(
+                python,
+                &Run {
+                    task,
+                    policy: *policy,
+                    seed,
+                    budget,
+                    states: &states,
+                },
+            )?);
         }
         let quality = Quality::of(task, &ours, &theirs);
         let (ours, reference) = (RunSummary::of(&ours), RunSummary::of(&theirs));
@@ -149,16 +158,25 @@ pub(crate) fn compare(python: &Path, seeds: u64, budget: f64) -> Result<Vec<Cont
     Ok(rows)
 }
 
-/// The reference's run of a case and seed: from the cache, else run and
-/// cached.
-fn reference(
-    python: &Path,
-    task: &Task,
+/// One run of the reference's: a case, a seed, the wall-clock budget
+/// and the held-out start states (JSON).
+struct Run<'a> {
+    task: &'a Task,
     policy: PolicyKind,
     seed: u64,
     budget: f64,
-    held_out_states: &str,
-) -> Result<ControlRun, String> {
+    states: &'a str,
+}
+
+/// The reference's run: from the cache, else run and cached.
+fn reference(python: &Path, run: &Run<'_>) -> Result<ControlRun, String> {
+    let Run {
+        task,
+        policy,
+        seed,
+        budget,
+        ..
+    } = *run;
     let key = format!(
         "{}-{}-p{}-e{}-g{}-s{seed}-b{budget}.json",
         task.env,
@@ -173,29 +191,25 @@ fn reference(
     {
         return Ok(run);
     }
-    let text = run_reference(python, task, policy, seed, budget, held_out_states)?;
+    let text = run_reference(python, run)?;
     std::fs::create_dir_all(CACHE).map_err(|e| format!("cannot create {CACHE}: {e}"))?;
     plan_io::write_atomic(&cached, text.as_bytes()).map_err(|e| e.to_string())?;
     serde_json::from_str(&text).map_err(|e| e.to_string())
 }
 
-fn run_reference(
-    python: &Path,
-    task: &Task,
-    policy: PolicyKind,
-    seed: u64,
-    budget: f64,
-    held_out_states: &str,
-) -> Result<String, String> {
+fn run_reference(python: &Path, run: &Run<'_>) -> Result<String, String> {
+    let Run {
+        task,
+        policy,
+        seed,
+        budget,
+        states,
+    } = *run;
     let out = Command::new(python)
         .arg("benches/peers/reference_control.py")
         .args([task.env, policy.name()])
         .args([task.population, task.episodes, task.generations].map(|v| v.to_string()))
-        .args([
-            seed.to_string(),
-            budget.to_string(),
-            held_out_states.to_owned(),
-        ])
+        .args([seed.to_string(), budget.to_string(), states.to_owned()])
         .output()
         .map_err(|e| format!("running the reference: {e}"))?;
     let text = String::from_utf8_lossy(&out.stdout).trim().to_owned();
