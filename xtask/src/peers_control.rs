@@ -252,7 +252,7 @@ pub(crate) fn print(rows: &[ControlRow]) {
         );
     }
     println!(
-        "\nQuality at equal generations: best held-out return within the budget, capped at the threshold \
+        "\nQuality at equal generations: best held-out return within the generations both runs of a seed reached, capped at the threshold \
          (median [bootstrap 95 % interval]; two-sided Mann–Whitney p).\n\n\
          | control case | reference | ours | p | ours significantly worse |\n|---|---|---|---|---|"
     );
