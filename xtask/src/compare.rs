@@ -170,10 +170,12 @@ fn summarise(task: &Task, strategy: Strategy, runs: Vec<Run>, ene: &[f64]) -> St
         strategy: strategy.describe(),
         score: MedianCi::of(&scores),
         reached: task.threshold().map(|_| reached.len()),
+        // Native runs log steps, not evaluations (0 there).
         evaluations_to_threshold: median(
             reached
                 .iter()
-                .filter_map(|r| r.reached.map(|p| p.evaluations as f64)),
+                .filter_map(|r| r.reached.map(|p| p.evaluations as f64))
+                .filter(|&e| e > 0.0),
         ),
         env_steps_to_threshold: median(
             reached
@@ -265,10 +267,7 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
     }
     let name = format!("compare-{}.png", task.id);
     line_panels(
-        &format!(
-            "{}: median over seeds and interquartile band, at equal budgets",
-            task.id
-        ),
+        "median over seeds and interquartile band",
         &[panel],
         1,
         &out.join(&name),
