@@ -60,3 +60,8 @@ mod stream;
 pub use ars::{Ars, ArsParams};
 pub use cmaes::{CmaEs, CmaEsParams};
 pub use error::BaselineError;
+
+/// The strategy guide's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/ENE.md")]
+struct StrategyGuideExample;
