@@ -72,11 +72,13 @@ const EXPERIMENTS: [Experiment; 2] = [
 pub(crate) fn experiments(
     seeds: u64,
     quick: bool,
-    python: &str,
+    python: Option<&str>,
     out: &Path,
 ) -> Result<Vec<ControlEntry>, String> {
-    let examples = crate::box2d_setup::ensure(python)
-        .and_then(|cmake| crate::box2d_setup::build_examples(&cmake));
+    let examples = native::setup(python, |python| {
+        crate::box2d_setup::ensure(python)
+            .and_then(|cmake| crate::box2d_setup::build_examples(&cmake))
+    });
     native::run_or_skip(
         &EXPERIMENTS,
         examples,

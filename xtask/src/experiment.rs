@@ -152,16 +152,17 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     // The control section runs 5 seeds (3 with --quick) unless told.
     let control_seeds = args.seeds.unwrap_or(if args.quick { 3 } else { 5 });
     let mut control = control::experiments(control_seeds, args.quick, &args.out)?;
+    let python = (!args.no_native).then_some(args.python.as_str());
     control.extend(mujoco::experiments(
         control_seeds,
         args.quick,
-        &args.python,
+        python,
         &args.out,
     )?);
     control.extend(box2d::experiments(
         control_seeds,
         args.quick,
-        &args.python,
+        python,
         &args.out,
     )?);
     print!("{}", report::markdown(&entries));

@@ -171,6 +171,10 @@ pub(crate) struct ReproduceArgs {
     /// it they are reported as skipped).
     #[arg(long, default_value = "python3")]
     pub(crate) python: String,
+    /// Skip the MuJoCo and LunarLander rows (most of a full run's time:
+    /// about 47 of its 50 minutes here); they are reported as skipped.
+    #[arg(long)]
+    pub(crate) no_native: bool,
 }
 
 /// The folder holding heart-splits/: the flag, else `PLAN_DATA_DIR`, else

@@ -135,10 +135,12 @@ const EXPERIMENTS: [Experiment; 6] = [
 pub(crate) fn experiments(
     seeds: u64,
     quick: bool,
-    python: &str,
+    python: Option<&str>,
     out: &Path,
 ) -> Result<Vec<ControlEntry>, String> {
-    let examples = crate::mujoco_setup::ensure(python)
-        .and_then(|dir| crate::mujoco_setup::build_examples(&dir));
+    let examples = native::setup(python, |python| {
+        crate::mujoco_setup::ensure(python)
+            .and_then(|dir| crate::mujoco_setup::build_examples(&dir))
+    });
     native::run_or_skip(&EXPERIMENTS, examples, "train", (seeds, quick), out)
 }

@@ -135,6 +135,19 @@ impl NativeCrate {
     }
 }
 
+/// The examples folder `build` makes with `python` (which fetches the
+/// library's wheels), or, without a Python (`--no-native`), the reason
+/// the rows are skipped.
+pub(crate) fn setup(
+    python: Option<&str>,
+    build: impl FnOnce(&str) -> Result<PathBuf, String>,
+) -> Result<PathBuf, String> {
+    match python {
+        Some(p) => build(p),
+        None => Err("--no-native was given".into()),
+    }
+}
+
 /// `experiments` run through the `train` example `binary` in the folder
 /// that `examples` names, or all reported as skipped with the reason the
 /// folder could not be had.
