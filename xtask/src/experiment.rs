@@ -45,8 +45,12 @@ impl Method {
 
     fn describe(self, population: usize, generations: usize) -> String {
         match self {
-            Method::LogisticRegression => "logistic regression (smartcore, scaled)".into(),
-            Method::RandomForest => "random forest, 100 trees (smartcore, scaled)".into(),
+            Method::LogisticRegression => {
+                "logistic regression, scikit-learn's defaults (smartcore, scaled)".into()
+            }
+            Method::RandomForest => {
+                "random forest, scikit-learn's defaults (smartcore, scaled)".into()
+            }
             Method::Plan(Mode::Cumulative) => "PLAN cumulative fit (linear)".into(),
             Method::Plan(m) => format!(
                 "PLAN + ENE {} (pop {population}, {generations} gen)",
