@@ -1,7 +1,8 @@
 //! The strategies `compare-strategies` runs, each made as a boxed
 //! [`Search`] so that every task drives them through one loop.
 
-use ene_baselines::{Ars, ArsParams, CmaEs, CmaEsParams};
+use clap::ValueEnum;
+use ene_control::cli::SearchKind;
 use ene_evolve::{AskTell, Deviations, EvolverParams, Genome, Search};
 
 /// A strategy of the comparison.
@@ -100,16 +101,23 @@ impl Strategy {
         }
     }
 
-    /// Its `--search` in the native `train` examples (the ablations are
-    /// not flags there).
-    pub(crate) fn cli_name(self) -> Option<&'static str> {
+    /// The `--search` of the native `train` examples that runs it (the
+    /// ablations are not flags there).
+    pub(crate) fn search_kind(self) -> Option<SearchKind> {
         match self {
-            Strategy::Ene => Some("ene"),
-            Strategy::EneReference => Some("ene-reference"),
-            Strategy::Cmaes => Some("cmaes"),
-            Strategy::Ars => Some("ars"),
+            Strategy::Ene => Some(SearchKind::Ene),
+            Strategy::EneReference => Some(SearchKind::EneReference),
+            Strategy::Cmaes => Some(SearchKind::Cmaes),
+            Strategy::Ars => Some(SearchKind::Ars),
             Strategy::EneWithout(_) => None,
         }
+    }
+
+    /// That flag's value, as the examples spell it.
+    pub(crate) fn cli_name(self) -> Option<String> {
+        self.search_kind()
+            .and_then(|k| k.to_possible_value())
+            .map(|v| v.get_name().to_owned())
     }
 
     /// Whether it is ENE (searches activations too, from a random
@@ -131,28 +139,15 @@ impl Strategy {
         start: G,
         seed: u64,
     ) -> Result<Box<dyn Search<G>>, String> {
-        let err = |e: &dyn std::fmt::Display| e.to_string();
-        Ok(match self {
-            Strategy::Cmaes => {
-                Box::new(CmaEs::new(start, CmaEsParams::default().seed(seed)).map_err(|e| err(&e))?)
-            }
-            Strategy::Ars => Box::new(
-                Ars::new(start, ArsParams::default().top(4).seed(seed)).map_err(|e| err(&e))?,
-            ),
-            ene => {
-                let params = ene.evolver_params().ok_or("ENE's parameters")?;
-                Box::new(AskTell::new(population, params, seed).map_err(|e| err(&e))?)
-            }
-        })
+        // CMA-ES and ARS as the native examples make them.
+        if let Some(kind) = self.search_kind()
+            && let Some(search) = kind.weight_search(start, seed).map_err(|e| e.to_string())?
+        {
+            return Ok(search);
+        }
+        let params = self.evolver_params().ok_or("ENE's parameters")?;
+        Ok(Box::new(
+            AskTell::new(population, params, seed).map_err(|e| e.to_string())?,
+        ))
     }
-}
-
-/// `genome` with every weight 0 (the weight-vector strategies' start).
-pub(crate) fn zeroed<G: Genome>(mut genome: G) -> Result<G, String> {
-    let n = genome.chromosomes().n_weights();
-    genome
-        .chromosomes_mut()
-        .set_flat_weights(&vec![0.0; n])
-        .map_err(|e| e.to_string())?;
-    Ok(genome)
 }

@@ -8,7 +8,7 @@ use std::process::Command;
 use std::time::Instant;
 
 use ene_control::{ControlParams, Environment, PolicyGenome, train_search};
-use ene_evolve::Search;
+use ene_evolve::{Genome, Search};
 use ene_fitness::{WalsWeights, wals};
 use ene_train::{MlpGenome, PlanGenome, Silent};
 use plan_activations::{Activation, Potentiation};
@@ -19,7 +19,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::compare_strategy::{Strategy, zeroed};
+use crate::compare_strategy::Strategy;
 use crate::control::{HELD_OUT, on_env};
 
 /// What a policy genome is.
@@ -390,7 +390,7 @@ pub(crate) fn runs(
         };
         let json = out.join(format!("{}-{}.json", task.id, strategy.id()));
         let mut cmd = Command::new(dir.join(engine.binary()));
-        cmd.args(["--task", name, "--policy", "plan", "--search", search])
+        cmd.args(["--task", name, "--policy", "plan", "--search", &search])
             .args(["--seeds", &seeds.min(NATIVE_SEEDS).to_string()])
             .args(["--population", &population.to_string()])
             .args(["--episodes", &episodes.to_string()])
@@ -492,7 +492,8 @@ fn control_run<E: Environment + Clone + Sync>(
                 .map(|_| MlpGenome::random(&sizes, Some(&[Activation::Tanh]), &mut rng))
                 .collect::<Result<Vec<_>, _>>()
                 .map_err(|e| err(&e))?;
-            let start = zeroed(population[0].clone())?;
+            let mut start = population[0].clone();
+            start.chromosomes_mut().zero_weights();
             control_with(env, params, strategy, population, start, threshold)
         }
     }
@@ -570,21 +571,29 @@ fn class_major(
     )
 }
 
+/// Correct predictions and summed cross-entropy of `genome` on `data`;
+/// `None` when its logits overflow.
+fn hits_and_loss(
+    genome: &PlanGenome,
+    data: &Scaled,
+    classes: &plan_core::Classes,
+) -> Option<(usize, f64)> {
+    let z = class_major(genome, data, classes)?;
+    ene_fitness::crossentropy_from_logits(&z, classes.len(), &data.targets).ok()
+}
+
 /// WALS on the training data (the fitness ENE trains PLAN on); a genome
 /// whose logits overflow scores 0.
 fn fitness(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> f64 {
-    class_major(genome, data, classes)
-        .and_then(|z| ene_fitness::crossentropy_from_logits(&z, classes.len(), &data.targets).ok())
-        .map_or(0.0, |(hits, loss)| {
-            let n = data.targets.len() as f64;
-            wals(hits as f64 / n, loss / n, WalsWeights::default())
-        })
+    hits_and_loss(genome, data, classes).map_or(0.0, |(hits, loss)| {
+        let n = data.targets.len() as f64;
+        wals(hits as f64 / n, loss / n, WalsWeights::default())
+    })
 }
 
 /// Accuracy on `data`.
 fn accuracy(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> f64 {
-    class_major(genome, data, classes)
-        .and_then(|z| ene_fitness::crossentropy_from_logits(&z, classes.len(), &data.targets).ok())
+    hits_and_loss(genome, data, classes)
         .map_or(0.0, |(hits, _)| hits as f64 / data.targets.len() as f64)
 }
 

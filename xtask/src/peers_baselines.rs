@@ -12,6 +12,7 @@ use serde::Serialize;
 
 use crate::baselines;
 use crate::peers::pinned_venv;
+use crate::report::median;
 
 const VENV: &str = "target/peer-venv-sklearn";
 const REQUIREMENTS: &str = "benches/peers/sklearn-requirements.txt";
@@ -53,18 +54,6 @@ fn rows(d: &Dataset) -> Vec<Vec<f32>> {
     (0..d.n_samples())
         .filter_map(|i| d.x().row(i).map(<[f32]>::to_vec))
         .collect()
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n == 0 {
-        f64::NAN
-    } else if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        (v[n / 2 - 1] + v[n / 2]) / 2.0
-    }
 }
 
 /// Runs both sides and returns a row per split.
@@ -113,7 +102,10 @@ pub(crate) fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>,
             .as_array()
             .map(|a| a.iter().filter_map(serde_json::Value::as_f64).collect())
             .unwrap_or_default();
-        let (rf_ours_median, rf_sklearn_median) = (median(rf_ours), median(rf_sklearn));
+        let (rf_ours_median, rf_sklearn_median) = (
+            median(rf_ours).unwrap_or(f64::NAN),
+            median(rf_sklearn).unwrap_or(f64::NAN),
+        );
         result.push(BaselineRow {
             name: name.clone(),
             lr_ours,

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use clap::ValueEnum;
-use ene_baselines::{Ars, ArsParams, CmaEs, CmaEsParams};
+use ene_baselines::{Ars, ArsParams, BaselineError, CmaEs, CmaEsParams};
 use ene_evolve::{Deviations, EvolveError, EvolverParams, Genome, Search, Strategy};
 use ene_train::{GenerationRecord, MlpGenome, PlanGenome};
 use plan_activations::{Activation, Potentiation};
@@ -78,6 +78,30 @@ pub enum SearchKind {
     /// 8 directions, the best 4, α 0.02, ν 0.03; PLAN's potentiation fixed
     /// at linear.
     Ars,
+}
+
+impl SearchKind {
+    /// The weight-vector search of this kind from `start` (its weights; its
+    /// activations stay), with the settings the comparisons use: CMA-ES at
+    /// its defaults, ARS with the best 4 of 8 directions. `None` for the
+    /// ENE kinds, which evolve a population instead.
+    pub fn weight_search<G: Genome + 'static>(
+        self,
+        start: G,
+        seed: u64,
+    ) -> Result<Option<Box<dyn Search<G>>>, BaselineError> {
+        Ok(match self {
+            SearchKind::Ene | SearchKind::EneReference => None,
+            SearchKind::Cmaes => Some(Box::new(CmaEs::new(
+                start,
+                CmaEsParams::default().seed(seed),
+            )?)),
+            SearchKind::Ars => Some(Box::new(Ars::new(
+                start,
+                ArsParams::default().top(4).seed(seed),
+            )?)),
+        })
+    }
 }
 
 /// A task's defaults where the flags say nothing.
@@ -296,8 +320,7 @@ impl TrainArgs {
                     let tanh = vec![Activation::Tanh; self.hidden.len()];
                     let mut rng = ChaCha8Rng::seed_from_u64(0);
                     let mut start = MlpGenome::random(&sizes, Some(&tanh), &mut rng)?;
-                    let zeros = vec![0.0; start.chromosomes().n_weights()];
-                    start.chromosomes_mut().set_flat_weights(&zeros)?;
+                    start.chromosomes_mut().zero_weights();
                     self.train_weights(env, params, start, &mut progress)?
                 };
                 Trained::Mlp(RunLog::new(seed, &r), r.best)
@@ -324,19 +347,15 @@ impl TrainArgs {
         start: G,
         progress: &mut dyn ene_train::Observer,
     ) -> Result<ControlResult<G>, ControlError> {
-        let invalid = |e: ene_baselines::BaselineError| ControlError::InvalidParameter {
+        let invalid = |reason: String| ControlError::InvalidParameter {
             name: "search",
-            reason: e.to_string(),
+            reason,
         };
-        let mut search: Box<dyn Search<G>> = match self.search {
-            SearchKind::Cmaes => Box::new(
-                CmaEs::new(start, CmaEsParams::default().seed(params.seed())).map_err(invalid)?,
-            ),
-            _ => Box::new(
-                Ars::new(start, ArsParams::default().top(4).seed(params.seed()))
-                    .map_err(invalid)?,
-            ),
-        };
+        let mut search = self
+            .search
+            .weight_search(start, params.seed())
+            .map_err(|e| invalid(e.to_string()))?
+            .ok_or_else(|| invalid("ENE evolves a population, not a weight vector".into()))?;
         train_search(env, params, search.as_mut(), progress)
     }
 

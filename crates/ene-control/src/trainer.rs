@@ -329,7 +329,7 @@ where
     E: Environment + Clone + Sync,
     G: PolicyGenome,
 {
-    check(env, params, &population)?;
+    // train_search checks the genomes' shapes against the task.
     let mut search = AskTell::new(population, params.evolver.clone(), params.seed)?;
     train_search(env, params, &mut search, observer)
 }

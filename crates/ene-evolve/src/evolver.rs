@@ -212,7 +212,6 @@ pub struct AskTell<G: Genome> {
     population: Vec<G>,
     best: Option<(G, f64)>,
     last_best: Option<G>,
-    evaluations: u64,
 }
 
 impl<G: Genome> AskTell<G> {
@@ -226,7 +225,6 @@ impl<G: Genome> AskTell<G> {
             population,
             best: None,
             last_best: None,
-            evaluations: 0,
         })
     }
 
@@ -251,7 +249,6 @@ impl<G: Genome> AskTell<G> {
             }
             self.last_best = Some(self.population[i].clone());
         }
-        self.evaluations += self.population.len() as u64;
         self.population = next;
         Ok(())
     }
@@ -266,9 +263,9 @@ impl<G: Genome> AskTell<G> {
         self.evolver.generation()
     }
 
-    /// Genomes told so far.
+    /// Genomes told so far (ENE's population size never changes).
     pub fn evaluations(&self) -> u64 {
-        self.evaluations
+        self.generation() * self.population.len() as u64
     }
 }
 
@@ -294,6 +291,6 @@ impl<G: Genome> Search<G> for AskTell<G> {
     }
 
     fn evaluations(&self) -> u64 {
-        self.evaluations
+        AskTell::evaluations(self)
     }
 }

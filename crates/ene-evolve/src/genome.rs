@@ -144,6 +144,8 @@ impl Chromosomes {
     /// c.set_flat_weights(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0])?;
     /// assert_eq!(c.matrices()[1].as_slice(), &[5.0, 6.0]);
     /// assert!(c.set_flat_weights(&[1.0]).is_err());
+    /// c.zero_weights();
+    /// assert_eq!(c.flat_weights(), vec![0.0; 6]);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn set_flat_weights(&mut self, flat: &[f32]) -> Result<(), EvolveError> {
@@ -164,6 +166,14 @@ impl Chromosomes {
             at += dst.len();
         }
         Ok(())
+    }
+
+    /// Sets every weight to 0: the start of the weight-vector strategies
+    /// (CMA-ES, ARS), whose activations stay as they are.
+    pub fn zero_weights(&mut self) {
+        for m in &mut self.matrices {
+            m.as_mut_slice().fill(0.0);
+        }
     }
 
     /// The weight matrices, to change in place (shapes must stay).
