@@ -41,6 +41,7 @@ mod peers_control;
 mod peers_lunarlander;
 mod peers_mujoco;
 mod peers_steps;
+mod python;
 mod rank_test;
 mod report;
 mod stats;
@@ -139,6 +140,24 @@ enum Task {
         #[arg(long, default_value = "python3")]
         python: String,
     },
+    /// Build the Python package's wheel (maturin), run its pytest suite in a venv, install it in a fresh venv.
+    TestPython {
+        /// The Python that creates the venvs.
+        #[arg(long, default_value = "python3")]
+        python: String,
+    },
+    /// Time PLANClassifier.fit/predict against the Rust API and the reference, side by side.
+    BenchPython {
+        /// The Python that creates the venvs.
+        #[arg(long, default_value = "python3")]
+        python: String,
+        /// Rounds, each running our side and then the reference's.
+        #[arg(long, default_value_t = 3)]
+        rounds: usize,
+        /// Calls of each operation per round.
+        #[arg(long, default_value_t = 15)]
+        reps: usize,
+    },
     /// Check that a report.json is well formed and lists the given experiments.
     CheckReport {
         /// The report.json to check.
@@ -198,6 +217,12 @@ fn main() -> ExitCode {
         Task::CrossCheckLunarlander { python } => box2d::cross_check(&python),
         Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
         Task::BenchPeers(args) => peers::bench_peers(&args),
+        Task::TestPython { python } => python::test(&python),
+        Task::BenchPython {
+            python,
+            rounds,
+            reps,
+        } => python::bench(&python, rounds, reps),
         Task::CompareStrategies(args) => compare::compare_strategies(&args),
         Task::GoldenModelFiles { out } => golden_models::write(&out),
         Task::Fuzz { cases } => fuzz::run(cases),

@@ -149,7 +149,7 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
             args.only.as_deref().unwrap_or_default()
         ));
     }
-    let python = venv(&args.python)?;
+    let python = reference_venv(&args.python)?;
     crate::experiment::export_splits(0, Path::new(SPLITS))?;
     let machine = measure_machine();
     eprintln!(
@@ -311,7 +311,7 @@ pub(crate) fn seconds(s: f64) -> String {
 }
 
 /// The virtual environment with the reference, created on first use.
-fn venv(python: &str) -> Result<PathBuf, String> {
+pub(crate) fn reference_venv(python: &str) -> Result<PathBuf, String> {
     python_venv(
         python,
         VENV,

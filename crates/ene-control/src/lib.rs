@@ -79,6 +79,6 @@ pub use run_log::{CurvePoint, RunLog, TrainLog};
 struct ControlGuideExample;
 
 pub use trainer::{
-    ControlParams, ControlParamsBuilder, ControlResult, train_control, train_control_mlp,
-    train_population, train_search,
+    ControlParams, ControlParamsBuilder, ControlResult, episode_seeds, rollout, train_control,
+    train_control_mlp, train_population, train_search,
 };

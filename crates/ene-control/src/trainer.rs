@@ -281,25 +281,60 @@ pub struct ControlResult<G> {
     pub env_steps: Vec<u64>,
 }
 
-/// Episode seeds of a generation, the same for every genome.
-fn seeds(run: u64, generation: u64, episodes: usize) -> Vec<u64> {
+/// Episode seeds of a generation of run `run`, the same for every genome:
+/// what the trainers play, so that a caller who owns the loop (the Python
+/// package's ask/tell with [`rollout`]) plays the same episodes.
+///
+/// ```
+/// let s = ene_control::episode_seeds(7, 3, 2);
+/// assert_eq!(s.len(), 2);
+/// assert_ne!(s, ene_control::episode_seeds(7, 4, 2));
+/// ```
+pub fn episode_seeds(run: u64, generation: u64, episodes: usize) -> Vec<u64> {
     (0..episodes as u64)
         .map(|e| run.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (generation << 20) ^ e)
         .collect()
 }
 
-fn check<E: Environment, G: PolicyGenome>(
+/// The mean return of each genome of `population` (reading raw
+/// observations, `tanh` actions: [`Controller::new`]'s defaults) over the
+/// episodes of `env` started from `seeds`, the genomes in parallel; the
+/// same on any number of threads. An error when a genome's shape does not
+/// fit the task.
+///
+/// ```
+/// use ene_control::envs::CartPole;
+/// use ene_train::PlanGenome;
+/// use rand::SeedableRng;
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+/// let genomes = (0..4).map(|_| PlanGenome::random(2, 4, &mut rng)).collect::<Result<Vec<_>, _>>()?;
+/// let returns = ene_control::rollout(&CartPole::new(), &genomes, &ene_control::episode_seeds(0, 0, 3))?;
+/// assert!(returns.iter().all(|&r| (1.0..=500.0).contains(&r)));
+/// assert!(ene_control::rollout(&CartPole::new(), &[PlanGenome::random(2, 3, &mut rng)?], &[0]).is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn rollout<E, G>(env: &E, population: &[G], seeds: &[u64]) -> Result<Vec<f64>, ControlError>
+where
+    E: Environment + Clone + Sync,
+    G: PolicyGenome,
+{
+    check_shapes(env, ObsFeatures::Raw, population)?;
+    Ok(population
+        .par_iter()
+        .map(|g| Controller::new(g.clone()).evaluate(env, seeds))
+        .collect())
+}
+
+/// Checks that the genomes read `features` of `env`'s observations and
+/// output its actions.
+fn check_shapes<E: Environment, G: PolicyGenome>(
     env: &E,
-    params: &ControlParams,
+    features: ObsFeatures,
     population: &[G],
 ) -> Result<(), ControlError> {
     if let Some(g) = population.first() {
         let shapes = [
-            (
-                "inputs",
-                params.features.dim(env.observation_dim()),
-                g.inputs(),
-            ),
+            ("inputs", features.dim(env.observation_dim()), g.inputs()),
             ("outputs", env.action_space().outputs(), g.outputs()),
         ];
         for (what, expected, found) in shapes {
@@ -353,7 +388,7 @@ where
     G: PolicyGenome,
     S: Search<G> + ?Sized,
 {
-    check(env, params, search.ask())?;
+    check_shapes(env, params.features, search.ask())?;
     let start = Instant::now();
     let dim = env.observation_dim();
     let mut stats = ObsStats::new(dim);
@@ -362,7 +397,7 @@ where
     let (mut history, mut held_out_returns, mut solved_at) = (Vec::new(), Vec::new(), None);
     let (mut env_steps, mut steps_so_far) = (Vec::new(), 0u64);
     for generation in 0..params.generations {
-        let s = seeds(params.seed, generation as u64, params.episodes);
+        let s = episode_seeds(params.seed, generation as u64, params.episodes);
         let scored: Vec<((f64, u64), Option<ObsStats>)> = search
             .ask()
             .par_iter()

@@ -106,6 +106,23 @@ impl Default for PlanOptions {
     }
 }
 
+impl PlanOptions {
+    /// The mode.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// The potentiation of the cumulative mode.
+    pub fn potentiation(&self) -> &Potentiation {
+        &self.potentiation
+    }
+
+    /// The fitness penalty per activation of a potentiation.
+    pub fn length_penalty(&self) -> f64 {
+        self.length_penalty
+    }
+}
+
 /// The options only MLP training has (checked, inside a [`TrainParams`]):
 /// the hidden layers.
 #[derive(Debug, Clone, Default)]
@@ -210,6 +227,46 @@ impl<K> TrainParams<K> {
     /// The PLAN-only or MLP-only options.
     pub fn options(&self) -> &K {
         &self.kind
+    }
+
+    /// The fraction of the scoring data drawn each generation (`None`: all).
+    pub fn batch_fraction(&self) -> Option<f64> {
+        self.batch_fraction
+    }
+
+    /// The WALS weights of accuracy and loss.
+    pub fn wals(&self) -> WalsWeights {
+        self.wals
+    }
+
+    /// The accuracy that stops a run, if any.
+    pub fn target_accuracy(&self) -> Option<f64> {
+        self.target_accuracy
+    }
+
+    /// The loss that stops a run, if any.
+    pub fn target_loss(&self) -> Option<f64> {
+        self.target_loss
+    }
+
+    /// Whether a run stops when the best accuracy stops improving.
+    pub fn early_stop(&self) -> bool {
+        self.early_stop
+    }
+
+    /// Whether a standard scaler is fitted and stored in the model.
+    pub fn standardize(&self) -> bool {
+        self.standardize
+    }
+
+    /// The held-out fraction fitness is scored on, if any.
+    pub fn validation_fraction(&self) -> Option<f64> {
+        self.validation_fraction
+    }
+
+    /// The evolver's parameters.
+    pub fn evolver(&self) -> &EvolverParams {
+        &self.evolver
     }
 }
 

@@ -2,7 +2,7 @@
 
 use crate::error::CoreError;
 use crate::labels::{Classes, Label};
-use crate::matrix::Matrix;
+use crate::matrix::{Matrix, MatrixRef};
 
 /// Features (samples × features), each sample's class index, and the class
 /// labels the indices stand for. Construction checks that the data is
@@ -40,26 +40,7 @@ impl Dataset {
         targets: Vec<usize>,
         classes: Classes,
     ) -> Result<Self, CoreError> {
-        if x.rows() == 0 {
-            return Err(CoreError::Empty("no samples"));
-        }
-        if x.cols() == 0 {
-            return Err(CoreError::Empty("no features"));
-        }
-        if targets.len() != x.rows() {
-            return Err(CoreError::ShapeMismatch {
-                what: "labels per sample",
-                expected: x.rows(),
-                found: targets.len(),
-            });
-        }
-        if let Some(&bad) = targets.iter().find(|&&t| t >= classes.len()) {
-            return Err(CoreError::ShapeMismatch {
-                what: "class index below the number of classes",
-                expected: classes.len(),
-                found: bad,
-            });
-        }
+        check_labelled(x.view(), &targets, &classes)?;
         x.check_finite()?;
         Ok(Self {
             x,
@@ -135,4 +116,35 @@ impl Dataset {
         out.feature_names.clone_from(&self.feature_names);
         Ok(out)
     }
+}
+
+/// Checks the shape of a labelled data set: samples and features, one
+/// class index below `classes.len()` per sample (the values' finiteness is
+/// the caller's to check, in one pass of its own or block by block).
+pub(crate) fn check_labelled(
+    x: MatrixRef<'_>,
+    targets: &[usize],
+    classes: &Classes,
+) -> Result<(), CoreError> {
+    if x.rows() == 0 {
+        return Err(CoreError::Empty("no samples"));
+    }
+    if x.cols() == 0 {
+        return Err(CoreError::Empty("no features"));
+    }
+    if targets.len() != x.rows() {
+        return Err(CoreError::ShapeMismatch {
+            what: "labels per sample",
+            expected: x.rows(),
+            found: targets.len(),
+        });
+    }
+    if let Some(&bad) = targets.iter().find(|&&t| t >= classes.len()) {
+        return Err(CoreError::ShapeMismatch {
+            what: "class index below the number of classes",
+            expected: classes.len(),
+            found: bad,
+        });
+    }
+    Ok(())
 }

@@ -32,7 +32,7 @@ pub enum CoreError {
         value: f32,
     },
     /// Training data with fewer than two classes.
-    #[error("training data has a single class ({0}); a classifier needs at least two")]
+    #[error("training data has only one class ({0}); a classifier needs at least two")]
     SingleClass(Label),
     /// A label that the model was not trained on.
     #[error("label `{0}` is not one of the model's classes")]

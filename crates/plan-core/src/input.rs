@@ -70,7 +70,7 @@ impl InputTransform {
 
     /// Whether the transform leaves samples unchanged (linear potentiation,
     /// no scaler, no normalisation), so blocks can be used as they are.
-    fn is_identity(&self) -> bool {
+    pub(crate) fn is_identity(&self) -> bool {
         self.scaler.is_none()
             && !self.auto_normalize
             && self.potentiation.activations() == [Activation::Linear]

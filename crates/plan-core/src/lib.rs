@@ -70,7 +70,7 @@ pub use dataset::Dataset;
 pub use error::CoreError;
 pub use input::InputTransform;
 pub use labels::{Classes, Label};
-pub use matrix::Matrix;
+pub use matrix::{Matrix, MatrixRef};
 pub use mlp::MlpModel;
 pub use plan::{PlanModel, PlanParams, PlanParamsBuilder};
 pub use plan_activations;

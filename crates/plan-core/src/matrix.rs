@@ -120,6 +120,16 @@ impl Matrix {
         self.data
     }
 
+    /// A borrowed view of the matrix, what the models' `*_view` entry
+    /// points take.
+    pub fn view(&self) -> MatrixRef<'_> {
+        MatrixRef {
+            rows: self.rows,
+            cols: self.cols,
+            data: &self.data,
+        }
+    }
+
     /// The rows at `indices`, in that order.
     pub fn select_rows(&self, indices: &[usize]) -> Result<Matrix, CoreError> {
         let mut data = Vec::with_capacity(indices.len() * self.cols);
@@ -140,12 +150,86 @@ impl Matrix {
 
     /// The first non-finite value, as an error.
     pub fn check_finite(&self) -> Result<(), CoreError> {
-        check_finite_rows(&self.data, self.cols, 0)
+        self.view().check_finite()
     }
 
     /// Largest absolute value (0 for an empty matrix).
     pub fn max_abs(&self) -> f32 {
         self.data.iter().fold(0.0f32, |m, v| m.max(v.abs()))
+    }
+}
+
+/// A borrowed dense row-major `f32` matrix: someone else's buffer (a numpy
+/// array, a memory map) read in place, with the shape checked once at
+/// construction as [`Matrix`]'s is.
+///
+/// ```
+/// use plan_core::MatrixRef;
+/// let values = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+/// let x = MatrixRef::new(3, 2, &values)?;
+/// assert_eq!(x.row(1), Some(&[3.0, 4.0][..]));
+/// assert!(MatrixRef::new(4, 2, &values).is_err());
+/// # Ok::<(), plan_core::CoreError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MatrixRef<'a> {
+    rows: usize,
+    cols: usize,
+    data: &'a [f32],
+}
+
+impl<'a> MatrixRef<'a> {
+    /// A view of row-major `data`; an error when `data.len() != rows·cols`.
+    pub fn new(rows: usize, cols: usize, data: &'a [f32]) -> Result<Self, CoreError> {
+        let expected = checked_len(rows, cols)?;
+        if data.len() != expected {
+            return Err(CoreError::ShapeMismatch {
+                what: "matrix data",
+                expected,
+                found: data.len(),
+            });
+        }
+        Ok(Self { rows, cols, data })
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Number of columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// Row `i`, or `None` when out of range.
+    pub fn row(&self, i: usize) -> Option<&'a [f32]> {
+        (i < self.rows).then(|| &self.data[i * self.cols..(i + 1) * self.cols])
+    }
+
+    /// Iterates over the rows.
+    pub fn iter_rows(&self) -> impl ExactSizeIterator<Item = &'a [f32]> + use<'a> {
+        // `max(1)` keeps chunks_exact valid for a 0-column view (no rows then).
+        self.data.chunks_exact(self.cols.max(1))
+    }
+
+    /// The row-major values.
+    pub fn as_slice(&self) -> &'a [f32] {
+        self.data
+    }
+
+    /// The first non-finite value, as an error.
+    pub fn check_finite(&self) -> Result<(), CoreError> {
+        check_finite_rows(self.data, self.cols, 0)
+    }
+
+    /// An owned copy.
+    pub fn to_matrix(&self) -> Matrix {
+        Matrix {
+            rows: self.rows,
+            cols: self.cols,
+            data: self.data.to_vec(),
+        }
     }
 }
 

@@ -134,7 +134,7 @@ impl MlpModel {
             .max(f);
         let c = self.classes.len();
         map_row_blocks(
-            x,
+            x.view(),
             c,
             InputTransform::block_rows(widest),
             || (Vec::new(), Vec::new()),

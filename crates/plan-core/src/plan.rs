@@ -3,11 +3,11 @@
 use plan_activations::Potentiation;
 
 use crate::classifier::Classifier;
-use crate::dataset::Dataset;
+use crate::dataset::{Dataset, check_labelled};
 use crate::error::CoreError;
 use crate::input::InputTransform;
 use crate::labels::{Classes, Label};
-use crate::matrix::Matrix;
+use crate::matrix::{Matrix, MatrixRef};
 use crate::products::{self, Output};
 use crate::scaler::StandardScaler;
 
@@ -102,35 +102,69 @@ impl PlanParams {
 
     /// Fits by the cumulative rule: `W_raw = Yᵀ · A(X)`, `W = W_raw / max|W_raw|`.
     pub fn fit(&self, data: &Dataset) -> Result<PlanModel, CoreError> {
-        let present = data.class_counts().iter().filter(|&&n| n > 0).count();
-        if present < 2 {
-            let only = data
-                .targets()
-                .first()
-                .and_then(|&t| data.classes().label(t))
-                .cloned();
+        // A data set was checked when it was made.
+        let mut model = self.fit_checked(
+            data.x().view(),
+            data.targets(),
+            data.classes().clone(),
+            false,
+        )?;
+        model.feature_names = data.feature_names().map(<[String]>::to_vec);
+        Ok(model)
+    }
+
+    /// [`PlanParams::fit`] on samples read in place (`x`), each sample's
+    /// class index in `targets`, and the `classes` those index: what a
+    /// binding over someone else's buffer calls. Checked as a [`Dataset`]
+    /// is (shapes, indices, finite values).
+    pub fn fit_view(
+        &self,
+        x: MatrixRef<'_>,
+        targets: &[usize],
+        classes: Classes,
+    ) -> Result<PlanModel, CoreError> {
+        check_labelled(x, targets, &classes)?;
+        self.fit_checked(x, targets, classes, true)
+    }
+
+    /// The fit of checked shapes; the values are checked block by block
+    /// when `check_finite`.
+    fn fit_checked(
+        &self,
+        x: MatrixRef<'_>,
+        targets: &[usize],
+        classes: Classes,
+        check_finite: bool,
+    ) -> Result<PlanModel, CoreError> {
+        let mut counts = vec![0usize; classes.len()];
+        for &t in targets {
+            counts[t] += 1;
+        }
+        if counts.iter().filter(|&&n| n > 0).count() < 2 {
+            let only = targets.first().and_then(|&t| classes.label(t)).cloned();
             return Err(CoreError::SingleClass(only.unwrap_or(Label::Int(0))));
         }
         let scaler = if self.standardize {
-            Some(StandardScaler::fit(data.x())?)
+            Some(StandardScaler::fit_view(x)?)
         } else {
             None
         };
         let input = InputTransform::new(self.potentiation.clone(), scaler, self.auto_normalize);
-        let mut raw = Matrix::zeros(data.n_classes(), data.n_features())?;
+        let mut raw = Matrix::zeros(classes.len(), x.cols())?;
         products::add_class_sums(
             raw.as_mut_slice(),
             &input,
-            data.x(),
-            data.targets(),
-            data.n_classes(),
+            x,
+            targets,
+            classes.len(),
+            check_finite,
         )?;
         let mut model = PlanModel {
             input,
             weights: Matrix::zeros(raw.rows(), raw.cols())?,
             raw: Some(raw),
-            classes: data.classes().clone(),
-            feature_names: data.feature_names().map(<[String]>::to_vec),
+            classes,
+            feature_names: None,
         };
         model.renormalize();
         Ok(model)
@@ -271,8 +305,6 @@ impl PlanModel {
     /// are added block by block in the same order. Labels of `data` must
     /// be classes of the model.
     pub fn update(&mut self, data: &Dataset) -> Result<(), CoreError> {
-        self.check_features(data.n_features())?;
-        let raw = self.raw.as_mut().ok_or(CoreError::NotCumulative)?;
         let map: Vec<usize> = data
             .classes()
             .labels()
@@ -280,12 +312,33 @@ impl PlanModel {
             .map(|l| self.classes.index_of(l))
             .collect::<Result<_, _>>()?;
         let targets: Vec<usize> = data.targets().iter().map(|&t| map[t]).collect();
+        self.check_features(data.n_features())?;
+        // A data set was checked when it was made.
+        self.update_checked(data.x().view(), &targets, false)
+    }
+
+    /// [`PlanModel::update`] with samples read in place and each sample's
+    /// index among the model's classes; checked as a [`Dataset`] is.
+    pub fn update_view(&mut self, x: MatrixRef<'_>, targets: &[usize]) -> Result<(), CoreError> {
+        self.check_features(x.cols())?;
+        check_labelled(x, targets, &self.classes)?;
+        self.update_checked(x, targets, true)
+    }
+
+    fn update_checked(
+        &mut self,
+        x: MatrixRef<'_>,
+        targets: &[usize],
+        check_finite: bool,
+    ) -> Result<(), CoreError> {
+        let raw = self.raw.as_mut().ok_or(CoreError::NotCumulative)?;
         products::add_class_sums(
             raw.as_mut_slice(),
             &self.input,
-            data.x(),
-            &targets,
+            x,
+            targets,
             self.classes.len(),
+            check_finite,
         )?;
         self.renormalize();
         Ok(())
@@ -304,8 +357,19 @@ impl PlanModel {
 
     /// Class scores `A(x) · Wᵀ`, one row per sample (no bias term).
     pub fn logits(&self, x: &Matrix) -> Result<Matrix, CoreError> {
+        self.logits_view(x.view())
+    }
+
+    /// [`PlanModel::logits`] of samples read in place.
+    pub fn logits_view(&self, x: MatrixRef<'_>) -> Result<Matrix, CoreError> {
         self.check_features(x.cols())?;
         products::scores(&self.input, x, &self.weights, Output::Logits)
+    }
+
+    /// [`Classifier::predict_proba`] of samples read in place.
+    pub fn predict_proba_view(&self, x: MatrixRef<'_>) -> Result<Matrix, CoreError> {
+        self.check_features(x.cols())?;
+        products::scores(&self.input, x, &self.weights, Output::Probabilities)
     }
 
     /// "What does this output look like": `x̂ = p · W` for an output vector
@@ -387,8 +451,7 @@ impl PlanModel {
 
 impl Classifier for PlanModel {
     fn predict_proba(&self, x: &Matrix) -> Result<Matrix, CoreError> {
-        self.check_features(x.cols())?;
-        products::scores(&self.input, x, &self.weights, Output::Probabilities)
+        self.predict_proba_view(x.view())
     }
 
     fn classes(&self) -> &Classes {

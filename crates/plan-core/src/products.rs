@@ -5,11 +5,13 @@ use rayon::prelude::*;
 use crate::error::CoreError;
 use crate::gemm;
 use crate::input::InputTransform;
-use crate::matrix::{Matrix, check_finite_rows};
+use crate::matrix::{Matrix, MatrixRef, check_finite_rows};
 
 /// `sums += Yᵀ · A(X)` (`sums` is `n_classes × n_features`), for one-hot
 /// `Y` given by `targets`.
 ///
+/// With `check_finite`, each block is checked for NaN/inf first, while it
+/// is in cache (for samples that no [`Dataset`](crate::Dataset) checked).
 /// Blocks of samples ([`InputTransform::block_rows`] each) are transformed
 /// and multiplied in parallel; their partial sums are added to `sums` one
 /// after another in block order, so the result is the same on any number of
@@ -18,22 +20,38 @@ use crate::matrix::{Matrix, check_finite_rows};
 pub(crate) fn add_class_sums(
     sums: &mut [f32],
     transform: &InputTransform,
-    x: &Matrix,
+    x: MatrixRef<'_>,
     targets: &[usize],
     n_classes: usize,
+    check_finite: bool,
 ) -> Result<(), CoreError> {
     let f = x.cols();
     let block = InputTransform::block_rows(f);
+    let identity = transform.is_identity();
     let partials: Vec<Vec<f32>> = x
         .as_slice()
         .par_chunks(block * f)
         .zip(targets.par_chunks(block))
+        .enumerate()
         .map_init(
             || (Vec::new(), Vec::new()),
-            |(scratch, buf), (raw, t)| {
+            |(scratch, buf), (k, (raw, t))| {
+                if check_finite && !identity {
+                    check_finite_rows(raw, f, k * block)?;
+                }
                 let a = transform.apply_block(raw, f, scratch, buf)?;
                 let mut part = vec![0.0f32; n_classes * f];
                 gemm::onehot_tn_unchecked(&mut part, t, a, f);
+                // Untransformed, a NaN or infinity among the samples makes
+                // its class's sum NaN or infinite, so finite sums prove
+                // finite samples, checked on the block's small sums instead
+                // of its samples (this fit is bound by memory: a second
+                // look at every value costs a third of it). Only then are
+                // the samples searched, for the error's position (finite
+                // samples whose sum overflows pass, as they do unchecked).
+                if check_finite && identity && !plan_activations::all_finite(&part) {
+                    check_finite_rows(raw, f, k * block)?;
+                }
                 Ok(part)
             },
         )
@@ -58,7 +76,7 @@ pub(crate) enum Output {
 /// `A(X) · Wᵀ` (or its row softmax) as a `n_samples × n_classes` matrix.
 pub(crate) fn scores(
     transform: &InputTransform,
-    x: &Matrix,
+    x: MatrixRef<'_>,
     weights: &Matrix,
     output: Output,
 ) -> Result<Matrix, CoreError> {
@@ -95,7 +113,7 @@ pub(crate) fn scores(
 /// Each block is checked for NaN/inf first, while it is in cache; `init`
 /// makes the per-thread scratch state, reused across that thread's blocks.
 pub(crate) fn map_row_blocks<S>(
-    x: &Matrix,
+    x: MatrixRef<'_>,
     out_cols: usize,
     block_rows: usize,
     init: impl Fn() -> S + Send + Sync,

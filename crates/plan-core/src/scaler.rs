@@ -1,7 +1,7 @@
 //! The standard scaler, fitted on training data and stored in the model.
 
 use crate::error::CoreError;
-use crate::matrix::Matrix;
+use crate::matrix::{Matrix, MatrixRef};
 
 /// Per-feature mean and population standard deviation of the training data;
 /// a feature with standard deviation 0 is divided by 1.
@@ -26,6 +26,11 @@ pub struct StandardScaler {
 impl StandardScaler {
     /// Fits on the rows of `x` (accumulating in `f64`).
     pub fn fit(x: &Matrix) -> Result<Self, CoreError> {
+        Self::fit_view(x.view())
+    }
+
+    /// [`StandardScaler::fit`] on a borrowed matrix.
+    pub fn fit_view(x: MatrixRef<'_>) -> Result<Self, CoreError> {
         if x.rows() == 0 || x.cols() == 0 {
             return Err(CoreError::Empty("no samples to fit a scaler on"));
         }

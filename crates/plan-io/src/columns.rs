@@ -125,6 +125,31 @@ impl Preprocessing {
         })
     }
 
+    /// An encoding of numeric columns only, for a model trained on arrays
+    /// rather than a CSV file (the Python package's): column `names[j]` is
+    /// feature j, and `target` names the label column a CSV may also hold.
+    /// No entry counts as missing: the model never imputed, so an empty
+    /// or `NA` field is an error, not a guess.
+    ///
+    /// ```
+    /// use plan_io::Preprocessing;
+    /// let p = Preprocessing::numeric(&["a".into(), "b".into()], "label")?;
+    /// assert_eq!(p.feature_names(), ["a", "b"]);
+    /// assert!(p.missing().is_empty());
+    /// assert!(Preprocessing::numeric(&["a".into(), "a".into()], "label").is_err());
+    /// # Ok::<(), String>(())
+    /// ```
+    pub fn numeric(names: &[String], target: &str) -> Result<Self, String> {
+        let columns = names
+            .iter()
+            .map(|name| ColumnEncoding::Numeric {
+                name: name.clone(),
+                fill: 0.0,
+            })
+            .collect();
+        Self::new(columns, target.to_owned(), Vec::new())
+    }
+
     /// The strings that mean "missing".
     pub fn missing(&self) -> &[String] {
         &self.missing

@@ -126,7 +126,7 @@ fn every_error_names_the_file_line_and_column() {
     ));
 
     let e = err("oneclass", "a,y\n1,x\n2,x\n", &opts);
-    assert!(e.to_string().contains("single class (x)"), "{e}");
+    assert!(e.to_string().contains("only one class (x)"), "{e}");
 
     let e = err("blank", "a,b,y\n1,,0\n2,?,1\n", &opts);
     assert!(

@@ -1,0 +1,26 @@
+"""PLAN and ENE, in Rust, with scikit-learn's and gymnasium's APIs.
+
+- :class:`PLANClassifier`: PLAN (no hidden layer, no gradient) as a
+  scikit-learn estimator, trained in any of the paper's modes, with the
+  exact ``partial_fit`` and the CLI's model files.
+- :class:`Evolver`: ENE's ask/tell over numpy, for PLAN, MLP and flat
+  genomes; :func:`rollout` plays a population's episodes in Rust threads.
+- :mod:`plan_ene.envs`: the native CartPole, Acrobot, MountainCarContinuous
+  and Pendulum with gymnasium's API, registered as ``plan_ene/<id>``
+  (needs gymnasium).
+"""
+
+from plan_ene._plan_ene import PlanError, Population
+from plan_ene.classifier import PLANClassifier
+from plan_ene.evolver import Evolver, rollout
+
+__all__ = ["PLANClassifier", "Evolver", "Population", "PlanError", "rollout"]
+
+try:  # Registers plan_ene/<id> with gymnasium, when it is installed.
+    import gymnasium as _gymnasium  # noqa: F401
+except ImportError:  # pragma: no cover - gymnasium is an optional extra
+    pass
+else:
+    from plan_ene import envs as _envs
+
+    _envs.register_envs()

@@ -1,0 +1,291 @@
+"""PLAN as a scikit-learn classifier, over the Rust model."""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.utils.metaestimators import available_if
+from sklearn.utils.multiclass import check_classification_targets
+from sklearn.utils.validation import check_is_fitted, validate_data
+
+from plan_ene import _plan_ene
+
+__all__ = ["PLANClassifier"]
+
+_OPTIONS = (
+    "mode",
+    "activations",
+    "population",
+    "generations",
+    "batch_fraction",
+    "acc_impact",
+    "loss_impact",
+    "target_accuracy",
+    "target_loss",
+    "early_stop",
+    "random_state",
+    "standardize",
+    "validation_fraction",
+    "length_penalty",
+)
+
+
+def _key(label):
+    """A class label as the Rust model stores it: an int, else its text."""
+    if isinstance(label, (numbers.Integral, np.integer)) and not isinstance(label, (bool, np.bool_)):
+        return int(label)
+    return str(label)
+
+
+def _encode(y):
+    """The distinct labels of y (in np.unique's order), their Rust keys, and
+    each sample's index among them. Small non-negative integers (the usual
+    class codes) take an O(n) path instead of np.unique's sort."""
+    y = np.asarray(y).reshape(-1)
+    if y.dtype.kind in "iu" and y.size and 0 <= y.min() and y.max() < 1 << 20:
+        values = np.flatnonzero(np.bincount(y))
+        lookup = np.zeros(values[-1] + 1, dtype=np.int64)
+        lookup[values] = np.arange(values.size)
+        return values.astype(y.dtype), [int(v) for v in values], lookup[y]
+    values, inverse = np.unique(y, return_inverse=True)
+    return values, [_key(v) for v in values], inverse.astype(np.int64, copy=False).reshape(-1)
+
+
+def _check_targets(y):
+    """scikit-learn's check that y is a classification target; integer
+    labels of one column always are, so only other kinds pay for it."""
+    if np.asarray(y).dtype.kind not in "iub":
+        check_classification_targets(y)
+
+
+def _in_place(X):
+    """Whether X is what the Rust side reads in place: a non-empty 2-D
+    float32 numpy array in C order (then no conversion or copy is made)."""
+    return (
+        type(X) is np.ndarray
+        and X.ndim == 2
+        and X.dtype == np.float32
+        and X.flags.c_contiguous
+        and X.shape[0] > 0
+        and X.shape[1] > 0
+    )
+
+
+def _int_codes(y, n):
+    """Whether y is a 1-D integer numpy array of n labels (which Rust
+    encodes itself)."""
+    return type(y) is np.ndarray and y.ndim == 1 and y.dtype.kind in "iu" and len(y) == n
+
+
+def _float32(X):
+    """X as float32 in C order: read in place by Rust when it already is."""
+    return np.ascontiguousarray(X, dtype=np.float32)
+
+
+class PLANClassifier(ClassifierMixin, BaseEstimator):
+    """PLAN, the Potentiation Learning Artificial Neural Network: no hidden
+    layer, no gradient. Each (standardised) sample passes through a sum of
+    activations, keeps its dimension, and is added to its class's weight row;
+    ENE (eugenic neuroevolution) can evolve the activations and weights.
+
+    Every parameter is an option of the Rust ``ene_train::TrainParams`` with
+    its Rust default.
+
+    Parameters
+    ----------
+    mode : {"weights-fit-start", "cumulative", "activations", "weights"}
+        How PLAN and ENE combine: the paper's default evolves weights and
+        activations from a fit start; ``"cumulative"`` is the one-pass fit
+        with ``activations`` (no evolution; the only mode with
+        ``partial_fit``).
+    activations : str or sequence of str, default "linear"
+        The potentiation of the cumulative mode, e.g. ``"linear+tanh"`` or
+        ``("linear", "tanh")``.
+    population, generations : int, default 26, 100
+        ENE's genomes per generation and generation limit.
+    batch_fraction : float or None
+        Score each generation on this stratified fraction of the data.
+    acc_impact, loss_impact : float, default 0.9, 0.1
+        WALS weights of accuracy and loss in the fitness.
+    target_accuracy, target_loss : float or None
+        Stop when the best genome reaches them.
+    early_stop : bool, default False
+        Stop when the best accuracy stops improving.
+    random_state : int, default 0
+        Seed of every random draw (the Rust ``seed``).
+    standardize : bool, default True
+        Fit a standard scaler and store it in the model.
+    validation_fraction : float or None
+        Score fitness on this held-out stratified fraction.
+    length_penalty : float, default 0.0
+        Fitness penalty per activation of a potentiation.
+    evolver : dict or None
+        ENE's operator parameters (``plan_ene._plan_ene.EVOLVER_KEYS``),
+        e.g. ``{"strategy": "less-selective"}``; None for the paper's.
+
+    Attributes
+    ----------
+    classes_ : ndarray of shape (n_classes,)
+    n_features_in_ : int
+    feature_names_in_ : ndarray of str, when X had column names
+    model_ : plan_ene._plan_ene.Model (weights, potentiation, history)
+    """
+
+    def __init__(
+        self,
+        mode="weights-fit-start",
+        activations="linear",
+        population=26,
+        generations=100,
+        batch_fraction=None,
+        acc_impact=0.9,
+        loss_impact=0.1,
+        target_accuracy=None,
+        target_loss=None,
+        early_stop=False,
+        random_state=0,
+        standardize=True,
+        validation_fraction=None,
+        length_penalty=0.0,
+        evolver=None,
+    ):
+        self.mode = mode
+        self.activations = activations
+        self.population = population
+        self.generations = generations
+        self.batch_fraction = batch_fraction
+        self.acc_impact = acc_impact
+        self.loss_impact = loss_impact
+        self.target_accuracy = target_accuracy
+        self.target_loss = target_loss
+        self.early_stop = early_stop
+        self.random_state = random_state
+        self.standardize = standardize
+        self.validation_fraction = validation_fraction
+        self.length_penalty = length_penalty
+        self.evolver = evolver
+
+    def _options(self):
+        options = {name: getattr(self, name) for name in _OPTIONS}
+        if not isinstance(options["activations"], str):
+            options["activations"] = list(options["activations"])
+        return options
+
+    def _feature_names(self):
+        names = getattr(self, "feature_names_in_", None)
+        return None if names is None else [str(n) for n in names]
+
+    def _adopt(self, model, values):
+        """Takes a fitted Rust model; classes_ in its column order."""
+        by_key = {_key(v): v for v in values}
+        self.model_ = model
+        self.classes_ = np.asarray([by_key.get(k, k) for k in model.classes], dtype=np.asarray(values).dtype)
+        return self
+
+    def fit(self, X, y):
+        """Fits on X (n_samples, n_features) and labels y."""
+        if _in_place(X) and _int_codes(y, len(X)):
+            # What Rust reads as it is: no validation pass in Python.
+            self.n_features_in_ = X.shape[1]
+            self.__dict__.pop("feature_names_in_", None)
+            y = np.ascontiguousarray(y, dtype=np.int64)
+            model = _plan_ene.Model.fit(X, y, None, self._options(), self.evolver, None)
+            return self._adopt(model, np.asarray(model.classes, dtype=y.dtype))
+        X, y = validate_data(self, X, y, dtype=np.float32, order="C", ensure_all_finite=False, y_numeric=False)
+        _check_targets(y)
+        values, keys, inverse = _encode(y)
+        model = _plan_ene.Model.fit(
+            _float32(X), inverse, keys, self._options(), self.evolver, self._feature_names()
+        )
+        return self._adopt(model, values)
+
+    def _cumulative(self):
+        return self.mode == "cumulative"
+
+    @available_if(_cumulative)
+    def partial_fit(self, X, y, classes=None):
+        """The exact update: ``fit(A)`` then ``partial_fit(B)`` is
+        ``fit(A ∪ B)`` with the scaler of the first call (with
+        ``standardize=False``, exactly the fit of the union). The first call
+        needs ``classes``, every label the model will see."""
+        first = not hasattr(self, "model_")
+        X, y = validate_data(self, X, y, dtype=np.float32, order="C", ensure_all_finite=False, reset=first)
+        _check_targets(y)
+        X = _float32(X)
+        if first:
+            if classes is None:
+                raise ValueError("the first call of partial_fit needs `classes`, every label the model will see")
+            values = np.unique(np.asarray(classes))
+            model = _plan_ene.Model.empty(
+                X, [_key(v) for v in values], self.activations, self.standardize, self._feature_names()
+            )
+            self._adopt(model, values)
+        elif classes is not None and not np.array_equal(np.unique(np.asarray(classes)), np.sort(self.classes_)):
+            raise ValueError(f"`classes` {list(classes)} differ from the model's {list(self.classes_)}")
+        _, keys, inverse = _encode(y)
+        self.model_ = self.model_.partial_fit(X, inverse, keys)
+        return self
+
+    def _checked(self, X):
+        check_is_fitted(self, "model_")
+        if _in_place(X) and X.shape[1] == self.n_features_in_ and not hasattr(self, "feature_names_in_"):
+            return X
+        X = validate_data(self, X, dtype=np.float32, order="C", ensure_all_finite=False, reset=False)
+        return _float32(X)
+
+    def predict_proba(self, X):
+        """Class probabilities, columns in ``classes_`` order."""
+        X = self._checked(X)
+        return self.model_.predict_proba(X)
+
+    def predict_log_proba(self, X):
+        """The logarithm of :meth:`predict_proba`."""
+        with np.errstate(divide="ignore"):
+            return np.log(self.predict_proba(X))
+
+    def decision_function(self, X):
+        """Class scores ``A(x) · Wᵀ`` (before the softmax); for two
+        classes, the second's score minus the first's."""
+        X = self._checked(X)
+        scores = self.model_.logits(X)
+        return scores[:, 1] - scores[:, 0] if scores.shape[1] == 2 else scores
+
+    def predict(self, X):
+        """The most probable class of each sample (the first on ties)."""
+        proba = self.predict_proba(X)
+        return self.classes_[np.argmax(proba, axis=1)]
+
+    def save(self, path):
+        """Writes the model file (checksummed, written atomically): the
+        CLI's format, so ``plan inspect`` and ``plan predict`` read it."""
+        check_is_fitted(self, "model_")
+        self.model_.save(str(path))
+
+    @classmethod
+    def load(cls, path):
+        """A fitted classifier from a model file written here or by the CLI
+        (``plan fit``); a damaged file raises :class:`PlanError`."""
+        model = _plan_ene.Model.load(str(path))
+        clf = cls(mode=model.mode or "cumulative", activations=model.potentiation)
+        clf.n_features_in_ = model.n_features
+        if model.feature_names is not None:
+            clf.feature_names_in_ = np.asarray(model.feature_names, dtype=object)
+        return clf._adopt(model, np.asarray(model.classes))
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        if "model_" in state:
+            state["model_"] = state["model_"].to_bytes()
+        return state
+
+    def __setstate__(self, state):
+        if "model_" in state:
+            state["model_"] = _plan_ene.Model.from_bytes(state["model_"])
+        self.__dict__.update(state)
+
+    def __sklearn_tags__(self):
+        tags = super().__sklearn_tags__()
+        tags.input_tags.allow_nan = False
+        return tags

@@ -1,0 +1,92 @@
+"""ENE's ask/tell over numpy, and a population's rollouts in Rust threads."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from plan_ene import _plan_ene
+
+__all__ = ["Evolver", "rollout", "episode_seeds"]
+
+
+class Evolver:
+    """ENE, ask/tell: ``ask()`` a population, evaluate it, ``tell(fitness)``.
+
+    Make one with :meth:`plan`, :meth:`mlp` or :meth:`flat`. The same seed
+    gives the same run as the Rust API (``ene_evolve::AskTell`` over the
+    population ``ene_control::train_control`` draws). Keyword arguments
+    beyond the shape are ENE's operator parameters
+    (``plan_ene._plan_ene.EVOLVER_KEYS``), e.g. ``strategy="less-selective"``.
+
+    >>> ev = Evolver.flat(dim=3, population=10, seed=0)
+    >>> for _ in range(20):
+    ...     w = ev.ask().matrices[0][:, 0, :]          # (population, dim)
+    ...     ev.tell(-np.abs(w - 0.5).sum(axis=1))
+    >>> ev.generation
+    20
+    """
+
+    def __init__(self, inner):
+        self._inner = inner
+
+    @classmethod
+    def plan(cls, outputs, inputs, population=50, seed=0, **evolver):
+        """PLAN genomes: ``outputs × inputs`` weights from U(−1, 1) and one
+        random pool activation each."""
+        return cls(_plan_ene.Evolver.plan(outputs, inputs, population, seed, evolver or None))
+
+    @classmethod
+    def mlp(cls, sizes, population=50, seed=0, activation=None, **evolver):
+        """MLP genomes of layer ``sizes`` (inputs, hidden units…, outputs),
+        each hidden layer starting with ``activation`` (random if None)."""
+        return cls(_plan_ene.Evolver.mlp(list(sizes), population, seed, activation, evolver or None))
+
+    @classmethod
+    def flat(cls, dim, population=50, seed=0, **evolver):
+        """Flat genomes: a vector of ``dim`` weights, no activations."""
+        return cls(_plan_ene.Evolver.flat(dim, population, seed, evolver or None))
+
+    def ask(self):
+        """The genomes to evaluate now: a :class:`plan_ene.Population` whose
+        ``matrices`` are ``(population, rows, cols)`` arrays (PLAN:
+        ``(population, outputs, inputs)``) and ``activations`` each genome's
+        activation names."""
+        return self._inner.ask()
+
+    def tell(self, fitness):
+        """The fitness of ``ask()``'s genomes, in order (higher is better)."""
+        self._inner.tell(np.ascontiguousarray(fitness, dtype=np.float64).reshape(-1))
+
+    @property
+    def best(self):
+        """``(population of one, fitness)`` of the best genome told, or None."""
+        return self._inner.best
+
+    @property
+    def generation(self):
+        """Generations told so far."""
+        return self._inner.generation
+
+    def run(self, fitness_fn, generations):
+        """Calls ``fitness_fn(population)`` (a 1-D array of fitness values
+        back) and tells it, ``generations`` times; the best fitness of each
+        generation."""
+        history = []
+        for _ in range(generations):
+            fitness = np.ascontiguousarray(fitness_fn(self.ask()), dtype=np.float64).reshape(-1)
+            self.tell(fitness)
+            history.append(float(fitness.max()))
+        return history
+
+
+def rollout(population, env_id, episodes=1, seed=0, generation=0):
+    """The mean return of every genome of ``population`` (PLAN or MLP, from
+    :meth:`Evolver.ask`) on the native ``env_id`` over ``episodes`` episodes,
+    all in Rust threads. The episodes are those the Rust trainer plays in
+    ``generation`` of a run seeded ``seed`` (:func:`episode_seeds`)."""
+    return _plan_ene.rollout_returns(population, env_id, episodes, seed, generation)
+
+
+def episode_seeds(seed, generation, episodes):
+    """The episode seeds of ``generation`` of a run seeded ``seed``."""
+    return _plan_ene.generation_seeds(seed, generation, episodes)

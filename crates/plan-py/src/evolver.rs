@@ -1,0 +1,173 @@
+//! `Evolver`: ENE's ask/tell over numpy, for PLAN, MLP and flat genomes.
+//! The same seed gives the run of the Rust API: the starting population is
+//! drawn as `ene_control::train_control` (and `train_control_mlp`) draw it,
+//! and the search is `ene_evolve::AskTell`.
+
+use ene_evolve::{
+    ActivationGenes, AskTell, Chromosomes, EvolveError, EvolverParams, Genome, random_weight,
+};
+use ene_train::{MlpGenome, PlanGenome};
+use numpy::PyReadonlyArray1;
+use plan_activations::Activation;
+use plan_core::Matrix;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::error::{PlanError, to_py};
+use crate::evolver_options::evolver_params;
+use crate::population::{Genomes, Population};
+
+/// ENE's search over genomes of one kind.
+enum Search {
+    Plan(AskTell<PlanGenome>),
+    Mlp(AskTell<MlpGenome>),
+    Flat(AskTell<Chromosomes>),
+}
+
+/// ENE, ask/tell: `ask()` the population, evaluate it, `tell(fitness)`.
+#[pyclass(module = "plan_ene._plan_ene")]
+pub(crate) struct Evolver {
+    search: Search,
+}
+
+fn draw<G>(
+    population: usize,
+    seed: u64,
+    mut genome: impl FnMut(&mut ChaCha8Rng) -> Result<G, String>,
+) -> PyResult<Vec<G>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..population)
+        .map(|_| genome(&mut rng).map_err(PlanError::new_err))
+        .collect()
+}
+
+fn ask_tell<G: Genome>(
+    population: Vec<G>,
+    params: EvolverParams,
+    seed: u64,
+) -> PyResult<AskTell<G>> {
+    AskTell::new(population, params, seed).map_err(to_py)
+}
+
+fn tell<G: Genome>(s: &mut AskTell<G>, fitness: &[f64]) -> Result<(), EvolveError> {
+    s.tell(fitness)
+}
+
+#[pymethods]
+impl Evolver {
+    /// PLAN genomes of `outputs × inputs` weights from U(−1, 1) and one
+    /// random pool activation each (as `train_control` draws them).
+    #[staticmethod]
+    #[pyo3(signature = (outputs, inputs, population, seed, evolver=None))]
+    fn plan(
+        outputs: usize,
+        inputs: usize,
+        population: usize,
+        seed: u64,
+        evolver: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let genomes = draw(population, seed, |rng| {
+            PlanGenome::random(outputs, inputs, rng).map_err(|e| e.to_string())
+        })?;
+        let search = ask_tell(genomes, evolver_params(evolver)?, seed)?;
+        Ok(Self {
+            search: Search::Plan(search),
+        })
+    }
+
+    /// MLP genomes of layer `sizes` (inputs, hidden units…, outputs) from
+    /// U(−1, 1), each hidden layer starting with `activation` (a random
+    /// pool activation if `None`), as `train_control_mlp` draws them.
+    #[staticmethod]
+    #[pyo3(signature = (sizes, population, seed, activation=None, evolver=None))]
+    fn mlp(
+        sizes: Vec<usize>,
+        population: usize,
+        seed: u64,
+        activation: Option<&str>,
+        evolver: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let activation = activation
+            .map(str::parse::<Activation>)
+            .transpose()
+            .map_err(to_py)?;
+        let hidden = sizes.len().saturating_sub(2);
+        let activations = activation.map(|a| vec![a; hidden]);
+        let genomes = draw(population, seed, |rng| {
+            MlpGenome::random(&sizes, activations.as_deref(), rng).map_err(|e| e.to_string())
+        })?;
+        let search = ask_tell(genomes, evolver_params(evolver)?, seed)?;
+        Ok(Self {
+            search: Search::Mlp(search),
+        })
+    }
+
+    /// Flat genomes: a vector of `dim` weights from U(−1, 1), no
+    /// activations (evolution of the weights alone).
+    #[staticmethod]
+    #[pyo3(signature = (dim, population, seed, evolver=None))]
+    fn flat(
+        dim: usize,
+        population: usize,
+        seed: u64,
+        evolver: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let genomes = draw(population, seed, |rng| {
+            let w = Matrix::new(1, dim, (0..dim).map(|_| random_weight(rng)).collect())
+                .map_err(|e| e.to_string())?;
+            Chromosomes::new(vec![w], ActivationGenes::PerLayer(Vec::new()))
+                .map_err(|e| e.to_string())
+        })?;
+        let search = ask_tell(genomes, evolver_params(evolver)?, seed)?;
+        Ok(Self {
+            search: Search::Flat(search),
+        })
+    }
+
+    /// The genomes to evaluate now.
+    fn ask(&self) -> Population {
+        let genomes = match &self.search {
+            Search::Plan(s) => Genomes::Plan(s.ask().to_vec()),
+            Search::Mlp(s) => Genomes::Mlp(s.ask().to_vec()),
+            Search::Flat(s) => Genomes::Flat(s.ask().to_vec()),
+        };
+        Population { genomes }
+    }
+
+    /// Takes the fitness of `ask()`'s genomes, in that order (higher is
+    /// better), and makes the next generation.
+    fn tell(&mut self, py: Python<'_>, fitness: PyReadonlyArray1<'_, f64>) -> PyResult<()> {
+        let fitness = fitness.as_slice()?;
+        let search = &mut self.search;
+        py.detach(|| match search {
+            Search::Plan(s) => tell(s, fitness),
+            Search::Mlp(s) => tell(s, fitness),
+            Search::Flat(s) => tell(s, fitness),
+        })
+        .map_err(to_py)
+    }
+
+    /// The best genome told so far (a population of one) and its fitness,
+    /// or `None` before the first `tell`.
+    #[getter]
+    fn best(&self) -> Option<(Population, f64)> {
+        let (genomes, f) = match &self.search {
+            Search::Plan(s) => s.best().map(|(g, f)| (Genomes::Plan(vec![g.clone()]), f)),
+            Search::Mlp(s) => s.best().map(|(g, f)| (Genomes::Mlp(vec![g.clone()]), f)),
+            Search::Flat(s) => s.best().map(|(g, f)| (Genomes::Flat(vec![g.clone()]), f)),
+        }?;
+        Some((Population { genomes }, f))
+    }
+
+    /// Generations told so far.
+    #[getter]
+    fn generation(&self) -> u64 {
+        match &self.search {
+            Search::Plan(s) => s.generation(),
+            Search::Mlp(s) => s.generation(),
+            Search::Flat(s) => s.generation(),
+        }
+    }
+}

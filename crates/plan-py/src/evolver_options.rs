@@ -1,0 +1,95 @@
+//! ENE's evolver parameters from a Python dict (`evolver={...}` of the
+//! estimator, the keyword arguments of `Evolver`), every key checked.
+
+use ene_evolve::{Deviations, EvolverParams, ParentPolicy, Strategy};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::error::{PlanError, to_py};
+
+/// The keys a dict of evolver parameters may hold.
+pub(crate) const KEYS: [&str; 18] = [
+    "policy",
+    "strategy",
+    "bad_selection_prob",
+    "bad_mutation_prob",
+    "fitness_bias",
+    "weight_mutate_prob",
+    "weight_mutate_threshold",
+    "activation_mutate_prob",
+    "activation_add_prob",
+    "activation_delete_prob",
+    "activation_change_prob",
+    "activation_mutate_threshold",
+    "activation_selection_add_prob",
+    "activation_selection_change_prob",
+    "activation_selection_threshold",
+    "weight_evolve",
+    "save_best_genome",
+    "deviations",
+];
+
+/// Checked evolver parameters from `options` (`None`: the defaults).
+pub(crate) fn evolver_params(options: Option<&Bound<'_, PyDict>>) -> PyResult<EvolverParams> {
+    let mut b = EvolverParams::builder();
+    let Some(options) = options else {
+        return b.build().map_err(to_py);
+    };
+    for (key, value) in options.iter() {
+        let key: String = key.extract()?;
+        let f = || value.extract::<f64>();
+        let on = || value.extract::<bool>();
+        b = match key.as_str() {
+            "policy" => b.policy(match value.extract::<String>()?.as_str() {
+                "aggressive" => ParentPolicy::Aggressive,
+                "explorer" => ParentPolicy::Explorer,
+                other => return Err(bad(&key, other, "aggressive, explorer")),
+            }),
+            "strategy" => b.strategy(match value.extract::<String>()?.as_str() {
+                "normal-selective" => Strategy::NormalSelective,
+                "less-selective" => Strategy::LessSelective,
+                "more-selective" => Strategy::MoreSelective,
+                other => {
+                    return Err(bad(
+                        &key,
+                        other,
+                        "normal-selective, less-selective, more-selective",
+                    ));
+                }
+            }),
+            "deviations" => b.deviations(match value.extract::<String>()?.as_str() {
+                "ours" => Deviations::OURS,
+                "reference" => Deviations::REFERENCE,
+                other => return Err(bad(&key, other, "ours, reference")),
+            }),
+            "bad_selection_prob" => b.bad_selection_prob(f()?),
+            "bad_mutation_prob" => b.bad_mutation_prob(f()?),
+            "fitness_bias" => b.fitness_bias(f()?),
+            "weight_mutate_prob" => b.weight_mutate_prob(f()?),
+            "weight_mutate_threshold" => b.weight_mutate_threshold(f()?),
+            "activation_mutate_prob" => b.activation_mutate_prob(f()?),
+            "activation_add_prob" => b.activation_add_prob(f()?),
+            "activation_delete_prob" => b.activation_delete_prob(f()?),
+            "activation_change_prob" => b.activation_change_prob(f()?),
+            "activation_mutate_threshold" => b.activation_mutate_threshold(f()?),
+            "activation_selection_add_prob" => b.activation_selection_add_prob(f()?),
+            "activation_selection_change_prob" => b.activation_selection_change_prob(f()?),
+            "activation_selection_threshold" => b.activation_selection_threshold(f()?),
+            "weight_evolve" => b.weight_evolve(on()?),
+            "save_best_genome" => b.save_best_genome(on()?),
+            other => {
+                return Err(PlanError::new_err(format!(
+                    "unknown evolver parameter `{other}`; valid: {}",
+                    KEYS.join(", ")
+                )));
+            }
+        };
+    }
+    b.build().map_err(to_py)
+}
+
+fn bad(key: &str, value: &str, valid: &str) -> PyErr {
+    PlanError::new_err(format!(
+        "invalid evolver parameter {key}: `{value}`; valid: {valid}"
+    ))
+}

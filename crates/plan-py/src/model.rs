@@ -1,0 +1,311 @@
+//! `Model`: a PLAN model with its model file's metadata, what the Python
+//! estimator holds. Fitting, updating and predicting read float32 arrays
+//! in place and run with the GIL released (`py.detach`).
+
+use std::borrow::Cow;
+use std::path::{Path, PathBuf};
+
+use ene_fitness::GenerationRecord;
+use ene_train::{Mode, Silent, train_plan};
+use numpy::{PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use plan_core::{Classes, Classifier, Dataset, InputTransform, PlanModel, StandardScaler};
+use plan_io::{ModelFile, Preprocessing, SavedModel, TrainingMetadata};
+use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict};
+
+use crate::arrays::{to_numpy, view};
+use crate::error::{PlanError, to_py};
+use crate::labels::{encode_ints, label, reindex, to_py_label};
+use crate::train_options::train_params;
+
+/// A fitted PLAN model (weights, raw sums when cumulative, potentiation,
+/// scaler, classes) and how it was trained.
+#[pyclass(module = "plan_ene._plan_ene", frozen)]
+pub(crate) struct Model {
+    file: ModelFile,
+    history: Vec<GenerationRecord>,
+}
+
+impl Model {
+    fn plan(&self) -> &PlanModel {
+        match &self.file.model {
+            SavedModel::Plan(m) => m,
+            // `of_file` lets only PLAN models in.
+            SavedModel::Mlp(_) => unreachable!("a Model holds a PLAN model"),
+        }
+    }
+
+    fn of_file(file: ModelFile) -> PyResult<Self> {
+        match file.model {
+            SavedModel::Plan(_) => Ok(Self {
+                file,
+                history: Vec::new(),
+            }),
+            SavedModel::Mlp(_) => Err(PlanError::new_err(
+                "this model file holds an MLP; PLANClassifier loads PLAN models",
+            )),
+        }
+    }
+
+    fn with_plan(&self, model: PlanModel) -> Self {
+        let mut file = self.file.clone();
+        file.model = SavedModel::Plan(model);
+        Self {
+            file,
+            history: self.history.clone(),
+        }
+    }
+}
+
+/// How the CLI reads a CSV for a model trained on arrays: one numeric
+/// column per feature, named by the feature names (else `x0`, `x1`, …, as
+/// scikit-learn names unnamed columns), nothing imputed.
+fn numeric_columns(model: &PlanModel) -> PyResult<Preprocessing> {
+    let names: Vec<String> = match model.feature_names() {
+        Some(n) => n.to_vec(),
+        None => (0..model.n_features()).map(|j| format!("x{j}")).collect(),
+    };
+    let target = ["target", "label", "y"]
+        .into_iter()
+        .find(|t| !names.iter().any(|n| n == t))
+        .unwrap_or("_target");
+    Preprocessing::numeric(&names, target).map_err(PlanError::new_err)
+}
+
+/// The classes and each sample's index among them: from `targets`
+/// indexing `labels`, or (`labels` absent) from `targets` as the integer
+/// labels themselves.
+fn classes_of<'a>(
+    labels: Option<&[Bound<'_, PyAny>]>,
+    targets: &'a PyReadonlyArray1<'_, i64>,
+) -> PyResult<(Classes, Cow<'a, [usize]>)> {
+    let Some(labels) = labels else {
+        return encode_ints(targets.as_slice()?);
+    };
+    let labels = labels.iter().map(label).collect::<PyResult<Vec<_>>>()?;
+    let classes = Classes::new(labels.clone()).map_err(to_py)?;
+    let targets = reindex(&labels, targets.as_slice()?, &classes)?;
+    Ok((classes, Cow::Owned(targets)))
+}
+
+#[pymethods]
+impl Model {
+    /// Trains a model on `x` (float32, C order, read in place) and the
+    /// samples' indices `targets` into `labels` (or, with `labels=None`,
+    /// their integer labels), with the training `options` (see
+    /// `train_defaults`) and `evolver` parameters.
+    #[staticmethod]
+    #[pyo3(signature = (x, targets, labels, options, evolver=None, feature_names=None))]
+    fn fit(
+        py: Python<'_>,
+        x: PyReadonlyArray2<'_, f32>,
+        targets: PyReadonlyArray1<'_, i64>,
+        labels: Option<Vec<Bound<'_, PyAny>>>,
+        options: &Bound<'_, PyDict>,
+        evolver: Option<&Bound<'_, PyDict>>,
+        feature_names: Option<Vec<String>>,
+    ) -> PyResult<Self> {
+        let (classes, targets) = classes_of(labels.as_deref(), &targets)?;
+        let params = train_params(options, evolver)?;
+        let x = view(&x)?;
+        let mode = params.mode();
+        let (mut model, history) = py
+            .detach(|| -> Result<_, String> {
+                if mode == Mode::Cumulative {
+                    // The cumulative fit of ene-train's cumulative mode, on the
+                    // caller's buffer: no copy.
+                    let model = PlanModel::params()
+                        .potentiation(params.options().potentiation().clone())
+                        .standardize(params.standardize())
+                        .build()
+                        .and_then(|p| p.fit_view(x, &targets, classes))
+                        .map_err(|e| e.to_string())?;
+                    return Ok((model, Vec::new()));
+                }
+                let data = Dataset::from_indices(x.to_matrix(), targets.into_owned(), classes)
+                    .map_err(|e| e.to_string())?;
+                let trained = train_plan(&data, &params, &mut Silent).map_err(|e| e.to_string())?;
+                Ok((trained.model, trained.history))
+            })
+            .map_err(PlanError::new_err)?;
+        if let Some(names) = feature_names {
+            model = model.with_feature_names(names).map_err(to_py)?;
+        }
+        let columns = numeric_columns(&model)?;
+        let mut file = ModelFile::new(SavedModel::Plan(model));
+        file.preprocessing = Some(columns);
+        file.metadata = TrainingMetadata::of_run(mode.name(), params.seed(), &history);
+        Ok(Self { file, history })
+    }
+
+    /// A cumulative model of `labels` for `x.shape[1]` features that has
+    /// seen no data, its scaler fitted on `x` when `standardize` (the
+    /// first call of `partial_fit`).
+    #[staticmethod]
+    #[pyo3(signature = (x, labels, activations, standardize, feature_names=None))]
+    fn empty(
+        py: Python<'_>,
+        x: PyReadonlyArray2<'_, f32>,
+        labels: Vec<Bound<'_, PyAny>>,
+        activations: &Bound<'_, PyAny>,
+        standardize: bool,
+        feature_names: Option<Vec<String>>,
+    ) -> PyResult<Self> {
+        let labels = labels.iter().map(label).collect::<PyResult<Vec<_>>>()?;
+        let classes = Classes::new(labels).map_err(to_py)?;
+        let potentiation = crate::train_options::potentiation(activations)?;
+        let x = view(&x)?;
+        let mut model = py
+            .detach(|| {
+                let scaler = standardize
+                    .then(|| StandardScaler::fit_view(x))
+                    .transpose()?;
+                let input = InputTransform::new(potentiation, scaler, false);
+                PlanModel::empty(input, classes, x.cols())
+            })
+            .map_err(to_py)?;
+        if let Some(names) = feature_names {
+            model = model.with_feature_names(names).map_err(to_py)?;
+        }
+        let columns = numeric_columns(&model)?;
+        let mut file = ModelFile::new(SavedModel::Plan(model));
+        file.preprocessing = Some(columns);
+        file.metadata.mode = Some(Mode::Cumulative.name().into());
+        Ok(Self {
+            file,
+            history: Vec::new(),
+        })
+    }
+
+    /// The model after the exact update with `x` and its labels
+    /// (`labels[targets[i]]`, each one of the model's classes).
+    fn partial_fit(
+        &self,
+        py: Python<'_>,
+        x: PyReadonlyArray2<'_, f32>,
+        targets: PyReadonlyArray1<'_, i64>,
+        labels: Vec<Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let labels = labels.iter().map(label).collect::<PyResult<Vec<_>>>()?;
+        let targets = reindex(&labels, targets.as_slice()?, self.plan().classes())?;
+        let x = view(&x)?;
+        let mut model = self.plan().clone();
+        py.detach(|| model.update_view(x, &targets))
+            .map_err(to_py)?;
+        Ok(self.with_plan(model))
+    }
+
+    /// Class probabilities, one row per sample, columns in `classes` order.
+    fn predict_proba<'py>(
+        &self,
+        py: Python<'py>,
+        x: PyReadonlyArray2<'py, f32>,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        let x = view(&x)?;
+        let p = py
+            .detach(|| self.plan().predict_proba_view(x))
+            .map_err(to_py)?;
+        to_numpy(py, p)
+    }
+
+    /// Class scores `A(x) · Wᵀ` before the softmax.
+    fn logits<'py>(
+        &self,
+        py: Python<'py>,
+        x: PyReadonlyArray2<'py, f32>,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        let x = view(&x)?;
+        let s = py.detach(|| self.plan().logits_view(x)).map_err(to_py)?;
+        to_numpy(py, s)
+    }
+
+    /// Writes the model file (checksummed, atomic), the CLI's format.
+    fn save(&self, py: Python<'_>, path: PathBuf) -> PyResult<()> {
+        py.detach(|| self.file.save(&path)).map_err(to_py)
+    }
+
+    /// Reads a model file written here or by the CLI; a damaged file or
+    /// an MLP model is an error.
+    #[staticmethod]
+    fn load(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        Self::of_file(py.detach(|| ModelFile::load(&path)).map_err(to_py)?)
+    }
+
+    /// The model file's bytes (what pickling stores).
+    fn to_bytes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
+        Ok(PyBytes::new(py, &self.file.to_bytes().map_err(to_py)?))
+    }
+
+    /// A model from a model file's bytes.
+    #[staticmethod]
+    fn from_bytes(bytes: &[u8]) -> PyResult<Self> {
+        Self::of_file(ModelFile::from_bytes(bytes, Path::new("<bytes>")).map_err(to_py)?)
+    }
+
+    /// The class labels, in the order of the probability columns.
+    #[getter]
+    fn classes<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
+        self.plan()
+            .classes()
+            .labels()
+            .iter()
+            .map(|l| to_py_label(py, l))
+            .collect()
+    }
+
+    /// Input features per sample.
+    #[getter]
+    fn n_features(&self) -> usize {
+        self.plan().n_features()
+    }
+
+    /// The features' names, when the training data had them.
+    #[getter]
+    fn feature_names(&self) -> Option<Vec<String>> {
+        self.plan().feature_names().map(<[String]>::to_vec)
+    }
+
+    /// The normalised weights, `n_classes × n_features`.
+    #[getter]
+    fn weights<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        to_numpy(py, self.plan().weights().clone())
+    }
+
+    /// The potentiation, e.g. `"linear+tanh"`.
+    #[getter]
+    fn potentiation(&self) -> String {
+        self.plan().potentiation().to_string()
+    }
+
+    /// Whether the model keeps its raw class sums (can be updated).
+    #[getter]
+    fn cumulative(&self) -> bool {
+        self.plan().raw_weights().is_some()
+    }
+
+    /// The training mode recorded in the file, if any.
+    #[getter]
+    fn mode(&self) -> Option<String> {
+        self.file.metadata.mode.clone()
+    }
+
+    /// One dict per generation of training (generation, best and mean
+    /// fitness, accuracy, loss, potentiation length, seconds).
+    #[getter]
+    fn history<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        self.history
+            .iter()
+            .map(|r| {
+                let d = PyDict::new(py);
+                d.set_item("generation", r.generation)?;
+                d.set_item("best_fitness", r.best_fitness)?;
+                d.set_item("mean_fitness", r.mean_fitness)?;
+                d.set_item("accuracy", r.accuracy)?;
+                d.set_item("loss", r.loss)?;
+                d.set_item("potentiation_len", r.potentiation_len)?;
+                d.set_item("elapsed_seconds", r.elapsed_seconds)?;
+                Ok(d)
+            })
+            .collect()
+    }
+}

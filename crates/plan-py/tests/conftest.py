@@ -1,0 +1,25 @@
+"""Shared fixtures: the data sets and the `plan` CLI (built by
+`cargo xtask test-python`, which sets PLAN_CLI and PLAN_PY_REQUIRE_ALL so
+that nothing skips in CI)."""
+
+import os
+import shutil
+
+import pytest
+from sklearn.datasets import load_iris
+
+
+@pytest.fixture(scope="session")
+def iris():
+    return load_iris(return_X_y=True)
+
+
+@pytest.fixture(scope="session")
+def plan_cli():
+    path = os.environ.get("PLAN_CLI") or shutil.which("plan")
+    if not path:
+        reason = "no `plan` CLI: set PLAN_CLI (cargo xtask test-python does) or put `plan` on PATH"
+        if os.environ.get("PLAN_PY_REQUIRE_ALL"):
+            pytest.fail(reason)
+        pytest.skip(reason)
+    return path

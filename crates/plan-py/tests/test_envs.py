@@ -1,0 +1,66 @@
+"""The native environments with gymnasium's API."""
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import plan_ene
+from plan_ene import Evolver, PlanError, rollout
+from plan_ene.envs import ENV_IDS, NativeEnv
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_registered_env_passes_check_env(env_id):
+    env = gymnasium.make(f"plan_ene/{env_id}")
+    check_env(env.unwrapped, skip_render_check=True)
+
+
+def test_cartpole_episode_through_gymnasium():
+    env = gymnasium.make("plan_ene/CartPole-v1")
+    obs, _ = env.reset(seed=3)
+    again, _ = env.reset(seed=3)
+    assert np.array_equal(obs, again) and obs.dtype == np.float32
+    total, done = 0.0, False
+    while not done:
+        obs, reward, terminated, truncated, _ = env.step(int(obs[2] > 0))
+        total += reward
+        done = terminated or truncated
+    assert 1 <= total <= 500
+
+
+def test_pendulum_truncates_at_200_steps():
+    env = NativeEnv("Pendulum-v1")
+    env.reset(seed=0)
+    for step in range(200):
+        _, reward, terminated, truncated, _ = env.step(np.zeros(1, np.float32))
+        assert reward <= 0 and not terminated
+    assert truncated
+
+
+def test_rollout_of_a_population():
+    ev = Evolver.plan(outputs=2, inputs=4, population=10, seed=0)
+    returns = rollout(ev.ask(), "CartPole-v1", episodes=5, seed=1)
+    assert returns.shape == (10,) and ((returns >= 1) & (returns <= 500)).all()
+    assert np.array_equal(returns, rollout(ev.ask(), "CartPole-v1", episodes=5, seed=1))
+    assert not np.array_equal(returns, rollout(ev.ask(), "CartPole-v1", episodes=5, seed=2))
+
+
+def test_bad_environment_input():
+    with pytest.raises(PlanError, match="unknown environment"):
+        NativeEnv("Humanoid-v5")
+    ev = Evolver.plan(outputs=1, inputs=3, population=4, seed=0)
+    with pytest.raises(PlanError, match="inputs"):
+        rollout(ev.ask(), "CartPole-v1")
+    with pytest.raises(PlanError, match="flat genomes"):
+        rollout(Evolver.flat(dim=3, population=4, seed=0).ask(), "CartPole-v1")
+    env = plan_ene._plan_ene.Env("CartPole-v1")
+    env.reset(0)
+    with pytest.raises(PlanError, match="not in 0..2"):
+        env.step(2)
+    pendulum = plan_ene._plan_ene.Env("Pendulum-v1")
+    pendulum.reset(0)
+    with pytest.raises(PlanError, match="expected 1"):
+        pendulum.step(np.zeros(2, np.float32))
+    with pytest.raises(PlanError, match="non-finite"):
+        pendulum.step(np.array([np.nan], np.float32))

@@ -1,0 +1,183 @@
+//! The Python package (crates/plan-py): its wheel built by maturin, its
+//! pytest suite in a hash-pinned venv, a fresh venv that installs the wheel
+//! as a user would, and the binding's overhead against the Rust API and the
+//! reference.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::native::succeed;
+use crate::peers::pinned_venv;
+
+/// The test venv: maturin, pytest and what the tests compare against.
+const TEST_VENV: &str = "target/py-venv";
+const TEST_REQUIREMENTS: &str = "crates/plan-py/requirements-test.txt";
+/// The fresh venv: the wheel's run-time requirements, then the wheel.
+const FRESH_VENV: &str = "target/py-fresh";
+const RUNTIME_REQUIREMENTS: &str = "crates/plan-py/requirements-runtime.txt";
+const WHEELS: &str = "target/wheels";
+
+/// Builds the wheel with the test venv's maturin and installs it there;
+/// returns the venv's Python and the wheel.
+pub(crate) fn wheel_in_test_venv(python: &str) -> Result<(PathBuf, PathBuf), String> {
+    let py = pinned_venv(python, TEST_VENV, TEST_REQUIREMENTS)?;
+    let _ = std::fs::remove_dir_all(WHEELS);
+    succeed(
+        Command::new(Path::new(TEST_VENV).join("bin/maturin"))
+            .args(["build", "--release", "--locked", "--quiet"])
+            .args(["-m", "crates/plan-py/Cargo.toml", "--out", WHEELS, "-i"])
+            .arg(&py),
+        "maturin build --release (the plan_ene wheel)",
+    )?;
+    let wheel = std::fs::read_dir(WHEELS)
+        .map_err(|e| format!("{WHEELS}: {e}"))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .find(|p| p.extension().is_some_and(|x| x == "whl"))
+        .ok_or_else(|| format!("maturin left no wheel in {WHEELS}"))?;
+    succeed(
+        Command::new(&py)
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "-q",
+                "--no-deps",
+                "--force-reinstall",
+            ])
+            .arg(&wheel),
+        "pip install the wheel into the test venv",
+    )?;
+    Ok((py, wheel))
+}
+
+/// `cargo xtask test-python`: the wheel, pytest (nothing may skip: the CLI
+/// it compares with is built here), then the wheel in a fresh venv running
+/// `import plan_ene` and the README's one-minute example.
+pub(crate) fn test(python: &str) -> Result<(), String> {
+    let (py, wheel) = wheel_in_test_venv(python)?;
+    succeed(
+        Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())).args([
+            "build",
+            "--release",
+            "--locked",
+            "-q",
+            "-p",
+            "plan-cli",
+        ]),
+        "cargo build -p plan-cli (the CLI the tests read model files with)",
+    )?;
+    let cli = std::fs::canonicalize("target/release/plan").map_err(|e| e.to_string())?;
+    succeed(
+        Command::new(&py)
+            .args(["-m", "pytest", "-q", "-rs", "crates/plan-py/tests"])
+            .env("PLAN_CLI", &cli)
+            .env("PLAN_PY_REQUIRE_ALL", "1"),
+        "pytest crates/plan-py/tests",
+    )?;
+    let _ = std::fs::remove_dir_all(FRESH_VENV);
+    // Absolute (the example runs in its own folder), not canonical: the
+    // venv's python is a link that must stay the venv's.
+    let fresh = std::env::current_dir()
+        .map_err(|e| e.to_string())?
+        .join(pinned_venv(python, FRESH_VENV, RUNTIME_REQUIREMENTS)?);
+    succeed(
+        Command::new(&fresh)
+            .args(["-m", "pip", "install", "-q", "--no-deps"])
+            .arg(&wheel),
+        "pip install the wheel into a fresh venv",
+    )?;
+    succeed(
+        Command::new(&fresh).args(["-c", "import plan_ene; print('plan_ene', plan_ene.__all__)"]),
+        "import plan_ene in the fresh venv",
+    )?;
+    succeed(
+        Command::new(&fresh)
+            .arg("one_minute.py")
+            .current_dir("crates/plan-py/examples"),
+        "the one-minute example in the fresh venv",
+    )?;
+    eprintln!("[xtask] the Python package's tests passed, and its wheel works in a fresh venv");
+    Ok(())
+}
+
+/// `cargo xtask bench-python`: PLANClassifier.fit/predict at 10⁵ × 64
+/// against the Rust API (same process, call by call) and the reference
+/// (its own venv), `rounds` times alternately, medians of every call.
+pub(crate) fn bench(python: &str, rounds: usize, reps: usize) -> Result<(), String> {
+    let (ours_py, _) = wheel_in_test_venv(python)?;
+    let reference_py = crate::peers::reference_venv(python)?;
+    let mut calls: std::collections::BTreeMap<(String, String), Vec<f64>> = Default::default();
+    for round in 0..rounds {
+        eprintln!("[xtask] round {}/{rounds}", round + 1);
+        for py in [&ours_py, &reference_py] {
+            let which = if py == &ours_py { "ours" } else { "reference" };
+            let out = Command::new(py)
+                .args(["benches/peers/python_overhead.py", which, &reps.to_string()])
+                .output()
+                .map_err(|e| format!("running python_overhead.py {which}: {e}"))?;
+            let text = String::from_utf8_lossy(&out.stdout);
+            let json: serde_json::Value = serde_json::from_str(text.trim()).map_err(|_| {
+                format!(
+                    "python_overhead.py {which} printed {text:?} ({}): {}",
+                    out.status,
+                    String::from_utf8_lossy(&out.stderr)
+                )
+            })?;
+            for (workload, series) in json.as_object().into_iter().flatten() {
+                for (what, values) in series.as_object().into_iter().flatten() {
+                    let v = values
+                        .as_array()
+                        .into_iter()
+                        .flatten()
+                        .filter_map(|v| v.as_f64());
+                    calls
+                        .entry((workload.clone(), what.clone()))
+                        .or_default()
+                        .extend(v);
+                }
+            }
+        }
+    }
+    let median = |w: &str, what: &str| {
+        calls
+            .get(&(w.to_owned(), what.to_owned()))
+            .and_then(|v| crate::report::median(v.iter().copied()))
+            .unwrap_or(f64::NAN)
+    };
+    let mut md = String::from(
+        "| workload | Rust API | PLANClassifier | binding overhead | reference | faster than the reference |\n|---|---|---|---|---|---|\n",
+    );
+    let mut rows = Vec::new();
+    for workload in ["linear", "tanh+sigmoid+relu"] {
+        for op in ["fit", "predict"] {
+            let (rust, binding, reference) = (
+                median(workload, &format!("rust_{op}")),
+                median(workload, &format!("binding_{op}")),
+                median(workload, &format!("reference_{op}")),
+            );
+            let overhead = binding / rust - 1.0;
+            md.push_str(&format!(
+                "| {op}, {workload} | {} | {} | {:+.1} % | {} | {:.1}× |\n",
+                crate::peers::seconds(rust),
+                crate::peers::seconds(binding),
+                overhead * 100.0,
+                crate::peers::seconds(reference),
+                reference / binding
+            ));
+            rows.push(serde_json::json!({
+                "workload": format!("{op}-{workload}"), "rust_seconds": rust,
+                "binding_seconds": binding, "reference_seconds": reference,
+                "overhead": overhead, "speedup_vs_reference": reference / binding,
+            }));
+        }
+    }
+    println!("{md}");
+    let dir = Path::new("target/bench-python");
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    plan_io::write_atomic(&dir.join("report.md"), md.as_bytes()).map_err(|e| e.to_string())?;
+    let json = serde_json::json!({ "rounds": rounds, "reps": reps, "rows": rows });
+    plan_io::write_atomic(&dir.join("report.json"), json.to_string().as_bytes())
+        .map_err(|e| e.to_string())?;
+    eprintln!("[xtask] wrote {}/report.md and report.json", dir.display());
+    Ok(())
+}
