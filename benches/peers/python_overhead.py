@@ -1,8 +1,8 @@
 """The Python binding's cost at 10^5 x 64, 10 classes (the workload of
 benches/benches/plan.rs): `ours` times PLANClassifier.fit/predict beside the
-Rust API they wrap, in the same process (plan_ene._plan_ene.RustApiBench:
-PlanParams::fit and Classifier::predict on a data set it holds), call by
-call; `reference` times the reference's plan_fit and predict. Prints JSON:
+Rust API they wrap, in the same process and on the same numpy buffer
+(plan_ene._plan_ene.RustApiBench: PlanParams::fit_view, and
+predict_proba_view with the argmax), call by call, in alternating order; `reference` times the reference's plan_fit and predict. Prints JSON:
 seconds of every call. Run by `cargo xtask bench-python`.
 
     VENV/bin/python benches/peers/python_overhead.py ours|reference [REPS]"""
@@ -36,11 +36,19 @@ for acts in (["linear"], ["tanh", "sigmoid", "relu"]):
         # The reference's plan_fit does not scale: compare like with like.
         clf = PLANClassifier(mode="cumulative", activations=acts, standardize=False).fit(x, y)
         r = {"rust_fit": [], "binding_fit": [], "rust_predict": [], "binding_predict": []}
-        for _ in range(reps):
-            r["rust_fit"].append(rust.fit())
-            r["binding_fit"].append(timed(lambda: clf.fit(x, y)))
-            r["rust_predict"].append(rust.predict())
-            r["binding_predict"].append(timed(lambda: clf.predict(x)))
+        calls = {
+            "rust_fit": lambda: rust.fit(x),
+            "binding_fit": lambda: timed(lambda: clf.fit(x, y)),
+            "rust_predict": lambda: rust.predict(x),
+            "binding_predict": lambda: timed(lambda: clf.predict(x)),
+        }
+        for i in range(reps):
+            # Each side first every other time: neither inherits the
+            # other's cache state more often.
+            for op in ("fit", "predict"):
+                sides = ("rust", "binding") if i % 2 == 0 else ("binding", "rust")
+                for side in sides:
+                    r[f"{side}_{op}"].append(calls[f"{side}_{op}"]())
     else:
         warnings.simplefilter("ignore")
         from pyerualjetwork import nn

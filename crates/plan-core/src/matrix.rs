@@ -32,14 +32,7 @@ impl TryFrom<MatrixParts> for Matrix {
 impl Matrix {
     /// A matrix from row-major data; an error when `data.len() != rows·cols`.
     pub fn new(rows: usize, cols: usize, data: Vec<f32>) -> Result<Self, CoreError> {
-        let expected = checked_len(rows, cols)?;
-        if data.len() != expected {
-            return Err(CoreError::ShapeMismatch {
-                what: "matrix data",
-                expected,
-                found: data.len(),
-            });
-        }
+        check_shape(rows, cols, data.len())?;
         Ok(Self { rows, cols, data })
     }
 
@@ -181,14 +174,7 @@ pub struct MatrixRef<'a> {
 impl<'a> MatrixRef<'a> {
     /// A view of row-major `data`; an error when `data.len() != rows·cols`.
     pub fn new(rows: usize, cols: usize, data: &'a [f32]) -> Result<Self, CoreError> {
-        let expected = checked_len(rows, cols)?;
-        if data.len() != expected {
-            return Err(CoreError::ShapeMismatch {
-                what: "matrix data",
-                expected,
-                found: data.len(),
-            });
-        }
+        check_shape(rows, cols, data.len())?;
         Ok(Self { rows, cols, data })
     }
 
@@ -231,6 +217,19 @@ impl<'a> MatrixRef<'a> {
             data: self.data.to_vec(),
         }
     }
+}
+
+/// An error unless `len` values make a `rows × cols` matrix.
+fn check_shape(rows: usize, cols: usize, len: usize) -> Result<(), CoreError> {
+    let expected = checked_len(rows, cols)?;
+    if len != expected {
+        return Err(CoreError::ShapeMismatch {
+            what: "matrix data",
+            expected,
+            found: len,
+        });
+    }
+    Ok(())
 }
 
 /// `rows × cols`, or an error when it overflows.

@@ -60,17 +60,49 @@ pub(crate) fn reindex(
         .collect()
 }
 
+/// Labels spanning fewer values than this are encoded through a table.
+const TABLE_SPAN: u64 = 1 << 20;
+
 /// The classes of integer labels `y` (sorted) and each sample's index
 /// among them. Labels that are their own indices (`0..k`, each present,
-/// the usual class codes) are read in place; others spanning under 2²⁰
-/// values take one pass through a table, the rest a sort.
+/// the usual class codes) are read in place after one pass; others
+/// spanning under 2²⁰ values take a table, the rest a sort.
 pub(crate) fn encode_ints(y: &[i64]) -> PyResult<(Classes, Cow<'_, [usize]>)> {
-    let Some((min, max)) = y.iter().fold(None, |m: Option<(i64, i64)>, &v| {
-        Some(m.map_or((v, v), |(lo, hi)| (lo.min(v), hi.max(v))))
-    }) else {
+    if y.is_empty() {
         return Err(to_py(plan_core::CoreError::Empty("no samples")));
-    };
-    if i128::from(max) - i128::from(min) >= 1 << 20 {
+    }
+    // The common case, non-negative codes below the span, in two light
+    // passes: an OR of every value bounds them all (a negative one sets
+    // the top bit), then each code marks its slot.
+    let bound = y.iter().fold(0u64, |acc, &v| acc | v as u64);
+    let codes = bound < TABLE_SPAN;
+    let mut seen = vec![false; if codes { bound as usize + 1 } else { 0 }];
+    if codes {
+        for &v in y {
+            if let Some(s) = seen.get_mut(v as usize) {
+                *s = true;
+            }
+        }
+        // Slots above the largest code are not classes.
+        while seen.last() == Some(&false) {
+            seen.pop();
+        }
+    }
+    if codes && seen.iter().all(|&s| s) {
+        // Non-negative i64 values are the same bits as usize ones (on
+        // 64-bit targets; elsewhere the cast fails and they are copied).
+        let classes =
+            Classes::new((0..seen.len() as i64).map(Label::Int).collect()).map_err(to_py)?;
+        let targets = match bytemuck::try_cast_slice::<i64, usize>(y) {
+            Ok(same) => Cow::Borrowed(same),
+            Err(_) => Cow::Owned(y.iter().map(|&v| v as usize).collect()),
+        };
+        return Ok((classes, targets));
+    }
+    let (min, max) = y
+        .iter()
+        .fold((i64::MAX, i64::MIN), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+    if i128::from(max) - i128::from(min) >= i128::from(TABLE_SPAN) {
         let (classes, targets) = Classes::encode(y.iter().map(|&v| Label::Int(v)));
         return Ok((classes, Cow::Owned(targets)));
     }
@@ -88,12 +120,8 @@ pub(crate) fn encode_ints(y: &[i64]) -> PyResult<(Classes, Cow<'_, [usize]>)> {
         }
     }
     let classes = Classes::new(labels).map_err(to_py)?;
-    let own_indices = min == 0 && classes.len() == index.len();
-    // Non-negative i64 values are the same bits as usize ones (on 64-bit
-    // targets; elsewhere the cast fails and the labels are mapped).
-    let targets = match bytemuck::try_cast_slice::<i64, usize>(y) {
-        Ok(same) if own_indices => Cow::Borrowed(same),
-        _ => Cow::Owned(y.iter().map(|&v| index[offset(v)]).collect()),
-    };
-    Ok((classes, targets))
+    Ok((
+        classes,
+        Cow::Owned(y.iter().map(|&v| index[offset(v)]).collect()),
+    ))
 }

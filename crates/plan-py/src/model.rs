@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use ene_fitness::GenerationRecord;
 use ene_train::{Mode, Silent, train_plan};
-use numpy::{PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use plan_core::{Classes, Classifier, Dataset, InputTransform, PlanModel, StandardScaler};
 use plan_io::{ModelFile, Preprocessing, SavedModel, TrainingMetadata};
 use pyo3::prelude::*;
@@ -206,6 +206,25 @@ impl Model {
             .detach(|| self.plan().predict_proba_view(x))
             .map_err(to_py)?;
         to_numpy(py, p)
+    }
+
+    /// The most probable class of each sample, as its index into
+    /// `classes` (the first on ties, as numpy's argmax).
+    fn predict_indices<'py>(
+        &self,
+        py: Python<'py>,
+        x: PyReadonlyArray2<'py, f32>,
+    ) -> PyResult<Bound<'py, PyArray1<i64>>> {
+        let x = view(&x)?;
+        let indices = py
+            .detach(|| {
+                let p = self.plan().predict_proba_view(x)?;
+                Ok(p.iter_rows()
+                    .map(|row| plan_activations::argmax(row) as i64)
+                    .collect::<Vec<i64>>())
+            })
+            .map_err(|e: plan_core::CoreError| to_py(e))?;
+        Ok(indices.into_pyarray(py))
     }
 
     /// Class scores `A(x) · Wᵀ` before the softmax.

@@ -14,22 +14,9 @@ from plan_ene import _plan_ene
 
 __all__ = ["PLANClassifier"]
 
-_OPTIONS = (
-    "mode",
-    "activations",
-    "population",
-    "generations",
-    "batch_fraction",
-    "acc_impact",
-    "loss_impact",
-    "target_accuracy",
-    "target_loss",
-    "early_stop",
-    "random_state",
-    "standardize",
-    "validation_fraction",
-    "length_penalty",
-)
+# The training options, keyed as the Rust side reads them (every option of
+# ene_train::TrainParams; a test checks the constructor's defaults).
+_OPTIONS = tuple(_plan_ene.train_defaults())
 
 
 def _key(label):
@@ -182,6 +169,7 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
         by_key = {_key(v): v for v in values}
         self.model_ = model
         self.classes_ = np.asarray([by_key.get(k, k) for k in model.classes], dtype=np.asarray(values).dtype)
+        self._codes = self.classes_.dtype == np.int64 and np.array_equal(self.classes_, np.arange(len(self.classes_)))
         return self
 
     def fit(self, X, y):
@@ -254,8 +242,10 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
 
     def predict(self, X):
         """The most probable class of each sample (the first on ties)."""
-        proba = self.predict_proba(X)
-        return self.classes_[np.argmax(proba, axis=1)]
+        X = self._checked(X)
+        indices = self.model_.predict_indices(X)
+        # Class codes 0..k-1 (int64) are their own indices: no lookup.
+        return indices if self._codes else self.classes_.take(indices)
 
     def save(self, path):
         """Writes the model file (checksummed, written atomically): the
