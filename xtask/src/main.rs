@@ -158,6 +158,12 @@ enum Task {
         #[arg(long, default_value_t = 15)]
         reps: usize,
     },
+    /// ENE's generations per second in-process and on a loopback Ray cluster (1 and 2 actors).
+    BenchDistributed {
+        /// The Python that creates the venvs.
+        #[arg(long, default_value = "python3")]
+        python: String,
+    },
     /// Check that a report.json is well formed and lists the given experiments.
     CheckReport {
         /// The report.json to check.
@@ -223,6 +229,7 @@ fn main() -> ExitCode {
             rounds,
             reps,
         } => python::bench(&python, rounds, reps),
+        Task::BenchDistributed { python } => python::bench_distributed(&python),
         Task::CompareStrategies(args) => compare::compare_strategies(&args),
         Task::GoldenModelFiles { out } => golden_models::write(&out),
         Task::Fuzz { cases } => fuzz::run(cases),

@@ -329,10 +329,14 @@ pub(crate) fn reference_venv(python: &str) -> Result<PathBuf, String> {
 /// wheels of `requirements` installed (binaries only, hashes checked by
 /// pip), once. Returns its Python.
 pub(crate) fn pinned_venv(python: &str, dir: &str, requirements: &str) -> Result<PathBuf, String> {
+    // The marker names the requirements' content: an edited file
+    // installs again.
+    let text = std::fs::read(requirements).map_err(|e| format!("{requirements}: {e}"))?;
+    let ready = format!(".ready-{:08x}", crc32fast::hash(&text));
     python_venv(
         python,
         dir,
-        ".ready-1",
+        &ready,
         &[&[
             "--only-binary=:all:",
             "--require-hashes",

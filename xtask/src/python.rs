@@ -67,13 +67,31 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
         "cargo build -p plan-cli (the CLI the tests read model files with)",
     )?;
     let cli = std::fs::canonicalize("target/release/plan").map_err(|e| e.to_string())?;
+    let junit = Path::new("target/pytest-plan-py.xml");
     succeed(
         Command::new(&py)
-            .args(["-m", "pytest", "-q", "-rs", "crates/plan-py/tests"])
+            .args([
+                "-m",
+                "pytest",
+                "-q",
+                "-rs",
+                "crates/plan-py/tests",
+                "--junitxml",
+            ])
+            .arg(junit)
             .env("PLAN_CLI", &cli)
             .env("PLAN_PY_REQUIRE_ALL", "1"),
         "pytest crates/plan-py/tests",
     )?;
+    // Nothing may skip here: this venv has Ray, Dask and gymnasium, and
+    // the CLI is built.
+    let report = std::fs::read_to_string(junit).map_err(|e| format!("{}: {e}", junit.display()))?;
+    if !report.contains(r#"skipped="0""#) {
+        return Err(format!(
+            "pytest skipped tests ({}); every test must run here",
+            junit.display()
+        ));
+    }
     let _ = std::fs::remove_dir_all(FRESH_VENV);
     // Absolute (the example runs in its own folder), not canonical: the
     // venv's python is a link that must stay the venv's.
@@ -176,6 +194,55 @@ pub(crate) fn bench(python: &str, rounds: usize, reps: usize) -> Result<(), Stri
     std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
     plan_io::write_atomic(&dir.join("report.md"), md.as_bytes()).map_err(|e| e.to_string())?;
     let json = serde_json::json!({ "rounds": rounds, "reps": reps, "rows": rows });
+    plan_io::write_atomic(&dir.join("report.json"), json.to_string().as_bytes())
+        .map_err(|e| e.to_string())?;
+    eprintln!("[xtask] wrote {}/report.md and report.json", dir.display());
+    Ok(())
+}
+
+/// `cargo xtask bench-distributed`: ENE's generations per second on
+/// CartPole and Pendulum in-process and on a loopback Ray cluster with 1
+/// and 2 actors, and Ray's cost per generation.
+pub(crate) fn bench_distributed(python: &str) -> Result<(), String> {
+    let (py, _) = wheel_in_test_venv(python)?;
+    let dir = Path::new("target/bench-distributed");
+    let ray_dir = std::env::temp_dir().join(format!("plan-ray-{}", std::process::id()));
+    let out = Command::new(&py)
+        .args(["benches/peers/distributed_scaling.py"])
+        .arg(&ray_dir)
+        .output()
+        .map_err(|e| format!("running distributed_scaling.py: {e}"))?;
+    let _ = std::fs::remove_dir_all(&ray_dir);
+    let text = String::from_utf8_lossy(&out.stdout);
+    let json: serde_json::Value = serde_json::from_str(text.lines().last().unwrap_or("").trim())
+        .map_err(|_| {
+            format!(
+                "distributed_scaling.py printed {text:?} ({}): {}",
+                out.status,
+                String::from_utf8_lossy(&out.stderr)
+            )
+        })?;
+    let mut md = String::from(
+        "| task | in-process (2 threads) | Ray, 1 actor | Ray, 2 actors |\n|---|---|---|---|\n",
+    );
+    for env in ["CartPole-v1", "Pendulum-v1"] {
+        let g = |k: &str| json[env][k].as_f64().unwrap_or(f64::NAN);
+        md.push_str(&format!(
+            "| {env} | {:.1} gen/s | {:.1} gen/s | {:.1} gen/s |\n",
+            g("in_process"),
+            g("ray_1"),
+            g("ray_2")
+        ));
+    }
+    let o = |k: &str| json[k].as_f64().unwrap_or(f64::NAN) * 1e3;
+    md.push_str(&format!(
+        "\nRay's cost per generation (an evaluation that costs nothing, population 50): {:.1} ms with 1 actor, {:.1} ms with 2.\n",
+        o("overhead_1"),
+        o("overhead_2")
+    ));
+    println!("{md}");
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    plan_io::write_atomic(&dir.join("report.md"), md.as_bytes()).map_err(|e| e.to_string())?;
     plan_io::write_atomic(&dir.join("report.json"), json.to_string().as_bytes())
         .map_err(|e| e.to_string())?;
     eprintln!("[xtask] wrote {}/report.md and report.json", dir.display());

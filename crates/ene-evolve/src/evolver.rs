@@ -253,6 +253,52 @@ impl<G: Genome> AskTell<G> {
         Ok(())
     }
 
+    /// Everything the search's next generations depend on besides its
+    /// parameters and seed: what a checkpoint stores.
+    pub fn state(&self) -> AskTellState<G> {
+        AskTellState {
+            population: self.population.clone(),
+            generation: self.evolver.generation,
+            best: self.best.clone(),
+            last_best: self.last_best.clone(),
+        }
+    }
+
+    /// The search of a checkpoint: with the parameters and seed it ran
+    /// with, it continues exactly as the search it was taken from would
+    /// have (the random streams are keyed by seed, generation and index).
+    ///
+    /// ```
+    /// use ene_evolve::{ActivationGenes, AskTell, Chromosomes, EvolverParams};
+    /// use plan_core::Matrix;
+    /// let genome = |v: f32| Chromosomes::new(vec![Matrix::new(1, 2, vec![v, -v])?], ActivationGenes::PerLayer(vec![]));
+    /// let population = (0..4).map(|i| genome(i as f32)).collect::<Result<Vec<_>, _>>()?;
+    /// let fitness = |g: &Chromosomes| -f64::from(g.matrices()[0].as_slice()[0] - 0.5).abs();
+    /// let mut a = AskTell::new(population, EvolverParams::default(), 9)?;
+    /// let scores: Vec<f64> = a.ask().iter().map(fitness).collect();
+    /// a.tell(&scores)?;
+    /// let mut b = AskTell::from_state(a.state(), EvolverParams::default(), 9)?;
+    /// for _ in 0..3 {
+    ///     let scores: Vec<f64> = a.ask().iter().map(fitness).collect();
+    ///     a.tell(&scores)?;
+    ///     b.tell(&scores)?;
+    /// }
+    /// assert_eq!(a.ask(), b.ask());
+    /// assert_eq!(a.generation(), 4);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn from_state(
+        state: AskTellState<G>,
+        params: EvolverParams,
+        seed: u64,
+    ) -> Result<Self, EvolveError> {
+        let mut search = Self::new(state.population, params, seed)?;
+        search.evolver.generation = state.generation;
+        search.best = state.best;
+        search.last_best = state.last_best;
+        Ok(search)
+    }
+
     /// The best genome told so far and its fitness.
     pub fn best(&self) -> Option<(&G, f64)> {
         self.best.as_ref().map(|(g, f)| (g, *f))
@@ -267,6 +313,19 @@ impl<G: Genome> AskTell<G> {
     pub fn evaluations(&self) -> u64 {
         self.generation() * self.population.len() as u64
     }
+}
+
+/// An [`AskTell`]'s state ([`AskTell::state`], [`AskTell::from_state`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AskTellState<G> {
+    /// The genomes to evaluate next.
+    pub population: Vec<G>,
+    /// Generations told so far.
+    pub generation: u64,
+    /// The best genome told so far and its fitness.
+    pub best: Option<(G, f64)>,
+    /// The best genome of the last generation told (what `recommend` gives).
+    pub last_best: Option<G>,
 }
 
 impl<G: Genome> Search<G> for AskTell<G> {

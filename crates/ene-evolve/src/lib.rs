@@ -84,7 +84,7 @@ mod selection;
 
 pub use crossover::{Block, crossover, crossover_block, tpm_crossover};
 pub use error::EvolveError;
-pub use evolver::{AskTell, Evolver, check_population, evaluate_parallel};
+pub use evolver::{AskTell, AskTellState, Evolver, check_population, evaluate_parallel};
 pub use genome::{ActivationGenes, Chromosomes, Genome};
 pub use mutation::{mutate, mutate_activations, mutate_weights, weight_mutations};
 pub use normalize::normalize_fitness;

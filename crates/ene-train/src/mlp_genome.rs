@@ -17,6 +17,46 @@ pub struct MlpGenome {
 }
 
 impl MlpGenome {
+    /// A genome of the given layers (`units × inputs` each, input side
+    /// first) and one activation per hidden layer; an error when the
+    /// layers do not chain or the activations do not match.
+    ///
+    /// ```
+    /// use ene_train::MlpGenome;
+    /// use plan_activations::Activation;
+    /// use plan_core::Matrix;
+    /// let layers = vec![Matrix::zeros(5, 3)?, Matrix::zeros(2, 5)?];
+    /// assert!(MlpGenome::new(layers.clone(), vec![Activation::Tanh]).is_ok());
+    /// assert!(MlpGenome::new(layers.clone(), vec![]).is_err());
+    /// assert!(MlpGenome::new(vec![Matrix::zeros(5, 3)?, Matrix::zeros(2, 4)?], vec![Activation::Tanh]).is_err());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn new(layers: Vec<Matrix>, activations: Vec<Activation>) -> Result<Self, TrainError> {
+        if let Some(w) = layers.windows(2).find(|w| w[1].cols() != w[0].rows()) {
+            return Err(TrainError::InvalidParameter {
+                name: "layers",
+                reason: format!(
+                    "a layer of {} inputs follows one of {} units",
+                    w[1].cols(),
+                    w[0].rows()
+                ),
+            });
+        }
+        if activations.len() + 1 != layers.len() {
+            return Err(TrainError::InvalidParameter {
+                name: "activations",
+                reason: format!(
+                    "{} given for {} hidden layers",
+                    activations.len(),
+                    layers.len().saturating_sub(1)
+                ),
+            });
+        }
+        Ok(Self {
+            chromosomes: Chromosomes::new(layers, ActivationGenes::PerLayer(activations))?,
+        })
+    }
+
     /// Random weights from U(−1, 1) for layers of `sizes` (features, hidden
     /// units…, classes) and, for each hidden layer, the given activation or
     /// a random pool activation.

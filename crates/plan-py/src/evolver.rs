@@ -4,7 +4,8 @@
 //! and the search is `ene_evolve::AskTell`.
 
 use ene_evolve::{
-    ActivationGenes, AskTell, Chromosomes, EvolveError, EvolverParams, Genome, random_weight,
+    ActivationGenes, AskTell, AskTellState, Chromosomes, EvolveError, EvolverParams, Genome,
+    random_weight,
 };
 use ene_train::{MlpGenome, PlanGenome};
 use numpy::PyReadonlyArray1;
@@ -17,7 +18,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::error::{PlanError, to_py};
 use crate::evolver_options::evolver_params;
-use crate::population::{Genomes, Population};
+use crate::population::{Genomes, Kind, Population};
 
 /// ENE's search over genomes of one kind.
 enum Search {
@@ -49,6 +50,56 @@ fn ask_tell<G: Genome>(
     seed: u64,
 ) -> PyResult<AskTell<G>> {
     AskTell::new(population, params, seed).map_err(to_py)
+}
+
+/// `Evolver.state()`: generation, population, best and its fitness, last best.
+type Checkpoint = (
+    u64,
+    Population,
+    Option<(Population, f64)>,
+    Option<Population>,
+);
+
+fn checkpoint<G: Kind>(s: &AskTell<G>) -> Checkpoint {
+    let st = s.state();
+    let one = |g: G| Population {
+        genomes: G::wrap(vec![g]),
+    };
+    (
+        st.generation,
+        Population {
+            genomes: G::wrap(st.population),
+        },
+        st.best.map(|(g, f)| (one(g), f)),
+        st.last_best.map(one),
+    )
+}
+
+/// The first genome of a checkpoint's population of one, of kind `G`.
+fn first<G: Kind>(p: Option<&Genomes>) -> PyResult<Option<G>> {
+    p.map(|g| {
+        G::of(g)
+            .and_then(|v| v.first().cloned())
+            .ok_or_else(|| PlanError::new_err("a checkpoint's best genome is of another kind"))
+    })
+    .transpose()
+}
+
+fn restored<G: Kind>(
+    population: &[G],
+    seed: u64,
+    generation: u64,
+    best: Option<(&Genomes, f64)>,
+    last_best: Option<&Genomes>,
+    params: EvolverParams,
+) -> PyResult<AskTell<G>> {
+    let state = AskTellState {
+        population: population.to_vec(),
+        generation,
+        best: first::<G>(best.map(|(g, _)| g))?.zip(best.map(|(_, f)| f)),
+        last_best: first(last_best)?,
+    };
+    AskTell::from_state(state, params, seed).map_err(to_py)
 }
 
 fn tell<G: Genome>(s: &mut AskTell<G>, fitness: &[f64]) -> Result<(), EvolveError> {
@@ -159,6 +210,41 @@ impl Evolver {
             Search::Flat(s) => s.best().map(|(g, f)| (Genomes::Flat(vec![g.clone()]), f)),
         }?;
         Some((Population { genomes }, f))
+    }
+
+    /// What a checkpoint holds: `(generation, population, best, last_best)`
+    /// (`best` as a population of one and its fitness; `last_best` the best
+    /// of the last generation told).
+    fn state(&self) -> Checkpoint {
+        match &self.search {
+            Search::Plan(s) => checkpoint(s),
+            Search::Mlp(s) => checkpoint(s),
+            Search::Flat(s) => checkpoint(s),
+        }
+    }
+
+    /// The evolver of a checkpoint (`state()`), with the seed and evolver
+    /// parameters it ran with: it continues exactly as the one it was
+    /// taken from.
+    #[staticmethod]
+    #[pyo3(signature = (population, seed, generation, best=None, last_best=None, evolver=None))]
+    fn restore(
+        population: &Population,
+        seed: u64,
+        generation: u64,
+        best: Option<(PyRef<'_, Population>, f64)>,
+        last_best: Option<PyRef<'_, Population>>,
+        evolver: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let params = evolver_params(evolver)?;
+        let best = best.as_ref().map(|(p, f)| (&p.genomes, *f));
+        let last = last_best.as_ref().map(|p| &p.genomes);
+        let search = match &population.genomes {
+            Genomes::Plan(g) => Search::Plan(restored(g, seed, generation, best, last, params)?),
+            Genomes::Mlp(g) => Search::Mlp(restored(g, seed, generation, best, last, params)?),
+            Genomes::Flat(g) => Search::Flat(restored(g, seed, generation, best, last, params)?),
+        };
+        Ok(Self { search })
     }
 
     /// Generations told so far.

@@ -36,6 +36,7 @@ mod evolver_options;
 mod labels;
 mod model;
 mod population;
+mod scoring;
 mod train_options;
 
 /// The native module.
@@ -53,5 +54,6 @@ fn _plan_ene(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(envs::rollout_returns, m)?)?;
     m.add_function(wrap_pyfunction!(envs::generation_seeds, m)?)?;
     m.add_function(wrap_pyfunction!(envs::train_control_history, m)?)?;
+    m.add_function(wrap_pyfunction!(scoring::plan_fitness, m)?)?;
     Ok(())
 }

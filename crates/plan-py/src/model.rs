@@ -255,6 +255,15 @@ impl Model {
         Ok(PyBytes::new(py, &self.file.to_bytes().map_err(to_py)?))
     }
 
+    /// Pickling: the model file's bytes.
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyBytes>,))> {
+        let from_bytes = py.get_type::<Model>().getattr("from_bytes")?;
+        Ok((from_bytes, (self.to_bytes(py)?,)))
+    }
+
     /// A model from a model file's bytes.
     #[staticmethod]
     fn from_bytes(bytes: &[u8]) -> PyResult<Self> {

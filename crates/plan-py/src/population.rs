@@ -2,10 +2,13 @@
 //! rollout plays them without conversion) and shown to Python as numpy
 //! arrays, one `(population, rows, cols)` array per weight matrix.
 
+use ene_evolve::ActivationGenes;
 use ene_evolve::{Chromosomes, Genome};
 use ene_train::{MlpGenome, PlanGenome};
-use numpy::ndarray::Array3;
-use numpy::{IntoPyArray, PyArray3};
+use numpy::ndarray::{Array3, Axis};
+use numpy::{IntoPyArray, PyArray3, PyReadonlyArray3, PyUntypedArrayMethods};
+use plan_activations::{Activation, Potentiation};
+use plan_core::Matrix;
 use pyo3::prelude::*;
 
 use crate::error::{PlanError, to_py};
@@ -19,6 +22,48 @@ pub(crate) enum Genomes {
     Mlp(Vec<MlpGenome>),
     /// Flat genomes: one 1 × dim weight vector, no activations.
     Flat(Vec<Chromosomes>),
+}
+
+/// A genome type of [`Genomes`]: how its vector is wrapped and found.
+pub(crate) trait Kind: Genome + Sized {
+    fn wrap(genomes: Vec<Self>) -> Genomes;
+    fn of(genomes: &Genomes) -> Option<&[Self]>;
+}
+
+impl Kind for PlanGenome {
+    fn wrap(genomes: Vec<Self>) -> Genomes {
+        Genomes::Plan(genomes)
+    }
+    fn of(genomes: &Genomes) -> Option<&[Self]> {
+        match genomes {
+            Genomes::Plan(g) => Some(g),
+            _ => None,
+        }
+    }
+}
+
+impl Kind for MlpGenome {
+    fn wrap(genomes: Vec<Self>) -> Genomes {
+        Genomes::Mlp(genomes)
+    }
+    fn of(genomes: &Genomes) -> Option<&[Self]> {
+        match genomes {
+            Genomes::Mlp(g) => Some(g),
+            _ => None,
+        }
+    }
+}
+
+impl Kind for Chromosomes {
+    fn wrap(genomes: Vec<Self>) -> Genomes {
+        Genomes::Flat(genomes)
+    }
+    fn of(genomes: &Genomes) -> Option<&[Self]> {
+        match genomes {
+            Genomes::Flat(g) => Some(g),
+            _ => None,
+        }
+    }
 }
 
 impl Genomes {
@@ -54,8 +99,103 @@ pub(crate) struct Population {
     pub(crate) genomes: Genomes,
 }
 
+/// Genome `i`'s matrices out of `(population, rows, cols)` arrays, of any
+/// layout (an unpickled array need not be C-contiguous; each genome is
+/// copied in any case).
+fn matrices_of(layers: &[PyReadonlyArray3<'_, f32>], i: usize) -> PyResult<Vec<Matrix>> {
+    layers
+        .iter()
+        .map(|a| {
+            let a = a.as_array();
+            let genome = a.index_axis(Axis(0), i);
+            let (rows, cols) = genome.dim();
+            Matrix::new(rows, cols, genome.iter().copied().collect()).map_err(to_py)
+        })
+        .collect()
+}
+
+fn activations_of(names: &[String]) -> PyResult<Vec<Activation>> {
+    names
+        .iter()
+        .map(|n| n.parse::<Activation>().map_err(to_py))
+        .collect()
+}
+
 #[pymethods]
 impl Population {
+    /// A population from its parts, as `kind`, `matrices` and
+    /// `activations` give them (what pickling stores): genomes of your own,
+    /// to evaluate or to start an evolver from.
+    #[staticmethod]
+    fn from_arrays(
+        kind: &str,
+        matrices: Vec<PyReadonlyArray3<'_, f32>>,
+        activations: Vec<Vec<String>>,
+    ) -> PyResult<Self> {
+        let n = activations.len();
+        if let Some(a) = matrices.iter().find(|a| a.shape()[0] != n) {
+            return Err(PlanError::new_err(format!(
+                "an array of {} genomes for {n} activation lists",
+                a.shape()[0]
+            )));
+        }
+        if matrices.is_empty() {
+            return Err(PlanError::new_err(
+                "a genome needs at least one weight matrix",
+            ));
+        }
+        let genomes = match kind {
+            "plan" => {
+                if matrices.len() != 1 {
+                    return Err(PlanError::new_err("a PLAN genome has one weight matrix"));
+                }
+                Genomes::Plan(
+                    (0..n)
+                        .map(|i| {
+                            let potentiation = Potentiation::new(activations_of(&activations[i])?)
+                                .map_err(to_py)?;
+                            let w = matrices_of(&matrices, i)?.remove(0);
+                            Ok(PlanGenome::new(w, &potentiation))
+                        })
+                        .collect::<PyResult<_>>()?,
+                )
+            }
+            "mlp" => Genomes::Mlp(
+                (0..n)
+                    .map(|i| {
+                        MlpGenome::new(matrices_of(&matrices, i)?, activations_of(&activations[i])?)
+                            .map_err(to_py)
+                    })
+                    .collect::<PyResult<_>>()?,
+            ),
+            "flat" => Genomes::Flat(
+                (0..n)
+                    .map(|i| {
+                        Chromosomes::new(
+                            matrices_of(&matrices, i)?,
+                            ActivationGenes::PerLayer(activations_of(&activations[i])?),
+                        )
+                        .map_err(to_py)
+                    })
+                    .collect::<PyResult<_>>()?,
+            ),
+            other => {
+                return Err(PlanError::new_err(format!(
+                    "unknown genome kind `{other}`; valid: plan, mlp, flat"
+                )));
+            }
+        };
+        Ok(Self { genomes })
+    }
+
+    /// Pickling: the population's arrays (so it travels to Ray actors and
+    /// Dask workers).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let from_arrays = py.get_type::<Population>().getattr("from_arrays")?;
+        let args = (self.kind(), self.matrices(py)?, self.activations()).into_pyobject(py)?;
+        Ok((from_arrays, args.into_any()))
+    }
+
     /// `"plan"`, `"mlp"` or `"flat"`.
     #[getter]
     fn kind(&self) -> &'static str {

@@ -114,6 +114,9 @@ def test_pickle_round_trip(iris):
     clf = PLANClassifier(generations=5).fit(X, y)
     again = pickle.loads(pickle.dumps(clf))
     np.testing.assert_array_equal(again.predict_proba(X), clf.predict_proba(X))
+    model = pickle.loads(pickle.dumps(clf.model_))
+    np.testing.assert_array_equal(model.weights, clf.model_.weights)
+    assert model.potentiation == clf.model_.potentiation
     assert again.get_params() == clf.get_params()
 
 

@@ -79,3 +79,68 @@ def test_tell_checks_its_fitness():
         ev.tell(np.array([0.0, np.nan, 1.0, 2.0]))
     ev.tell(np.zeros(4))
     assert ev.generation == 1
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: Evolver.plan(outputs=1, inputs=3, population=6, seed=0),
+        lambda: Evolver.mlp([3, 4, 1], population=6, seed=0),
+        lambda: Evolver.flat(dim=5, population=6, seed=0),
+    ],
+)
+def test_populations_pickle_and_rebuild_from_their_arrays(make):
+    import pickle
+
+    population = make().ask()
+    again = pickle.loads(pickle.dumps(population))
+    assert again.kind == population.kind and len(again) == len(population)
+    for a, b in zip(again.matrices, population.matrices):
+        np.testing.assert_array_equal(a, b)
+    assert again.activations == population.activations
+    if population.kind != "flat":
+        # The rebuilt genomes play as the originals do.
+        np.testing.assert_array_equal(rollout(again, "Pendulum-v1"), rollout(population, "Pendulum-v1"))
+
+
+def test_population_from_arrays_checks_its_parts():
+    population = Evolver.mlp([3, 4, 1], population=2, seed=0).ask()
+    m = population.matrices
+    with pytest.raises(PlanError, match="chain|inputs"):
+        plan_ene_population("mlp", [m[0], m[0]], population.activations)
+    with pytest.raises(PlanError, match="genomes for"):
+        plan_ene_population("mlp", m, population.activations[:1])
+    with pytest.raises(PlanError, match="unknown genome kind"):
+        plan_ene_population("tree", m, population.activations)
+    # Any layout (an unpickled array may be strided): the same genomes.
+    strided = plan_ene_population("mlp", [np.asfortranarray(m[0]), m[1][:, :, ::-1][:, :, ::-1]], population.activations)
+    for a, b in zip(strided.matrices, m):
+        np.testing.assert_array_equal(a, b)
+
+
+def plan_ene_population(kind, matrices, activations):
+    return _plan_ene.Population.from_arrays(kind, matrices, activations)
+
+
+def test_checkpoint_and_resume_continue_the_same_run(tmp_path):
+    whole = Evolver.flat(dim=4, population=10, seed=2, strategy="less-selective")
+    expected = whole.run(sphere, 8)
+    part = Evolver.flat(dim=4, population=10, seed=2, strategy="less-selective")
+    history = part.run(sphere, 5)
+    part.checkpoint(tmp_path / "c.ckpt")
+    resumed = Evolver.resume(tmp_path / "c.ckpt")
+    assert resumed.generation == 5 and resumed.best[1] == part.best[1]
+    history += resumed.run(sphere, 3)
+    assert history == expected
+    np.testing.assert_array_equal(resumed.ask().matrices[0], whole.ask().matrices[0])
+    (tmp_path / "bad.ckpt").write_bytes(b"\x80\x04N.")
+    with pytest.raises(ValueError, match="not an Evolver checkpoint"):
+        Evolver.resume(tmp_path / "bad.ckpt")
+
+
+def test_an_evolver_from_your_own_population():
+    start = Evolver.flat(dim=3, population=6, seed=0).ask()
+    a = Evolver.from_population(start, seed=4)
+    b = Evolver.from_population(start, seed=4)
+    assert a.run(sphere, 4) == b.run(sphere, 4)
+    np.testing.assert_array_equal(a.ask().matrices[0], b.ask().matrices[0])

@@ -11,6 +11,7 @@ from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted, validate_data
 
 from plan_ene import _plan_ene
+from plan_ene._arrays import c_array
 
 __all__ = ["PLANClassifier"]
 
@@ -55,6 +56,7 @@ def _in_place(X):
         and X.ndim == 2
         and X.dtype == np.float32
         and X.flags.c_contiguous
+        and X.flags.aligned
         and X.shape[0] > 0
         and X.shape[1] > 0
     )
@@ -68,7 +70,7 @@ def _int_codes(y, n):
 
 def _float32(X):
     """X as float32 in C order: read in place by Rust when it already is."""
-    return np.ascontiguousarray(X, dtype=np.float32)
+    return c_array(X, np.float32)
 
 
 class PLANClassifier(ClassifierMixin, BaseEstimator):
@@ -178,7 +180,7 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
             # What Rust reads as it is: no validation pass in Python.
             self.n_features_in_ = X.shape[1]
             self.__dict__.pop("feature_names_in_", None)
-            y = np.ascontiguousarray(y, dtype=np.int64)
+            y = c_array(y, np.int64)
             model = _plan_ene.Model.fit(X, y, None, self._options(), self.evolver, None)
             return self._adopt(model, np.asarray(model.classes, dtype=y.dtype))
         X, y = validate_data(self, X, y, dtype=np.float32, order="C", ensure_all_finite=False, y_numeric=False)

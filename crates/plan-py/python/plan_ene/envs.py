@@ -26,6 +26,7 @@ except ImportError as e:  # pragma: no cover - gymnasium is an optional extra
     raise ImportError("plan_ene.envs needs gymnasium: pip install 'plan-ene[gym]'") from e
 
 from plan_ene import _plan_ene
+from plan_ene._arrays import c_array
 from plan_ene.evolver import rollout
 
 __all__ = ["NativeEnv", "register_envs", "ENV_IDS", "rollout"]
@@ -83,7 +84,7 @@ class NativeEnv(gymnasium.Env):
         if isinstance(self.action_space, spaces.Discrete):
             action = int(action)
         else:
-            action = np.ascontiguousarray(action, dtype=np.float32).reshape(-1)
+            action = c_array(np.reshape(action, -1), np.float32)
         obs, reward, terminated, truncated = self._env.step(action)
         return obs, float(reward), terminated, truncated, {}
 

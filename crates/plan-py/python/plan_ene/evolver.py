@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import os
+import pickle
+
 import numpy as np
 
 from plan_ene import _plan_ene
+from plan_ene._arrays import c_array
 
 __all__ = ["Evolver", "rollout", "episode_seeds"]
 
@@ -26,25 +30,73 @@ class Evolver:
     20
     """
 
-    def __init__(self, inner):
+    def __init__(self, inner, seed, evolver):
         self._inner = inner
+        self._seed = seed
+        self._evolver = dict(evolver)
 
     @classmethod
     def plan(cls, outputs, inputs, population=50, seed=0, **evolver):
         """PLAN genomes: ``outputs × inputs`` weights from U(−1, 1) and one
         random pool activation each."""
-        return cls(_plan_ene.Evolver.plan(outputs, inputs, population, seed, evolver or None))
+        return cls(_plan_ene.Evolver.plan(outputs, inputs, population, seed, evolver or None), seed, evolver)
 
     @classmethod
     def mlp(cls, sizes, population=50, seed=0, activation=None, **evolver):
         """MLP genomes of layer ``sizes`` (inputs, hidden units…, outputs),
         each hidden layer starting with ``activation`` (random if None)."""
-        return cls(_plan_ene.Evolver.mlp(list(sizes), population, seed, activation, evolver or None))
+        inner = _plan_ene.Evolver.mlp(list(sizes), population, seed, activation, evolver or None)
+        return cls(inner, seed, evolver)
 
     @classmethod
     def flat(cls, dim, population=50, seed=0, **evolver):
         """Flat genomes: a vector of ``dim`` weights, no activations."""
-        return cls(_plan_ene.Evolver.flat(dim, population, seed, evolver or None))
+        return cls(_plan_ene.Evolver.flat(dim, population, seed, evolver or None), seed, evolver)
+
+    @classmethod
+    def from_population(cls, population, seed=0, **evolver):
+        """An evolver starting from genomes of your own (a
+        :class:`plan_ene.Population`, e.g. ``Population.from_arrays``)."""
+        inner = _plan_ene.Evolver.restore(population, seed, 0, None, None, evolver or None)
+        return cls(inner, seed, evolver)
+
+    def checkpoint(self, path):
+        """Saves everything the run's next generations depend on (written
+        atomically): :meth:`resume` continues exactly where this left off."""
+        generation, population, best, last_best = self._inner.state()
+        state = {
+            "format": 1,
+            "seed": self._seed,
+            "evolver": self._evolver,
+            "generation": generation,
+            "population": population,
+            "best": best,
+            "last_best": last_best,
+        }
+        path = os.fspath(path)
+        tmp = f"{path}.tmp-{os.getpid()}"
+        with open(tmp, "wb") as f:
+            pickle.dump(state, f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+
+    @classmethod
+    def resume(cls, path):
+        """The evolver of a :meth:`checkpoint`."""
+        with open(path, "rb") as f:
+            state = pickle.load(f)
+        if not isinstance(state, dict) or state.get("format") != 1:
+            raise ValueError(f"{path}: not an Evolver checkpoint")
+        inner = _plan_ene.Evolver.restore(
+            state["population"],
+            state["seed"],
+            state["generation"],
+            state["best"],
+            state["last_best"],
+            state["evolver"] or None,
+        )
+        return cls(inner, state["seed"], state["evolver"])
 
     def ask(self):
         """The genomes to evaluate now: a :class:`plan_ene.Population` whose
@@ -55,7 +107,7 @@ class Evolver:
 
     def tell(self, fitness):
         """The fitness of ``ask()``'s genomes, in order (higher is better)."""
-        self._inner.tell(np.ascontiguousarray(fitness, dtype=np.float64).reshape(-1))
+        self._inner.tell(c_array(np.reshape(fitness, -1), np.float64))
 
     @property
     def best(self):
@@ -73,7 +125,7 @@ class Evolver:
         generation."""
         history = []
         for _ in range(generations):
-            fitness = np.ascontiguousarray(fitness_fn(self.ask()), dtype=np.float64).reshape(-1)
+            fitness = c_array(np.reshape(fitness_fn(self.ask()), -1), np.float64)
             self.tell(fitness)
             history.append(float(fitness.max()))
         return history
