@@ -6,25 +6,14 @@ bench-distributed`.
 
     VENV/bin/python benches/peers/distributed_scaling.py TEMP_DIR"""
 import json
-import os
-import secrets
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
+import ray
 
-folder = Path(sys.argv[1])
-folder.mkdir(parents=True, exist_ok=True)
-(folder / "token").write_text(secrets.token_hex(32))
-os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
-os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
-os.environ["RAY_AUTH_TOKEN_PATH"] = str(folder / "token")
-
-import ray  # noqa: E402
-
-from plan_ene import Evolver  # noqa: E402
-from plan_ene.distributed import LocalEvaluator, RayEvaluator, Task  # noqa: E402
+from plan_ene import Evolver
+from plan_ene.distributed import LocalEvaluator, RayEvaluator, Task, init_local_ray
 
 TASKS = {
     "CartPole-v1": (lambda: Evolver.plan(outputs=2, inputs=4, population=50, seed=0), 3, 20),
@@ -41,14 +30,7 @@ def rate(evaluator, make, generations):
     return generations / (time.perf_counter() - start)
 
 
-ray.init(
-    num_cpus=2,
-    _node_ip_address="127.0.0.1",
-    include_dashboard=False,
-    object_store_memory=200_000_000,
-    _temp_dir=str(folder),
-    log_to_driver=False,
-)
+init_local_ray(sys.argv[1], num_cpus=2)
 out = {}
 try:
     for env_id, (make, episodes, generations) in TASKS.items():

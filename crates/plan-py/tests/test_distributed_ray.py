@@ -2,8 +2,6 @@
 in time, shut down always."""
 
 import faulthandler
-import os
-import secrets
 import shutil
 import threading
 import time
@@ -13,7 +11,7 @@ import pytest
 from sklearn.datasets import load_iris
 
 from plan_ene import Evolver
-from plan_ene.distributed import EvaluationError, LocalEvaluator, RayEvaluator
+from plan_ene.distributed import EvaluationError, LocalEvaluator, RayEvaluator, init_local_ray
 
 ray = pytest.importorskip("ray", reason="Ray is not installed (cargo xtask test-python installs it)")
 
@@ -21,23 +19,9 @@ ray = pytest.importorskip("ray", reason="Ray is not installed (cargo xtask test-
 @pytest.fixture(scope="module")
 def cluster(tmp_path_factory):
     folder = tmp_path_factory.mktemp("ray")
-    token = folder / "token"
-    token.write_text(secrets.token_hex(32))
-    # Loopback only: without the first, Ray on Linux replaces 127.0.0.1 by
-    # the machine's address.
-    os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
-    os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
-    os.environ["RAY_AUTH_TOKEN_PATH"] = str(token)
     # The whole module is bounded: a hung cluster ends the run with a trace.
     faulthandler.dump_traceback_later(420, exit=True)
-    ray.init(
-        num_cpus=2,
-        _node_ip_address="127.0.0.1",
-        include_dashboard=False,
-        object_store_memory=200_000_000,
-        _temp_dir=str(folder),
-        log_to_driver=False,
-    )
+    init_local_ray(folder, num_cpus=2)
     try:
         yield
     finally:

@@ -43,6 +43,7 @@ __all__ = [
     "RayEvaluator",
     "DaskEvaluator",
     "EvaluationError",
+    "init_local_ray",
 ]
 
 
@@ -144,6 +145,34 @@ class LocalEvaluator(Evaluator):
 
     def evaluate(self, population, generation):
         return self.task.evaluate(population, generation)
+
+
+def init_local_ray(folder, num_cpus=2, object_store_memory=200_000_000):
+    """Starts a Ray cluster on this machine bound to 127.0.0.1 only, its
+    temp dir and auth token file inside ``folder`` (what the tests and
+    ``cargo xtask bench-distributed`` run on). Stop it with
+    ``ray.shutdown()``."""
+    import secrets
+    from pathlib import Path
+
+    ray = _ray()
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    token = folder / "token"
+    token.write_text(secrets.token_hex(32))
+    # Without the first, Ray on Linux replaces 127.0.0.1 by the machine's
+    # own address.
+    os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
+    os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
+    os.environ["RAY_AUTH_TOKEN_PATH"] = str(token)
+    ray.init(
+        num_cpus=num_cpus,
+        _node_ip_address="127.0.0.1",
+        include_dashboard=False,
+        object_store_memory=object_store_memory,
+        _temp_dir=str(folder),
+        log_to_driver=False,
+    )
 
 
 def _ray():
