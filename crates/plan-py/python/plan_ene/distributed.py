@@ -148,10 +148,10 @@ class LocalEvaluator(Evaluator):
 
 
 def init_local_ray(folder, num_cpus=2, object_store_memory=200_000_000):
-    """Starts a Ray cluster on this machine bound to 127.0.0.1 only, its
-    temp dir and auth token file inside ``folder`` (what the tests and
-    ``cargo xtask bench-distributed`` run on). Stop it with
-    ``ray.shutdown()``."""
+    """Starts a Ray cluster on this machine bound to 127.0.0.1 only, with
+    token authentication on, its temp dir and token file inside ``folder``
+    (what the tests and ``cargo xtask bench-distributed`` run on). Stop it
+    with ``ray.shutdown()``."""
     import secrets
     from pathlib import Path
 
@@ -164,6 +164,7 @@ def init_local_ray(folder, num_cpus=2, object_store_memory=200_000_000):
     # own address.
     os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
     os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
+    os.environ["RAY_AUTH_MODE"] = "token"
     os.environ["RAY_AUTH_TOKEN_PATH"] = str(token)
     ray.init(
         num_cpus=num_cpus,
