@@ -100,11 +100,7 @@ impl Dataset {
 
     /// Samples per class, by class index.
     pub fn class_counts(&self) -> Vec<usize> {
-        let mut counts = vec![0; self.n_classes()];
-        for &t in &self.targets {
-            counts[t] += 1;
-        }
-        counts
+        class_counts(&self.targets, self.n_classes())
     }
 
     /// The samples at `indices`, in that order, keeping the class encoding
@@ -147,4 +143,13 @@ pub(crate) fn check_labelled(
         });
     }
     Ok(())
+}
+
+/// Samples per class of `targets` (each below `n_classes`).
+pub(crate) fn class_counts(targets: &[usize], n_classes: usize) -> Vec<usize> {
+    let mut counts = vec![0; n_classes];
+    for &t in targets {
+        counts[t] += 1;
+    }
+    counts
 }

@@ -89,13 +89,12 @@ impl Matrix {
 
     /// Row `i`, or `None` when out of range.
     pub fn row(&self, i: usize) -> Option<&[f32]> {
-        (i < self.rows).then(|| &self.data[i * self.cols..(i + 1) * self.cols])
+        self.view().row(i)
     }
 
     /// Iterates over the rows.
     pub fn iter_rows(&self) -> impl ExactSizeIterator<Item = &[f32]> {
-        // `max(1)` keeps chunks_exact valid for a 0-column matrix (no rows then).
-        self.data.chunks_exact(self.cols.max(1))
+        self.view().iter_rows()
     }
 
     /// The row-major values.

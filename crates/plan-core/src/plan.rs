@@ -3,7 +3,7 @@
 use plan_activations::Potentiation;
 
 use crate::classifier::Classifier;
-use crate::dataset::{Dataset, check_labelled};
+use crate::dataset::{Dataset, check_labelled, class_counts};
 use crate::error::CoreError;
 use crate::input::InputTransform;
 use crate::labels::{Classes, Label};
@@ -136,11 +136,11 @@ impl PlanParams {
         classes: Classes,
         check_finite: bool,
     ) -> Result<PlanModel, CoreError> {
-        let mut counts = vec![0usize; classes.len()];
-        for &t in targets {
-            counts[t] += 1;
-        }
-        if counts.iter().filter(|&&n| n > 0).count() < 2 {
+        let present = class_counts(targets, classes.len())
+            .iter()
+            .filter(|&&n| n > 0)
+            .count();
+        if present < 2 {
             let only = targets.first().and_then(|&t| classes.label(t)).cloned();
             return Err(CoreError::SingleClass(only.unwrap_or(Label::Int(0))));
         }

@@ -59,6 +59,9 @@ macro_rules! with_env {
 #[pyclass(module = "plan_ene._plan_ene")]
 pub(crate) struct Env {
     env: Box<dyn Environment + Sync>,
+    /// The task's actions, read once (`step` checks every action against
+    /// them).
+    space: ActionSpace,
     obs: Vec<f32>,
 }
 
@@ -68,7 +71,8 @@ impl Env {
     fn new(id: &str) -> PyResult<Self> {
         with_env!(id, env => {
             let obs = vec![0.0; env.observation_dim()];
-            Ok(Self { env: Box::new(env), obs })
+            let space = env.action_space();
+            Ok(Self { env: Box::new(env), space, obs })
         })
     }
 
@@ -93,7 +97,7 @@ impl Env {
     /// `("discrete", n, None)` or `("box", low, high)`.
     #[getter]
     fn action_space(&self, py: Python<'_>) -> PyResult<(&'static str, Py<PyAny>, Py<PyAny>)> {
-        Ok(match self.env.action_space() {
+        Ok(match &self.space {
             ActionSpace::Discrete(n) => ("discrete", n.into_py_any(py)?, py.None()),
             ActionSpace::Continuous { low, high } => {
                 ("box", low.into_py_any(py)?, high.into_py_any(py)?)
@@ -114,8 +118,8 @@ impl Env {
         py: Python<'py>,
         action: &Bound<'py, PyAny>,
     ) -> PyResult<(Bound<'py, PyArray1<f32>>, f64, bool, bool)> {
-        let step: Step = match self.env.action_space() {
-            ActionSpace::Discrete(n) => {
+        let step: Step = match &self.space {
+            &ActionSpace::Discrete(n) => {
                 let a: i64 = action.extract()?;
                 let a = usize::try_from(a)
                     .ok()

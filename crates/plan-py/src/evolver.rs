@@ -4,8 +4,7 @@
 //! and the search is `ene_evolve::AskTell`.
 
 use ene_evolve::{
-    ActivationGenes, AskTell, AskTellState, Chromosomes, EvolveError, EvolverParams, Genome,
-    random_weight,
+    ActivationGenes, AskTell, AskTellState, Chromosomes, EvolverParams, Genome, random_weight,
 };
 use ene_train::{MlpGenome, PlanGenome};
 use numpy::PyReadonlyArray1;
@@ -44,12 +43,17 @@ fn draw<G>(
         .collect()
 }
 
-fn ask_tell<G: Genome>(
+/// ENE from a starting population, as `wrap` holds its search.
+fn started<G: Genome>(
     population: Vec<G>,
-    params: EvolverParams,
+    evolver: Option<&Bound<'_, PyDict>>,
     seed: u64,
-) -> PyResult<AskTell<G>> {
-    AskTell::new(population, params, seed).map_err(to_py)
+    wrap: fn(AskTell<G>) -> Search,
+) -> PyResult<Evolver> {
+    let search = AskTell::new(population, evolver_params(evolver)?, seed).map_err(to_py)?;
+    Ok(Evolver {
+        search: wrap(search),
+    })
 }
 
 /// `Evolver.state()`: generation, population, best and its fitness, last best.
@@ -102,10 +106,6 @@ fn restored<G: Kind>(
     AskTell::from_state(state, params, seed).map_err(to_py)
 }
 
-fn tell<G: Genome>(s: &mut AskTell<G>, fitness: &[f64]) -> Result<(), EvolveError> {
-    s.tell(fitness)
-}
-
 #[pymethods]
 impl Evolver {
     /// PLAN genomes of `outputs × inputs` weights from U(−1, 1) and one
@@ -122,10 +122,7 @@ impl Evolver {
         let genomes = draw(population, seed, |rng| {
             PlanGenome::random(outputs, inputs, rng).map_err(|e| e.to_string())
         })?;
-        let search = ask_tell(genomes, evolver_params(evolver)?, seed)?;
-        Ok(Self {
-            search: Search::Plan(search),
-        })
+        started(genomes, evolver, seed, Search::Plan)
     }
 
     /// MLP genomes of layer `sizes` (inputs, hidden units…, outputs) from
@@ -149,10 +146,7 @@ impl Evolver {
         let genomes = draw(population, seed, |rng| {
             MlpGenome::random(&sizes, activations.as_deref(), rng).map_err(|e| e.to_string())
         })?;
-        let search = ask_tell(genomes, evolver_params(evolver)?, seed)?;
-        Ok(Self {
-            search: Search::Mlp(search),
-        })
+        started(genomes, evolver, seed, Search::Mlp)
     }
 
     /// Flat genomes: a vector of `dim` weights from U(−1, 1), no
@@ -171,10 +165,7 @@ impl Evolver {
             Chromosomes::new(vec![w], ActivationGenes::PerLayer(Vec::new()))
                 .map_err(|e| e.to_string())
         })?;
-        let search = ask_tell(genomes, evolver_params(evolver)?, seed)?;
-        Ok(Self {
-            search: Search::Flat(search),
-        })
+        started(genomes, evolver, seed, Search::Flat)
     }
 
     /// The genomes to evaluate now.
@@ -193,9 +184,9 @@ impl Evolver {
         let fitness = fitness.as_slice()?;
         let search = &mut self.search;
         py.detach(|| match search {
-            Search::Plan(s) => tell(s, fitness),
-            Search::Mlp(s) => tell(s, fitness),
-            Search::Flat(s) => tell(s, fitness),
+            Search::Plan(s) => s.tell(fitness),
+            Search::Mlp(s) => s.tell(fitness),
+            Search::Flat(s) => s.tell(fitness),
         })
         .map_err(to_py)
     }

@@ -11,7 +11,7 @@ use pyo3::types::{PyBool, PyInt};
 use crate::error::{PlanError, to_py};
 
 /// A label from a Python int or str.
-pub(crate) fn label(value: &Bound<'_, PyAny>) -> PyResult<Label> {
+fn label(value: &Bound<'_, PyAny>) -> PyResult<Label> {
     if value.is_instance_of::<PyInt>() && !value.is_instance_of::<PyBool>() {
         return Ok(Label::Int(value.extract()?));
     }
@@ -22,6 +22,11 @@ pub(crate) fn label(value: &Bound<'_, PyAny>) -> PyResult<Label> {
             value.get_type().name()?
         ))),
     }
+}
+
+/// The labels of Python ints and strs.
+pub(crate) fn labels_of(values: &[Bound<'_, PyAny>]) -> PyResult<Vec<Label>> {
+    values.iter().map(label).collect()
 }
 
 /// A label as a Python int or str.
@@ -64,44 +69,15 @@ pub(crate) fn reindex(
 const TABLE_SPAN: u64 = 1 << 20;
 
 /// The classes of integer labels `y` (sorted) and each sample's index
-/// among them. Labels that are their own indices (`0..k`, each present,
-/// the usual class codes) are read in place after one pass; others
-/// spanning under 2²⁰ values take a table, the rest a sort.
+/// among them: through a table when they span under 2²⁰ values (class
+/// codes), a sort otherwise. Labels that are their own indices (`0..k`,
+/// each present, the usual class codes) are read in place.
 pub(crate) fn encode_ints(y: &[i64]) -> PyResult<(Classes, Cow<'_, [usize]>)> {
-    if y.is_empty() {
+    let Some((min, max)) = y.iter().fold(None, |m: Option<(i64, i64)>, &v| {
+        Some(m.map_or((v, v), |(lo, hi)| (lo.min(v), hi.max(v))))
+    }) else {
         return Err(to_py(plan_core::CoreError::Empty("no samples")));
-    }
-    // The common case, non-negative codes below the span, in two light
-    // passes: an OR of every value bounds them all (a negative one sets
-    // the top bit), then each code marks its slot.
-    let bound = y.iter().fold(0u64, |acc, &v| acc | v as u64);
-    let codes = bound < TABLE_SPAN;
-    let mut seen = vec![false; if codes { bound as usize + 1 } else { 0 }];
-    if codes {
-        for &v in y {
-            if let Some(s) = seen.get_mut(v as usize) {
-                *s = true;
-            }
-        }
-        // Slots above the largest code are not classes.
-        while seen.last() == Some(&false) {
-            seen.pop();
-        }
-    }
-    if codes && seen.iter().all(|&s| s) {
-        // Non-negative i64 values are the same bits as usize ones (on
-        // 64-bit targets; elsewhere the cast fails and they are copied).
-        let classes =
-            Classes::new((0..seen.len() as i64).map(Label::Int).collect()).map_err(to_py)?;
-        let targets = match bytemuck::try_cast_slice::<i64, usize>(y) {
-            Ok(same) => Cow::Borrowed(same),
-            Err(_) => Cow::Owned(y.iter().map(|&v| v as usize).collect()),
-        };
-        return Ok((classes, targets));
-    }
-    let (min, max) = y
-        .iter()
-        .fold((i64::MAX, i64::MIN), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+    };
     if i128::from(max) - i128::from(min) >= i128::from(TABLE_SPAN) {
         let (classes, targets) = Classes::encode(y.iter().map(|&v| Label::Int(v)));
         return Ok((classes, Cow::Owned(targets)));
@@ -119,9 +95,13 @@ pub(crate) fn encode_ints(y: &[i64]) -> PyResult<(Classes, Cow<'_, [usize]>)> {
             labels.push(Label::Int(min + k as i64));
         }
     }
+    let own_indices = min == 0 && labels.len() == index.len();
     let classes = Classes::new(labels).map_err(to_py)?;
-    Ok((
-        classes,
-        Cow::Owned(y.iter().map(|&v| index[offset(v)]).collect()),
-    ))
+    // Non-negative i64 values are the same bits as usize ones (on 64-bit
+    // targets; elsewhere the cast fails and they are mapped).
+    let targets = match bytemuck::try_cast_slice::<i64, usize>(y) {
+        Ok(same) if own_indices => Cow::Borrowed(same),
+        _ => Cow::Owned(y.iter().map(|&v| index[offset(v)]).collect()),
+    };
+    Ok((classes, targets))
 }

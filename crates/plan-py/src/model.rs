@@ -15,7 +15,7 @@ use pyo3::types::{PyBytes, PyDict};
 
 use crate::arrays::{to_numpy, view};
 use crate::error::{PlanError, to_py};
-use crate::labels::{encode_ints, label, reindex, to_py_label};
+use crate::labels::{encode_ints, labels_of, reindex, to_py_label};
 use crate::train_options::train_params;
 
 /// A fitted PLAN model (weights, raw sums when cumulative, potentiation,
@@ -45,6 +45,25 @@ impl Model {
                 "this model file holds an MLP; PLANClassifier loads PLAN models",
             )),
         }
+    }
+
+    /// A model trained here on arrays: its feature names, the CSV columns
+    /// the CLI reads for it, how it was trained.
+    fn trained(
+        model: PlanModel,
+        feature_names: Option<Vec<String>>,
+        metadata: TrainingMetadata,
+        history: Vec<GenerationRecord>,
+    ) -> PyResult<Self> {
+        let model = match feature_names {
+            Some(names) => model.with_feature_names(names).map_err(to_py)?,
+            None => model,
+        };
+        let columns = numeric_columns(&model)?;
+        let mut file = ModelFile::new(SavedModel::Plan(model));
+        file.preprocessing = Some(columns);
+        file.metadata = metadata;
+        Ok(Self { file, history })
     }
 
     fn with_plan(&self, model: PlanModel) -> Self {
@@ -82,7 +101,7 @@ fn classes_of<'a>(
     let Some(labels) = labels else {
         return encode_ints(targets.as_slice()?);
     };
-    let labels = labels.iter().map(label).collect::<PyResult<Vec<_>>>()?;
+    let labels = labels_of(labels)?;
     let classes = Classes::new(labels.clone()).map_err(to_py)?;
     let targets = reindex(&labels, targets.as_slice()?, &classes)?;
     Ok((classes, Cow::Owned(targets)))
@@ -109,7 +128,7 @@ impl Model {
         let params = train_params(options, evolver)?;
         let x = view(&x)?;
         let mode = params.mode();
-        let (mut model, history) = py
+        let (model, history) = py
             .detach(|| -> Result<_, String> {
                 if mode == Mode::Cumulative {
                     // The cumulative fit of ene-train's cumulative mode, on the
@@ -128,14 +147,8 @@ impl Model {
                 Ok((trained.model, trained.history))
             })
             .map_err(PlanError::new_err)?;
-        if let Some(names) = feature_names {
-            model = model.with_feature_names(names).map_err(to_py)?;
-        }
-        let columns = numeric_columns(&model)?;
-        let mut file = ModelFile::new(SavedModel::Plan(model));
-        file.preprocessing = Some(columns);
-        file.metadata = TrainingMetadata::of_run(mode.name(), params.seed(), &history);
-        Ok(Self { file, history })
+        let metadata = TrainingMetadata::of_run(mode.name(), params.seed(), &history);
+        Self::trained(model, feature_names, metadata, history)
     }
 
     /// A cumulative model of `labels` for `x.shape[1]` features that has
@@ -151,11 +164,10 @@ impl Model {
         standardize: bool,
         feature_names: Option<Vec<String>>,
     ) -> PyResult<Self> {
-        let labels = labels.iter().map(label).collect::<PyResult<Vec<_>>>()?;
-        let classes = Classes::new(labels).map_err(to_py)?;
+        let classes = Classes::new(labels_of(&labels)?).map_err(to_py)?;
         let potentiation = crate::train_options::potentiation(activations)?;
         let x = view(&x)?;
-        let mut model = py
+        let model = py
             .detach(|| {
                 let scaler = standardize
                     .then(|| StandardScaler::fit_view(x))
@@ -164,17 +176,11 @@ impl Model {
                 PlanModel::empty(input, classes, x.cols())
             })
             .map_err(to_py)?;
-        if let Some(names) = feature_names {
-            model = model.with_feature_names(names).map_err(to_py)?;
-        }
-        let columns = numeric_columns(&model)?;
-        let mut file = ModelFile::new(SavedModel::Plan(model));
-        file.preprocessing = Some(columns);
-        file.metadata.mode = Some(Mode::Cumulative.name().into());
-        Ok(Self {
-            file,
-            history: Vec::new(),
-        })
+        let metadata = TrainingMetadata {
+            mode: Some(Mode::Cumulative.name().into()),
+            ..TrainingMetadata::default()
+        };
+        Self::trained(model, feature_names, metadata, Vec::new())
     }
 
     /// The model after the exact update with `x` and its labels
@@ -186,7 +192,7 @@ impl Model {
         targets: PyReadonlyArray1<'_, i64>,
         labels: Vec<Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        let labels = labels.iter().map(label).collect::<PyResult<Vec<_>>>()?;
+        let labels = labels_of(&labels)?;
         let targets = reindex(&labels, targets.as_slice()?, self.plan().classes())?;
         let x = view(&x)?;
         let mut model = self.plan().clone();
@@ -303,12 +309,6 @@ impl Model {
     #[getter]
     fn potentiation(&self) -> String {
         self.plan().potentiation().to_string()
-    }
-
-    /// Whether the model keeps its raw class sums (can be updated).
-    #[getter]
-    fn cumulative(&self) -> bool {
-        self.plan().raw_weights().is_some()
     }
 
     /// The training mode recorded in the file, if any.
