@@ -29,15 +29,8 @@ def _key(label):
 
 def _encode(y):
     """The distinct labels of y (in np.unique's order), their Rust keys, and
-    each sample's index among them. Small non-negative integers (the usual
-    class codes) take an O(n) path instead of np.unique's sort."""
-    y = np.asarray(y).reshape(-1)
-    if y.dtype.kind in "iu" and y.size and 0 <= y.min() and y.max() < 1 << 20:
-        values = np.flatnonzero(np.bincount(y))
-        lookup = np.zeros(values[-1] + 1, dtype=np.int64)
-        lookup[values] = np.arange(values.size)
-        return values.astype(y.dtype), [int(v) for v in values], lookup[y]
-    values, inverse = np.unique(y, return_inverse=True)
+    each sample's index among them."""
+    values, inverse = np.unique(np.asarray(y), return_inverse=True)
     return values, [_key(v) for v in values], inverse.astype(np.int64, copy=False).reshape(-1)
 
 
@@ -62,10 +55,14 @@ def _in_place(X):
     )
 
 
-def _int_codes(y, n):
-    """Whether y is a 1-D integer numpy array of n labels (which Rust
-    encodes itself)."""
-    return type(y) is np.ndarray and y.ndim == 1 and y.dtype.kind in "iu" and len(y) == n
+def _int_labels(y):
+    """Whether y is a 1-D numpy array of integers that int64 holds exactly
+    (the Rust side encodes those itself)."""
+    return (
+        type(y) is np.ndarray
+        and y.ndim == 1
+        and (y.dtype.kind == "i" or (y.dtype.kind == "u" and y.dtype.itemsize < 8))
+    )
 
 
 def _float32(X):
@@ -176,19 +173,20 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
 
     def fit(self, X, y):
         """Fits on X (n_samples, n_features) and labels y."""
-        if _in_place(X) and _int_codes(y, len(X)):
+        if _in_place(X) and _int_labels(y) and len(y) == len(X):
             # What Rust reads as it is: no validation pass in Python.
             self.n_features_in_ = X.shape[1]
             self.__dict__.pop("feature_names_in_", None)
-            y = c_array(y, np.int64)
-            model = _plan_ene.Model.fit(X, y, None, self._options(), self.evolver, None)
+        else:
+            X, y = validate_data(self, X, y, dtype=np.float32, order="C", ensure_all_finite=False, y_numeric=False)
+            _check_targets(y)
+            X = _float32(X)
+        options, names = self._options(), self._feature_names()
+        if _int_labels(y):
+            model = _plan_ene.Model.fit(X, c_array(y, np.int64), None, options, self.evolver, names)
             return self._adopt(model, np.asarray(model.classes, dtype=y.dtype))
-        X, y = validate_data(self, X, y, dtype=np.float32, order="C", ensure_all_finite=False, y_numeric=False)
-        _check_targets(y)
         values, keys, inverse = _encode(y)
-        model = _plan_ene.Model.fit(
-            _float32(X), inverse, keys, self._options(), self.evolver, self._feature_names()
-        )
+        model = _plan_ene.Model.fit(X, inverse, keys, options, self.evolver, names)
         return self._adopt(model, values)
 
     def _cumulative(self):

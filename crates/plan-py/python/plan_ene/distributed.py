@@ -74,7 +74,19 @@ class Task:
             population, c_array(self.x, np.float32), c_array(self.targets, np.int64), self.n_classes
         )
 
-    def with_data(self, x, targets):
+    def split(self):
+        """The task without its data set, and the data set (``None`` for an
+        environment): what evaluators send once and what they send with
+        every sub-batch."""
+        if self.env_id is not None:
+            return self, None
+        return Task(n_classes=self.n_classes), (self.x, self.targets)
+
+    def with_data(self, data):
+        """The task with the data set of :meth:`split` back (if any)."""
+        if data is None:
+            return self
+        x, targets = data
         return Task(self.env_id, self.episodes, self.seed, x, targets, self.n_classes)
 
 
@@ -104,19 +116,16 @@ class Evaluator:
         return fitness
 
     def run(self, evolver, generations, checkpoint=None, target=None):
-        """``generations`` steps (fewer if the best fitness reaches
-        ``target``); with ``checkpoint`` a path, the evolver is saved there
-        after every generation (resume with ``Evolver.resume``). The best
-        fitness of each generation."""
-        history = []
-        for _ in range(generations):
-            fitness = self.step(evolver)
-            history.append(float(np.max(fitness)))
-            if checkpoint is not None:
-                evolver.checkpoint(checkpoint)
-            if target is not None and history[-1] >= target:
-                break
-        return history
+        """:meth:`plan_ene.Evolver.run` with this evaluator as the fitness:
+        ``generations`` steps (fewer if the best fitness reaches
+        ``target``), the evolver saved to ``checkpoint`` after each if
+        given. The best fitness of each generation."""
+        return evolver.run(
+            lambda population: self.evaluate(population, evolver.generation),
+            generations,
+            checkpoint=checkpoint,
+            target=target,
+        )
 
     def close(self):
         """Releases the workers."""
@@ -185,25 +194,17 @@ def _ray():
 
 
 class _ActorBody:
-    """A Ray actor's state: the task (its data fetched once from the
-    object store) and how many sub-batches it has evaluated."""
+    """A Ray actor's state: the task, its data set fetched once from the
+    object store."""
 
-    def __init__(self, task, data_ref=None, threads=1):
+    def __init__(self, task, data=None, threads=1):
         # An actor is given `threads` CPUs: its Rust thread pool (made on
         # first use) takes as many, not one per core of the machine.
         os.environ["RAYON_NUM_THREADS"] = str(threads)
-        if data_ref is not None:
-            x, targets = data_ref
-            task = task.with_data(x, targets)
-        self.task = task
-        self.calls = 0
+        self.task = task.with_data(data)
 
     def evaluate(self, population, generation):
-        self.calls += 1
         return self.task.evaluate(population, generation)
-
-    def pid(self):
-        return os.getpid()
 
 
 class RayEvaluator(Evaluator):
@@ -225,13 +226,9 @@ class RayEvaluator(Evaluator):
         self.subbatch_size = subbatch_size
         self.max_retries = max_retries
         self.timeout = timeout
-        self._task = task
-        self._data_ref = None
-        if task.env_id is None:
-            # The data set travels once, through the object store.
-            self._data_ref = ray.put((task.x, task.targets))
-            task = Task(n_classes=task.n_classes)
-        self._actor_task = task
+        self._actor_task, data = task.split()
+        # The data set travels once, through the object store.
+        self._data_ref = None if data is None else ray.put(data)
         self._cpus = cpus_per_actor
         self._remote = ray.remote(num_cpus=cpus_per_actor)(_ActorBody)
         self.actors = [self._new_actor() for _ in range(self.num_actors)]
@@ -305,12 +302,12 @@ class RayEvaluator(Evaluator):
         self.actors = []
 
 
-def _evaluate_batch(task, population, generation):
-    return task.evaluate(population, generation)
+def _evaluate_batch(task, data, population, generation):
+    return task.with_data(data).evaluate(population, generation)
 
 
 class DaskEvaluator(Evaluator):
-    """Evaluates on a Dask cluster through ``client.map``: the same
+    """Evaluates on a Dask cluster, a ``client.submit`` per sub-batch: the same
     interface as :class:`RayEvaluator` (the data set scattered to the
     workers once; Dask retries a failed sub-batch ``max_retries`` times)."""
 
@@ -321,10 +318,9 @@ class DaskEvaluator(Evaluator):
         self.timeout = timeout
         workers = len(client.scheduler_info().get("workers", {})) or 1
         self.num_workers = workers
-        if task.env_id is None:
-            x, targets = client.scatter([task.x, task.targets], broadcast=True)
-            task = Task(n_classes=task.n_classes, x=x, targets=targets)
-        self._task = task
+        self._task, data = task.split()
+        # The data set is sent to every worker once; each sub-batch names it.
+        self._data = None if data is None else client.scatter(data, broadcast=True)
 
     @classmethod
     def for_env(cls, client, env_id, episodes=1, seed=0, **options):
@@ -338,22 +334,18 @@ class DaskEvaluator(Evaluator):
         n = len(population)
         size = self.subbatch_size or max(1, math.ceil(n / self.num_workers))
         batches = _batches(n, size)
-        task = self._task
-        if task.env_id is None:
-            futures = [
-                self.client.submit(
-                    _evaluate_data_batch, task.x, task.targets, task.n_classes, population.slice(*b),
-                    pure=False, retries=self.max_retries,
-                )
-                for b in batches
-            ]
-        else:
-            futures = [
-                self.client.submit(
-                    _evaluate_batch, task, population.slice(*b), generation, pure=False, retries=self.max_retries
-                )
-                for b in batches
-            ]
+        futures = [
+            self.client.submit(
+                _evaluate_batch,
+                self._task,
+                self._data,
+                population.slice(*b),
+                generation,
+                pure=False,
+                retries=self.max_retries,
+            )
+            for b in batches
+        ]
         from distributed import wait
 
         try:
@@ -367,8 +359,3 @@ class DaskEvaluator(Evaluator):
         for (a, b), r in zip(batches, results):
             fitness[a:b] = r
         return fitness
-
-
-def _evaluate_data_batch(x, targets, n_classes, population):
-    # Arrays that came over the network may be misaligned: converted once.
-    return _plan_ene.plan_fitness(population, c_array(x, np.float32), c_array(targets, np.int64), n_classes)

@@ -119,15 +119,21 @@ class Evolver:
         """Generations told so far."""
         return self._inner.generation
 
-    def run(self, fitness_fn, generations):
+    def run(self, fitness_fn, generations, checkpoint=None, target=None):
         """Calls ``fitness_fn(population)`` (a 1-D array of fitness values
-        back) and tells it, ``generations`` times; the best fitness of each
-        generation."""
+        back) and tells it, ``generations`` times (fewer if the best fitness
+        reaches ``target``); with ``checkpoint`` a path, the evolver is saved
+        there after every generation (see :meth:`resume`). The best fitness
+        of each generation."""
         history = []
         for _ in range(generations):
-            fitness = c_array(np.reshape(fitness_fn(self.ask()), -1), np.float64)
+            fitness = np.reshape(fitness_fn(self.ask()), -1)
             self.tell(fitness)
-            history.append(float(fitness.max()))
+            history.append(float(np.max(fitness)))
+            if checkpoint is not None:
+                self.checkpoint(checkpoint)
+            if target is not None and history[-1] >= target:
+                break
         return history
 
 
