@@ -3,7 +3,7 @@ MuJoCo 3.17.0 (mujoco-requirements.txt):
 
     VENV/bin/python benches/peers/reference_mujoco.py steps ENV SECONDS
     VENV/bin/python benches/peers/reference_mujoco.py generation GENERATIONS
-    VENV/bin/python benches/peers/reference_mujoco.py train ENV POP EPISODES GENERATIONS SEED STATES
+    VENV/bin/python benches/peers/reference_mujoco.py train ENV POP EPISODES GENERATIONS SEED STATES [THRESHOLD]
 
 `steps`: gymnasium's `env.step` per second with a fixed action (0.3 on
 every actuator), episodes reset as they end: what a Python rollout costs
@@ -16,7 +16,9 @@ generation plays the same EPISODES seeds, observations through the same
 running normaliser as ours (reference_control.py's), actions tanh scaled
 to the bounds; after each generation its best genome plays the held-out
 episodes, which start from STATES (a JSON list of qpos ++ qvel: our own
-held-out start states). Prints one JSON value.
+held-out start states); THRESHOLD is `ene.evolver`'s
+`weight_mutate_threshold` (default 16, the reference's). Prints one JSON
+value.
 """
 import json
 import os
@@ -86,7 +88,7 @@ def generation(generations):
     return statistics.median(times)
 
 
-def train(name, pop, episodes, generations, seed, states):
+def train(name, pop, episodes, generations, seed, states, threshold):
     np.random.seed(seed)
     random.seed(seed)
     env = gym.make(name)
@@ -103,7 +105,9 @@ def train(name, pop, episodes, generations, seed, states):
         held = float(np.mean([episode(env, weights[b], acts[b], 0, norm, False, st) for st in states]))
         best = max(best, held)
         curve.append(held)
-        weights, acts = ene.evolver(weights, acts, g + 1, fitness, bar_status=False)[:2]
+        weights, acts = ene.evolver(
+            weights, acts, g + 1, fitness, bar_status=False, weight_mutate_threshold=threshold
+        )[:2]
         norm.freeze()
     return {
         "generations": generations,
@@ -121,8 +125,9 @@ def main():
     elif command == "generation":
         out = generation(int(args[0]))
     elif command == "train":
-        name, pop, episodes, generations, seed, states = args
-        out = train(name, int(pop), int(episodes), int(generations), int(seed), json.loads(states))
+        name, pop, episodes, generations, seed, states = args[:6]
+        threshold = float(args[6]) if len(args) > 6 else 16
+        out = train(name, int(pop), int(episodes), int(generations), int(seed), json.loads(states), threshold)
     else:
         raise SystemExit(f"unknown command {command}")
     print(json.dumps(out))

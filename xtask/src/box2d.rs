@@ -19,7 +19,7 @@ const EXPERIMENTS: [Experiment; 2] = [
         id: "control-lunarlander-plan",
         task: "lunarlander",
         policy: "plan",
-        describe: "ENE + PLAN policy (no hidden layer), pop 300",
+        describe: "ENE + PLAN policy (no hidden layer), pop 300, weight-mutation threshold 4",
         population: 300,
         episodes: 3,
         generations: 200,
@@ -29,7 +29,10 @@ const EXPERIMENTS: [Experiment; 2] = [
         threshold: Some(200.0),
         stop: Stop::At(300.0),
         seconds: Some(300.0),
-        extra: &["--normalize", "false"],
+        // The reference's threshold 16 makes a mutant of this 2×8 matrix
+        // draw 16 or more of its 16 weights anew (about ten distinct);
+        // 4 draws about five for a good genome (docs/CONTROL.md).
+        extra: &["--normalize", "false", "--weight-mutate-threshold", "4"],
         figure: "control-lunarlander.png",
         note: Some(
             "paper: \"over 300 within minutes\", 324 \"within seconds\" with 300 individuals and no hidden layer, scored on one fixed episode seed (75) as the best training episode",

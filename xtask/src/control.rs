@@ -93,6 +93,10 @@ pub(crate) struct ControlRun {
     pub(crate) solved_generation: Option<usize>,
     pub(crate) solved_seconds: Option<f64>,
     pub(crate) best_held_out: f64,
+    /// The best controller's mean return on fresh test episodes (the
+    /// native rows; none for the others and the reference's runs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) test_return: Option<f64>,
     /// Environment steps of the rollouts that scored genomes (held-out
     /// evaluations not counted); absent for the reference's runs.
     #[serde(default)]
@@ -249,6 +253,7 @@ fn train<E: Environment + Clone + Sync>(
         solved_generation: solved,
         solved_seconds: solved.map(|g| history[g].elapsed_seconds),
         best_held_out: held_out.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        test_return: None,
         env_steps: steps.last().copied(),
         curve,
     })

@@ -11,8 +11,9 @@ use plan_activations::Activation;
 use plan_core::{Classifier, Dataset, split_indices, train_test_split};
 use plan_fixtures::{Fixture, HeartSplit};
 
+use crate::control::ControlEntry;
 use crate::report::{self, AccuracySummary, Entry};
-use crate::{ReproduceArgs, baselines, box2d, control, figures, mujoco, toy_data};
+use crate::{ReproduceArgs, Section, baselines, box2d, control, figures, mujoco, toy_data};
 
 /// A training method of the comparison.
 #[derive(Debug, Clone, Copy)]
@@ -108,16 +109,52 @@ impl Method {
     }
 }
 
-/// Runs every experiment, prints a progress line for each and the table,
-/// and writes the report files.
+/// Runs the experiments (every section, or those `--only` names), prints
+/// a progress line for each and the table, and writes the report files.
 pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     let seeds = args.seeds.unwrap_or(if args.quick { 3 } else { 10 });
     if seeds == 0 {
         return Err("--seeds must be at least 1".into());
     }
-    let data_dir = crate::data_dir(args.data_dir.as_deref());
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    let runs = |s: Section| args.only.is_empty() || args.only.contains(&s);
+    let entries = if runs(Section::Classification) {
+        classification(args, seeds)?
+    } else {
+        Vec::new()
+    };
+    // The control section runs 5 seeds (3 with --quick) unless told.
+    let control_seeds = args.seeds.unwrap_or(if args.quick { 3 } else { 5 });
+    let mut control = if runs(Section::Control) {
+        control::experiments(control_seeds, args.quick, &args.out)?
+    } else {
+        Vec::new()
+    };
+    let python = (!args.no_native).then_some(args.python.as_str());
+    type Native = fn(u64, bool, Option<&str>, &Path) -> Result<Vec<ControlEntry>, String>;
+    let natives: [(Section, Native); 2] = [
+        (Section::Mujoco, mujoco::experiments),
+        (Section::Lunarlander, box2d::experiments),
+    ];
+    for (section, experiments) in natives {
+        if runs(section) {
+            control.extend(experiments(control_seeds, args.quick, python, &args.out)?);
+        }
+    }
+    print!("{}", report::markdown(&entries));
+    print!("\n{}", report::control_markdown(&control));
+    report::write(&args.out, &entries, &control)?;
+    eprintln!(
+        "[reproduce-paper] wrote {}/report.md and report.json",
+        args.out.display()
+    );
+    Ok(())
+}
+
+/// The classification experiments and their figures, `seeds` runs each.
+fn classification(args: &ReproduceArgs, seeds: u64) -> Result<Vec<Entry>, String> {
+    let data_dir = crate::data_dir(args.data_dir.as_deref());
     let mut entries = heart_disease(&data_dir, seeds, &args.out)?;
     for fixture in Fixture::ALL {
         entries.extend(fixture_experiments(fixture, seeds)?);
@@ -153,30 +190,7 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
             });
         }
     }
-    // The control section runs 5 seeds (3 with --quick) unless told.
-    let control_seeds = args.seeds.unwrap_or(if args.quick { 3 } else { 5 });
-    let mut control = control::experiments(control_seeds, args.quick, &args.out)?;
-    let python = (!args.no_native).then_some(args.python.as_str());
-    control.extend(mujoco::experiments(
-        control_seeds,
-        args.quick,
-        python,
-        &args.out,
-    )?);
-    control.extend(box2d::experiments(
-        control_seeds,
-        args.quick,
-        python,
-        &args.out,
-    )?);
-    print!("{}", report::markdown(&entries));
-    print!("\n{}", report::control_markdown(&control));
-    report::write(&args.out, &entries, &control)?;
-    eprintln!(
-        "[reproduce-paper] wrote {}/report.md and report.json",
-        args.out.display()
-    );
-    Ok(())
+    Ok(entries)
 }
 
 /// Adds `figure` to the entry `id`.

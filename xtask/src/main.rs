@@ -200,6 +200,23 @@ pub(crate) struct ReproduceArgs {
     /// about 47 of its 50 minutes here); they are reported as skipped.
     #[arg(long)]
     pub(crate) no_native: bool,
+    /// Run only these sections (default: all), to reproduce one claim:
+    /// `--only lunarlander` is its two rows and figures.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub(crate) only: Vec<Section>,
+}
+
+/// A section of `reproduce-paper`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum Section {
+    /// Heart disease, the fixtures, the 2-D sets and their figures.
+    Classification,
+    /// The classic control tasks.
+    Control,
+    /// HalfCheetah, Pusher and Humanoid (MuJoCo).
+    Mujoco,
+    /// LunarLanderContinuous (Box2D).
+    Lunarlander,
 }
 
 /// The folder holding heart-splits/: the flag, else `PLAN_DATA_DIR`, else

@@ -204,6 +204,9 @@ fn run(
             .args(["--episodes", &e.episodes.to_string()])
             .args(["--generations", &e.generations(quick).to_string()])
             .args(["--held-out", &e.held_out.to_string()])
+            // As many fresh episodes as held-out ones: the held-out
+            // episodes chose the best controller, the test did not.
+            .args(["--test", &e.held_out.to_string()])
             .args(e.extra)
             .arg("--json")
             .arg(&json);
@@ -244,6 +247,15 @@ fn run(
                     .collect::<Vec<_>>()
                     .join(", ")
             )),
+            Some(format!(
+                "test return of each run's best controller on {} fresh episodes: {}",
+                e.held_out,
+                log.runs
+                    .iter()
+                    .map(|r| r.test_return.map_or("—".to_owned(), |t| format!("{t:.1}")))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )),
         ]
         .into_iter()
         .flatten()
@@ -277,6 +289,7 @@ pub(crate) fn control_run(r: &RunLog, threshold: Option<f64>) -> ControlRun {
         solved_generation: solved,
         solved_seconds: solved.and_then(|g| r.curve.get(g)).map(|g| g.seconds),
         best_held_out: r.best_held_out,
+        test_return: r.test_return,
         env_steps: r.curve.last().map(|g| g.env_steps),
         curve: r
             .curve

@@ -4,10 +4,12 @@
 //! ```sh
 //! cargo xtask setup-box2d
 //! cargo xtask cargo-box2d run --release -p ene-box2d --features box2d --example train_lunarlander -- \
-//!     --population 300 --episodes 10 --generations 30 --held-out 100
+//!     --population 300 --episodes 3 --generations 100 --held-out 100 --test 100 \
+//!     --normalize false --weight-mutate-threshold 4 --target 200
 //! ```
 //!
-//! Prints each generation's best training return as it goes (stderr);
+//! Prints each generation's best training return as it goes (stderr),
+//! then each run's best held-out return and its test on fresh episodes;
 //! `--json FILE` writes every run's curve (`ene_control::TrainLog`), and
 //! `--export FILE` the last run's best controller (genome, normaliser,
 //! features, action map) as JSON, which `benches/peers/

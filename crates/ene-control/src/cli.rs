@@ -31,6 +31,9 @@ use crate::trainer::{
 /// Held-out seeds start here, far from the training seeds.
 pub const HELD_OUT_START: u64 = 1_000_000;
 
+/// Test seeds start here, far from the training and held-out seeds.
+pub const TEST_START: u64 = 2_000_000;
+
 /// The policy a run evolves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum PolicyKind {
@@ -153,6 +156,11 @@ pub struct TrainArgs {
     /// Held-out episodes on which each generation's best is judged.
     #[arg(long, default_value_t = 10)]
     pub held_out: u64,
+    /// Fresh episodes on which each run's best controller is tested at
+    /// the end. The held-out episodes chose it, so its held-out return
+    /// is somewhat optimistic; the test is not (0: no test).
+    #[arg(long, default_value_t = 0)]
+    pub test: u64,
     /// Stop a run when its held-out return reaches this.
     #[arg(long)]
     pub target: Option<f64>,
@@ -177,7 +185,8 @@ pub struct TrainArgs {
     #[arg(long, value_enum, default_value = "more-selective")]
     pub strategy: Selection,
     /// The evolver's weight mutations: threshold / normalised fitness
-    /// elements per mutant.
+    /// elements per mutant (16 is the reference's; a few suit a matrix of
+    /// few weights, such as LunarLander's 2×8).
     #[arg(long, default_value_t = 16.0)]
     pub weight_mutate_threshold: f64,
     /// The evolver's probability of mutating activations.
@@ -219,6 +228,33 @@ impl TrainArgs {
     /// The held-out episode seeds.
     pub fn held_out_seeds(&self) -> Range<u64> {
         HELD_OUT_START..HELD_OUT_START + self.held_out
+    }
+
+    /// The test episode seeds.
+    pub fn test_seeds(&self) -> Range<u64> {
+        TEST_START..TEST_START + self.test
+    }
+
+    /// The run's log of `result`, with its best controller's test return
+    /// if the flags ask for a test.
+    fn run_log<E: Environment + Clone + Sync, G: PolicyGenome + Sync>(
+        &self,
+        env: &E,
+        seed: u64,
+        result: &ControlResult<G>,
+    ) -> RunLog {
+        let mut log = RunLog::new(seed, result);
+        if self.test > 0 {
+            let seeds: Vec<u64> = self.test_seeds().collect();
+            // One episode a task, summed in seed order: the same mean on
+            // any number of threads.
+            let returns: Vec<f64> = seeds
+                .par_iter()
+                .map(|&s| result.best.evaluate(env, &[s]))
+                .collect();
+            log.test_return = Some(returns.iter().sum::<f64>() / returns.len() as f64);
+        }
+        log
     }
 
     /// The parameters of the run of `seed`, the task's `defaults` where
@@ -302,7 +338,7 @@ impl TrainArgs {
                     );
                     self.train_weights(env, params, start, &mut progress)?
                 };
-                Trained::Plan(RunLog::new(seed, &r), r.best)
+                Trained::Plan(self.run_log(env, seed, &r), r.best)
             }
             PolicyKind::Mlp => {
                 let r = if ene {
@@ -323,16 +359,19 @@ impl TrainArgs {
                     start.chromosomes_mut().zero_weights();
                     self.train_weights(env, params, start, &mut progress)?
                 };
-                Trained::Mlp(RunLog::new(seed, &r), r.best)
+                Trained::Mlp(self.run_log(env, seed, &r), r.best)
             }
         };
         let log = trained.log();
         eprintln!(
-            "seed {seed}: best held-out return {:.1} in {:.0} s{}",
+            "seed {seed}: best held-out return {:.1} in {:.0} s{}{}",
             log.best_held_out,
             log.seconds,
             log.solved_generation
                 .map(|g| format!(", target reached at generation {g}"))
+                .unwrap_or_default(),
+            log.test_return
+                .map(|t| format!("; its test return {t:.1} on {} fresh episodes", self.test))
                 .unwrap_or_default()
         );
         Ok(trained)
@@ -385,6 +424,7 @@ impl TrainArgs {
             generations: self.generations,
             episodes: self.episodes,
             held_out: self.held_out,
+            test: self.test,
             target: self.target,
             runs,
         }
@@ -448,4 +488,52 @@ pub fn steps_per_second<E: Environment + Clone + Sync>(
             .sum()
     });
     Ok(total as f64 / start.elapsed().as_secs_f64())
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::Parser;
+
+    use super::*;
+    use crate::envs::CartPole;
+
+    #[derive(Parser)]
+    struct Flags {
+        #[command(flatten)]
+        train: TrainArgs,
+    }
+
+    fn args(extra: &[&str]) -> TrainArgs {
+        let base = "train --population 10 --generations 3 --held-out 3".split(' ');
+        Flags::parse_from(base.chain(extra.iter().copied())).train
+    }
+
+    #[test]
+    fn the_test_return_is_the_best_controllers_mean_on_fresh_seeds() {
+        let env = CartPole::new();
+        let args = args(&["--test", "4"]);
+        let trained = args.train_all(&env, TaskDefaults::default()).unwrap();
+        let Trained::Plan(log, best) = &trained[0] else {
+            panic!("a PLAN run")
+        };
+        let seeds: Vec<u64> = args.test_seeds().collect();
+        assert_eq!(seeds, (TEST_START..TEST_START + 4).collect::<Vec<_>>());
+        assert!(seeds.iter().all(|s| !args.held_out_seeds().contains(s)));
+        let each: f64 = seeds.iter().map(|&s| best.evaluate(&env, &[s])).sum();
+        assert_eq!(log.test_return, Some(each / 4.0));
+        assert_eq!(args.log("cartpole", env.name(), vec![log.clone()]).test, 4);
+    }
+
+    #[test]
+    fn without_a_test_the_log_has_no_test_return_and_reads_as_before() {
+        let env = CartPole::new();
+        let trained = args(&[]).train_all(&env, TaskDefaults::default()).unwrap();
+        let log = trained[0].log();
+        assert_eq!(log.test_return, None);
+        let json = serde_json::to_string(log).unwrap();
+        assert!(!json.contains("test_return"), "{json}");
+        // A log written before the field existed still reads.
+        let read: RunLog = serde_json::from_str(&json).unwrap();
+        assert_eq!(&read, log);
+    }
 }

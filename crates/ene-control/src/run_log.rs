@@ -31,6 +31,11 @@ pub struct RunLog {
     pub solved_generation: Option<usize>,
     /// The best held-out return of any generation's best genome.
     pub best_held_out: f64,
+    /// The mean return of the run's best controller (the one chosen on
+    /// the held-out episodes) on fresh test episodes no choice has seen,
+    /// if it was tested.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub test_return: Option<f64>,
     /// Every generation.
     pub curve: Vec<CurvePoint>,
 }
@@ -59,6 +64,7 @@ impl RunLog {
                 .iter()
                 .copied()
                 .fold(f64::NEG_INFINITY, f64::max),
+            test_return: None,
             curve,
         }
     }
@@ -92,6 +98,10 @@ pub struct TrainLog {
     pub episodes: usize,
     /// Held-out episodes each generation's best is judged on.
     pub held_out: u64,
+    /// Fresh episodes each run's best controller is tested on at the end
+    /// (0: none).
+    #[serde(default)]
+    pub test: u64,
     /// The target return, if any.
     pub target: Option<f64>,
     /// The runs.

@@ -184,7 +184,10 @@ fields! {
     /// Probability of mutating weights (default 1).
     weight_mutate_prob: f64;
     /// Weight mutations: `threshold / normalised fitness` elements
-    /// (default 16).
+    /// (default 16, the reference's). Each draws a fresh value, so on a
+    /// matrix of few weights the default remakes most of every mutant
+    /// (16 draws over LunarLander's 16 weights); a threshold of a few
+    /// draws there refines instead (docs/CONTROL.md measures 4).
     weight_mutate_threshold: f64;
     /// Probability of mutating activations (default 0.5).
     activation_mutate_prob: f64;
