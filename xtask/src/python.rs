@@ -214,37 +214,55 @@ pub(crate) fn bench_distributed(python: &str) -> Result<(), String> {
         .map_err(|e| format!("running distributed_scaling.py: {e}"))?;
     let _ = std::fs::remove_dir_all(&ray_dir);
     let text = String::from_utf8_lossy(&out.stdout);
-    let json: serde_json::Value = serde_json::from_str(text.lines().last().unwrap_or("").trim())
-        .map_err(|_| {
-            format!(
-                "distributed_scaling.py printed {text:?} ({}): {}",
-                out.status,
-                String::from_utf8_lossy(&out.stderr)
-            )
-        })?;
+    let last = text.lines().last().unwrap_or("").trim();
+    let report: Scaling = serde_json::from_str(last).map_err(|e| {
+        format!(
+            "distributed_scaling.py printed {text:?} ({e}; {}): {}",
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        )
+    })?;
     let mut md = String::from(
         "| task | in-process (2 threads) | Ray, 1 actor | Ray, 2 actors |\n|---|---|---|---|\n",
     );
-    for env in ["CartPole-v1", "Pendulum-v1"] {
-        let g = |k: &str| json[env][k].as_f64().unwrap_or(f64::NAN);
+    for (env, r) in [
+        ("CartPole-v1", &report.cartpole),
+        ("Pendulum-v1", &report.pendulum),
+    ] {
         md.push_str(&format!(
             "| {env} | {:.1} gen/s | {:.1} gen/s | {:.1} gen/s |\n",
-            g("in_process"),
-            g("ray_1"),
-            g("ray_2")
+            r.in_process, r.ray_1, r.ray_2
         ));
     }
-    let o = |k: &str| json[k].as_f64().unwrap_or(f64::NAN) * 1e3;
     md.push_str(&format!(
         "\nRay's cost per generation (an evaluation that costs nothing, population 50): {:.1} ms with 1 actor, {:.1} ms with 2.\n",
-        o("overhead_1"),
-        o("overhead_2")
+        report.overhead_1 * 1e3,
+        report.overhead_2 * 1e3
     ));
     println!("{md}");
     std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
     plan_io::write_atomic(&dir.join("report.md"), md.as_bytes()).map_err(|e| e.to_string())?;
-    plan_io::write_atomic(&dir.join("report.json"), json.to_string().as_bytes())
-        .map_err(|e| e.to_string())?;
+    plan_io::write_atomic(&dir.join("report.json"), last.as_bytes()).map_err(|e| e.to_string())?;
     eprintln!("[xtask] wrote {}/report.md and report.json", dir.display());
     Ok(())
+}
+
+/// What `benches/peers/distributed_scaling.py` prints.
+#[derive(serde::Deserialize)]
+struct Scaling {
+    #[serde(rename = "CartPole-v1")]
+    cartpole: Rates,
+    #[serde(rename = "Pendulum-v1")]
+    pendulum: Rates,
+    /// Ray's seconds per generation over in-process, 1 and 2 actors.
+    overhead_1: f64,
+    overhead_2: f64,
+}
+
+/// Generations per second of one task.
+#[derive(serde::Deserialize)]
+struct Rates {
+    in_process: f64,
+    ray_1: f64,
+    ray_2: f64,
 }

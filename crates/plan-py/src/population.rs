@@ -30,41 +30,26 @@ pub(crate) trait Kind: Genome + Sized {
     fn of(genomes: &Genomes) -> Option<&[Self]>;
 }
 
-impl Kind for PlanGenome {
-    fn wrap(genomes: Vec<Self>) -> Genomes {
-        Genomes::Plan(genomes)
-    }
-    fn of(genomes: &Genomes) -> Option<&[Self]> {
-        match genomes {
-            Genomes::Plan(g) => Some(g),
-            _ => None,
+/// `Kind` for the genome type held by one variant of [`Genomes`].
+macro_rules! kind {
+    ($genome:ty => $variant:ident) => {
+        impl Kind for $genome {
+            fn wrap(genomes: Vec<Self>) -> Genomes {
+                Genomes::$variant(genomes)
+            }
+            fn of(genomes: &Genomes) -> Option<&[Self]> {
+                match genomes {
+                    Genomes::$variant(g) => Some(g),
+                    _ => None,
+                }
+            }
         }
-    }
+    };
 }
 
-impl Kind for MlpGenome {
-    fn wrap(genomes: Vec<Self>) -> Genomes {
-        Genomes::Mlp(genomes)
-    }
-    fn of(genomes: &Genomes) -> Option<&[Self]> {
-        match genomes {
-            Genomes::Mlp(g) => Some(g),
-            _ => None,
-        }
-    }
-}
-
-impl Kind for Chromosomes {
-    fn wrap(genomes: Vec<Self>) -> Genomes {
-        Genomes::Flat(genomes)
-    }
-    fn of(genomes: &Genomes) -> Option<&[Self]> {
-        match genomes {
-            Genomes::Flat(g) => Some(g),
-            _ => None,
-        }
-    }
-}
+kind!(PlanGenome => Plan);
+kind!(MlpGenome => Mlp);
+kind!(Chromosomes => Flat);
 
 impl Genomes {
     fn chromosomes(&self) -> Vec<&Chromosomes> {
@@ -121,6 +106,11 @@ fn activations_of(names: &[String]) -> PyResult<Vec<Activation>> {
         .collect()
 }
 
+/// The `n` genomes of kind `G`, genome `i` made by `make(i)`.
+fn each<G: Kind>(n: usize, make: impl Fn(usize) -> PyResult<G>) -> PyResult<Genomes> {
+    (0..n).map(make).collect::<PyResult<Vec<G>>>().map(G::wrap)
+}
+
 #[pymethods]
 impl Population {
     /// A population from its parts, as `kind`, `matrices` and
@@ -149,36 +139,24 @@ impl Population {
                 if matrices.len() != 1 {
                     return Err(PlanError::new_err("a PLAN genome has one weight matrix"));
                 }
-                Genomes::Plan(
-                    (0..n)
-                        .map(|i| {
-                            let potentiation = Potentiation::new(activations_of(&activations[i])?)
-                                .map_err(to_py)?;
-                            let w = matrices_of(&matrices, i)?.remove(0);
-                            Ok(PlanGenome::new(w, &potentiation))
-                        })
-                        .collect::<PyResult<_>>()?,
-                )
+                each(n, |i| {
+                    let potentiation =
+                        Potentiation::new(activations_of(&activations[i])?).map_err(to_py)?;
+                    let w = matrices_of(&matrices, i)?.remove(0);
+                    Ok(PlanGenome::new(w, &potentiation))
+                })?
             }
-            "mlp" => Genomes::Mlp(
-                (0..n)
-                    .map(|i| {
-                        MlpGenome::new(matrices_of(&matrices, i)?, activations_of(&activations[i])?)
-                            .map_err(to_py)
-                    })
-                    .collect::<PyResult<_>>()?,
-            ),
-            "flat" => Genomes::Flat(
-                (0..n)
-                    .map(|i| {
-                        Chromosomes::new(
-                            matrices_of(&matrices, i)?,
-                            ActivationGenes::PerLayer(activations_of(&activations[i])?),
-                        )
-                        .map_err(to_py)
-                    })
-                    .collect::<PyResult<_>>()?,
-            ),
+            "mlp" => each(n, |i| {
+                MlpGenome::new(matrices_of(&matrices, i)?, activations_of(&activations[i])?)
+                    .map_err(to_py)
+            })?,
+            "flat" => each(n, |i| {
+                Chromosomes::new(
+                    matrices_of(&matrices, i)?,
+                    ActivationGenes::PerLayer(activations_of(&activations[i])?),
+                )
+                .map_err(to_py)
+            })?,
             other => {
                 return Err(PlanError::new_err(format!(
                     "unknown genome kind `{other}`; valid: plan, mlp, flat"
