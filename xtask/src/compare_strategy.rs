@@ -11,7 +11,7 @@ pub(crate) enum Strategy {
     /// ENE as this project ships it.
     Ene,
     /// ENE with the reference's operator semantics (DEVIATIONS #7, #8,
-    /// #10, #11 all off).
+    /// #10, #11, #15 all off).
     EneReference,
     /// ENE with one of our deviations off (an ablation).
     EneWithout(Deviation),
@@ -29,35 +29,27 @@ pub(crate) enum Deviation {
     BoundedBlocks,
     MutateCopies,
     UniformIndices,
+    FullRangeCuts,
 }
 
 impl Deviation {
-    pub(crate) const ALL: [Deviation; 4] = [
+    pub(crate) const ALL: [Deviation; 5] = [
         Deviation::ScaledBlocks,
         Deviation::BoundedBlocks,
         Deviation::MutateCopies,
         Deviation::UniformIndices,
+        Deviation::FullRangeCuts,
     ];
 
     /// DEVIATIONS.md's number and what switching it off means.
-    fn id(self) -> (&'static str, &'static str) {
+    fn id(self) -> (u32, &'static str) {
         match self {
-            Deviation::ScaledBlocks => ("7", "unscaled crossover blocks"),
-            Deviation::BoundedBlocks => ("8", "the reference's block-size test"),
-            Deviation::MutateCopies => ("10", "in-place mutation"),
-            Deviation::UniformIndices => ("11", "last index never drawn"),
+            Deviation::ScaledBlocks => (7, "unscaled crossover blocks"),
+            Deviation::BoundedBlocks => (8, "the reference's block-size test"),
+            Deviation::MutateCopies => (10, "in-place mutation"),
+            Deviation::UniformIndices => (11, "last index never drawn"),
+            Deviation::FullRangeCuts => (15, "the reference's cut points"),
         }
-    }
-
-    fn off(self) -> Deviations {
-        let mut d = Deviations::OURS;
-        match self {
-            Deviation::ScaledBlocks => d.scaled_blocks = false,
-            Deviation::BoundedBlocks => d.bounded_blocks = false,
-            Deviation::MutateCopies => d.mutate_copies = false,
-            Deviation::UniformIndices => d.uniform_indices = false,
-        }
-        d
     }
 }
 
@@ -120,16 +112,21 @@ impl Strategy {
             .map(|v| v.get_name().to_owned())
     }
 
-    /// Whether it is ENE (searches activations too, from a random
-    /// population) rather than a weight-vector strategy (from `start`).
-    fn evolver_params(self) -> Option<EvolverParams> {
+    /// ENE's parameters (ENE searches activations too, from a random
+    /// population); an error for a weight-vector strategy.
+    fn evolver_params(self) -> Result<EvolverParams, String> {
         let deviations = match self {
             Strategy::Ene => Deviations::OURS,
             Strategy::EneReference => Deviations::REFERENCE,
-            Strategy::EneWithout(d) => d.off(),
-            Strategy::Cmaes | Strategy::Ars => return None,
+            Strategy::EneWithout(d) => Deviations::OURS
+                .without(d.id().0)
+                .map_err(|e| e.to_string())?,
+            Strategy::Cmaes | Strategy::Ars => return Err(format!("{} is not ENE", self.id())),
         };
-        EvolverParams::builder().deviations(deviations).build().ok()
+        EvolverParams::builder()
+            .deviations(deviations)
+            .build()
+            .map_err(|e| e.to_string())
     }
 
     /// The search: ENE over `population`, or CMA-ES / ARS from `start`.
@@ -145,7 +142,7 @@ impl Strategy {
         {
             return Ok(search);
         }
-        let params = self.evolver_params().ok_or("ENE's parameters")?;
+        let params = self.evolver_params()?;
         Ok(Box::new(
             AskTell::new(population, params, seed).map_err(|e| e.to_string())?,
         ))

@@ -31,12 +31,16 @@ pub(crate) struct MujocoRows {
     generation_ours_s: f64,
     generation_ratio: f64,
     pusher_ours: RunSummary,
+    /// Ours with `--relative-blocks`.
+    pusher_relative: RunSummary,
     pusher_reference: RunSummary,
     pusher_ours_held_out: Vec<f64>,
+    pusher_relative_held_out: Vec<f64>,
     pusher_reference_held_out: Vec<f64>,
-    /// Two-sided Mann–Whitney p-value of the two sides' best held-out
-    /// returns.
+    /// Two-sided Mann–Whitney p-values of ours (at the defaults, and with
+    /// relative blocks) against the reference's best held-out returns.
     pusher_p_value: Option<f64>,
+    pusher_relative_p_value: Option<f64>,
 }
 
 /// Runs the MuJoCo cases, alternating the two sides, `seeds` Pusher runs
@@ -94,18 +98,14 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
     }
     let states = std::fs::read_to_string(states_file).map_err(|e| e.to_string())?;
     let (pop, episodes, generations) = PUSHER;
-    let (mut ours_runs, mut reference_runs) = (Vec::new(), Vec::new());
-    for seed in 0..seeds {
+    // Our side at its defaults, and with blocks scaled relative to the
+    // best (BlockScale::RelativeToBest): every Pusher return is negative,
+    // so the default scale shrinks every block (docs/PERFORMANCE.md).
+    let ours_run = |seed: u64, extra: &[&str]| -> Result<ControlRun, String> {
         let json = Path::new("target/pusher-ours.json");
         let status = Command::new(ours.join("train"))
-            .args([
-                "--task",
-                "pusher",
-                "--seeds",
-                "1",
-                "--first-seed",
-                &seed.to_string(),
-            ])
+            .args(["--task", "pusher", "--seeds", "1", "--first-seed"])
+            .arg(seed.to_string())
             .args([
                 "--population",
                 &pop.to_string(),
@@ -114,18 +114,22 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
             ])
             .args(["--generations", &generations.to_string(), "--json"])
             .arg(json)
+            .args(extra)
             .stderr(std::process::Stdio::null())
             .status()
             .map_err(|e| e.to_string())?;
         if !status.success() {
             return Err(format!("our Pusher run failed ({status})"));
         }
-        ours_runs.extend(
-            crate::native::read_train_log(json)?
-                .runs
-                .iter()
-                .map(|r| crate::native::control_run(r, None)),
-        );
+        let log = crate::native::read_train_log(json)?;
+        let run = log.runs.first().ok_or("our Pusher run logged no run")?;
+        Ok(crate::native::control_run(run, None))
+    };
+    let (mut ours_runs, mut relative_runs, mut reference_runs) =
+        (Vec::new(), Vec::new(), Vec::new());
+    for seed in 0..seeds {
+        ours_runs.push(ours_run(seed, &[])?);
+        relative_runs.push(ours_run(seed, &["--relative-blocks"])?);
         let out = Command::new(&reference)
             .args(["benches/peers/reference_mujoco.py", "train", "Pusher-v5"])
             .args([pop, episodes, generations].map(|v| v.to_string()))
@@ -143,19 +147,27 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
             })?,
         );
     }
-    let (ours_held_out, reference_held_out): (Vec<f64>, Vec<f64>) = (
-        ours_runs.iter().map(|r| r.best_held_out).collect(),
-        reference_runs.iter().map(|r| r.best_held_out).collect(),
+    let held_out = |runs: &[ControlRun]| runs.iter().map(|r| r.best_held_out).collect::<Vec<_>>();
+    let (ours_held_out, relative_held_out, reference_held_out) = (
+        held_out(&ours_runs),
+        held_out(&relative_runs),
+        held_out(&reference_runs),
     );
     Ok(MujocoRows {
         steps,
         pusher_p_value: crate::rank_test::mann_whitney_p(&ours_held_out, &reference_held_out),
+        pusher_relative_p_value: crate::rank_test::mann_whitney_p(
+            &relative_held_out,
+            &reference_held_out,
+        ),
         generation_ratio: generation_reference_s / generation_ours_s,
         generation_reference_s,
         generation_ours_s,
         pusher_ours_held_out: ours_held_out,
+        pusher_relative_held_out: relative_held_out,
         pusher_reference_held_out: reference_held_out,
         pusher_ours: RunSummary::of(&ours_runs),
+        pusher_relative: RunSummary::of(&relative_runs),
         pusher_reference: RunSummary::of(&reference_runs),
     })
 }
@@ -168,17 +180,23 @@ pub(crate) fn print(rows: &MujocoRows) {
         rows.generation_reference_s, rows.generation_ours_s, rows.generation_ratio
     );
     println!(
-        "Pusher-v5, pop {} × {} episodes, {} generations, best held-out return: ours median {:.2} {:?}, reference median {:.2} {:?}, rank test p = {}",
-        PUSHER.0,
-        PUSHER.1,
-        PUSHER.2,
-        median(rows.pusher_ours_held_out.iter().copied()).unwrap_or(f64::NAN),
-        rows.pusher_ours_held_out,
-        median(rows.pusher_reference_held_out.iter().copied()).unwrap_or(f64::NAN),
-        rows.pusher_reference_held_out,
-        rows.pusher_p_value
-            .map_or("—".to_owned(), |p| format!("{p:.3}"))
+        "Pusher-v5, pop {} × {} episodes, {} generations, best held-out return (median [seeds], rank test against the reference):",
+        PUSHER.0, PUSHER.1, PUSHER.2
     );
+    let side = |name: &str, values: &[f64], p: Option<f64>| {
+        println!(
+            "  {name:<28} {:>7.2} {values:.1?}{}",
+            median(values.iter().copied()).unwrap_or(f64::NAN),
+            p.map_or(String::new(), |p| format!(", p = {p:.3}"))
+        );
+    };
+    side("ours", &rows.pusher_ours_held_out, rows.pusher_p_value);
+    side(
+        "ours, --relative-blocks",
+        &rows.pusher_relative_held_out,
+        rows.pusher_relative_p_value,
+    );
+    side("reference", &rows.pusher_reference_held_out, None);
 }
 
 /// The reference's virtual environment with gymnasium's MuJoCo tasks.

@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use clap::ValueEnum;
 use ene_baselines::{Ars, ArsParams, BaselineError, CmaEs, CmaEsParams};
-use ene_evolve::{Deviations, EvolveError, EvolverParams, Genome, Search, Strategy};
+use ene_evolve::{BlockScale, Deviations, EvolveError, EvolverParams, Genome, Search, Strategy};
 use ene_train::{GenerationRecord, MlpGenome, PlanGenome};
 use plan_activations::{Activation, Potentiation};
 use plan_core::Matrix;
@@ -72,7 +72,7 @@ pub enum SearchKind {
     /// ENE, our operators.
     Ene,
     /// ENE with the reference's operator semantics (docs/DEVIATIONS.md
-    /// #7, #8, #10 and #11 off).
+    /// #7, #8, #10, #11 and #15 off).
     EneReference,
     /// CMA-ES from zero weights (σ₀ 0.5, Hansen's default λ); PLAN's
     /// potentiation fixed at linear.
@@ -184,6 +184,21 @@ pub struct TrainArgs {
     /// The evolver's selection preset.
     #[arg(long, value_enum, default_value = "more-selective")]
     pub strategy: Selection,
+    /// Switches these of our deviations off (docs/DEVIATIONS.md numbers,
+    /// comma-separated: 7, 8, 10, 11, 15), for ablations; `--search
+    /// ene-reference` switches them all off.
+    #[arg(long, value_delimiter = ',')]
+    pub without: Vec<u32>,
+    /// Scale crossover blocks by a parent's fitness relative to the
+    /// generation's best (`BlockScale::RelativeToBest`) instead of by its
+    /// normalised fitness, which is below 0.5 for every genome when every
+    /// return is negative.
+    #[arg(long)]
+    pub relative_blocks: bool,
+    /// Switches these of our deviations on, after `--without`: with
+    /// `--search ene-reference`, the reference's semantics plus these.
+    #[arg(long, value_delimiter = ',')]
+    pub with: Vec<u32>,
     /// The evolver's weight mutations: threshold / normalised fitness
     /// elements per mutant (16 is the reference's; a few suit a matrix of
     /// few weights, such as LunarLander's 2×8).
@@ -257,6 +272,19 @@ impl TrainArgs {
         log
     }
 
+    /// The evolver's deviations: the search's, less those of `--without`,
+    /// plus those of `--with`.
+    fn deviations(&self) -> Result<Deviations, EvolveError> {
+        let base = if self.search == SearchKind::EneReference {
+            Deviations::REFERENCE
+        } else {
+            Deviations::OURS
+        };
+        let switches = self.without.iter().map(|&n| (n, false));
+        let mut switches = switches.chain(self.with.iter().map(|&n| (n, true)));
+        switches.try_fold(base, |d, (n, on)| d.switched(n, on))
+    }
+
     /// The parameters of the run of `seed`, the task's `defaults` where
     /// the flags are silent.
     pub fn params(&self, seed: u64, defaults: TaskDefaults) -> Result<ControlParams, ControlError> {
@@ -294,10 +322,11 @@ impl TrainArgs {
             .activation_mutate_prob(self.activation_mutate_prob)
             .activation_add_prob(add)
             .activation_selection_add_prob(add)
-            .deviations(if self.search == SearchKind::EneReference {
-                Deviations::REFERENCE
+            .deviations(self.deviations()?)
+            .block_scale(if self.relative_blocks {
+                BlockScale::RelativeToBest
             } else {
-                Deviations::OURS
+                BlockScale::Fitness
             })
             .build()?;
         builder
@@ -535,5 +564,30 @@ mod tests {
         // A log written before the field existed still reads.
         let read: RunLog = serde_json::from_str(&json).unwrap();
         assert_eq!(&read, log);
+    }
+
+    #[test]
+    fn without_switches_off_the_numbered_deviations_of_the_search() {
+        let deviations = |extra: &[&str]| {
+            let p = args(extra).params(0, TaskDefaults::default())?;
+            Ok::<_, ControlError>(p.evolver().deviations())
+        };
+        assert_eq!(deviations(&[]).unwrap(), Deviations::OURS);
+        let ablated = Deviations {
+            scaled_blocks: false,
+            full_range_cuts: false,
+            ..Deviations::OURS
+        };
+        assert_eq!(deviations(&["--without", "7,15"]).unwrap(), ablated);
+        let reference = deviations(&["--search", "ene-reference"]).unwrap();
+        assert_eq!(reference, Deviations::REFERENCE);
+        let plus_10 = deviations(&["--search", "ene-reference", "--with", "10"]).unwrap();
+        let expected = Deviations {
+            mutate_copies: true,
+            ..Deviations::REFERENCE
+        };
+        assert_eq!(plus_10, expected);
+        let err = deviations(&["--without", "9"]).unwrap_err().to_string();
+        assert!(err.contains("#9 is not a switchable deviation"), "{err}");
     }
 }

@@ -42,7 +42,8 @@ impl Block {
 }
 
 /// Draws the block a `rows × cols` matrix takes from the undominant parent
-/// of normalised fitness `f_u`.
+/// whose block scale is `f_u` (its normalised fitness, or that relative to
+/// the best: [`BlockScale`](crate::BlockScale)).
 ///
 /// Cut points `r0 ∈ [0,R)`, `r1 ∈ (r0,R]` (and likewise columns); with
 /// probability `fitness_bias` they are scaled by `f_u` (`⌊r0·f_u⌋`,
@@ -54,7 +55,10 @@ impl Block {
 /// With [`Deviations::scaled_blocks`](crate::Deviations) off the cut points
 /// are never scaled; with `bounded_blocks` off a draw is accepted by the
 /// reference's test, `(r1 − 2·r0 − 1) + (c1 − 2·c0 − 1) ≤ ⌊R·C/2⌋`, and
-/// after the redraws the block is empty.
+/// after the redraws the block is empty; with `full_range_cuts` off both
+/// cut points are drawn from `[0,R)` until `r1 > r0`, as the reference
+/// does, so the last row and column stay out of every block (a side of
+/// length 1 still gives its one row or column).
 pub fn crossover_block(
     rng: &mut impl Rng,
     rows: usize,
@@ -83,8 +87,9 @@ pub fn crossover_block(
     let mut block = empty.clone();
     for _ in 0..MAX_REDRAWS {
         let scale = random::chance(rng, params.fitness_bias) && d.scaled_blocks;
-        let r = cut(rng, rows, scale.then_some(f_u));
-        let c = cut(rng, cols, scale.then_some(f_u));
+        let full = d.full_range_cuts;
+        let r = cut(rng, rows, full, scale.then_some(f_u));
+        let c = cut(rng, cols, full, scale.then_some(f_u));
         block = Block { rows: r, cols: c };
         if fits(&block) {
             return block;
@@ -103,10 +108,22 @@ pub fn crossover_block(
     block
 }
 
-/// Cut points `lo ∈ [0,n)`, `hi ∈ (lo,n]`, scaled by `f_u` when given.
-fn cut(rng: &mut impl Rng, n: usize, f_u: Option<f64>) -> Range<usize> {
-    let lo = random::index(rng, n);
-    let hi = lo + 1 + random::index(rng, n - lo);
+/// Cut points `lo ∈ [0,n)`, `hi ∈ (lo,n]` (`full`), or both from `[0,n)`
+/// until `hi > lo` (the reference's; `0..1` when `n` is 1), scaled by
+/// `f_u` when given.
+fn cut(rng: &mut impl Rng, n: usize, full: bool, f_u: Option<f64>) -> Range<usize> {
+    let (lo, hi) = if full || n == 1 {
+        let lo = random::index(rng, n);
+        (lo, lo + 1 + random::index(rng, n - lo))
+    } else {
+        // Accepts with probability (n − 1) / 2n ≥ 1/4.
+        loop {
+            let (lo, hi) = (random::index(rng, n), random::index(rng, n));
+            if hi > lo {
+                break (lo, hi);
+            }
+        }
+    };
     match f_u {
         Some(f) => {
             let lo = (lo as f64 * f).floor() as usize;
@@ -156,7 +173,9 @@ pub fn tpm_crossover(
 }
 
 /// Eugenic crossover of two genomes of the same shape (an error otherwise),
-/// with normalised fitness `nf_first` and `nf_second`.
+/// with normalised fitness `nf_first` and `nf_second`, in a generation
+/// whose best genome has `nf_best` (what [`BlockScale::RelativeToBest`](crate::BlockScale)
+/// measures against; 1 outside a generation).
 ///
 /// The dominant parent (the first with probability `1 − bad_selection_prob`)
 /// gives the child its chromosomes; every weight matrix then takes a block
@@ -170,6 +189,7 @@ pub fn crossover<G: Genome>(
     second: &G,
     nf_first: f64,
     nf_second: f64,
+    nf_best: f64,
     params: &EvolverParams,
     rng: &mut impl Rng,
 ) -> Result<G, EvolveError> {
@@ -184,9 +204,10 @@ pub fn crossover<G: Genome>(
     let mut child = dominant.clone();
     let und = undominant.chromosomes();
     if params.weight_evolve {
+        let scale = params.block_scale.factor(f_u, nf_best);
         let chromosomes = child.chromosomes_mut();
         for (m, u) in chromosomes.matrices_mut().iter_mut().zip(und.matrices()) {
-            let block = crossover_block(rng, m.rows(), m.cols(), f_u, params);
+            let block = crossover_block(rng, m.rows(), m.cols(), scale, params);
             *m = tpm_crossover(m, u, &block)?;
         }
     }

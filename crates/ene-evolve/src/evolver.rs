@@ -95,7 +95,7 @@ impl Evolver {
                     if j < half {
                         let (mut rng, a, b) = parents(j);
                         let (pa, pb) = (&population[a], &population[b]);
-                        crossover(pa, pb, nf[a], nf[b], p, &mut rng)
+                        crossover(pa, pb, nf[a], nf[b], nf[best], p, &mut rng)
                     } else {
                         Ok(mutant(j - half).1)
                     }
@@ -125,7 +125,7 @@ impl Evolver {
                         ParentPolicy::Aggressive => &population[a],
                         ParentPolicy::Explorer => seen(a, i),
                     };
-                    crossover(pa, seen(b, i), nf[a], nf[b], p, &mut rng)
+                    crossover(pa, seen(b, i), nf[a], nf[b], nf[best], p, &mut rng)
                 })
                 .collect::<Result<_, EvolveError>>()?;
             children

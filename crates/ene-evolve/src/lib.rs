@@ -25,7 +25,9 @@
 //!   `AskTell` implements it, and `ene-baselines` adds CMA-ES and ARS over
 //!   [`Chromosomes::flat_weights`], so a caller switches with one line.
 //!   [`Deviations`] switches each of our departures from the reference's
-//!   operators, to run the reference's semantics.
+//!   operators, to run the reference's semantics; [`BlockScale`] says
+//!   what scales a crossover block (relative to the best suits tasks
+//!   whose every return is negative).
 //! - [`EvolverParams`] is built by a builder with the paper's defaults and
 //!   validated by `build()`; [`Strategy`] presets the selection
 //!   probabilities and [`ParentPolicy`] picks the first parent.
@@ -35,7 +37,8 @@
 //! run is bit-identical on any number of threads. Where the reference
 //! implementation is broken (a crossover whose fitness scaling never acts,
 //! an endless loop on one-row matrices, parents mutated in place, a last
-//! index never drawn, random numbers when all fitness values are equal) we
+//! index never drawn, a last row and column never crossed over, random
+//! numbers when all fitness values are equal) we
 //! do what the paper describes; `docs/DEVIATIONS.md` lists each case.
 //!
 //! ```
@@ -88,7 +91,9 @@ pub use evolver::{AskTell, AskTellState, Evolver, check_population, evaluate_par
 pub use genome::{ActivationGenes, Chromosomes, Genome};
 pub use mutation::{mutate, mutate_activations, mutate_weights, weight_mutations};
 pub use normalize::normalize_fitness;
-pub use params::{Deviations, EvolverParams, EvolverParamsBuilder, ParentPolicy, Strategy};
+pub use params::{
+    BlockScale, Deviations, EvolverParams, EvolverParamsBuilder, ParentPolicy, Strategy,
+};
 pub use random::{activation as random_activation, weight as random_weight};
 pub use search::Search;
 pub use selection::{first_parent_dominates, select_second_parent};

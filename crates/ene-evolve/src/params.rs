@@ -39,11 +39,58 @@ impl Strategy {
     }
 }
 
+/// What the crossover block's cut points are scaled by, when they are
+/// (with probability `fitness_bias`, and [`Deviations::scaled_blocks`] on).
+///
+/// `nf = (f + M) / 2M` puts every genome below 0.5 when every fitness is
+/// negative (a control task's costs: Pusher, Pendulum), so
+/// [`BlockScale::Fitness`] then shrinks even the best parent's blocks to
+/// about a quarter of their area; [`BlockScale::RelativeToBest`] measures
+/// a parent against the generation's best instead.
+///
+/// ```
+/// use ene_evolve::{BlockScale, EvolverParams};
+/// let p = EvolverParams::builder().block_scale(BlockScale::RelativeToBest).build()?;
+/// assert_eq!(p.block_scale(), BlockScale::RelativeToBest);
+/// assert_eq!(BlockScale::RelativeToBest.factor(0.2, 0.4), 0.5);
+/// assert_eq!(BlockScale::Fitness.factor(0.2, 0.4), 0.2);
+/// # Ok::<(), ene_evolve::EvolveError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum BlockScale {
+    /// The undominant parent's normalised fitness `nf_u` (SPEC §4; the
+    /// default).
+    #[default]
+    Fitness,
+    /// `nf_u / nf_best`, the best genome's normalised fitness of the
+    /// generation: a parent as good as the best passes on a full-size
+    /// block, the worst of a generation whose `M` is its `|f|` nothing.
+    /// The same as `Fitness` whenever the best fitness is also the
+    /// largest `|f|` (every fitness ≥ 0: accuracies, CartPole).
+    RelativeToBest,
+}
+
+impl BlockScale {
+    /// The factor for an undominant parent of normalised fitness `nf_u` in
+    /// a generation whose best has `nf_best`, in [0, 1].
+    pub fn factor(self, nf_u: f64, nf_best: f64) -> f64 {
+        let f = match self {
+            BlockScale::Fitness => nf_u,
+            // nf_best is 0 only where every fitness is −M, which
+            // normalises to 0.5 for all; guarded all the same.
+            BlockScale::RelativeToBest if nf_best > 0.0 => nf_u / nf_best,
+            BlockScale::RelativeToBest => 1.0,
+        };
+        f.clamp(0.0, 1.0)
+    }
+}
+
 /// Where ENE's operators depart from the reference implementation's
-/// (docs/DEVIATIONS.md #7, #8, #10 and #11), each switchable, so that the
+/// (docs/DEVIATIONS.md #7, #8, #10, #11 and #15), each switchable, so that the
 /// reference's semantics can be run and compared. `true` is our
 /// behaviour; [`Deviations::REFERENCE`] is the reference's throughout.
-/// (#9, the reference's endless loop on one-row matrices, is always fixed.)
+/// (#9, the reference's endless loop on one-row matrices, is always fixed:
+/// with `full_range_cuts` off a one-row matrix still takes its one row.)
 ///
 /// ```
 /// use ene_evolve::{Deviations, EvolverParams};
@@ -73,6 +120,18 @@ pub struct Deviations {
     /// genome) are uniform over all `n`. The reference draws
     /// `⌊U(0, n−1)⌋`, so the last one is never picked.
     pub uniform_indices: bool,
+    /// #15: a block's cut points reach every row and column: `r0`
+    /// uniform over `0..R`, then `r1` uniform over `r0+1..=R`. The
+    /// reference draws both from `0..R` independently until `r1 > r0`,
+    /// so its blocks are uniform over those pairs, a little longer on
+    /// average, and never hold the last row or column. (Files written
+    /// before this switch read it as on.)
+    #[serde(default = "on")]
+    pub full_range_cuts: bool,
+}
+
+fn on() -> bool {
+    true
 }
 
 impl Deviations {
@@ -82,6 +141,7 @@ impl Deviations {
         bounded_blocks: true,
         mutate_copies: true,
         uniform_indices: true,
+        full_range_cuts: true,
     };
 
     /// The reference's semantics: every deviation off.
@@ -90,7 +150,50 @@ impl Deviations {
         bounded_blocks: false,
         mutate_copies: false,
         uniform_indices: false,
+        full_range_cuts: false,
     };
+
+    /// The numbers of the switchable deviations in docs/DEVIATIONS.md.
+    pub const NUMBERS: [u32; 5] = [7, 8, 10, 11, 15];
+
+    /// These deviations with the one numbered `number` (docs/DEVIATIONS.md)
+    /// switched off: the reference's behaviour there, as before elsewhere.
+    ///
+    /// ```
+    /// use ene_evolve::Deviations;
+    /// let d = Deviations::OURS.without(15)?;
+    /// assert!(!d.full_range_cuts && d.scaled_blocks);
+    /// assert!(Deviations::OURS.without(9).is_err()); // #9 is always fixed
+    /// // The reference's semantics with one of ours back on:
+    /// assert!(Deviations::REFERENCE.switched(7, true)?.scaled_blocks);
+    /// # Ok::<(), ene_evolve::EvolveError>(())
+    /// ```
+    pub fn without(self, number: u32) -> Result<Deviations, EvolveError> {
+        self.switched(number, false)
+    }
+
+    /// These deviations with the one numbered `number` on (ours) or off
+    /// (the reference's); an error for a number not in [`Self::NUMBERS`].
+    pub fn switched(mut self, number: u32, on: bool) -> Result<Deviations, EvolveError> {
+        let field = match number {
+            7 => &mut self.scaled_blocks,
+            8 => &mut self.bounded_blocks,
+            10 => &mut self.mutate_copies,
+            11 => &mut self.uniform_indices,
+            15 => &mut self.full_range_cuts,
+            _ => {
+                return Err(EvolveError::InvalidParameter {
+                    name: "deviation",
+                    reason: format!(
+                        "#{number} is not a switchable deviation; these are: {:?}",
+                        Deviations::NUMBERS
+                    ),
+                });
+            }
+        };
+        *field = on;
+        Ok(self)
+    }
 }
 
 impl Default for Deviations {
@@ -132,6 +235,7 @@ pub struct EvolverParams {
     pub(crate) weight_evolve: bool,
     pub(crate) save_best_genome: bool,
     pub(crate) deviations: Deviations,
+    pub(crate) block_scale: BlockScale,
 }
 
 impl Default for EvolverParams {
@@ -155,6 +259,7 @@ impl Default for EvolverParams {
             weight_evolve: true,
             save_best_genome: true,
             deviations: Deviations::OURS,
+            block_scale: BlockScale::Fitness,
         }
     }
 }
@@ -220,6 +325,8 @@ fields! {
     /// Which of our departures from the reference's operators are on
     /// (default all: [`Deviations::OURS`]).
     deviations: Deviations;
+    /// What scales a crossover block (default [`BlockScale::Fitness`]).
+    block_scale: BlockScale;
 }
 
 impl EvolverParams {

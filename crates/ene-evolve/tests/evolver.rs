@@ -8,8 +8,8 @@ mod common;
 use common::Parts;
 
 use ene_evolve::{
-    AskTell, Chromosomes, Deviations, EvolveError, Evolver, EvolverParams, Genome, ParentPolicy,
-    Strategy,
+    AskTell, BlockScale, Chromosomes, Deviations, EvolveError, Evolver, EvolverParams, Genome,
+    ParentPolicy, Strategy,
 };
 use plan_core::Matrix;
 use proptest::prelude::*;
@@ -33,6 +33,34 @@ fn shape(g: &Chromosomes) -> (usize, usize) {
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Relative block scaling is the SPEC's scaling whenever the best
+    /// fitness is the largest |f| (here: every fitness ≥ 0), and acts when
+    /// every fitness is negative (nf of the best below 0.5).
+    #[test]
+    fn relative_block_scale_acts_only_where_the_best_normalises_below_one(
+        half in 8usize..12, seed in any::<u64>(),
+    ) {
+        let pop = population(half * 2, 4, 6, seed);
+        let next = |fitness: &[f64], scale| {
+            let params = EvolverParams::builder().block_scale(scale).build().unwrap();
+            Evolver::new(params, seed).next_generation(&pop, fitness).unwrap()
+        };
+        let positive: Vec<f64> = (0..pop.len()).map(|i| 1.0 + i as f64).collect();
+        prop_assert_eq!(
+            next(&positive, BlockScale::Fitness),
+            next(&positive, BlockScale::RelativeToBest)
+        );
+        // Returns of −100 … −100 − 10·P: the best normalises to about 0.1.
+        let negative: Vec<f64> = positive.iter().map(|f| -100.0 - 10.0 * f).collect();
+        let (spec, relative) = (next(&negative, BlockScale::Fitness), next(&negative, BlockScale::RelativeToBest));
+        // Children (the first half, less the kept best) differ in what
+        // they took (all alike only if each took its block from the best
+        // itself, below 0.11^7 here); mutants come from their own streams
+        // and are equal.
+        prop_assert_ne!(&spec[1..half], &relative[1..half]);
+        prop_assert_eq!(&spec[half..], &relative[half..]);
+    }
 
     #[test]
     fn size_and_shapes_are_preserved_and_the_best_is_kept(

@@ -86,7 +86,7 @@ proptest! {
     ) {
         let a = Chromosomes::potentiated(tagged(rows, cols, 1.0), &Potentiation::linear());
         let b = Chromosomes::potentiated(tagged(rows, cols, -1.0), &"tanh+relu".parse().unwrap());
-        let child = crossover(&a, &b, nf1, nf2, &EvolverParams::default(), &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
+        let child = crossover(&a, &b, nf1, nf2, 1.0, &EvolverParams::default(), &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
         let (w, wa, wb) = (child.weights().as_slice(), a.weights().as_slice(), b.weights().as_slice());
         prop_assert!(w.iter().zip(wa).zip(wb).all(|((x, y), z)| x == y || x == z));
         // One parent's weights form a single rectangle of at most half the
@@ -135,7 +135,7 @@ proptest! {
             .activation_mutate_prob(1.0).activation_add_prob(1.0).activation_delete_prob(1.0)
             .activation_selection_add_prob(1.0).build().unwrap();
         let m = mutate(&a, nf, &p, &mut rng);
-        let c = crossover(&a, &b, nf, nf2, &p, &mut rng).unwrap();
+        let c = crossover(&a, &b, nf, nf2, 1.0, &p, &mut rng).unwrap();
         prop_assert_eq!(m.genes().len(), 2);
         prop_assert_eq!(c.genes().len(), 2);
         for (g, orig) in [(&m, &a), (&c, &a)] {
@@ -184,7 +184,7 @@ fn one_by_one_matrices_take_no_block_and_thin_ones_work() {
     // A one-output policy (1 × F), the reference's endless loop.
     let a = common::plan(1, 6, &mut rng);
     let b = common::plan(1, 6, &mut rng);
-    let c = crossover(&a, &b, 1.0, 1.0, &EvolverParams::default(), &mut rng).unwrap();
+    let c = crossover(&a, &b, 1.0, 1.0, 1.0, &EvolverParams::default(), &mut rng).unwrap();
     assert_eq!((c.weights().rows(), c.weights().cols()), (1, 6));
 }
 
@@ -208,7 +208,12 @@ proptest! {
             .filter(|b| !b.is_empty())
             .count();
         prop_assert!(taken > 0, "fitness 0, yet unscaled blocks are never empty");
-        let reference = EvolverParams::builder().deviations(Deviations::REFERENCE).build().unwrap();
+        // Our full-range cut points, so that small shapes can exceed half
+        // (the reference's own cuts never hold the last row or column: #15).
+        let reference = EvolverParams::builder()
+            .deviations(Deviations { full_range_cuts: true, ..Deviations::REFERENCE })
+            .build()
+            .unwrap();
         let max = rows * cols / 2;
         let mut largest = 0;
         // On these shapes at least 1.7 % of draws exceed half: 1000 draws
@@ -221,6 +226,46 @@ proptest! {
             largest = largest.max(b.len());
         }
         prop_assert!(largest > max, "the reference's test never let more than half through");
+    }
+
+    /// #15 off: the reference's cut points, both from `[0,n)` until
+    /// `r1 > r0`: no block holds the last row or column, every other one
+    /// is reached, and a side of length 1 still gives its one row. Ours
+    /// reaches the last row and column.
+    #[test]
+    fn reference_cuts_never_reach_the_last_row_or_column(
+        rows in 1usize..7, cols in 1usize..7, seed in any::<u64>(),
+    ) {
+        let params = |full_range_cuts| {
+            EvolverParams::builder()
+                .fitness_bias(0.0)
+                .deviations(Deviations { full_range_cuts, ..Deviations::OURS })
+                .build()
+                .unwrap()
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let (mut seen_rows, mut seen_cols) = (vec![false; rows], vec![false; cols]);
+        // 2000 draws: a row of probability ≥ 1/36 is missed with
+        // probability below e^−50 (one-row and one-column sides excepted:
+        // they are always whole, and a 1×1 matrix takes no block).
+        for _ in 0..2000 {
+            let b = crossover_block(&mut rng, rows, cols, 1.0, &params(false));
+            for r in b.rows.clone() { seen_rows[r] = true; }
+            for c in b.cols.clone() { seen_cols[c] = true; }
+            if rows == 1 && !b.is_empty() { prop_assert_eq!(b.rows.clone(), 0..1); }
+        }
+        let reached = |seen: &[bool]| seen.iter().filter(|&&s| s).count();
+        let expected = |n: usize| if n == 1 { 1 } else { n - 1 };
+        if rows * cols > 1 {
+            prop_assert_eq!(reached(&seen_rows), expected(rows));
+            prop_assert_eq!(reached(&seen_cols), expected(cols));
+        }
+        if rows >= 2 && cols >= 2 {
+            let full = (0..2000)
+                .map(|_| crossover_block(&mut rng, rows, cols, 1.0, &params(true)))
+                .any(|b| b.rows.end == rows || b.cols.end == cols);
+            prop_assert!(full, "our cut points never reached the last row or column");
+        }
     }
 
     /// #11 off: a pick never draws the last of `n` (here: the last
@@ -259,11 +304,11 @@ fn operators_refuse_parents_of_other_shapes_instead_of_panicking() {
     let (a, b) = (common::plan(2, 3, &mut rng), common::plan(3, 2, &mut rng));
     let p = EvolverParams::default();
     assert!(matches!(
-        crossover(&a, &b, 0.5, 0.5, &p, &mut rng),
+        crossover(&a, &b, 0.5, 0.5, 1.0, &p, &mut rng),
         Err(ene_evolve::EvolveError::ShapeMismatch { .. })
     ));
     let m = common::mlp(&[3, 4, 2], &mut rng);
-    assert!(crossover(&a, &m, 0.5, 0.5, &p, &mut rng).is_err());
+    assert!(crossover(&a, &m, 0.5, 0.5, 1.0, &p, &mut rng).is_err());
     let (w23, w32) = (a.weights().clone(), b.weights().clone());
     let inside = crossover_block(&mut rng, 2, 3, 1.0, &with_bias(1.0));
     assert!(tpm_crossover(&w23, &w32, &inside).is_err(), "other shapes");

@@ -1,14 +1,14 @@
 //! ENE's evolver parameters from a Python dict (`evolver={...}` of the
 //! estimator, the keyword arguments of `Evolver`), every key checked.
 
-use ene_evolve::{Deviations, EvolverParams, ParentPolicy, Strategy};
+use ene_evolve::{BlockScale, Deviations, EvolverParams, ParentPolicy, Strategy};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::error::{PlanError, to_py};
 
 /// The keys a dict of evolver parameters may hold.
-pub(crate) const KEYS: [&str; 18] = [
+pub(crate) const KEYS: [&str; 19] = [
     "policy",
     "strategy",
     "bad_selection_prob",
@@ -27,6 +27,7 @@ pub(crate) const KEYS: [&str; 18] = [
     "weight_evolve",
     "save_best_genome",
     "deviations",
+    "block_scale",
 ];
 
 /// Checked evolver parameters from `options` (`None`: the defaults).
@@ -61,6 +62,11 @@ pub(crate) fn evolver_params(options: Option<&Bound<'_, PyDict>>) -> PyResult<Ev
                 "ours" => Deviations::OURS,
                 "reference" => Deviations::REFERENCE,
                 other => return Err(bad(&key, other, "ours, reference")),
+            }),
+            "block_scale" => b.block_scale(match value.extract::<String>()?.as_str() {
+                "fitness" => BlockScale::Fitness,
+                "relative-to-best" => BlockScale::RelativeToBest,
+                other => return Err(bad(&key, other, "fitness, relative-to-best")),
             }),
             "bad_selection_prob" => b.bad_selection_prob(f()?),
             "bad_mutation_prob" => b.bad_mutation_prob(f()?),

@@ -63,6 +63,9 @@ def test_ask_tell_with_rollout_is_the_rust_trainer():
 
 def test_evolver_options_are_checked():
     Evolver.flat(dim=3, population=4, seed=0, strategy="less-selective", deviations="reference")
+    Evolver.flat(dim=3, population=4, seed=0, block_scale="relative-to-best")
+    with pytest.raises(PlanError, match="fitness, relative-to-best"):
+        Evolver.flat(dim=3, population=4, seed=0, block_scale="best")
     with pytest.raises(PlanError, match="unknown evolver parameter `nope`"):
         Evolver.flat(dim=3, population=4, seed=0, nope=1)
     with pytest.raises(PlanError, match="fitness_bias"):
