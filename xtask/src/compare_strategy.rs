@@ -3,7 +3,7 @@
 
 use clap::ValueEnum;
 use ene_control::cli::SearchKind;
-use ene_evolve::{AskTell, Deviations, EvolverParams, Genome, Search};
+use ene_evolve::{AskTell, BlockScale, Deviations, EvolverParams, Genome, Search};
 
 /// A strategy of the comparison.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -15,6 +15,9 @@ pub(crate) enum Strategy {
     EneReference,
     /// ENE with one of our deviations off (an ablation).
     EneWithout(Deviation),
+    /// ENE with crossover blocks scaled relative to the generation's best
+    /// (`BlockScale::RelativeToBest`), the candidate default.
+    EneRelative,
     /// CMA-ES from zero weights, σ₀ = 0.5, Hansen's default λ.
     Cmaes,
     /// ARS V1-t (V2-t on control, whose observations are normalised), from
@@ -67,6 +70,7 @@ impl Strategy {
         let mut v = Strategy::MAIN.to_vec();
         if !quick {
             v.extend(Deviation::ALL.map(Strategy::EneWithout));
+            v.push(Strategy::EneRelative);
         }
         v
     }
@@ -77,6 +81,7 @@ impl Strategy {
             Strategy::Ene => "ene".into(),
             Strategy::EneReference => "ene-reference".into(),
             Strategy::EneWithout(d) => format!("ene-without-{}", d.id().0),
+            Strategy::EneRelative => "ene-relative".into(),
             Strategy::Cmaes => "cmaes".into(),
             Strategy::Ars => "ars".into(),
         }
@@ -88,20 +93,21 @@ impl Strategy {
             Strategy::Ene => "ENE (our defaults)".into(),
             Strategy::EneReference => "ENE, the reference's operator semantics".into(),
             Strategy::EneWithout(d) => format!("ENE without #{} ({})", d.id().0, d.id().1),
+            Strategy::EneRelative => "ENE, blocks scaled relative to the best".into(),
             Strategy::Cmaes => "CMA-ES (σ₀ 0.5, default λ, from 0)".into(),
             Strategy::Ars => "ARS V1-t (N 8, b 4, α 0.02, ν 0.03, from 0)".into(),
         }
     }
 
     /// The `--search` of the native `train` examples that runs it (the
-    /// ablations are not flags there).
+    /// ablations and the relative scale run on the classic tasks only).
     pub(crate) fn search_kind(self) -> Option<SearchKind> {
         match self {
             Strategy::Ene => Some(SearchKind::Ene),
             Strategy::EneReference => Some(SearchKind::EneReference),
             Strategy::Cmaes => Some(SearchKind::Cmaes),
             Strategy::Ars => Some(SearchKind::Ars),
-            Strategy::EneWithout(_) => None,
+            Strategy::EneWithout(_) | Strategy::EneRelative => None,
         }
     }
 
@@ -115,16 +121,21 @@ impl Strategy {
     /// ENE's parameters (ENE searches activations too, from a random
     /// population); an error for a weight-vector strategy.
     fn evolver_params(self) -> Result<EvolverParams, String> {
-        let deviations = match self {
-            Strategy::Ene => Deviations::OURS,
-            Strategy::EneReference => Deviations::REFERENCE,
-            Strategy::EneWithout(d) => Deviations::OURS
-                .without(d.id().0)
-                .map_err(|e| e.to_string())?,
+        let (deviations, scale) = match self {
+            Strategy::Ene => (Deviations::OURS, BlockScale::Fitness),
+            Strategy::EneReference => (Deviations::REFERENCE, BlockScale::Fitness),
+            Strategy::EneWithout(d) => (
+                Deviations::OURS
+                    .without(d.id().0)
+                    .map_err(|e| e.to_string())?,
+                BlockScale::Fitness,
+            ),
+            Strategy::EneRelative => (Deviations::OURS, BlockScale::RelativeToBest),
             Strategy::Cmaes | Strategy::Ars => return Err(format!("{} is not ENE", self.id())),
         };
         EvolverParams::builder()
             .deviations(deviations)
+            .block_scale(scale)
             .build()
             .map_err(|e| e.to_string())
     }
