@@ -189,16 +189,16 @@ pub struct TrainArgs {
     /// ene-reference` switches them all off.
     #[arg(long, value_delimiter = ',')]
     pub without: Vec<u32>,
+    /// Switches these of our deviations on, after `--without`: with
+    /// `--search ene-reference`, the reference's semantics plus these.
+    #[arg(long, value_delimiter = ',')]
+    pub with: Vec<u32>,
     /// Scale crossover blocks by a parent's fitness relative to the
     /// generation's best (`BlockScale::RelativeToBest`) instead of by its
     /// normalised fitness, which is below 0.5 for every genome when every
     /// return is negative.
     #[arg(long)]
     pub relative_blocks: bool,
-    /// Switches these of our deviations on, after `--without`: with
-    /// `--search ene-reference`, the reference's semantics plus these.
-    #[arg(long, value_delimiter = ',')]
-    pub with: Vec<u32>,
     /// The evolver's weight mutations: threshold / normalised fitness
     /// elements per mutant (16 is the reference's; a few suit a matrix of
     /// few weights, such as LunarLander's 2×8).

@@ -84,10 +84,10 @@ pub fn crossover_block(
             side(&b.rows) + side(&b.cols) <= max as i64
         }
     };
+    let full = d.full_range_cuts;
     let mut block = empty.clone();
     for _ in 0..MAX_REDRAWS {
         let scale = random::chance(rng, params.fitness_bias) && d.scaled_blocks;
-        let full = d.full_range_cuts;
         let r = cut(rng, rows, full, scale.then_some(f_u));
         let c = cut(rng, cols, full, scale.then_some(f_u));
         block = Block { rows: r, cols: c };
