@@ -121,17 +121,18 @@ impl Strategy {
     /// ENE's parameters (ENE searches activations too, from a random
     /// population); an error for a weight-vector strategy.
     fn evolver_params(self) -> Result<EvolverParams, String> {
-        let (deviations, scale) = match self {
-            Strategy::Ene => (Deviations::OURS, BlockScale::Fitness),
-            Strategy::EneReference => (Deviations::REFERENCE, BlockScale::Fitness),
-            Strategy::EneWithout(d) => (
-                Deviations::OURS
-                    .without(d.id().0)
-                    .map_err(|e| e.to_string())?,
-                BlockScale::Fitness,
-            ),
-            Strategy::EneRelative => (Deviations::OURS, BlockScale::RelativeToBest),
+        let deviations = match self {
+            Strategy::Ene | Strategy::EneRelative => Deviations::OURS,
+            Strategy::EneReference => Deviations::REFERENCE,
+            Strategy::EneWithout(d) => Deviations::OURS
+                .without(d.id().0)
+                .map_err(|e| e.to_string())?,
             Strategy::Cmaes | Strategy::Ars => return Err(format!("{} is not ENE", self.id())),
+        };
+        let scale = if self == Strategy::EneRelative {
+            BlockScale::RelativeToBest
+        } else {
+            BlockScale::Fitness
         };
         EvolverParams::builder()
             .deviations(deviations)
