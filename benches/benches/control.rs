@@ -2,8 +2,9 @@
 //! environment: one thread, and one environment per thread on all threads.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
-use ene_control::{Controller, Environment};
+use ene_classic::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
+use ene_control::Controller;
+use ene_env::Environment;
 use ene_train::PlanGenome;
 use rand::SeedableRng;
 use rayon::prelude::*;
@@ -25,16 +26,22 @@ fn steps<E: Environment>(mut env: E, seed: u64) -> f64 {
     };
     let mut actor = Controller::new(genome).actor(&env);
     let mut obs = vec![0.0f32; env.observation_dim()];
-    env.reset(seed, &mut obs);
-    let mut total = 0.0;
-    for i in 0..STEPS {
-        let s = env.step(actor.act(&obs), &mut obs);
-        total += s.reward;
-        if s.terminated || s.truncated {
-            env.reset(seed + i as u64, &mut obs);
+    let played = (|| {
+        env.reset(seed, &mut obs)?;
+        let mut total = 0.0;
+        for i in 0..STEPS {
+            let s = env.step(actor.act(&obs)?, &mut obs)?;
+            total += s.reward;
+            if s.terminated || s.truncated {
+                env.reset(seed + i as u64, &mut obs)?;
+            }
         }
+        Ok::<f64, ene_control::ControlError>(total)
+    })();
+    match played {
+        Ok(total) => total,
+        Err(e) => unreachable!("a policy of the task's shape fits it: {e}"),
     }
-    total
 }
 
 fn control(c: &mut Criterion) {

@@ -15,7 +15,7 @@ as ours (statistics frozen within a generation, clipped to ±5), so the two
 sides differ only in the evolver, the environment and the language.
 
 Pendulum's PLAN genome gets two output rows and acts on the first: the
-reference's evolver fails on one-row genomes (SPEC §8).
+reference's evolver fails on one-row genomes (ALGORITHM.md §8).
 
 Prints one JSON object: generations run, the generation and second the
 task was solved at (null if not), the best held-out return, seconds.

@@ -111,8 +111,11 @@ struct Scored {
 pub(crate) fn cross_check(python: &str) -> Result<(), String> {
     let cmake = crate::box2d_setup::ensure(python)?;
     let binary = crate::box2d_setup::build_examples(&cmake)?.join("train_lunarlander");
-    let gym =
-        crate::peers::pinned_venv(python, VENV, "fixtures/golden/lunarlander-requirements.txt")?;
+    let gym = crate::venv::pinned_venv(
+        python,
+        VENV,
+        &["fixtures/golden/lunarlander-requirements.txt"],
+    )?;
     std::fs::create_dir_all(DIR).map_err(|e| format!("{DIR}: {e}"))?;
     let policy = Path::new(DIR).join("policy.json");
     eprintln!("[cross-check] training an MLP policy natively");

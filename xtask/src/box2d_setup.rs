@@ -12,7 +12,7 @@ const REQUIREMENTS: &str = "xtask/box2d-requirements.txt";
 
 /// The cmake to build Box2D with, installing it first if needed.
 pub(crate) fn ensure(python: &str) -> Result<PathBuf, String> {
-    crate::peers::pinned_venv(python, VENV, REQUIREMENTS)?;
+    crate::venv::pinned_venv(python, VENV, &[REQUIREMENTS])?;
     std::path::absolute(Path::new(VENV).join("bin/cmake")).map_err(|e| e.to_string())
 }
 
@@ -35,7 +35,7 @@ pub(crate) fn build_examples(cmake: &Path) -> Result<PathBuf, String> {
 /// `test-box2d`: cmake, then ene-box2d's tests with Box2D, told that
 /// skipping is a failure.
 pub(crate) fn test(python: &str) -> Result<(), String> {
-    native(&ensure(python)?).test("ENE_BOX2D_REQUIRED")
+    native(&ensure(python)?).test()
 }
 
 /// `cargo SUBCOMMAND ARGS…` with cmake provided, for building or linting

@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use ene_control::{ControlParams, Environment, PolicyGenome, train_search};
+use ene_control::{ControlParams, PolicyGenome, train_search};
+use ene_env::Environment;
 use ene_evolve::{Genome, Search};
 use ene_fitness::{WalsWeights, wals};
 use ene_train::{MlpGenome, PlanGenome, Silent};

@@ -5,7 +5,8 @@
 
 use std::path::Path;
 
-use ene_control::{ControlParams, Environment, train_control, train_control_mlp};
+use ene_control::{ControlParams, train_control, train_control_mlp};
+use ene_env::Environment;
 use ene_train::{GenerationRecord, Silent};
 use plan_activations::Activation;
 use plan_plot::{LinePanel, Series, line_panels};
@@ -169,19 +170,19 @@ macro_rules! on_env {
     ($name:expr, |$env:ident| $body:expr) => {
         match $name {
             "CartPole-v1" => {
-                let $env = ene_control::envs::CartPole::new();
+                let $env = ene_classic::CartPole::new();
                 $body
             }
             "Acrobot-v1" => {
-                let $env = ene_control::envs::Acrobot::new();
+                let $env = ene_classic::Acrobot::new();
                 $body
             }
             "MountainCarContinuous-v0" => {
-                let $env = ene_control::envs::MountainCarContinuous::new();
+                let $env = ene_classic::MountainCarContinuous::new();
                 $body
             }
             "Pendulum-v1" => {
-                let $env = ene_control::envs::Pendulum::new();
+                let $env = ene_classic::Pendulum::new();
                 $body
             }
             other => Err(format!("no native environment {other}")),
@@ -212,12 +213,12 @@ pub(crate) fn held_out_states(env: &str) -> Result<Vec<Vec<f64>>, String> {
     on_env!(env, |env| {
         let mut env = env;
         let mut obs = vec![0.0f32; env.observation_dim()];
-        Ok(HELD_OUT
+        HELD_OUT
             .map(|seed| {
-                env.reset(seed, &mut obs);
-                env.state()
+                env.reset(seed, &mut obs).map_err(|e| e.to_string())?;
+                Ok(env.state())
             })
-            .collect())
+            .collect()
     })
 }
 

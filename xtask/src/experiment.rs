@@ -250,7 +250,7 @@ fn fixture_experiments(fixture: Fixture, seeds: u64) -> Result<Vec<Entry>, Strin
         .collect()
 }
 
-/// The paper's heart-disease table (SPEC §7): PLAN in every mode and ENE +
+/// The paper's heart-disease table (ALGORITHM.md §7): PLAN in every mode and ENE +
 /// MLP on the reference's exact 20 % and 90 % test splits, beside the
 /// paper's figures.
 fn heart_disease(data_dir: &Path, seeds: u64, out: &Path) -> Result<Vec<Entry>, String> {

@@ -1,4 +1,4 @@
-//! The report's figures (SPEC §7): what each digit class looks like,
+//! The report's figures (ALGORITHM.md §7): what each digit class looks like,
 //! decision boundaries on the 2-D sets, and a heart-disease training run.
 
 use std::path::Path;

@@ -1,10 +1,16 @@
-//! Project tasks, run as `cargo xtask <task>`.
+//! Project tasks, run as `cargo xtask <task>` (`cargo xtask --help` lists
+//! the same, from clap):
 //!
-//! - `reproduce-paper`: runs the paper's experiments that exist so far and
-//!   writes a table (`report.md`) and `report.json`;
+//! - `reproduce-paper`: runs the paper's experiments and writes a table
+//!   (`report.md`) and `report.json`;
 //! - `check-report`: validates a `report.json` (CI runs it);
+//! - `compare-strategies`: ENE against its reference semantics, its
+//!   ablations, CMA-ES and ARS at equal budgets (docs/ENE.md);
 //! - `bench-peers`: the same workloads through the reference and ours,
 //!   A/B, with the machine's limit beside each (see docs/PERFORMANCE.md);
+//! - `bench-python`, `bench-distributed`: the Python binding's cost, and
+//!   Ray and Dask evaluation at 1 to N workers;
+//! - `test-python`: the `plan_ene` wheel, its pytest suite and a fresh venv;
 //! - `export-splits`: our splits and plain-fit accuracies, to compare with
 //!   the reference on identical data;
 //! - `golden-model-files`: the model files of the current format version
@@ -46,11 +52,17 @@ mod rank_test;
 mod report;
 mod stats;
 mod toy_data;
+mod venv;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+
+/// Set in the environment of the tests this xtask runs: a test that
+/// cannot run here (a missing library, model file or Python package)
+/// fails instead of skipping. The one name every test suite reads.
+const NO_SKIP: &str = "PLAN_ENE_NO_SKIP";
 
 #[derive(Parser)]
 #[command(name = "cargo xtask", about = "Project tasks for PLAN + ENE")]
@@ -219,11 +231,17 @@ pub(crate) enum Section {
     Lunarlander,
 }
 
-/// The folder holding heart-splits/: the flag, else `PLAN_DATA_DIR`, else
+/// The folder holding heart-splits/: the flag, else `PLAN_DATA_DIR` (an
+/// empty value counts as unset, as shells mean by `PLAN_DATA_DIR=`), else
 /// the splits shipped in fixtures/datasets/.
 pub(crate) fn data_dir(flag: Option<&std::path::Path>) -> PathBuf {
+    data_dir_from(flag, std::env::var_os("PLAN_DATA_DIR"))
+}
+
+/// [`data_dir`] with the variable's value given.
+fn data_dir_from(flag: Option<&std::path::Path>, variable: Option<std::ffi::OsString>) -> PathBuf {
     flag.map(PathBuf::from)
-        .or_else(|| std::env::var_os("PLAN_DATA_DIR").map(PathBuf::from))
+        .or_else(|| variable.filter(|v| !v.is_empty()).map(PathBuf::from))
         .unwrap_or_else(plan_fixtures::datasets_dir)
 }
 
@@ -265,5 +283,23 @@ fn main() -> ExitCode {
             eprintln!("error: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_empty_plan_data_dir_is_unset() {
+        let shipped = plan_fixtures::datasets_dir();
+        assert_eq!(data_dir_from(None, Some("".into())), shipped);
+        assert_eq!(data_dir_from(None, None), shipped);
+        assert_eq!(data_dir_from(None, Some("d".into())), PathBuf::from("d"));
+        let flag = std::path::Path::new("f");
+        assert_eq!(
+            data_dir_from(Some(flag), Some("d".into())),
+            PathBuf::from("f")
+        );
     }
 }

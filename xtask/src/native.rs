@@ -123,13 +123,13 @@ impl NativeCrate {
 
     /// Runs the crate's tests with `required` set, which makes a test
     /// that would skip fail instead.
-    pub(crate) fn test(&self, required: &str) -> Result<(), String> {
+    pub(crate) fn test(&self) -> Result<(), String> {
         eprintln!(
             "[xtask] cargo test -p {} --features {} --release",
             self.package, self.feature
         );
         succeed(
-            self.cargo("test").env(required, "1"),
+            self.cargo("test").env(crate::NO_SKIP, "1"),
             &format!("{}'s tests", self.package),
         )
     }

@@ -15,7 +15,6 @@ use rand::SeedableRng;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::native::succeed;
 use crate::report::median;
 use crate::{peers_baselines, peers_control, peers_lunarlander, peers_mujoco};
 
@@ -312,74 +311,14 @@ pub(crate) fn seconds(s: f64) -> String {
 
 /// The virtual environment with the reference, created on first use.
 pub(crate) fn reference_venv(python: &str) -> Result<PathBuf, String> {
-    python_venv(
+    crate::venv::pinned_venv(
         python,
         VENV,
-        // Bumped when the venv's contents change (gymnasium came later).
-        ".ready-2",
         &[
-            &["-r", "benches/peers/requirements.txt"],
-            &["--no-deps", "pyerualjetwork==6.0.8"],
-            &["gymnasium==1.0.0"],
+            "benches/peers/requirements.txt",
+            "benches/peers/pyerualjetwork-requirements.txt",
         ],
     )
-}
-
-/// The virtual environment `dir` made by `python` with the hash-pinned
-/// wheels of `requirements` installed (binaries only, hashes checked by
-/// pip), once. Returns its Python.
-pub(crate) fn pinned_venv(python: &str, dir: &str, requirements: &str) -> Result<PathBuf, String> {
-    // The marker names the requirements' content: an edited file
-    // installs again.
-    let text = std::fs::read(requirements).map_err(|e| format!("{requirements}: {e}"))?;
-    let ready = format!(".ready-{:08x}", crc32fast::hash(&text));
-    python_venv(
-        python,
-        dir,
-        &ready,
-        &[&[
-            "--only-binary=:all:",
-            "--require-hashes",
-            "-r",
-            requirements,
-        ]],
-    )
-}
-
-/// The virtual environment `dir` made by `python`, with each of `installs`
-/// (the arguments of one `pip install`) run in it once; `ready` names the
-/// file that says it is complete. Returns its Python.
-pub(crate) fn python_venv(
-    python: &str,
-    dir: &str,
-    ready: &str,
-    installs: &[&[&str]],
-) -> Result<PathBuf, String> {
-    let bin = Path::new(dir).join("bin/python");
-    let ready = Path::new(dir).join(ready);
-    if ready.exists() {
-        return Ok(bin);
-    }
-    eprintln!("[xtask] creating the Python environment {dir}");
-    succeed(
-        Command::new(python).args(["-m", "venv", dir]),
-        &format!("this needs Python 3 with pip: `{python} -m venv`"),
-    )?;
-    let pip = Path::new(dir).join("bin/pip");
-    if !pip.exists() {
-        return Err(format!("this needs Python 3 with pip: {dir} has no pip"));
-    }
-    for args in installs {
-        succeed(
-            Command::new(&pip).args(["install", "-q"]).args(*args),
-            &format!(
-                "pip install {} (is the Python package registry reachable?)",
-                args.join(" ")
-            ),
-        )?;
-    }
-    std::fs::write(&ready, "").map_err(|e| e.to_string())?;
-    Ok(bin)
 }
 
 /// The reference's timings of `name`, `reps` runs.

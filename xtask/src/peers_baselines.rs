@@ -11,8 +11,8 @@ use plan_fixtures::{Fixture, HeartSplit};
 use serde::Serialize;
 
 use crate::baselines;
-use crate::peers::pinned_venv;
 use crate::report::median;
+use crate::venv::pinned_venv;
 
 const VENV: &str = "target/peer-venv-sklearn";
 const REQUIREMENTS: &str = "benches/peers/sklearn-requirements.txt";
@@ -58,7 +58,7 @@ fn rows(d: &Dataset) -> Vec<Vec<f32>> {
 
 /// Runs both sides and returns a row per split.
 pub(crate) fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>, String> {
-    let python = pinned_venv(python, VENV, REQUIREMENTS)?;
+    let python = pinned_venv(python, VENV, &[REQUIREMENTS])?;
     let splits = splits(data_dir)?;
     let seeds: Vec<u64> = (0..FOREST_SEEDS).collect();
     let cases: Vec<_> = splits

@@ -93,13 +93,12 @@ pub(crate) fn print(rows: &LunarLanderRows) {
 
 /// The reference's virtual environment with gymnasium's Box2D tasks.
 fn venv(python: &str) -> Result<PathBuf, String> {
-    crate::peers::python_venv(
+    crate::venv::pinned_venv(
         python,
         VENV,
-        ".ready-1",
         &[
-            &["-r", "benches/peers/lunarlander-requirements.txt"],
-            &["--no-deps", "pyerualjetwork==6.0.8"],
+            "benches/peers/lunarlander-requirements.txt",
+            "benches/peers/pyerualjetwork-requirements.txt",
         ],
     )
 }

@@ -201,13 +201,12 @@ pub(crate) fn print(rows: &MujocoRows) {
 
 /// The reference's virtual environment with gymnasium's MuJoCo tasks.
 fn venv(python: &str) -> Result<PathBuf, String> {
-    crate::peers::python_venv(
+    crate::venv::pinned_venv(
         python,
         VENV,
-        ".ready-1",
         &[
-            &["-r", "benches/peers/mujoco-requirements.txt"],
-            &["--no-deps", "pyerualjetwork==6.0.8"],
+            "benches/peers/mujoco-requirements.txt",
+            "benches/peers/pyerualjetwork-requirements.txt",
         ],
     )
 }

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::native::succeed;
-use crate::peers::pinned_venv;
+use crate::venv::pinned_venv;
 
 /// The test venv: maturin, pytest and what the tests compare against.
 const TEST_VENV: &str = "target/py-venv";
@@ -20,7 +20,7 @@ const WHEELS: &str = "target/wheels";
 /// Builds the wheel with the test venv's maturin and installs it there;
 /// returns the venv's Python and the wheel.
 pub(crate) fn wheel_in_test_venv(python: &str) -> Result<(PathBuf, PathBuf), String> {
-    let py = pinned_venv(python, TEST_VENV, TEST_REQUIREMENTS)?;
+    let py = pinned_venv(python, TEST_VENV, &[TEST_REQUIREMENTS])?;
     let _ = std::fs::remove_dir_all(WHEELS);
     succeed(
         Command::new(Path::new(TEST_VENV).join("bin/maturin"))
@@ -80,7 +80,7 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
             ])
             .arg(junit)
             .env("PLAN_CLI", &cli)
-            .env("PLAN_PY_REQUIRE_ALL", "1"),
+            .env(crate::NO_SKIP, "1"),
         "pytest crates/plan-py/tests",
     )?;
     // Nothing may skip here: this venv has Ray, Dask and gymnasium, and
@@ -97,7 +97,7 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
     // venv's python is a link that must stay the venv's.
     let fresh = std::env::current_dir()
         .map_err(|e| e.to_string())?
-        .join(pinned_venv(python, FRESH_VENV, RUNTIME_REQUIREMENTS)?);
+        .join(pinned_venv(python, FRESH_VENV, &[RUNTIME_REQUIREMENTS])?);
     succeed(
         Command::new(&fresh)
             .args(["-m", "pip", "install", "-q", "--no-deps"])

@@ -109,9 +109,7 @@ pub(crate) fn write(dir: &Path, entries: &[Entry], control: &[ControlEntry]) -> 
     }
     for (name, text) in [("report.json", json), ("report.md", md)] {
         let path = dir.join(name);
-        let tmp = dir.join(format!(".{name}.tmp"));
-        std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
-        std::fs::rename(&tmp, &path)
+        plan_io::write_atomic(&path, text.as_bytes())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     Ok(())

@@ -21,8 +21,9 @@ use clap::{Parser, ValueEnum};
 use ene_box2d::LunarLander;
 use ene_control::cli::{TaskDefaults, TrainArgs, Trained, write_json};
 use ene_control::{
-    ActionMap, Controller, Environment, ObsNormalizer, PolicyGenome, episode_return,
+    ActionMap, ControlError, Controller, ObsNormalizer, PolicyGenome, episode_return,
 };
+use ene_env::Environment;
 use plan_core::Matrix;
 use serde::Serialize;
 
@@ -99,12 +100,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .iter()
                     .map(|a| a.name())
                     .collect();
-                export(&env, c, "plan", vec![layer(w)], names, seeds)
+                export(&env, c, "plan", vec![layer(w)], names, seeds)?
             }
             Trained::Mlp(_, c) => {
                 let layers = c.genome.layers().iter().map(layer).collect();
                 let names = c.genome.activations().iter().map(|a| a.name()).collect();
-                export(&env, c, "mlp", layers, names, seeds)
+                export(&env, c, "mlp", layers, names, seeds)?
             }
         };
         write_json(path, &export)?;
@@ -127,15 +128,15 @@ fn export<G: PolicyGenome>(
     layers: Vec<Layer>,
     activations: Vec<&'static str>,
     seeds: Vec<u64>,
-) -> Export {
+) -> Result<Export, ControlError> {
     let mut actor = controller.actor(env);
     let mut episode = env.clone();
     let mut obs = [0.0f32; 8];
     let held_out_returns = seeds
         .iter()
         .map(|&s| episode_return(&mut episode, &mut actor, s, &mut obs, None))
-        .collect();
-    Export {
+        .collect::<Result<_, _>>()?;
+    Ok(Export {
         env: env.name(),
         policy,
         layers,
@@ -151,5 +152,5 @@ fn export<G: PolicyGenome>(
         },
         held_out_seeds: seeds,
         held_out_returns,
-    }
+    })
 }

@@ -2,7 +2,7 @@
 //!
 //! gymnasium's LunarLanderContinuous natively: [`LunarLander`]
 //! (gymnasium 1.4.0's `LunarLander-v3` with `continuous=True`) as an
-//! [`ene_control::Environment`], so the ENE control trainer evolves PLAN
+//! [`ene_env::Environment`], so the ENE control trainer evolves PLAN
 //! and MLP policies for it with no Python in the loop.
 //!
 //! - The physics is Box2D 2.3, built from the `wrapped2d` crate's bundled
@@ -19,23 +19,24 @@
 //!
 //! ```
 //! # #[cfg(feature = "box2d")]
-//! # fn main() {
+//! # fn main() -> Result<(), ene_env::EnvError> {
 //! use ene_box2d::LunarLander;
-//! use ene_control::{Action, Environment};
+//! use ene_env::{Action, Environment};
 //!
 //! let mut env = LunarLander::new();
 //! let mut obs = [0.0f32; 8];
-//! env.reset(7, &mut obs);
+//! env.reset(7, &mut obs)?;
 //! let mut total = 0.0;
 //! for _ in 0..env.max_steps() {
 //!     // Main engine at 75 %, no side engine: it flies off or crashes.
-//!     let step = env.step(Action::Continuous(&[0.5, 0.0]), &mut obs);
+//!     let step = env.step(Action::Continuous(&[0.5, 0.0]), &mut obs)?;
 //!     total += step.reward;
 //!     if step.terminated || step.truncated {
 //!         break;
 //!     }
 //! }
 //! assert!(total.is_finite());
+//! # Ok(())
 //! # }
 //! # #[cfg(not(feature = "box2d"))]
 //! # fn main() {}

@@ -3,7 +3,7 @@
 
 use std::sync::{Mutex, MutexGuard, PoisonError};
 
-use ene_control::{Action, ActionSpace, Environment, Step};
+use ene_env::{Action, ActionSpace, EnvError, Environment, Step, check_observation, check_state};
 use wrapped2d::b2;
 
 use crate::numpy_random::NumpyRandom;
@@ -265,25 +265,26 @@ impl Environment for LunarLander {
         MAX_STEPS
     }
 
-    fn reset(&mut self, seed: u64, obs: &mut [f32]) {
+    fn reset(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
+        check_observation(self.name(), obs, 8)?;
         *self.episode() = Episode::draw(seed);
         write_f32(&self.episode().state, obs);
+        Ok(())
     }
 
     /// Starts from `state`: the terrain's 12 draws and the push (what
     /// [`Environment::state`] returns). The engines' noise then comes
     /// from seed 0's generator: the start is the state's, the noise is
     /// not any seeded episode's.
-    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) {
-        let mut values = [0.0; START_VALUES];
-        for (v, s) in values.iter_mut().zip(state) {
-            *v = *s;
-        }
+    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) -> Result<(), EnvError> {
+        check_state(self.name(), state, START_VALUES)?;
+        check_observation(self.name(), obs, 8)?;
         let mut draws = [0.0; DRAWS];
-        draws.copy_from_slice(&values[..DRAWS]);
-        let force = (values[DRAWS], values[DRAWS + 1]);
+        draws.copy_from_slice(&state[..DRAWS]);
+        let force = (state[DRAWS], state[DRAWS + 1]);
         *self.episode() = Episode::start(Terrain::from_draws(draws), force, NumpyRandom::new(0));
         write_f32(&self.episode().state, obs);
+        Ok(())
     }
 
     /// The episode's start: the terrain's 12 draws, then the push's two
@@ -295,20 +296,18 @@ impl Environment for LunarLander {
         v
     }
 
-    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step {
-        let a = match action {
-            Action::Continuous(a) => [0, 1].map(|i| a.get(i).map_or(0.0, |&v| f64::from(v))),
-            Action::Discrete(_) => [0.0, 0.0],
-        };
+    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Result<Step, EnvError> {
+        check_observation(self.name(), obs, 8)?;
+        let a = action.continuous(self.name(), 2)?;
         let e = self.episode();
-        let (reward, terminated) = e.step(a);
+        let (reward, terminated) = e.step([f64::from(a[0]), f64::from(a[1])]);
         write_f32(&e.state, obs);
-        Step {
+        Ok(Step {
             reward,
             terminated,
             // Reset's own step is not counted.
             truncated: e.actions.len() > MAX_STEPS,
-        }
+        })
     }
 }
 

@@ -11,7 +11,7 @@
 mod common;
 
 use ene_box2d::LunarLander;
-use ene_control::{Action, Environment};
+use ene_env::{Action, Environment};
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * (1.0 + b.abs())
@@ -42,7 +42,7 @@ fn episodes_replay_gymnasiums() {
         let what = format!("seed {seed} ({})", e["source"]);
         let mut env = LunarLander::new();
         let mut obs = [0.0f32; 8];
-        env.reset(seed, &mut obs);
+        env.reset(seed, &mut obs).unwrap();
 
         let terrain = env.terrain();
         assert_eq!(terrain.pad_y, e["pad_y"].as_f64().unwrap(), "{what}: pad");
@@ -64,7 +64,7 @@ fn episodes_replay_gymnasiums() {
                 .iter()
                 .map(|&a| a as f32)
                 .collect();
-            let step = env.step(Action::Continuous(&action), &mut obs);
+            let step = env.step(Action::Continuous(&action), &mut obs).unwrap();
             let reward = s["reward"].as_f64().unwrap();
             let theirs = common::floats(&s["obs"]);
             ours_total += step.reward;

@@ -8,7 +8,7 @@
 mod common;
 
 use ene_box2d::LunarLander;
-use ene_control::{Action, Environment};
+use ene_env::{Action, Environment};
 
 #[test]
 fn the_controllers_mean_return_is_gymnasiums() {
@@ -27,11 +27,11 @@ fn the_controllers_mean_return_is_gymnasiums() {
     let ours: Vec<f64> = seeds
         .iter()
         .map(|&seed| {
-            env.reset(seed, &mut obs);
+            env.reset(seed, &mut obs).unwrap();
             let mut total = 0.0;
             loop {
                 let a = controller.act(&obs);
-                let step = env.step(Action::Continuous(&a), &mut obs);
+                let step = env.step(Action::Continuous(&a), &mut obs).unwrap();
                 total += step.reward;
                 if step.terminated || step.truncated {
                     return total;

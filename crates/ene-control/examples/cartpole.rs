@@ -4,7 +4,7 @@
 //!
 //!     cargo run --release -p ene-control --example cartpole
 
-use ene_control::envs::CartPole;
+use ene_classic::CartPole;
 use ene_control::{ControlParams, train_control};
 use ene_fitness::GenerationRecord;
 
@@ -28,7 +28,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some(g) => println!(
             "solved at generation {g}: potentiation {}, mean return {:.1} on 10 held-out episodes",
             result.best.genome.potentiation(),
-            result.best.evaluate(&CartPole::new(), params.held_out())
+            result.best.evaluate(&CartPole::new(), params.held_out())?
         ),
         None => println!("not solved in {} generations", params.generations()),
     }

@@ -20,13 +20,13 @@ use rayon::prelude::*;
 
 use crate::action_map::ActionMap;
 use crate::controller::Controller;
-use crate::env::{Action, Environment};
 use crate::error::ControlError;
 use crate::policy::PolicyGenome;
 use crate::run_log::{RunLog, TrainLog};
 use crate::trainer::{
     ControlParams, ControlResult, train_control, train_control_mlp, train_search,
 };
+use ene_env::{Action, Environment};
 
 /// Held-out seeds start here, far from the training seeds.
 pub const HELD_OUT_START: u64 = 1_000_000;
@@ -257,19 +257,19 @@ impl TrainArgs {
         env: &E,
         seed: u64,
         result: &ControlResult<G>,
-    ) -> RunLog {
+    ) -> Result<RunLog, ControlError> {
         let mut log = RunLog::new(seed, result);
         if self.test > 0 {
             let seeds: Vec<u64> = self.test_seeds().collect();
             // One episode a task, summed in seed order: the same mean on
             // any number of threads.
-            let returns: Vec<f64> = seeds
+            let returns = seeds
                 .par_iter()
                 .map(|&s| result.best.evaluate(env, &[s]))
-                .collect();
+                .collect::<Result<Vec<f64>, _>>()?;
             log.test_return = Some(returns.iter().sum::<f64>() / returns.len() as f64);
         }
-        log
+        Ok(log)
     }
 
     /// The evolver's deviations: the search's, less those of `--without`,
@@ -367,7 +367,7 @@ impl TrainArgs {
                     );
                     self.train_weights(env, params, start, &mut progress)?
                 };
-                Trained::Plan(self.run_log(env, seed, &r), r.best)
+                Trained::Plan(self.run_log(env, seed, &r)?, r.best)
             }
             PolicyKind::Mlp => {
                 let r = if ene {
@@ -388,7 +388,7 @@ impl TrainArgs {
                     start.chromosomes_mut().zero_weights();
                     self.train_weights(env, params, start, &mut progress)?
                 };
-                Trained::Mlp(self.run_log(env, seed, &r), r.best)
+                Trained::Mlp(self.run_log(env, seed, &r)?, r.best)
             }
         };
         let log = trained.log();
@@ -472,12 +472,10 @@ pub fn seconds_per_generation<E: Environment + Clone + Sync>(
     Ok(start.elapsed().as_secs_f64() / params.generations().max(1) as f64)
 }
 
-/// Writes `value` as JSON to `path` through a temporary file and a rename.
+/// Writes `value` as JSON to `path` atomically (plan-io's atomic write).
 pub fn write_json(path: &Path, value: &impl serde::Serialize) -> std::io::Result<()> {
-    let tmp = path.with_extension("json.tmp");
     let bytes = serde_json::to_vec_pretty(value).map_err(std::io::Error::other)?;
-    std::fs::write(&tmp, bytes)?;
-    std::fs::rename(&tmp, path)
+    plan_io::write_atomic(path, &bytes)
 }
 
 /// Steps per second of `threads` copies of `env`, each stepping for
@@ -488,34 +486,38 @@ pub fn steps_per_second<E: Environment + Clone + Sync>(
     seconds: f64,
     threads: usize,
     policy: impl Fn(&[f32], &mut [f32]) + Sync,
-) -> Result<f64, rayon::ThreadPoolBuildError> {
+) -> Result<f64, ControlError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
-        .build()?;
+        .build()
+        .map_err(|e| ControlError::InvalidParameter {
+            name: "threads",
+            reason: e.to_string(),
+        })?;
     let start = Instant::now();
-    let total: u64 = pool.install(|| {
+    let total = pool.install(|| {
         (0..threads)
             .into_par_iter()
             .map(|t| {
                 let mut env = env.clone();
                 let mut obs = vec![0.0f32; env.observation_dim()];
                 let mut action = vec![0.0f32; env.action_space().outputs()];
-                env.reset(t as u64, &mut obs);
+                env.reset(t as u64, &mut obs)?;
                 let mut n = 0u64;
                 while start.elapsed().as_secs_f64() < seconds {
                     for _ in 0..100 {
                         policy(&obs, &mut action);
-                        let step = env.step(Action::Continuous(&action), &mut obs);
+                        let step = env.step(Action::Continuous(&action), &mut obs)?;
                         n += 1;
                         if step.terminated || step.truncated {
-                            env.reset(n, &mut obs);
+                            env.reset(n, &mut obs)?;
                         }
                     }
                 }
-                n
+                Ok::<u64, ControlError>(n)
             })
-            .sum()
-    });
+            .try_reduce(|| 0, |a, b| Ok(a + b))
+    })?;
     Ok(total as f64 / start.elapsed().as_secs_f64())
 }
 
@@ -524,7 +526,7 @@ mod tests {
     use clap::Parser;
 
     use super::*;
-    use crate::envs::CartPole;
+    use ene_classic::CartPole;
 
     #[derive(Parser)]
     struct Flags {
@@ -548,7 +550,10 @@ mod tests {
         let seeds: Vec<u64> = args.test_seeds().collect();
         assert_eq!(seeds, (TEST_START..TEST_START + 4).collect::<Vec<_>>());
         assert!(seeds.iter().all(|s| !args.held_out_seeds().contains(s)));
-        let each: f64 = seeds.iter().map(|&s| best.evaluate(&env, &[s])).sum();
+        let each: f64 = seeds
+            .iter()
+            .map(|&s| best.evaluate(&env, &[s]).unwrap())
+            .sum();
         assert_eq!(log.test_return, Some(each / 4.0));
         assert_eq!(args.log("cartpole", env.name(), vec![log.clone()]).test, 4);
     }

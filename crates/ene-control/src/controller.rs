@@ -3,7 +3,9 @@
 use serde::Serialize;
 
 use crate::action_map::ActionMap;
-use crate::env::Environment;
+use ene_env::Environment;
+
+use crate::error::ControlError;
 use crate::features::ObsFeatures;
 use crate::normalize::{ObsNormalizer, ObsStats};
 use crate::policy::{Actor, Policy, PolicyGenome};
@@ -45,9 +47,15 @@ impl<G: PolicyGenome> Controller<G> {
         .with_action_map(self.action_map)
     }
 
-    /// Its mean return over episodes of `env` started from `seeds`.
-    pub fn evaluate<E: Environment + Clone>(&self, env: &E, seeds: &[u64]) -> f64 {
-        mean_return(env, &mut self.actor(env), seeds, None).0
+    /// Its mean return over episodes of `env` started from `seeds`: an
+    /// error when it does not fit `env` (its inputs are not `env`'s
+    /// observation, its outputs not `env`'s actions).
+    pub fn evaluate<E: Environment + Clone>(
+        &self,
+        env: &E,
+        seeds: &[u64],
+    ) -> Result<f64, ControlError> {
+        Ok(mean_return(env, &mut self.actor(env), seeds, None)?.0)
     }
 }
 
@@ -59,28 +67,30 @@ pub(crate) fn mean_return<E: Environment + Clone, P: Policy>(
     actor: &mut Actor<P>,
     seeds: &[u64],
     mut stats: Option<&mut ObsStats>,
-) -> (f64, u64) {
+) -> Result<(f64, u64), ControlError> {
     let mut env = env.clone();
     let mut obs = vec![0.0f32; env.observation_dim()];
     let (mut total, mut steps) = (0.0, 0);
     for &s in seeds {
-        let (r, n) = episode(&mut env, actor, s, &mut obs, stats.as_deref_mut());
+        let (r, n) = episode(&mut env, actor, s, &mut obs, stats.as_deref_mut())?;
         total += r;
         steps += n;
     }
-    (total / seeds.len().max(1) as f64, steps)
+    Ok((total / seeds.len().max(1) as f64, steps))
 }
 
 /// The return of one episode of `actor` in `env` from `seed`; if `stats`
-/// is given, every observation the actor saw is counted into it.
+/// is given, every observation the actor saw is counted into it. An error
+/// when `obs` is not `env`'s observation buffer or the actor does not fit
+/// `env`.
 pub fn episode_return<E: Environment, P: Policy>(
     env: &mut E,
     actor: &mut Actor<P>,
     seed: u64,
     obs: &mut [f32],
     stats: Option<&mut ObsStats>,
-) -> f64 {
-    episode(env, actor, seed, obs, stats).0
+) -> Result<f64, ControlError> {
+    Ok(episode(env, actor, seed, obs, stats)?.0)
 }
 
 /// [`episode_return`] and the steps the episode took.
@@ -90,19 +100,19 @@ fn episode<E: Environment, P: Policy>(
     seed: u64,
     obs: &mut [f32],
     mut stats: Option<&mut ObsStats>,
-) -> (f64, u64) {
-    env.reset(seed, obs);
+) -> Result<(f64, u64), ControlError> {
+    env.reset(seed, obs)?;
     let (mut total, mut steps) = (0.0, 0);
     while steps < env.max_steps() as u64 {
         if let Some(s) = stats.as_deref_mut() {
             s.push(obs);
         }
-        let step = env.step(actor.act(obs), obs);
+        let step = env.step(actor.act(obs)?, obs)?;
         total += step.reward;
         steps += 1;
         if step.terminated || step.truncated {
             break;
         }
     }
-    (total, steps)
+    Ok((total, steps))
 }

@@ -1,5 +1,6 @@
 //! Errors of this crate.
 
+use ene_env::EnvError;
 use ene_evolve::EvolveError;
 use ene_train::TrainError;
 use thiserror::Error;
@@ -27,6 +28,20 @@ pub enum ControlError {
         /// What the genome has.
         found: usize,
     },
+    /// An observation of another length than the policy reads.
+    #[error("the policy reads {expected} observation values, but was given {found}")]
+    ObservationLength {
+        /// What the policy reads (before its features are computed).
+        expected: usize,
+        /// The observation's length.
+        found: usize,
+    },
+    /// A policy computation failed (an activation refused its input).
+    #[error("the policy could not act: {0}")]
+    Policy(String),
+    /// The environment refused a buffer, an action or a state.
+    #[error(transparent)]
+    Env(#[from] EnvError),
     /// An error of the evolver (odd population, non-finite return, …).
     #[error(transparent)]
     Evolve(#[from] EvolveError),

@@ -29,6 +29,11 @@ impl ObsFeatures {
         }
     }
 
+    /// The observation length whose inputs number `inputs`, if any.
+    pub fn observation_dim(self, inputs: usize) -> Option<usize> {
+        (0..=inputs).find(|&d| self.dim(d) == inputs)
+    }
+
     /// Writes the inputs for `obs` into `out` (resized to
     /// [`ObsFeatures::dim`]).
     pub fn expand(self, obs: &[f32], out: &mut Vec<f32>) {
@@ -55,5 +60,8 @@ mod tests {
         ObsFeatures::Raw.expand(&[2.0, 3.0], &mut out);
         assert_eq!(out, [2.0, 3.0]);
         assert_eq!(ObsFeatures::Raw.dim(2), 2);
+        assert_eq!(ObsFeatures::Quadratic.observation_dim(9), Some(3));
+        assert_eq!(ObsFeatures::Quadratic.observation_dim(8), None);
+        assert_eq!(ObsFeatures::Raw.observation_dim(8), Some(8));
     }
 }

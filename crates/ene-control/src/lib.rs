@@ -1,15 +1,12 @@
 //! # ene-control
 //!
-//! ENE for control tasks, with the environments written natively in Rust
-//! so that a policy step costs nanoseconds instead of a Python round trip.
+//! ENE for control tasks: policies from genomes and the trainer that
+//! evolves them, over any [`ene_env::Environment`] (the classic tasks of
+//! `ene-classic`, MuJoCo's of `ene-mujoco`, LunarLander of `ene-box2d`),
+//! written natively so that a policy step costs nanoseconds instead of a
+//! Python round trip.
 //!
-//! - [`Environment`]: reset with a seed (or to a given state), step with an
-//!   [`Action`], observations written into a caller buffer (no allocation
-//!   per step), termination and truncation as gymnasium reports them.
-//! - [`envs`]: CartPole-v1, Acrobot-v1, MountainCarContinuous-v0 and
-//!   Pendulum-v1, with gymnasium's dynamics, rewards, limits and episode
-//!   lengths, replayed against gymnasium's own trajectories in the tests.
-//! - Policies (SPEC §6): a [`PolicyGenome`] computes raw outputs —
+//! - Policies: a [`PolicyGenome`] computes raw outputs —
 //!   [`PlanPolicy`] `W·A(obs)`, [`MlpPolicy`] the MLP's output layer — and
 //!   an [`Actor`] maps them to actions: argmax for discrete actions, `tanh`
 //!   scaled to the bounds for continuous ones (or the reference's max-abs
@@ -26,7 +23,7 @@
 //!   [`ControlParams::builder`].
 //!
 //! ```
-//! use ene_control::envs::CartPole;
+//! use ene_classic::CartPole;
 //! use ene_control::{train_control, ControlParams};
 //!
 //! let params = ControlParams::builder()
@@ -37,7 +34,7 @@
 //!     .build()?;
 //! let result = train_control(&CartPole::new(), &params, &mut ene_train::Silent)?;
 //! assert!(result.solved_at.is_some());
-//! assert!(result.best.evaluate(&CartPole::new(), params.held_out()) >= 475.0);
+//! assert!(result.best.evaluate(&CartPole::new(), params.held_out())? >= 475.0);
 //! # Ok::<(), ene_control::ControlError>(())
 //! ```
 //!
@@ -52,26 +49,28 @@ mod action_map;
 #[cfg(feature = "cli")]
 pub mod cli;
 mod controller;
-mod env;
-pub mod envs;
 mod error;
 mod features;
 mod mlp_policy;
 mod normalize;
 mod plan_policy;
 mod policy;
+mod policy_file;
 mod run_log;
 mod trainer;
 
 pub use action_map::ActionMap;
 pub use controller::{Controller, episode_return};
-pub use env::{Action, ActionSpace, Environment, Step};
 pub use error::ControlError;
 pub use features::ObsFeatures;
 pub use mlp_policy::MlpPolicy;
 pub use normalize::{ObsNormalizer, ObsStats};
 pub use plan_policy::PlanPolicy;
 pub use policy::{Actor, Policy, PolicyGenome};
+pub use policy_file::{
+    POLICY_FORMAT_VERSION, POLICY_MAGIC, PolicyFile, PolicyFileError, PolicyTraining, SavedPolicy,
+    TaskSpec,
+};
 pub use run_log::{CurvePoint, RunLog, TrainLog};
 /// The control guide's example, compiled as a doctest.
 #[cfg(doctest)]

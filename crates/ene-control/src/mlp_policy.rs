@@ -5,12 +5,14 @@ use ene_train::MlpGenome;
 use plan_activations::Activation;
 use plan_core::Matrix;
 
-use crate::policy::{Policy, PolicyGenome};
+use crate::error::ControlError;
+use crate::policy::{Policy, PolicyGenome, check_inputs};
 
 /// An MLP genome as a policy: each layer `act(W · h)`, the output layer
 /// left linear.
 #[derive(Debug, Clone)]
 pub struct MlpPolicy {
+    inputs: usize,
     layers: Vec<Matrix>,
     activations: Vec<Activation>,
     // Two buffers, swapped layer by layer.
@@ -28,6 +30,7 @@ impl MlpPolicy {
             .max()
             .unwrap_or(0);
         Self {
+            inputs: genome.layers().first().map_or(0, Matrix::cols),
             layers: genome.layers().to_vec(),
             activations: genome.activations().to_vec(),
             a: vec![0.0; widest],
@@ -37,8 +40,13 @@ impl MlpPolicy {
 }
 
 impl Policy for MlpPolicy {
-    fn outputs(&mut self, obs: &[f32]) -> &mut [f32] {
-        let mut width = obs.len().min(self.a.len());
+    fn inputs(&self) -> usize {
+        self.inputs
+    }
+
+    fn outputs(&mut self, obs: &[f32]) -> Result<&mut [f32], ControlError> {
+        check_inputs(obs, self.inputs)?;
+        let mut width = obs.len();
         self.a[..width].copy_from_slice(&obs[..width]);
         for (l, layer) in self.layers.iter().enumerate() {
             let units = layer.rows();
@@ -47,16 +55,14 @@ impl Policy for MlpPolicy {
             }
             if let Some(&act) = self.activations.get(l) {
                 let (z, h) = (&self.b[..units], &mut self.a[..units]);
-                // One sample of `units` values: the shapes always agree.
-                if act.apply(z, units.max(1), h).is_err() {
-                    h.iter_mut().for_each(|v| *v = 0.0);
-                }
+                act.apply(z, units.max(1), h)
+                    .map_err(|e| ControlError::Policy(e.to_string()))?;
             } else {
                 std::mem::swap(&mut self.a, &mut self.b);
             }
             width = units;
         }
-        &mut self.a[..width]
+        Ok(&mut self.a[..width])
     }
 }
 

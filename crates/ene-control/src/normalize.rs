@@ -1,4 +1,4 @@
-//! Running observation normalisation (optional, SPEC §6).
+//! Running observation normalisation (optional, ALGORITHM.md §6).
 //!
 //! Observations of control tasks come in very different units (CartPole's
 //! angle in radians beside its velocity; MountainCar's position beside a
@@ -11,6 +11,8 @@
 //! after the generation, which keeps a run the same on any thread count.
 
 use serde::Serialize;
+
+use crate::error::ControlError;
 
 /// Normalised values are clipped to `±CLIP` so that one odd observation
 /// cannot saturate a policy.
@@ -98,6 +100,27 @@ pub struct ObsNormalizer {
 impl ObsNormalizer {
     /// The bound normalised values are clipped to.
     pub const CLIP: f32 = CLIP;
+
+    /// A normaliser of saved statistics: an error unless `mean` and `std`
+    /// are of one length, finite, and every `std` positive.
+    pub fn new(mean: Vec<f32>, std: Vec<f32>) -> Result<Self, ControlError> {
+        let reason = if mean.len() != std.len() {
+            Some(format!("{} means but {} deviations", mean.len(), std.len()))
+        } else if !mean.iter().all(|m| m.is_finite()) {
+            Some("a mean is not finite".into())
+        } else if !std.iter().all(|s| s.is_finite() && *s > 0.0) {
+            Some("a deviation is not finite and positive".into())
+        } else {
+            None
+        };
+        match reason {
+            Some(reason) => Err(ControlError::InvalidParameter {
+                name: "normalizer",
+                reason,
+            }),
+            None => Ok(Self { mean, std }),
+        }
+    }
 
     /// Per-value means.
     pub fn mean(&self) -> &[f32] {

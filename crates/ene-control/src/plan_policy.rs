@@ -4,7 +4,8 @@ use ene_train::PlanGenome;
 use plan_activations::Potentiation;
 use plan_core::Matrix;
 
-use crate::policy::{Policy, PolicyGenome};
+use crate::error::ControlError;
+use crate::policy::{Policy, PolicyGenome, check_inputs};
 
 /// A PLAN genome as a policy: one weight row per output, one column per
 /// observation value, the potentiation applied to the observation.
@@ -31,20 +32,19 @@ impl PlanPolicy {
 }
 
 impl Policy for PlanPolicy {
-    fn outputs(&mut self, obs: &[f32]) -> &mut [f32] {
-        // A wrong-length observation is the caller's bug; acting on zeros
-        // keeps a rollout running instead of panicking inside a worker.
-        if self
-            .potentiation
+    fn inputs(&self) -> usize {
+        self.potentiated.len()
+    }
+
+    fn outputs(&mut self, obs: &[f32]) -> Result<&mut [f32], ControlError> {
+        check_inputs(obs, self.potentiated.len())?;
+        self.potentiation
             .transform(obs, obs.len().max(1), &mut self.potentiated)
-            .is_err()
-        {
-            self.potentiated.iter_mut().for_each(|v| *v = 0.0);
-        }
+            .map_err(|e| ControlError::Policy(e.to_string()))?;
         for (o, row) in self.out.iter_mut().zip(self.weights.iter_rows()) {
             *o = row.iter().zip(&self.potentiated).map(|(w, a)| w * a).sum();
         }
-        &mut self.out
+        Ok(&mut self.out)
     }
 }
 

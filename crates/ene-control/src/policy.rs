@@ -1,19 +1,36 @@
-//! Policies from genomes (SPEC §6): a genome computes raw outputs from an
+//! Policies from genomes: a genome computes raw outputs from an
 //! observation; [`Actor`] turns them into an action of the task's space.
 
 use ene_evolve::Genome;
 
 use crate::action_map::ActionMap;
-use crate::env::{Action, ActionSpace};
+use ene_env::{Action, ActionSpace};
+
+use crate::error::ControlError;
 use crate::features::ObsFeatures;
 use crate::normalize::ObsNormalizer;
 
 /// Raw outputs of a policy for one observation, from buffers allocated
 /// once, so acting allocates nothing.
 pub trait Policy: Send {
+    /// Values the policy reads.
+    fn inputs(&self) -> usize;
     /// The outputs (one per discrete action, or one per continuous action
-    /// value) for `obs`.
-    fn outputs(&mut self, obs: &[f32]) -> &mut [f32];
+    /// value) for `obs`: an error when `obs` does not hold
+    /// [`Policy::inputs`] values.
+    fn outputs(&mut self, obs: &[f32]) -> Result<&mut [f32], ControlError>;
+}
+
+/// `Ok` when `obs` holds the `inputs` values a policy reads.
+pub(crate) fn check_inputs(obs: &[f32], inputs: usize) -> Result<(), ControlError> {
+    if obs.len() == inputs {
+        Ok(())
+    } else {
+        Err(ControlError::ObservationLength {
+            expected: inputs,
+            found: obs.len(),
+        })
+    }
 }
 
 /// A genome that can act: ENE trains any genome that implements this.
@@ -70,8 +87,22 @@ impl<P: Policy> Actor<P> {
         self
     }
 
-    /// The action for observation `obs`.
-    pub fn act(&mut self, obs: &[f32]) -> Action<'_> {
+    /// The action for observation `obs`: an error when `obs` is not the
+    /// observation the policy was built for (its features would not be the
+    /// policy's inputs) or the normaliser's.
+    pub fn act(&mut self, obs: &[f32]) -> Result<Action<'_>, ControlError> {
+        let inputs = self.policy.inputs();
+        if self.features.dim(obs.len()) != inputs
+            || self
+                .normalizer
+                .as_ref()
+                .is_some_and(|n| n.mean().len() != obs.len())
+        {
+            return Err(ControlError::ObservationLength {
+                expected: self.features.observation_dim(inputs).unwrap_or(inputs),
+                found: obs.len(),
+            });
+        }
         let obs = match &self.normalizer {
             Some(n) => {
                 self.normalized.resize(obs.len(), 0.0);
@@ -81,18 +112,18 @@ impl<P: Policy> Actor<P> {
             None => obs,
         };
         let out = match self.features {
-            ObsFeatures::Raw => self.policy.outputs(obs),
+            ObsFeatures::Raw => self.policy.outputs(obs)?,
             features => {
                 features.expand(obs, &mut self.inputs);
-                self.policy.outputs(&self.inputs)
+                self.policy.outputs(&self.inputs)?
             }
         };
-        match &self.space {
+        Ok(match &self.space {
             ActionSpace::Discrete(_) => Action::Discrete(plan_activations::argmax(out)),
             ActionSpace::Continuous { low, high } => {
                 self.action_map.apply(out, low, high);
                 Action::Continuous(out)
             }
-        }
+        })
     }
 }

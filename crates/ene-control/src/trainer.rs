@@ -12,11 +12,11 @@ use rayon::prelude::*;
 
 use crate::action_map::ActionMap;
 use crate::controller::{Controller, mean_return};
-use crate::env::Environment;
 use crate::error::ControlError;
 use crate::features::ObsFeatures;
 use crate::normalize::{ObsNormalizer, ObsStats};
 use crate::policy::{Actor, PolicyGenome};
+use ene_env::Environment;
 
 /// Validated parameters of a control run. Build with
 /// [`ControlParams::builder`].
@@ -303,7 +303,7 @@ pub fn episode_seeds(run: u64, generation: u64, episodes: usize) -> Vec<u64> {
 /// fit the task.
 ///
 /// ```
-/// use ene_control::envs::CartPole;
+/// use ene_classic::CartPole;
 /// use ene_train::PlanGenome;
 /// use rand::SeedableRng;
 /// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
@@ -319,10 +319,10 @@ where
     G: PolicyGenome,
 {
     check_shapes(env, ObsFeatures::Raw, population)?;
-    Ok(population
+    population
         .par_iter()
         .map(|g| Controller::new(g.clone()).evaluate(env, seeds))
-        .collect())
+        .collect()
 }
 
 /// Checks that the genomes read `features` of `env`'s observations and
@@ -398,7 +398,7 @@ where
     let (mut env_steps, mut steps_so_far) = (Vec::new(), 0u64);
     for generation in 0..params.generations {
         let s = episode_seeds(params.seed, generation as u64, params.episodes);
-        let scored: Vec<((f64, u64), Option<ObsStats>)> = search
+        let scored = search
             .ask()
             .par_iter()
             .map(|g| {
@@ -410,9 +410,9 @@ where
                 )
                 .with_action_map(params.action_map);
                 let mut seen = params.normalize_observations.then(|| ObsStats::new(dim));
-                (mean_return(env, &mut actor, &s, seen.as_mut()), seen)
+                Ok((mean_return(env, &mut actor, &s, seen.as_mut())?, seen))
             })
-            .collect();
+            .collect::<Result<Vec<((f64, u64), Option<ObsStats>)>, ControlError>>()?;
         let returns: Vec<f64> = scored.iter().map(|((r, _), _)| *r).collect();
         steps_so_far += scored.iter().map(|((_, n), _)| n).sum::<u64>();
         env_steps.push(steps_so_far);
@@ -427,6 +427,7 @@ where
         };
         let held_out =
             (!params.held_out.is_empty()).then(|| candidate.evaluate(env, &params.held_out));
+        let held_out = held_out.transpose()?;
         let record = GenerationRecord {
             generation,
             best_fitness: returns[best_i],

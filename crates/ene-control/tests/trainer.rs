@@ -1,15 +1,16 @@
-//! The control trainer: it solves CartPole with PLAN genomes and Pendulum
-//! with MLP genomes, a run is the same for a seed on any number of
+//! The control trainer: it solves CartPole with PLAN genomes, MLP genomes
+//! learn Pendulum, a run is the same for a seed on any number of
 //! threads, and bad parameters are typed errors.
 
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
+use ene_classic::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
 use ene_control::{
-    Action, ActionSpace, ControlError, ControlParams, Controller, Environment, ObsFeatures,
-    train_control, train_control_mlp, train_population, train_search,
+    ControlError, ControlParams, Controller, ObsFeatures, train_control, train_control_mlp,
+    train_population, train_search,
 };
+use ene_env::{Action, ActionSpace, Environment};
 use ene_evolve::EvolveError;
 use ene_fitness::GenerationRecord;
 use ene_train::{MlpGenome, PlanGenome, Silent};
@@ -39,48 +40,46 @@ fn plan_genomes_solve_cartpole() {
     assert_eq!(records, result.history);
     assert_eq!(result.held_out_returns.len(), result.history.len());
     // CartPole-v1's threshold: 475 over held-out episodes.
-    assert!(result.best.evaluate(&CartPole::new(), &held_out()) >= 475.0);
+    assert!(result.best.evaluate(&CartPole::new(), &held_out()).unwrap() >= 475.0);
     assert!(result.best.normalizer.is_none());
 }
 
 #[test]
-fn mlp_genomes_with_normalised_observations_solve_pendulum() {
-    // At this small budget about one seed in three solves (measured over
-    // seeds 0–6; reproduce-paper reports the rate at a larger budget).
-    // Runs are deterministic, so one solving seed pins the capability; a
-    // change of numerics (such as new activation kernels) can move which
-    // seeds solve, as it moved seed 0.
-    let params = ControlParams::builder()
-        .population(50)
-        .generations(100)
-        .episodes(3)
-        .seed(3)
-        .target_return(-200.0)
-        .held_out(held_out())
-        .normalize_observations(true)
-        .build()
-        .unwrap();
+fn mlp_genomes_with_normalised_observations_learn_pendulum() {
+    // A property of every run, not a seed known to solve: over the first
+    // three seeds, 30 generations of 30 genomes improve the held-out return
+    // by more than 250 (measured over seeds 0–9: by 321 to 953, from about
+    // −1100). How often a run solves Pendulum (−200) is reproduce-paper's
+    // to report, at a larger budget.
     let env = Pendulum::new();
-    let result =
-        train_control_mlp(&env, &[16], Some(Activation::Tanh), &params, &mut Silent).unwrap();
-    assert!(
-        result.solved_at.is_some(),
-        "held-out returns {:?}",
-        result.held_out_returns
-    );
-    // The controller carries the normaliser it was scored with: evaluating
-    // it again gives the held-out return that judged it.
-    let again = result.best.evaluate(&env, &held_out());
-    assert!(again >= -200.0);
-    assert_eq!(
-        again,
-        result
+    for seed in 0..3 {
+        let params = ControlParams::builder()
+            .population(30)
+            .generations(30)
+            .episodes(3)
+            .seed(seed)
+            .held_out(held_out())
+            .normalize_observations(true)
+            .build()
+            .unwrap();
+        let result =
+            train_control_mlp(&env, &[16], Some(Activation::Tanh), &params, &mut Silent).unwrap();
+        let first = result.held_out_returns[0];
+        let best = result
             .held_out_returns
             .iter()
             .copied()
-            .fold(f64::MIN, f64::max)
-    );
-    assert!(result.best.normalizer.is_some());
+            .fold(f64::MIN, f64::max);
+        assert!(best > first + 250.0, "seed {seed}: {first} to {best}");
+        // The controller carries the normaliser it was scored with:
+        // evaluating it again gives the held-out return that judged it.
+        assert!(result.best.normalizer.is_some());
+        assert_eq!(
+            result.best.evaluate(&env, &held_out()).unwrap(),
+            best,
+            "seed {seed}"
+        );
+    }
 }
 
 #[test]
@@ -99,16 +98,18 @@ fn quadratic_features_widen_the_policy_and_travel_with_the_controller() {
     assert_eq!(result.best.genome.weights().cols(), 14);
     assert_eq!(result.best.features, ObsFeatures::Quadratic);
     assert!(result.solved_at.is_some());
-    assert!(result.best.evaluate(&CartPole::new(), &held_out()) >= 475.0);
+    assert!(result.best.evaluate(&CartPole::new(), &held_out()).unwrap() >= 475.0);
     // The same genome read as raw observations is a different policy.
     let raw = Controller {
         features: ObsFeatures::Raw,
         ..result.best.clone()
     };
-    assert_ne!(
+    // Read as raw observations, the genome does not fit: 4 values where
+    // it reads 14 is an error, not a policy acting on zeros.
+    assert!(matches!(
         raw.evaluate(&CartPole::new(), &held_out()),
-        result.best.evaluate(&CartPole::new(), &held_out())
-    );
+        Err(ControlError::ObservationLength { .. })
+    ));
 }
 
 #[test]
@@ -160,7 +161,7 @@ fn policies_respect_the_action_space() {
     let (mut a, mut b) = (plan.actor(&pendulum), mlp.actor(&pendulum));
     for i in 0..50 {
         let obs = [(i as f32).cos(), (i as f32).sin(), i as f32 - 25.0];
-        for action in [a.act(&obs), b.act(&obs)] {
+        for action in [a.act(&obs).unwrap(), b.act(&obs).unwrap()] {
             match action {
                 Action::Continuous(u) => assert!(u.len() == 1 && (-2.0..=2.0).contains(&u[0])),
                 Action::Discrete(_) => panic!("Pendulum is continuous"),
@@ -171,7 +172,15 @@ fn policies_respect_the_action_space() {
     assert_eq!(cartpole.action_space(), ActionSpace::Discrete(2));
     let mlp = Controller::new(MlpGenome::random(&[4, 3, 2], None, &mut rng).unwrap());
     let mut actor = mlp.actor(&cartpole);
-    assert!(matches!(actor.act(&[0.1; 4]), Action::Discrete(a) if a < 2));
+    assert!(matches!(actor.act(&[0.1; 4]), Ok(Action::Discrete(a)) if a < 2));
+    // An observation of another task is an error, not a policy on zeros.
+    assert_eq!(
+        actor.act(&[0.1; 3]).unwrap_err(),
+        ControlError::ObservationLength {
+            expected: 4,
+            found: 3
+        }
+    );
 }
 
 #[test]

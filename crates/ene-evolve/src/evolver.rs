@@ -1,4 +1,4 @@
-//! The evolver: one call makes the next generation (SPEC §4), and an
+//! The evolver: one call makes the next generation (ALGORITHM.md §4), and an
 //! ask/tell loop for callers who own the evaluation.
 
 use rayon::prelude::*;

@@ -18,7 +18,7 @@
 //!   [`crossover`], and [`mutate_weights`] / [`mutate_activations`] /
 //!   [`mutate`]; [`random_weight`] and [`random_activation`] are the draws
 //!   they make, for building random genomes.
-//! - [`Evolver::next_generation`] makes the next population (SPEC §4);
+//! - [`Evolver::next_generation`] makes the next population (ALGORITHM.md §4);
 //!   [`AskTell`] is the same loop for callers who own the evaluation, and
 //!   [`evaluate_parallel`] scores a population with rayon.
 //! - [`Search`] is the one ask/tell interface of every strategy: ENE's

@@ -58,7 +58,7 @@ impl Strategy {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum BlockScale {
-    /// The undominant parent's normalised fitness `nf_u` (SPEC §4; the
+    /// The undominant parent's normalised fitness `nf_u` (ALGORITHM.md §4; the
     /// default).
     #[default]
     Fitness,

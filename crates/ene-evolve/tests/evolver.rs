@@ -34,7 +34,7 @@ fn shape(g: &Chromosomes) -> (usize, usize) {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
-    /// Relative block scaling is the SPEC's scaling whenever the best
+    /// Relative block scaling is ALGORITHM.md's scaling whenever the best
     /// fitness is the largest |f| (here: every fitness ≥ 0), and acts when
     /// every fitness is negative (nf of the best below 0.5).
     #[test]

@@ -1,4 +1,4 @@
-//! Invariants of the eugenic operators (SPEC §4), one property each.
+//! Invariants of the eugenic operators (ALGORITHM.md §4), one property each.
 
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]

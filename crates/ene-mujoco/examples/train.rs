@@ -16,7 +16,8 @@ use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
 use ene_control::cli::{TaskDefaults, TrainArgs, Trained, write_json};
-use ene_control::{ActionMap, ControlError, Environment};
+use ene_control::{ActionMap, ControlError};
+use ene_env::Environment;
 use ene_mujoco::{HalfCheetah, Humanoid, Pusher};
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -51,10 +52,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let seeds = args.train.held_out_seeds();
     if let Some(path) = &args.held_out_states {
         let states = match args.task {
-            Task::Halfcheetah => start_states(HalfCheetah::new()?, seeds),
-            Task::HalfcheetahPaper => start_states(HalfCheetah::paper()?, seeds),
-            Task::Pusher => start_states(Pusher::new()?, seeds),
-            Task::Humanoid => start_states(Humanoid::new()?, seeds),
+            Task::Halfcheetah => start_states(HalfCheetah::new()?, seeds)?,
+            Task::HalfcheetahPaper => start_states(HalfCheetah::paper()?, seeds)?,
+            Task::Pusher => start_states(Pusher::new()?, seeds)?,
+            Task::Humanoid => start_states(Humanoid::new()?, seeds)?,
         };
         return Ok(write_json(path, &states)?);
     }
@@ -94,12 +95,15 @@ fn train<E: Environment + Clone + Sync>(
 }
 
 /// The start states of the episodes of `seeds`.
-fn start_states<E: Environment>(mut env: E, seeds: std::ops::Range<u64>) -> Vec<Vec<f64>> {
+fn start_states<E: Environment>(
+    mut env: E,
+    seeds: std::ops::Range<u64>,
+) -> Result<Vec<Vec<f64>>, ene_env::EnvError> {
     let mut obs = vec![0.0f32; env.observation_dim()];
     seeds
         .map(|seed| {
-            env.reset(seed, &mut obs);
-            env.state()
+            env.reset(seed, &mut obs)?;
+            Ok(env.state())
         })
         .collect()
 }

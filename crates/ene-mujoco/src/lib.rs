@@ -2,7 +2,7 @@
 //!
 //! gymnasium's MuJoCo tasks, natively: [`HalfCheetah`] (HalfCheetah-v5, and
 //! the paper's variant), [`Pusher`] (Pusher-v5) and [`Humanoid`]
-//! (Humanoid-v5) as [`ene_control::Environment`]s, so the ENE control
+//! (Humanoid-v5) as [`ene_env::Environment`]s, so the ENE control
 //! trainer evolves PLAN and MLP policies for them with no Python in the
 //! loop.
 //!
@@ -25,15 +25,15 @@
 //! ```
 //! # #[cfg(feature = "mujoco")]
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
-//! use ene_control::{Action, Environment};
+//! use ene_env::{Action, Environment};
 //! use ene_mujoco::HalfCheetah;
 //!
 //! let mut env = HalfCheetah::new()?; // needs `cargo xtask setup-mujoco`
 //! let mut obs = vec![0.0f32; env.observation_dim()];
-//! env.reset(7, &mut obs);
+//! env.reset(7, &mut obs)?;
 //! let mut total = 0.0;
 //! for _ in 0..env.max_steps() {
-//!     let step = env.step(Action::Continuous(&[0.5, -0.5, 0.0, 0.5, -0.5, 0.0]), &mut obs);
+//!     let step = env.step(Action::Continuous(&[0.5, -0.5, 0.0, 0.5, -0.5, 0.0]), &mut obs)?;
 //!     total += step.reward;
 //!     if step.truncated {
 //!         break;

@@ -97,7 +97,7 @@ impl Sim {
     }
 
     /// `mj_resetData`, then gymnasium's `set_state`: the positions and
-    /// velocities (missing values left at their defaults), then
+    /// velocities (of the model's lengths: the tasks check them), then
     /// `mj_forward`.
     pub(crate) fn reset(&mut self, qpos: &[f64], qvel: &[f64]) {
         self.data.reset();
@@ -111,7 +111,8 @@ impl Sim {
     }
 
     /// gymnasium's `do_simulation`: the controls (the float32 action
-    /// widened, missing values 0; MuJoCo clamps them to their ranges),
+    /// widened, of the model's length: the tasks check it; MuJoCo clamps
+    /// them to their ranges),
     /// `frame_skip` calls of `mj_step`, then `mj_rnePostConstraint` (which
     /// fills `cfrc_ext`).
     pub(crate) fn step(&mut self, action: &[f32]) {
@@ -129,6 +130,11 @@ impl Sim {
         let mut s = self.data.qpos().to_vec();
         s.extend_from_slice(self.data.qvel());
         s
+    }
+
+    /// Values of a [`Sim::state`]: positions and velocities.
+    pub(crate) fn state_len(&self) -> usize {
+        self.model().nq() as usize + self.nv()
     }
 
     /// Splits a [`Sim::state`] into positions and velocities.

@@ -58,8 +58,9 @@ pub(crate) trait Task {
     }
 }
 
-/// Implements `ene_control::Environment` for a [`Task`], and the float64
-/// observation accessor.
+/// Implements `ene_env::Environment` for a [`Task`], and the float64
+/// observation accessor: every buffer, state and action is checked
+/// against the model's sizes before MuJoCo sees it.
 macro_rules! environment {
     ($ty:ty) => {
         impl $ty {
@@ -71,52 +72,77 @@ macro_rules! environment {
             }
         }
 
-        impl ene_control::Environment for $ty {
+        impl ene_env::Environment for $ty {
             fn name(&self) -> &'static str {
                 crate::task::Task::name(self)
             }
             fn observation_dim(&self) -> usize {
                 crate::task::Task::core(self).obs.len()
             }
-            fn action_space(&self) -> ene_control::ActionSpace {
+            fn action_space(&self) -> ene_env::ActionSpace {
                 let (low, high) = crate::task::Task::core(self).sim.bounds().clone();
-                ene_control::ActionSpace::Continuous { low, high }
+                ene_env::ActionSpace::Continuous { low, high }
             }
             fn max_steps(&self) -> usize {
                 <$ty as crate::task::Task>::MAX_STEPS
             }
-            fn reset(&mut self, seed: u64, obs: &mut [f32]) {
+            fn reset(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), ene_env::EnvError> {
+                ene_env::check_observation(
+                    <Self as ene_env::Environment>::name(self),
+                    obs,
+                    self.observation_dim(),
+                )?;
                 crate::task::Task::reset_seeded(self, seed);
                 crate::task::write_f32(self.observation(), obs);
+                Ok(())
             }
-            fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) {
+            fn reset_to(
+                &mut self,
+                state: &[f64],
+                obs: &mut [f32],
+            ) -> Result<(), ene_env::EnvError> {
+                let sim = &crate::task::Task::core(self).sim;
+                ene_env::check_state(
+                    <Self as ene_env::Environment>::name(self),
+                    state,
+                    sim.state_len(),
+                )?;
+                ene_env::check_observation(
+                    <Self as ene_env::Environment>::name(self),
+                    obs,
+                    self.observation_dim(),
+                )?;
                 let (qpos, qvel) = crate::task::Task::core(self).sim.split_state(state);
                 crate::task::Task::start_from(self, qpos, qvel);
                 crate::task::write_f32(self.observation(), obs);
+                Ok(())
             }
             fn state(&self) -> Vec<f64> {
                 crate::task::Task::core(self).sim.state()
             }
             fn step(
                 &mut self,
-                action: ene_control::Action<'_>,
+                action: ene_env::Action<'_>,
                 obs: &mut [f32],
-            ) -> ene_control::Step {
-                let action = match action {
-                    ene_control::Action::Continuous(a) => a,
-                    ene_control::Action::Discrete(_) => &[],
-                };
+            ) -> Result<ene_env::Step, ene_env::EnvError> {
+                ene_env::check_observation(
+                    <Self as ene_env::Environment>::name(self),
+                    obs,
+                    self.observation_dim(),
+                )?;
+                let dim = crate::task::Task::core(self).sim.bounds().0.len();
+                let action = action.continuous(<Self as ene_env::Environment>::name(self), dim)?;
                 let (reward, terminated) = crate::task::Task::advance(self, action);
                 crate::task::Task::observe(self);
                 let core = crate::task::Task::core_mut(self);
                 core.steps += 1;
                 let truncated = core.steps >= <$ty as crate::task::Task>::MAX_STEPS;
                 crate::task::write_f32(self.observation(), obs);
-                ene_control::Step {
+                Ok(ene_env::Step {
                     reward,
                     terminated,
                     truncated,
-                }
+                })
             }
         }
     };

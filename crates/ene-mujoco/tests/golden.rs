@@ -11,7 +11,7 @@ mod common;
 use std::path::Path;
 
 use common::{floats, golden, setup};
-use ene_control::{Action, ActionSpace, Environment};
+use ene_env::{Action, ActionSpace, Environment};
 use ene_mujoco::{CheetahVariant, HalfCheetah, Humanoid, Pusher};
 
 fn replay<E: Environment>(mut env: E, observation: impl Fn(&E) -> Vec<f64>, name: &str) {
@@ -36,7 +36,7 @@ fn replay<E: Environment>(mut env: E, observation: impl Fn(&E) -> Vec<f64>, name
     let mut state = floats(&g["start_qpos"]);
     state.extend(floats(&g["start_qvel"]));
     let mut obs = vec![0.0f32; env.observation_dim()];
-    env.reset_to(&state, &mut obs);
+    env.reset_to(&state, &mut obs).unwrap();
     assert_eq!(
         env.state(),
         state,
@@ -44,7 +44,7 @@ fn replay<E: Environment>(mut env: E, observation: impl Fn(&E) -> Vec<f64>, name
     );
     for (k, step) in g["steps"].as_array().unwrap().iter().enumerate() {
         let action = as_f32(&step["action"]);
-        let out = env.step(Action::Continuous(&action), &mut obs);
+        let out = env.step(Action::Continuous(&action), &mut obs).unwrap();
         let expected = floats(&step["obs"]);
         let ours = observation(&env);
         for (i, (a, b)) in ours.iter().zip(&expected).enumerate() {

@@ -8,7 +8,7 @@
 mod common;
 
 use common::{floats, golden, setup};
-use ene_control::Environment;
+use ene_env::Environment;
 use ene_mujoco::{CheetahVariant, HalfCheetah, Humanoid, Pusher};
 
 fn compare<E: Environment>(mut env: E, name: &str) {
@@ -18,7 +18,7 @@ fn compare<E: Environment>(mut env: E, name: &str) {
     let mut obs = vec![0.0f32; env.observation_dim()];
     let states: Vec<Vec<f64>> = (0..n as u64)
         .map(|seed| {
-            env.reset(seed, &mut obs);
+            env.reset(seed, &mut obs).unwrap();
             env.state()
         })
         .collect();

@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::TrainError;
 use crate::plan_genome::PlanGenome;
 
-/// How PLAN and ENE are combined (SPEC §5).
+/// How PLAN and ENE are combined (ALGORITHM.md §5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum Mode {
     /// The plain cumulative fit with the given potentiation; no evolution.

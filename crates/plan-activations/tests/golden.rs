@@ -65,7 +65,7 @@ fn every_elementwise_activation_matches_the_reference() {
 
 #[test]
 fn sglu_is_the_per_sample_formula() {
-    // SPEC §1: softmax over one sample's features, times the sample.
+    // ALGORITHM.md §1: softmax over one sample's features, times the sample.
     let x = [0.5f32, -1.0, 2.0, 0.0, 3.0, 3.0, -4.0, 1.0];
     let mut got = [0.0f32; 8];
     Potentiation::single(Activation::Sglu)

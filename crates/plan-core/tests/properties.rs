@@ -1,4 +1,4 @@
-//! Invariants of the PLAN model and the data preparation (SPEC §2).
+//! Invariants of the PLAN model and the data preparation (ALGORITHM.md §2).
 
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]

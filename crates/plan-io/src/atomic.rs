@@ -27,15 +27,58 @@ pub fn write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 /// `write_all` and a commit.
 #[derive(Debug)]
 pub struct AtomicFile {
-    tmp: PathBuf,
-    path: PathBuf,
-    dir: PathBuf,
-    file: Option<std::io::BufWriter<std::fs::File>>,
+    target: AtomicPath,
+    file: std::io::BufWriter<std::fs::File>,
 }
 
 impl AtomicFile {
     /// Starts a file for `path` (see [`write`] for links and folders).
     pub fn create(path: &Path) -> std::io::Result<Self> {
+        let target = AtomicPath::new(path, "")?;
+        let file = std::io::BufWriter::new(std::fs::File::create(target.tmp())?);
+        Ok(Self { target, file })
+    }
+
+    /// Flushes and syncs the file, renames it over the path and syncs the
+    /// folder.
+    pub fn commit(self) -> std::io::Result<()> {
+        let Self { target, file } = self;
+        // On an error `target` is dropped, which removes the temporary.
+        file.into_inner()
+            .map_err(std::io::IntoInnerError::into_error)?;
+        target.commit()
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.file.write(buf)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.file.flush()
+    }
+}
+
+/// A temporary path beside a destination, for writers that want a path
+/// rather than a stream (a PNG encoder, an unpacker): write the whole file
+/// at [`AtomicPath::tmp`], then [`AtomicPath::commit`] syncs it, renames
+/// it over the destination and syncs the folder. Dropped before that, the
+/// temporary is removed and the old file is intact. [`AtomicFile`] is this
+/// with a buffered writer on the temporary.
+#[derive(Debug)]
+pub struct AtomicPath {
+    tmp: PathBuf,
+    path: PathBuf,
+    dir: PathBuf,
+    armed: bool,
+}
+
+impl AtomicPath {
+    /// A temporary for `path` (see [`write`] for links and folders), its
+    /// name ending in `suffix` (`".png"` for a writer that picks its format
+    /// by extension; `""` otherwise).
+    pub fn new(path: &Path, suffix: &str) -> std::io::Result<Self> {
         let path = resolve(path)?;
         let dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d.to_owned(),
@@ -49,28 +92,32 @@ impl AtomicFile {
         }
         let name = path
             .file_name()
-            .map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
+            .map_or_else(|| "file".into(), |n| n.to_string_lossy().into_owned());
         let n = WRITES.fetch_add(1, Ordering::Relaxed);
-        let tmp = dir.join(format!(".{name}.{}.{n}.tmp", std::process::id()));
-        let file = std::fs::File::create(&tmp)?;
+        let tmp = dir.join(format!(".{name}.{}.{n}.tmp{suffix}", std::process::id()));
         Ok(Self {
             tmp,
             path,
             dir,
-            file: Some(std::io::BufWriter::new(file)),
+            armed: true,
         })
     }
 
-    /// Syncs the file, renames it over the path and syncs the folder.
+    /// Where the file is to be written.
+    pub fn tmp(&self) -> &Path {
+        &self.tmp
+    }
+
+    /// The destination (a symbolic link's target, if `path` was one).
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Syncs the written temporary, renames it over the destination and
+    /// syncs the folder; on an error the temporary is removed.
     pub fn commit(mut self) -> std::io::Result<()> {
-        let Some(writer) = self.file.take() else {
-            return Ok(());
-        };
         let result = (|| {
-            let file = writer
-                .into_inner()
-                .map_err(std::io::IntoInnerError::into_error)?;
-            file.sync_all()?;
+            std::fs::File::open(&self.tmp)?.sync_all()?;
             std::fs::rename(&self.tmp, &self.path)?;
             // The rename is durable once the folder's entry is on disk.
             if let Ok(d) = std::fs::File::open(&self.dir) {
@@ -78,32 +125,16 @@ impl AtomicFile {
             }
             Ok(())
         })();
-        if result.is_err() {
-            let _ = std::fs::remove_file(&self.tmp);
+        if result.is_ok() {
+            self.armed = false;
         }
         result
     }
 }
 
-impl Write for AtomicFile {
-    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        match &mut self.file {
-            Some(f) => f.write(buf),
-            None => Err(std::io::Error::other("the file was committed")),
-        }
-    }
-
-    fn flush(&mut self) -> std::io::Result<()> {
-        match &mut self.file {
-            Some(f) => f.flush(),
-            None => Ok(()),
-        }
-    }
-}
-
-impl Drop for AtomicFile {
+impl Drop for AtomicPath {
     fn drop(&mut self) {
-        if self.file.take().is_some() {
+        if self.armed {
             // Not committed: leave no temporary behind.
             let _ = std::fs::remove_file(&self.tmp);
         }

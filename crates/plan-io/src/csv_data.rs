@@ -148,6 +148,7 @@ fn header(path: &Path, options: &CsvOptions) -> Result<(Vec<String>, usize, bool
             (h.iter().map(str::to_owned).collect(), true)
         }
     };
+    unique_names(path, &names)?;
     let target = match &options.target {
         Target::Name(n) => names.iter().position(|c| c == n),
         Target::Index(i) => (*i < names.len()).then_some(*i),
@@ -257,13 +258,14 @@ pub(crate) fn scan(path: &Path, options: &CsvOptions) -> Result<Scan, CsvError> 
                 });
             }
             (_, Some((line, value))) => {
-                return Err(CsvError::TextInNumeric {
-                    path: path.to_owned(),
+                return Err(field_error(
+                    path,
                     line,
-                    column: i + 1,
-                    name: name.clone(),
-                    value,
-                });
+                    i,
+                    &names,
+                    Some(&value),
+                    FieldError::NotANumber,
+                ));
             }
             (_, None) => {
                 // Missing values are imputed with the mean: they move neither
@@ -400,6 +402,34 @@ fn matrix(path: &Path, rows: usize, cols: usize, data: Vec<f32>) -> Result<Matri
     Matrix::new(rows, cols, data).map_err(CsvError::data(path))
 }
 
+/// At most [`EXCERPT`] characters of `text`, with `…` where it was cut:
+/// an error line quotes a field, not a 10 MB one.
+fn excerpt(text: &str) -> String {
+    match text.char_indices().nth(EXCERPT) {
+        Some((cut, _)) => format!("{}…", &text[..cut]),
+        None => text.to_owned(),
+    }
+}
+
+/// Characters of a field an error quotes.
+const EXCERPT: usize = 60;
+
+/// `Ok` when no two columns share a name: which of two `a` columns a model
+/// reads would be a guess at predict time.
+fn unique_names(path: &Path, names: &[String]) -> Result<(), CsvError> {
+    for (second, name) in names.iter().enumerate() {
+        if let Some(first) = names[..second].iter().position(|n| n == name) {
+            return Err(CsvError::DuplicateColumn {
+                path: path.to_owned(),
+                name: excerpt(name),
+                first: first + 1,
+                second: second + 1,
+            });
+        }
+    }
+    Ok(())
+}
+
 fn field_error(
     path: &Path,
     line: u64,
@@ -409,8 +439,8 @@ fn field_error(
     why: FieldError,
 ) -> CsvError {
     let (name, value) = (
-        names.get(column).cloned().unwrap_or_default(),
-        value.unwrap_or_default().to_owned(),
+        excerpt(names.get(column).map_or("", String::as_str)),
+        excerpt(value.unwrap_or_default()),
     );
     let (path, column) = (path.to_owned(), column + 1);
     match why {
@@ -537,6 +567,7 @@ fn for_each_rows<E: From<CsvError>>(
         .iter()
         .map(str::to_owned)
         .collect();
+    unique_names(path, &header).map_err(E::from)?;
     let wanted: Vec<&str> = preprocessing
         .columns()
         .iter()

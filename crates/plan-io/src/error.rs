@@ -208,6 +208,18 @@ pub enum CsvError {
         /// Columns of the file the model does not know.
         extra: Vec<String>,
     },
+    /// Two columns of one name.
+    #[error("{path}: columns {first} and {second} are both named `{name}`; rename one")]
+    DuplicateColumn {
+        /// The file.
+        path: PathBuf,
+        /// The name.
+        name: String,
+        /// 1-based position of the first.
+        first: usize,
+        /// 1-based position of the second.
+        second: usize,
+    },
     /// A column that has only missing values (nothing to impute from).
     #[error("{path}: column `{name}` has no values")]
     EmptyColumn {

@@ -61,11 +61,12 @@ mod columns;
 mod csv_data;
 mod error;
 mod format;
+pub mod frame;
 mod model_file;
 mod npy;
 mod summary;
 
-pub use atomic::{AtomicFile, write as write_atomic};
+pub use atomic::{AtomicFile, AtomicPath, write as write_atomic};
 pub use chunked::fit_csv_chunked;
 pub use columns::{ColumnEncoding, Preprocessing};
 pub use csv_data::{

@@ -1,19 +1,6 @@
-//! The model file: a fixed header, a checksum, and a serde body.
-//!
-//! ```text
-//! offset  size  field
-//!      0     8  magic "PLANMODL"
-//!      8     2  format version (u16 LE), currently 1
-//!     10     1  model kind: 0 PLAN, 1 MLP
-//!     11     1  reserved, 0
-//!     12     8  body length (u64 LE)
-//!     20     4  CRC-32 of bytes 0..20 and of the body
-//!     24     …  body: the ModelFile in the schema of its version
-//!                  (`format/v1.rs`), encoded by `codec` (bincode 2)
-//! ```
-//!
-//! The checksum covers the header too, so a single flipped bit anywhere is
-//! caught; the length catches truncation and padding.
+//! The model file: the project's frame (`frame.rs`: magic `PLANMODL`,
+//! version, kind 0 PLAN or 1 MLP, length, CRC-32) around a body, the
+//! ModelFile in the schema of its version (`format/v1.rs`).
 
 use std::path::{Path, PathBuf};
 
@@ -24,12 +11,12 @@ use crate::atomic;
 use crate::columns::Preprocessing;
 use crate::error::ModelFileError;
 use crate::format::{self, FormatError};
+use crate::frame::{FrameError, frame, unframe};
 
 /// The first bytes of every model file.
 pub const MAGIC: [u8; 8] = *b"PLANMODL";
 /// The format version this library writes and the newest it reads.
 pub const FORMAT_VERSION: u16 = 1;
-const HEADER_LEN: usize = 24;
 
 /// A trained model of either kind.
 #[derive(Debug, Clone, PartialEq)]
@@ -139,70 +126,44 @@ impl ModelFile {
     /// Reads a file's bytes; `path` names the file in errors.
     pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Self, ModelFileError> {
         let path = path.to_owned();
-        if bytes.is_empty() {
-            return Err(ModelFileError::Empty(path));
-        }
-        let length = |expected: u64| ModelFileError::Length {
-            path: path.clone(),
-            expected,
-            found: bytes.len() as u64,
-        };
-        let head = &bytes[..bytes.len().min(MAGIC.len())];
-        if head != &MAGIC[..head.len()] {
-            return Err(ModelFileError::NotAModel(path));
-        }
-        if bytes.len() < HEADER_LEN {
-            return Err(length(HEADER_LEN as u64));
-        }
-        let u16_at = |i: usize| u16::from_le_bytes([bytes[i], bytes[i + 1]]);
-        let version = u16_at(8);
-        if version > FORMAT_VERSION {
-            return Err(ModelFileError::NewerVersion {
-                path,
-                found: version,
-                supported: FORMAT_VERSION,
-            });
-        }
-        let mut len8 = [0u8; 8];
-        len8.copy_from_slice(&bytes[12..20]);
-        let body_len = u64::from_le_bytes(len8);
-        let expected = (HEADER_LEN as u64).saturating_add(body_len);
-        if bytes.len() as u64 != expected {
-            return Err(length(expected));
-        }
-        let body = &bytes[HEADER_LEN..];
-        let mut crc4 = [0u8; 4];
-        crc4.copy_from_slice(&bytes[20..24]);
-        let stored = u32::from_le_bytes(crc4);
-        let found = checksum(&bytes[..20], body);
-        if stored != found {
-            return Err(ModelFileError::Checksum {
-                path,
-                expected: stored,
-                found,
-            });
-        }
-        let kind = bytes[10];
-        if kind > 1 {
-            return Err(ModelFileError::UnknownKind { path, kind });
-        }
         let invalid = |reason: String| ModelFileError::Invalid {
             path: path.clone(),
             reason,
         };
-        if version == 0 {
-            return Err(invalid("format version 0 does not exist".into()));
+        let f = unframe(bytes, MAGIC, FORMAT_VERSION).map_err(|e| match e {
+            FrameError::Empty => ModelFileError::Empty(path.clone()),
+            FrameError::WrongMagic => ModelFileError::NotAModel(path.clone()),
+            FrameError::NewerVersion { found, supported } => ModelFileError::NewerVersion {
+                path: path.clone(),
+                found,
+                supported,
+            },
+            FrameError::Length { expected, found } => ModelFileError::Length {
+                path: path.clone(),
+                expected,
+                found,
+            },
+            FrameError::Checksum { expected, found } => ModelFileError::Checksum {
+                path: path.clone(),
+                expected,
+                found,
+            },
+            FrameError::VersionZero => invalid(e.to_string()),
+        })?;
+        if f.kind > 1 {
+            return Err(ModelFileError::UnknownKind { path, kind: f.kind });
         }
-        let file = format::decode(version, body).map_err(|e| match e {
+        let file = format::decode(f.version, f.body).map_err(|e| match e {
             FormatError::Decode(reason) | FormatError::Inconsistent(reason) => invalid(reason),
             FormatError::Core(source) => ModelFileError::Model {
                 path: path.clone(),
                 source,
             },
         })?;
-        if file.model.kind() != kind {
+        if file.model.kind() != f.kind {
             return Err(invalid(format!(
-                "header says kind {kind}, body holds kind {}",
+                "header says kind {}, body holds kind {}",
+                f.kind,
                 file.model.kind()
             )));
         }
@@ -229,23 +190,7 @@ impl ModelFile {
     }
 }
 
-/// `body` behind a header of `version` and `kind`, with its checksum.
+/// `body` behind a model file's header of `version` and `kind`.
 pub(crate) fn framed(version: u16, kind: u8, body: &[u8]) -> Vec<u8> {
-    let mut out = Vec::with_capacity(HEADER_LEN + body.len());
-    out.extend_from_slice(&MAGIC);
-    out.extend_from_slice(&version.to_le_bytes());
-    out.push(kind);
-    out.push(0);
-    out.extend_from_slice(&(body.len() as u64).to_le_bytes());
-    let crc = checksum(&out, body);
-    out.extend_from_slice(&crc.to_le_bytes());
-    out.extend_from_slice(body);
-    out
-}
-
-fn checksum(header: &[u8], body: &[u8]) -> u32 {
-    let mut h = crc32fast::Hasher::new();
-    h.update(&header[..20.min(header.len())]);
-    h.update(body);
-    h.finalize()
+    frame(MAGIC, version, kind, body)
 }

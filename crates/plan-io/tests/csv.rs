@@ -215,6 +215,64 @@ fn predict_time_errors_say_what_does_not_match() {
 }
 
 #[test]
+fn two_columns_of_one_name_are_refused_at_fit_and_at_predict_time() {
+    let e = err(
+        "dup",
+        "a,a,y\n1,2,0\n2,1,1\n",
+        &CsvOptions::target_name("y"),
+    );
+    assert!(
+        matches!(&e, CsvError::DuplicateColumn { name, first: 1, second: 2, .. } if name == "a"),
+        "{e}"
+    );
+    assert!(
+        e.to_string()
+            .ends_with("dup.csv: columns 1 and 2 are both named `a`; rename one"),
+        "{e}"
+    );
+    let (_, prep) = read_csv(
+        &file("train-dup", "a,b,y\n1,2,0\n2,1,1\n"),
+        &CsvOptions::target_name("y"),
+    )
+    .unwrap();
+    let e = read_features(&file("dup-predict", "a,b,b\n1,2,3\n"), &prep).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            CsvError::DuplicateColumn {
+                first: 2,
+                second: 3,
+                ..
+            }
+        ),
+        "{e}"
+    );
+}
+
+#[test]
+fn an_error_quotes_a_long_field_in_part() {
+    let long = "9".repeat(10_000_000);
+    let e = err(
+        "long",
+        &format!("a,y\n1,0\n{long},1\n"),
+        &CsvOptions::target_name("y"),
+    );
+    assert!(matches!(e, CsvError::OutOfRange { line: 3, .. }), "{e}");
+    let line = e.to_string();
+    assert!(line.len() < 300, "{} bytes", line.len());
+    assert!(line.contains(&format!("`{}…`", "9".repeat(60))), "{line}");
+    let e = err(
+        "longtext",
+        &format!("a,y\n1,0\n{}x,1\n", "é".repeat(100)),
+        &CsvOptions::target_name("y"),
+    );
+    assert!(
+        e.to_string().contains(&format!("`{}…`", "é".repeat(60))),
+        "{e}"
+    );
+}
+
+#[test]
 fn headerless_files_take_given_names() {
     // The UCI heart file's layout: 14 columns, `?` for missing values.
     let text = "63.0,1.0,1.0,145.0,233.0,1.0,2.0,150.0,0.0,2.3,3.0,0.0,6.0,0\n\

@@ -42,7 +42,7 @@ pub fn ratio_bars(title: &str, x_label: &str, bars: &[Bar], path: &Path) -> Resu
     let (lo, hi) = (10f64.powf(lo), 10f64.powf(hi));
     let n = bars.len();
     let size = (900, 60 + 26 * n.max(1) as u32 + 50);
-    let out = crate::Output::new(path);
+    let out = crate::Output::new(path)?;
     let tmp = out.tmp().to_owned();
     let root = BitMapBackend::new(&tmp, size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(path, e))?;

@@ -43,7 +43,7 @@ pub fn decision_boundaries(
         columns as i32 * (size + 10) + 10,
         rows as i32 * (size + head + 10) + 40,
     );
-    let out = crate::Output::new(path);
+    let out = crate::Output::new(path)?;
     let tmp = out.tmp().to_owned();
     let root = BitMapBackend::new(&tmp, (w as u32, h as u32)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(path, e))?;

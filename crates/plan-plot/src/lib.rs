@@ -72,48 +72,26 @@ fn plot_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
 /// (ending in `.png`, which is how plotters picks the format), renamed over
 /// `path` by [`Output::commit`]; dropped before that, it removes the
 /// temporary. So a failed or interrupted drawing never leaves a partial
-/// picture, nor replaces the previous one.
+/// picture, nor replaces the previous one (plan-io's atomic write).
 struct Output {
-    tmp: std::path::PathBuf,
+    target: plan_io::AtomicPath,
     path: std::path::PathBuf,
-    done: bool,
 }
 
 impl Output {
-    fn new(path: &Path) -> Self {
-        let name = path
-            .file_name()
-            .map_or_else(|| "picture".into(), |n| n.to_string_lossy().into_owned());
-        // Process and write: two threads drawing one path never share a
-        // temporary (as in plan-io's atomic writes).
-        static WRITES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-        let n = WRITES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let tmp = path.with_file_name(format!(".{name}.{}.{n}.tmp.png", std::process::id()));
-        Self {
-            tmp,
+    fn new(path: &Path) -> Result<Self, PlotError> {
+        Ok(Self {
+            target: plan_io::AtomicPath::new(path, ".png").map_err(|e| plot_err(path, e))?,
             path: path.to_owned(),
-            done: false,
-        }
+        })
     }
 
     fn tmp(&self) -> &Path {
-        &self.tmp
+        self.target.tmp()
     }
 
-    fn commit(mut self) -> Result<(), PlotError> {
-        self.done = true;
-        std::fs::rename(&self.tmp, &self.path).map_err(|e| {
-            let _ = std::fs::remove_file(&self.tmp);
-            plot_err(&self.path, e)
-        })
-    }
-}
-
-impl Drop for Output {
-    fn drop(&mut self) {
-        if !self.done {
-            let _ = std::fs::remove_file(&self.tmp);
-        }
+    fn commit(self) -> Result<(), PlotError> {
+        self.target.commit().map_err(|e| plot_err(&self.path, e))
     }
 }
 

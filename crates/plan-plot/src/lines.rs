@@ -57,7 +57,7 @@ pub fn line_panels(
     let columns = columns.clamp(1, panels.len().max(1));
     let rows = panels.len().div_ceil(columns).max(1);
     let size = (500 * columns as u32, 420 * rows as u32 + 30);
-    let out = crate::Output::new(path);
+    let out = crate::Output::new(path)?;
     let tmp = out.tmp().to_owned();
     let root = BitMapBackend::new(&tmp, size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(path, e))?;

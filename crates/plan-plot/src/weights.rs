@@ -94,7 +94,7 @@ pub fn heatmap(
     let title_height = lines.len() as i32 * (title_size + 4);
     let top = title_height + 36;
     let height = (top + cell * c as i32 + bottom).max(top + 180);
-    let out = crate::Output::new(path);
+    let out = crate::Output::new(path)?;
     let tmp = out.tmp().to_owned();
     let root = BitMapBackend::new(&tmp, (width as u32, height as u32)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(path, e))?;
@@ -207,7 +207,7 @@ pub fn class_images(
     let (pad, caption) = (14u32, 24u32);
     let width = per_row as u32 * (tile_w + pad) + pad;
     let height = grid_rows as u32 * (tile_h + pad + caption) + pad + 30;
-    let out = crate::Output::new(path);
+    let out = crate::Output::new(path)?;
     let tmp = out.tmp().to_owned();
     let root = BitMapBackend::new(&tmp, (width, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(path, e))?;

@@ -3,10 +3,9 @@
 //! population's rollouts in Rust threads, and the Rust API's own training
 //! loop to compare an ask/tell loop with.
 
-use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
-use ene_control::{
-    Action, ActionSpace, ControlParams, Environment, Step, episode_seeds, rollout, train_control,
-};
+use ene_classic::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
+use ene_control::{ControlParams, episode_seeds, rollout, train_control};
+use ene_env::{Action, ActionSpace, Environment, Step};
 use ene_train::Silent;
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::IntoPyObjectExt;
@@ -106,9 +105,9 @@ impl Env {
     }
 
     /// Starts an episode from `seed`; the first observation.
-    fn reset<'py>(&mut self, py: Python<'py>, seed: u64) -> Bound<'py, PyArray1<f32>> {
-        self.env.reset(seed, &mut self.obs);
-        self.obs.clone().into_pyarray(py)
+    fn reset<'py>(&mut self, py: Python<'py>, seed: u64) -> PyResult<Bound<'py, PyArray1<f32>>> {
+        self.env.reset(seed, &mut self.obs).map_err(to_py)?;
+        Ok(self.obs.clone().into_pyarray(py))
     }
 
     /// Applies a discrete action (an int) or a continuous one (a float
@@ -122,27 +121,19 @@ impl Env {
             &ActionSpace::Discrete(n) => {
                 let a: i64 = action.extract()?;
                 let a = usize::try_from(a)
-                    .ok()
-                    .filter(|&a| a < n)
-                    .ok_or_else(|| PlanError::new_err(format!("action {a} is not in 0..{n}")))?;
+                    .map_err(|_| PlanError::new_err(format!("action {a} is not in 0..{n}")))?;
                 self.env.step(Action::Discrete(a), &mut self.obs)
             }
-            ActionSpace::Continuous { low, .. } => {
+            ActionSpace::Continuous { .. } => {
                 let a: PyReadonlyArray1<'_, f32> = action.extract()?;
                 let a = a.as_slice()?;
-                if a.len() != low.len() {
-                    return Err(PlanError::new_err(format!(
-                        "an action of {} values, expected {}",
-                        a.len(),
-                        low.len()
-                    )));
-                }
                 if let Some(v) = a.iter().find(|v| !v.is_finite()) {
                     return Err(PlanError::new_err(format!("non-finite action value {v}")));
                 }
                 self.env.step(Action::Continuous(a), &mut self.obs)
             }
-        };
+        }
+        .map_err(to_py)?;
         Ok((
             self.obs.clone().into_pyarray(py),
             step.reward,

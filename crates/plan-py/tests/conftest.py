@@ -1,5 +1,5 @@
 """Shared fixtures: the data sets and the `plan` CLI (built by
-`cargo xtask test-python`, which sets PLAN_CLI and PLAN_PY_REQUIRE_ALL so
+`cargo xtask test-python`, which sets PLAN_CLI and PLAN_ENE_NO_SKIP so
 that nothing skips in CI)."""
 
 import os
@@ -19,7 +19,7 @@ def plan_cli():
     path = os.environ.get("PLAN_CLI") or shutil.which("plan")
     if not path:
         reason = "no `plan` CLI: set PLAN_CLI (cargo xtask test-python does) or put `plan` on PATH"
-        if os.environ.get("PLAN_PY_REQUIRE_ALL"):
+        if os.environ.get("PLAN_ENE_NO_SKIP"):
             pytest.fail(reason)
         pytest.skip(reason)
     return path

@@ -56,11 +56,13 @@ def test_bad_environment_input():
         rollout(Evolver.flat(dim=3, population=4, seed=0).ask(), "CartPole-v1")
     env = plan_ene._plan_ene.Env("CartPole-v1")
     env.reset(0)
-    with pytest.raises(PlanError, match="not in 0..2"):
+    with pytest.raises(PlanError, match=r"CartPole-v1 has 2 actions \(0 to 1\), but was given action 2"):
         env.step(2)
+    with pytest.raises(PlanError, match="not in 0..2"):
+        env.step(-1)
     pendulum = plan_ene._plan_ene.Env("Pendulum-v1")
     pendulum.reset(0)
-    with pytest.raises(PlanError, match="expected 1"):
+    with pytest.raises(PlanError, match="Pendulum-v1 takes 1 action values, but was given 2"):
         pendulum.step(np.zeros(2, np.float32))
     with pytest.raises(PlanError, match="non-finite"):
         pendulum.step(np.array([np.nan], np.float32))

@@ -1,13 +1,13 @@
 //! Shared by the Box2D tests: skipping (with the reason printed) where the
-//! crate was built without Box2D, unless `ENE_BOX2D_REQUIRED` says that
+//! crate was built without Box2D, unless `PLAN_ENE_NO_SKIP` says that
 //! is a failure (`cargo xtask test-box2d` sets it), and the golden files.
 #![allow(clippy::panic, dead_code)]
 
 /// Skips with `reason`, or fails if skipping is not allowed.
 pub fn skip(reason: &str) {
     assert!(
-        std::env::var_os("ENE_BOX2D_REQUIRED").is_none(),
-        "ENE_BOX2D_REQUIRED is set but the Box2D tests cannot run: {reason}"
+        std::env::var_os("PLAN_ENE_NO_SKIP").is_none(),
+        "PLAN_ENE_NO_SKIP is set but the Box2D tests cannot run: {reason}"
     );
     eprintln!("skipped: {reason}");
 }

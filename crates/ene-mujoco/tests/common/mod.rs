@@ -1,5 +1,5 @@
 //! Shared by the MuJoCo tests: where the setup is, and skipping (with the
-//! reason printed) where it is absent, unless `ENE_MUJOCO_REQUIRED` says
+//! reason printed) where it is absent, unless `PLAN_ENE_NO_SKIP` says
 //! that absence is a failure (`cargo xtask test-mujoco` sets it).
 #![allow(clippy::panic, dead_code)]
 
@@ -18,8 +18,8 @@ pub fn setup() -> Option<PathBuf> {
 /// Skips with `reason`, or fails if skipping is not allowed.
 pub fn skip<T>(reason: &str) -> Option<T> {
     assert!(
-        std::env::var_os("ENE_MUJOCO_REQUIRED").is_none(),
-        "ENE_MUJOCO_REQUIRED is set but the MuJoCo tests cannot run: {reason}"
+        std::env::var_os("PLAN_ENE_NO_SKIP").is_none(),
+        "PLAN_ENE_NO_SKIP is set but the MuJoCo tests cannot run: {reason}"
     );
     eprintln!("skipped: {reason}");
     None

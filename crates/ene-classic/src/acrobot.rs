@@ -7,7 +7,9 @@ use std::f64::consts::PI;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::env::{Action, ActionSpace, Environment, Step, uniform};
+use ene_env::{Action, ActionSpace, EnvError, Environment, Step, check_observation, check_state};
+
+use crate::uniform;
 
 const DT: f64 = 0.2;
 const L1: f64 = 1.0;
@@ -95,28 +97,27 @@ impl Environment for Acrobot {
     fn max_steps(&self) -> usize {
         500
     }
-    fn reset(&mut self, seed: u64, obs: &mut [f32]) {
+    fn reset(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         // gymnasium draws in float64 and stores float32.
         let state: [f64; 4] =
             std::array::from_fn(|_| f64::from(uniform(&mut rng, -0.1, 0.1) as f32));
-        self.reset_to(&state, obs);
+        self.reset_to(&state, obs)
     }
-    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) {
-        for (s, v) in self.state.iter_mut().zip(state) {
-            *s = *v;
-        }
+    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) -> Result<(), EnvError> {
+        check_state(self.name(), state, 4)?;
+        check_observation(self.name(), obs, 6)?;
+        self.state.copy_from_slice(state);
         self.steps = 0;
         self.observe(obs);
+        Ok(())
     }
     fn state(&self) -> Vec<f64> {
         self.state.to_vec()
     }
-    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step {
-        let torque = match action {
-            Action::Discrete(i) => TORQUES[i.min(2)],
-            Action::Continuous(_) => 0.0,
-        };
+    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Result<Step, EnvError> {
+        check_observation(self.name(), obs, 6)?;
+        let torque = TORQUES[action.discrete(self.name(), TORQUES.len())?];
         let ns = rk4(self.state, torque, DT);
         self.state = [
             wrap(ns[0], -PI, PI),
@@ -128,10 +129,10 @@ impl Environment for Acrobot {
         let [t1, t2, _, _] = self.state;
         let terminated = -t1.cos() - (t2 + t1).cos() > 1.0;
         self.observe(obs);
-        Step {
+        Ok(Step {
             reward: if terminated { 0.0 } else { -1.0 },
             terminated,
             truncated: !terminated && self.steps >= self.max_steps(),
-        }
+        })
     }
 }

@@ -5,7 +5,9 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::env::{Action, ActionSpace, Environment, Step, uniform};
+use ene_env::{Action, ActionSpace, EnvError, Environment, Step, check_observation, check_state};
+
+use crate::uniform;
 
 const MIN_POSITION: f64 = -1.2;
 const MAX_POSITION: f64 = 0.6;
@@ -50,25 +52,26 @@ impl Environment for MountainCarContinuous {
     fn max_steps(&self) -> usize {
         999
     }
-    fn reset(&mut self, seed: u64, obs: &mut [f32]) {
+    fn reset(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let state = [uniform(&mut rng, -0.6, -0.4), 0.0];
-        self.reset_to(&state, obs);
+        self.reset_to(&state, obs)
     }
-    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) {
-        self.position = state.first().copied().unwrap_or(-0.5) as f32;
-        self.velocity = state.get(1).copied().unwrap_or(0.0) as f32;
+    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) -> Result<(), EnvError> {
+        check_state(self.name(), state, 2)?;
+        check_observation(self.name(), obs, 2)?;
+        self.position = state[0] as f32;
+        self.velocity = state[1] as f32;
         self.steps = 0;
         self.observe(obs);
+        Ok(())
     }
     fn state(&self) -> Vec<f64> {
         vec![f64::from(self.position), f64::from(self.velocity)]
     }
-    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step {
-        let a = match action {
-            Action::Continuous(a) => a.first().copied().unwrap_or(0.0),
-            Action::Discrete(_) => 0.0,
-        };
+    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Result<Step, EnvError> {
+        check_observation(self.name(), obs, 2)?;
+        let a = action.continuous(self.name(), 1)?[0];
         let force = f64::from(a.clamp(-1.0, 1.0));
         let (mut position, mut velocity) = (f64::from(self.position), f64::from(self.velocity));
         velocity += force * POWER - 0.0025 * (3.0 * position).cos();
@@ -83,10 +86,10 @@ impl Environment for MountainCarContinuous {
         self.velocity = velocity as f32;
         self.steps += 1;
         self.observe(obs);
-        Step {
+        Ok(Step {
             reward,
             terminated,
             truncated: !terminated && self.steps >= self.max_steps(),
-        }
+        })
     }
 }

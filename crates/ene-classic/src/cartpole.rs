@@ -4,7 +4,9 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::env::{Action, ActionSpace, Environment, Step, uniform};
+use ene_env::{Action, ActionSpace, EnvError, Environment, Step, check_observation, check_state};
+
+use crate::uniform;
 
 const GRAVITY: f64 = 9.8;
 const MASS_CART: f64 = 1.0;
@@ -51,27 +53,30 @@ impl Environment for CartPole {
     fn max_steps(&self) -> usize {
         500
     }
-    fn reset(&mut self, seed: u64, obs: &mut [f32]) {
+    fn reset(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let state: [f64; 4] = std::array::from_fn(|_| uniform(&mut rng, -0.05, 0.05));
-        self.reset_to(&state, obs);
+        self.reset_to(&state, obs)
     }
-    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) {
-        for (s, v) in self.state.iter_mut().zip(state) {
-            *s = *v;
-        }
+    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) -> Result<(), EnvError> {
+        check_state(self.name(), state, 4)?;
+        check_observation(self.name(), obs, 4)?;
+        self.state.copy_from_slice(state);
         self.steps = 0;
         self.done = false;
         self.observe(obs);
+        Ok(())
     }
     fn state(&self) -> Vec<f64> {
         self.state.to_vec()
     }
-    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step {
+    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Result<Step, EnvError> {
+        check_observation(self.name(), obs, 4)?;
         let [x, x_dot, theta, theta_dot] = self.state;
-        let force = match action {
-            Action::Discrete(1) => FORCE,
-            _ => -FORCE,
+        let force = if action.discrete(self.name(), 2)? == 1 {
+            FORCE
+        } else {
+            -FORCE
         };
         let (sin, cos) = theta.sin_cos();
         let temp = (force + POLE_MASS_LENGTH * theta_dot * theta_dot * sin) / TOTAL_MASS;
@@ -92,10 +97,10 @@ impl Environment for CartPole {
         let reward = if self.done { 0.0 } else { 1.0 };
         self.done |= terminated;
         self.observe(obs);
-        Step {
+        Ok(Step {
             reward,
             terminated,
             truncated: !terminated && self.steps >= self.max_steps(),
-        }
+        })
     }
 }

@@ -10,8 +10,8 @@
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use ene_control::envs::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
-use ene_control::{Action, Environment};
+use ene_classic::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
+use ene_env::{Action, Environment};
 use serde::Deserialize;
 
 #[derive(Deserialize)]
@@ -61,7 +61,7 @@ fn every_environment_replays_gymnasium() {
     for ep in &golden.episodes {
         let mut e = env(&ep.task);
         let mut obs = vec![0.0f32; e.observation_dim()];
-        e.reset_to(&ep.start, &mut obs);
+        e.reset_to(&ep.start, &mut obs).unwrap();
         for (i, r) in ep.steps.iter().enumerate() {
             let continuous: Vec<f32>;
             let action = match &r.action {
@@ -71,7 +71,7 @@ fn every_environment_replays_gymnasium() {
                     Action::Continuous(&continuous)
                 }
             };
-            let step = e.step(action, &mut obs);
+            let step = e.step(action, &mut obs).unwrap();
             let at = format!("{} seed {} step {i}", ep.task, ep.seed);
             for (o, want) in obs.iter().zip(&r.obs) {
                 assert!(
@@ -100,16 +100,16 @@ fn every_environment_replays_gymnasium() {
 fn reset_draws_start_states_from_gymnasiums_ranges() {
     for seed in 0..50 {
         let mut obs = [0.0f32; 4];
-        CartPole::new().reset(seed, &mut obs);
+        CartPole::new().reset(seed, &mut obs).unwrap();
         assert!(obs.iter().all(|v| v.abs() <= 0.05));
         let mut obs = [0.0f32; 3];
-        Pendulum::new().reset(seed, &mut obs);
+        Pendulum::new().reset(seed, &mut obs).unwrap();
         assert!((obs[0] * obs[0] + obs[1] * obs[1] - 1.0).abs() < 1e-5 && obs[2].abs() <= 1.0);
         let mut obs = [0.0f32; 2];
-        MountainCarContinuous::new().reset(seed, &mut obs);
+        MountainCarContinuous::new().reset(seed, &mut obs).unwrap();
         assert!((-0.6..=-0.4).contains(&obs[0]) && obs[1] == 0.0);
         let mut obs = [0.0f32; 6];
-        Acrobot::new().reset(seed, &mut obs);
+        Acrobot::new().reset(seed, &mut obs).unwrap();
         assert!(obs[4].abs() <= 0.1 && obs[5].abs() <= 0.1);
     }
     // reset_to(state()) starts the same episode again.
@@ -125,15 +125,15 @@ fn reset_draws_start_states_from_gymnasiums_ranges() {
             vec![0.0f32; e.observation_dim()],
             vec![0.0f32; e.observation_dim()],
         );
-        e.reset(11, &mut a);
+        e.reset(11, &mut a).unwrap();
         let start = e.state();
-        e.reset(12, &mut b);
+        e.reset(12, &mut b).unwrap();
         assert_ne!(a, b);
-        e.reset_to(&start, &mut b);
+        e.reset_to(&start, &mut b).unwrap();
         assert_eq!((a, start.clone()), (b, e.state()), "{}", e.name());
     }
     let (mut a, mut b) = ([0.0f32; 4], [0.0f32; 4]);
-    CartPole::new().reset(7, &mut a);
-    CartPole::new().reset(7, &mut b);
+    CartPole::new().reset(7, &mut a).unwrap();
+    CartPole::new().reset(7, &mut b).unwrap();
     assert_eq!(a, b, "same seed, same start");
 }

@@ -7,7 +7,9 @@ use std::f64::consts::PI;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::env::{Action, ActionSpace, Environment, Step, uniform};
+use ene_env::{Action, ActionSpace, EnvError, Environment, Step, check_observation, check_state};
+
+use crate::uniform;
 
 const MAX_SPEED: f64 = 8.0;
 const MAX_TORQUE: f64 = 2.0;
@@ -58,26 +60,26 @@ impl Environment for Pendulum {
     fn max_steps(&self) -> usize {
         200
     }
-    fn reset(&mut self, seed: u64, obs: &mut [f32]) {
+    fn reset(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let state = [uniform(&mut rng, -PI, PI), uniform(&mut rng, -1.0, 1.0)];
-        self.reset_to(&state, obs);
+        self.reset_to(&state, obs)
     }
-    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) {
-        self.th = state.first().copied().unwrap_or(0.0);
-        self.thdot = state.get(1).copied().unwrap_or(0.0);
+    fn reset_to(&mut self, state: &[f64], obs: &mut [f32]) -> Result<(), EnvError> {
+        check_state(self.name(), state, 2)?;
+        check_observation(self.name(), obs, 3)?;
+        self.th = state[0];
+        self.thdot = state[1];
         self.steps = 0;
         self.observe(obs);
+        Ok(())
     }
     fn state(&self) -> Vec<f64> {
         vec![self.th, self.thdot]
     }
-    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Step {
-        let u = match action {
-            Action::Continuous(a) => f64::from(a.first().copied().unwrap_or(0.0)),
-            Action::Discrete(_) => 0.0,
-        }
-        .clamp(-MAX_TORQUE, MAX_TORQUE);
+    fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Result<Step, EnvError> {
+        check_observation(self.name(), obs, 3)?;
+        let u = f64::from(action.continuous(self.name(), 1)?[0]).clamp(-MAX_TORQUE, MAX_TORQUE);
         // gymnasium clips in float32: round u as it does.
         let u = f64::from(u as f32);
         let costs =
@@ -89,10 +91,10 @@ impl Environment for Pendulum {
         self.thdot = thdot;
         self.steps += 1;
         self.observe(obs);
-        Step {
+        Ok(Step {
             reward: -costs,
             terminated: false,
             truncated: self.steps >= self.max_steps(),
-        }
+        })
     }
 }
