@@ -21,6 +21,10 @@
 //!   classification, and optional held-out seeds on which "solved" is
 //!   judged, from [`ControlParams`] built and checked by
 //!   [`ControlParams::builder`].
+//! - [`PolicyFile`]: a trained controller with its normaliser, the task it
+//!   was trained for and how, saved atomically in a checked, versioned
+//!   file; loading a damaged or foreign file is an error, and a policy
+//!   refuses a task it does not fit.
 //!
 //! ```
 //! use ene_classic::CartPole;
