@@ -181,34 +181,42 @@ struct Verdict {
     line: String,
 }
 
+/// How far gymnasium's mean held-out return may be from ours, in return
+/// units: a fixed bar (5 % of LunarLander's solved threshold of 200),
+/// whatever the spread of the episodes. Measured: 3.99 apart on 100
+/// episodes (docs/CONTROL.md).
+const TOLERANCE: f64 = 10.0;
+
 /// Means, the difference and its 95 % interval (paired: the same seeds
-/// are the same episodes on both sides).
+/// are the same episodes on both sides); they agree when both played the
+/// same episodes and the means are within [`TOLERANCE`].
 fn compare(ours: &[f64], theirs: &[f64]) -> Verdict {
-    let n = ours.len().min(theirs.len()).max(1) as f64;
-    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
-    let (m_ours, m_theirs) = (mean(ours), mean(theirs));
-    let diffs: Vec<f64> = ours.iter().zip(theirs).map(|(o, t)| t - o).collect();
-    let m_diff = mean(&diffs);
-    let var = diffs.iter().map(|d| (d - m_diff).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-    let half = 1.96 * (var / n).sqrt();
-    let within_2 = (m_theirs - m_ours).abs() <= 0.02 * m_ours.abs();
-    let within_ci = m_diff.abs() <= half;
+    let Some(p) = plan_experiments::stats::Paired::of(ours, theirs) else {
+        return Verdict {
+            agree: false,
+            line: format!(
+                "cross-check: {} held-out episodes of ours, {} of gymnasium's: DISAGREE",
+                ours.len(),
+                theirs.len()
+            ),
+        };
+    };
+    let agree = p.difference.abs() <= TOLERANCE;
     let same = ours
         .iter()
         .zip(theirs)
         .filter(|(o, t)| (*o - *t).abs() <= 0.01 * t.abs().max(1.0))
         .count();
     Verdict {
-        agree: ours.len() == theirs.len() && (within_2 || within_ci),
+        agree,
         line: format!(
-            "cross-check: {} held-out episodes, mean return ours {m_ours:.2}, gymnasium {m_theirs:.2} (difference {m_diff:+.2} ± {half:.2}, {:.2} %); {same} episodes within 1 %: {}",
-            ours.len(),
-            100.0 * (m_theirs - m_ours) / m_ours.abs().max(f64::MIN_POSITIVE),
-            if within_2 || within_ci {
-                "agree"
-            } else {
-                "DISAGREE"
-            }
+            "cross-check: {} held-out episodes, mean return ours {:.2}, gymnasium {:.2} (difference {:+.2} ± {:.2}, tolerance ±{TOLERANCE}); {same} episodes within 1 %: {}",
+            p.n,
+            p.mean_a,
+            p.mean_b,
+            p.difference,
+            p.half_width,
+            if agree { "agree" } else { "DISAGREE" }
         ),
     }
 }
@@ -223,6 +231,16 @@ mod tests {
         assert!(compare(&ours, &ours).agree);
         let shifted: Vec<f64> = ours.iter().map(|r| r * 1.1).collect();
         assert!(!compare(&ours, &shifted).agree);
+        // The bar is fixed: a noisier sample with the same shift of the
+        // mean does not pass more easily.
+        let near: Vec<f64> = ours.iter().map(|r| r + 9.0).collect();
+        assert!(compare(&ours, &near).agree);
+        let noisy: Vec<f64> = ours
+            .iter()
+            .enumerate()
+            .map(|(i, r)| r + 11.0 + if i % 2 == 0 { 300.0 } else { -300.0 })
+            .collect();
+        assert!(!compare(&ours, &noisy).agree);
         assert!(!compare(&ours, &ours[..50]).agree);
     }
 }

@@ -9,9 +9,9 @@ use serde::Serialize;
 
 use crate::compare_strategy::Strategy;
 use crate::compare_task::{self, Natives, Run, TASKS, Task};
-use crate::rank_test::mann_whitney_p;
-use crate::report::median;
-use crate::stats::MedianCi;
+use plan_experiments::stats::MedianCi;
+use plan_experiments::stats::mann_whitney_p;
+use plan_experiments::stats::{median, quantile};
 
 /// Options of `compare-strategies`.
 #[derive(clap::Args)]
@@ -41,7 +41,7 @@ struct StrategyResult {
     id: String,
     strategy: String,
     /// Final score: median over seeds and bootstrap 95 % interval.
-    score: MedianCi,
+    score: Option<MedianCi>,
     /// Runs that reached the threshold (control).
     reached: Option<usize>,
     /// Median evaluations and environment steps to the threshold, over the
@@ -202,17 +202,6 @@ fn at(run: &Run, x: f64) -> f64 {
         .map_or(f64::NAN, |p| p.score)
 }
 
-/// The quantile `q` of finite values (linear between order statistics).
-fn quantile(values: &mut [f64], q: f64) -> Option<f64> {
-    values.sort_by(f64::total_cmp);
-    let n = values.len();
-    (n > 0).then(|| {
-        let pos = q * (n - 1) as f64;
-        let (lo, hi) = (pos.floor() as usize, pos.ceil() as usize);
-        values[lo] + (values[hi] - values[lo]) * (pos - lo as f64)
-    })
-}
-
 /// The task's curve figure: per strategy, the median score over seeds
 /// against the budget spent, with the interquartile band.
 fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<String, String> {
@@ -237,7 +226,7 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
         let (mut line, mut band) = (Vec::new(), Vec::new());
         for i in 1..=POINTS {
             let x = task.x_budget() * i as f64 / POINTS as f64;
-            let mut v: Vec<f64> = runs
+            let v: Vec<f64> = runs
                 .iter()
                 .map(|r| at(r, x))
                 .filter(|v| v.is_finite())
@@ -245,11 +234,7 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
             if v.len() * 2 < runs.len().max(1) {
                 continue;
             }
-            let (q1, q2, q3) = (
-                quantile(&mut v, 0.25),
-                quantile(&mut v, 0.5),
-                quantile(&mut v, 0.75),
-            );
+            let (q1, q2, q3) = (quantile(&v, 0.25), quantile(&v, 0.5), quantile(&v, 0.75));
             if let (Some(q1), Some(q2), Some(q3)) = (q1, q2, q3) {
                 line.push((x / scale, q2));
                 band.push((x / scale, q1, q3));
@@ -311,7 +296,7 @@ fn markdown(results: &[TaskResult], seeds: u64) -> String {
             s.push_str(&format!(
                 "| {} | {} | {} | {} | {} | {} | {evaluations} | {:.2} |\n",
                 r.strategy,
-                r.score.show(decimals),
+                MedianCi::show_of(r.score.as_ref(), decimals),
                 r.p_vs_ene.map_or("—".into(), |p| format!("{p:.3}")),
                 r.reached
                     .map_or("—".into(), |n| format!("{n}/{}", r.runs.len())),
@@ -350,9 +335,5 @@ mod tests {
             (at(&run, 10.0), at(&run, 25.0), at(&run, 99.0)),
             (1.0, 2.0, 3.0)
         );
-        let mut v = vec![4.0, 1.0, 3.0, 2.0];
-        assert_eq!(quantile(&mut v, 0.5), Some(2.5));
-        assert_eq!(quantile(&mut v, 0.25), Some(1.75));
-        assert_eq!(quantile(&mut [], 0.5), None);
     }
 }

@@ -682,14 +682,19 @@ mod tests {
         let steps: Vec<u64> = r.curve.iter().filter_map(|p| p.env_steps).collect();
         assert!(steps.last().is_some_and(|&s| s >= 60_000));
         assert!(steps.len() < 2 || steps[steps.len() - 2] < 60_000);
-        if let Some(p) = r.reached {
-            assert!(p.score >= 475.0);
-            assert!(
-                r.curve
-                    .iter()
-                    .take_while(|q| q.evaluations < p.evaluations)
-                    .all(|q| q.score < 475.0)
-            );
+        // Both outcomes are checked: the first point at the threshold, or
+        // none when no point reached it.
+        match r.reached {
+            Some(p) => {
+                assert!(p.score >= 475.0);
+                assert!(
+                    r.curve
+                        .iter()
+                        .take_while(|q| q.evaluations < p.evaluations)
+                        .all(|q| q.score < 475.0)
+                );
+            }
+            None => assert!(r.curve.iter().all(|q| q.score < 475.0)),
         }
     }
 }

@@ -12,7 +12,7 @@ use plan_activations::Activation;
 use plan_plot::{LinePanel, Series, line_panels};
 use serde::{Deserialize, Serialize};
 
-use crate::report::median;
+use plan_experiments::stats::median;
 
 /// Held-out episode seeds on which "solved" is judged: never trained on.
 pub(crate) const HELD_OUT: std::ops::Range<u64> = 1_000_000..1_000_010;

@@ -48,9 +48,7 @@ mod peers_lunarlander;
 mod peers_mujoco;
 mod peers_steps;
 mod python;
-mod rank_test;
 mod report;
-mod stats;
 mod toy_data;
 mod venv;
 

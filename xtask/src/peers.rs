@@ -15,8 +15,8 @@ use rand::SeedableRng;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::report::median;
 use crate::{peers_baselines, peers_control, peers_lunarlander, peers_mujoco};
+use plan_experiments::stats::median;
 
 /// Options of `bench-peers`.
 #[derive(clap::Args)]

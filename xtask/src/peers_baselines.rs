@@ -11,8 +11,8 @@ use plan_fixtures::{Fixture, HeartSplit};
 use serde::Serialize;
 
 use crate::baselines;
-use crate::report::median;
 use crate::venv::pinned_venv;
+use plan_experiments::stats::median;
 
 const VENV: &str = "target/peer-venv-sklearn";
 const REQUIREMENTS: &str = "benches/peers/sklearn-requirements.txt";

@@ -14,8 +14,8 @@ use std::process::Command;
 use serde::Serialize;
 
 use crate::control::{self, ControlRun, PolicyKind, RunSummary, Task};
-use crate::rank_test::mann_whitney_p;
-use crate::stats::MedianCi;
+use plan_experiments::stats::MedianCi;
+use plan_experiments::stats::mann_whitney_p;
 
 const CACHE: &str = "target/peer-control-cache";
 
@@ -69,8 +69,8 @@ pub(crate) struct ControlRow {
 /// the threshold.
 #[derive(Debug, Serialize)]
 pub(crate) struct Quality {
-    ours: MedianCi,
-    reference: MedianCi,
+    ours: Option<MedianCi>,
+    reference: Option<MedianCi>,
     ours_scores: Vec<f64>,
     reference_scores: Vec<f64>,
     /// Two-sided Mann–Whitney p-value of ours against the reference's.
@@ -101,7 +101,8 @@ impl Quality {
         let p_value = mann_whitney_p(&o, &r);
         let (mo, mr) = (MedianCi::of(&o), MedianCi::of(&r));
         Self {
-            ours_significantly_worse: p_value.is_some_and(|p| p < 0.05) && mo.median < mr.median,
+            ours_significantly_worse: p_value.is_some_and(|p| p < 0.05)
+                && mo.zip(mr).is_some_and(|(o, r)| o.median < r.median),
             ours: mo,
             reference: mr,
             ours_scores: o,
@@ -261,8 +262,8 @@ pub(crate) fn print(rows: &[ControlRow]) {
         println!(
             "| {} | {} | {} | {} | {} |",
             r.case,
-            q.reference.show(1),
-            q.ours.show(1),
+            MedianCi::show_of(q.reference.as_ref(), 1),
+            MedianCi::show_of(q.ours.as_ref(), 1),
             q.p_value.map_or("—".into(), |p| format!("{p:.3}")),
             if q.ours_significantly_worse {
                 "**yes**"

@@ -12,7 +12,7 @@ use std::process::Command;
 use serde::Serialize;
 
 use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
-use crate::report::median;
+use plan_experiments::stats::median;
 
 const VENV: &str = "target/peer-venv-lunarlander";
 const SCRIPT: &str = "benches/peers/reference_lunarlander.py";

@@ -13,7 +13,7 @@ use serde::Serialize;
 
 use crate::control::{ControlRun, RunSummary};
 use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
-use crate::report::median;
+use plan_experiments::stats::median;
 
 const VENV: &str = "target/peer-venv-mujoco";
 const TASKS: [&str; 3] = ["HalfCheetah-v5", "Pusher-v5", "Humanoid-v5"];
@@ -155,8 +155,11 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
     );
     Ok(MujocoRows {
         steps,
-        pusher_p_value: crate::rank_test::mann_whitney_p(&ours_held_out, &reference_held_out),
-        pusher_relative_p_value: crate::rank_test::mann_whitney_p(
+        pusher_p_value: plan_experiments::stats::mann_whitney_p(
+            &ours_held_out,
+            &reference_held_out,
+        ),
+        pusher_relative_p_value: plan_experiments::stats::mann_whitney_p(
             &relative_held_out,
             &reference_held_out,
         ),
@@ -186,7 +189,7 @@ pub(crate) fn print(rows: &MujocoRows) {
     let side = |name: &str, values: &[f64], p: Option<f64>| {
         println!(
             "  {name:<28} {:>7.2} {values:.1?}{}",
-            median(values.iter().copied()).unwrap_or(f64::NAN),
+            median(values).unwrap_or(f64::NAN),
             p.map_or(String::new(), |p| format!(", p = {p:.3}"))
         );
     };

@@ -6,7 +6,7 @@ use std::process::Command;
 
 use serde::Serialize;
 
-use crate::report::median;
+use plan_experiments::stats::median;
 
 #[derive(Debug, Serialize)]
 pub(crate) struct StepsRow {

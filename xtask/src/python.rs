@@ -159,7 +159,7 @@ pub(crate) fn bench(python: &str, rounds: usize, reps: usize) -> Result<(), Stri
     let median = |w: &str, what: &str| {
         calls
             .get(&(w.to_owned(), what.to_owned()))
-            .and_then(|v| crate::report::median(v.iter().copied()))
+            .and_then(plan_experiments::stats::median)
             .unwrap_or(f64::NAN)
     };
     let mut md = String::from(

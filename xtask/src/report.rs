@@ -122,15 +122,6 @@ struct Report {
     control: Vec<ControlEntry>,
 }
 
-/// The median of `values` (the mean of the middle two for an even count),
-/// if there are any.
-pub(crate) fn median(values: impl IntoIterator<Item = f64>) -> Option<f64> {
-    let mut values: Vec<f64> = values.into_iter().collect();
-    values.sort_by(f64::total_cmp);
-    let n = values.len();
-    (n > 0).then(|| (values[(n - 1) / 2] + values[n / 2]) / 2.0)
-}
-
 /// The Markdown table of the control runs: how many solved, and when.
 pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
     let mut s = String::from(
