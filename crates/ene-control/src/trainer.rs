@@ -416,7 +416,7 @@ where
         let returns: Vec<f64> = scored.iter().map(|((r, _), _)| *r).collect();
         steps_so_far += scored.iter().map(|((_, n), _)| n).sum::<u64>();
         env_steps.push(steps_so_far);
-        let best_i = (1..returns.len()).fold(0, |b, i| if returns[i] > returns[b] { i } else { b });
+        let best_i = plan_activations::argmax(&returns);
         search.tell(&returns)?;
         let genome = search.recommend().ok_or(EvolveError::EmptyPopulation)?;
         let candidate = Controller {

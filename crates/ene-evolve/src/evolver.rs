@@ -239,11 +239,8 @@ impl<G: Genome> AskTell<G> {
         check_population(&self.population, fitness)?;
         let next = self.evolver.next_generation(&self.population, fitness)?;
         // The first of the best, as the trainers pick it.
-        if let Some((i, &f)) = fitness
-            .iter()
-            .enumerate()
-            .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(&a.0)))
-        {
+        let first_best = (!fitness.is_empty()).then(|| plan_activations::argmax(fitness));
+        if let Some((i, f)) = first_best.map(|i| (i, fitness[i])) {
             if self.best.as_ref().is_none_or(|(_, b)| f > *b) {
                 self.best = Some((self.population[i].clone(), f));
             }

@@ -125,15 +125,10 @@ fn generations<G: Genome, K>(
         let scores = memo.score(scorer, &population, rows.as_deref())?;
         let fitness: Vec<f64> = scores.iter().map(|s| s.fitness).collect();
         // Best of the generation: highest fitness, the first on ties.
-        let top = (0..scores.len())
-            .reduce(|b, i| {
-                if scores[i].fitness > scores[b].fitness {
-                    i
-                } else {
-                    b
-                }
-            })
-            .ok_or(EvolveError::EmptyPopulation)?;
+        if fitness.is_empty() {
+            return Err(EvolveError::EmptyPopulation.into());
+        }
+        let top = plan_activations::argmax(&fitness);
         let record = GenerationRecord {
             generation,
             best_fitness: scores[top].fitness,

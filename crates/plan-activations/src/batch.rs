@@ -213,11 +213,13 @@ pub fn all_finite(values: &[f32]) -> bool {
 }
 
 /// Index of the largest value of `row`, the first one on ties (as numpy's
-/// `argmax`); 0 for an empty row.
+/// `argmax`); 0 for an empty row. The one argmax of the workspace: class
+/// scores (`f32`) and generations' fitness (`f64`) alike.
 ///
 /// ```
-/// assert_eq!(plan_activations::argmax(&[0.2, 0.7, 0.7]), 1);
+/// assert_eq!(plan_activations::argmax(&[0.2f32, 0.7, 0.7]), 1);
+/// assert_eq!(plan_activations::argmax(&[-3.0f64, -1.0, -1.0]), 1);
 /// ```
-pub fn argmax(row: &[f32]) -> usize {
+pub fn argmax<T: PartialOrd>(row: &[T]) -> usize {
     (1..row.len()).fold(0, |best, i| if row[i] > row[best] { i } else { best })
 }

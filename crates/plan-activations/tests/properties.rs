@@ -147,7 +147,7 @@ fn empty_potentiations_are_refused() {
 fn argmax_takes_the_first_of_ties() {
     assert_eq!(argmax(&[0.2, 0.4, 0.4]), 1);
     assert_eq!(argmax(&[1.0]), 0);
-    assert_eq!(argmax(&[]), 0);
+    assert_eq!(argmax::<f32>(&[]), 0);
 }
 
 #[test]
