@@ -10,8 +10,8 @@ use std::time::Instant;
 use ene_control::{ControlParams, PolicyGenome, train_search};
 use ene_env::Environment;
 use ene_evolve::{Genome, Search};
-use ene_fitness::{WalsWeights, wals};
-use ene_train::{MlpGenome, PlanGenome, Silent};
+use ene_fitness::WalsWeights;
+use ene_train::{GenomeScore, MlpGenome, PlanGenome, Silent, score_plan_genome};
 use plan_activations::{Activation, Potentiation};
 use plan_core::{Dataset, Matrix, StandardScaler, split_indices};
 use plan_fixtures::{Fixture, HeartSplit};
@@ -555,47 +555,23 @@ struct Scaled {
     targets: Vec<usize>,
 }
 
-/// PLAN's class scores of `genome` on `data`, class-major.
-fn class_major(
-    genome: &PlanGenome,
-    data: &Scaled,
-    classes: &plan_core::Classes,
-) -> Option<Vec<f32>> {
-    let model = genome.to_model(None, classes.clone()).ok()?;
-    let logits = model.logits(&data.x).ok()?;
-    let (n, k) = (logits.rows(), logits.cols());
-    let flat = logits.as_slice();
-    Some(
-        (0..k)
-            .flat_map(|c| (0..n).map(move |i| flat[i * k + c]))
-            .collect(),
-    )
-}
-
-/// Correct predictions and summed cross-entropy of `genome` on `data`;
-/// `None` when its logits overflow.
-fn hits_and_loss(
-    genome: &PlanGenome,
-    data: &Scaled,
-    classes: &plan_core::Classes,
-) -> Option<(usize, f64)> {
-    let z = class_major(genome, data, classes)?;
-    ene_fitness::crossentropy_from_logits(&z, classes.len(), &data.targets).ok()
-}
-
-/// WALS on the training data (the fitness ENE trains PLAN on); a genome
-/// whose logits overflow scores 0.
-fn fitness(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> f64 {
-    hits_and_loss(genome, data, classes).map_or(0.0, |(hits, loss)| {
-        let n = data.targets.len() as f64;
-        wals(hits as f64 / n, loss / n, WalsWeights::default())
+/// ene-train's score of `genome` on `data` (an overflowing genome, or
+/// one that does not fit, scores as the worst).
+fn score(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> GenomeScore {
+    score_plan_genome(genome, data.x.view(), &data.targets, classes).unwrap_or(GenomeScore {
+        accuracy: 0.0,
+        loss: f64::MAX,
     })
+}
+
+/// WALS on the training data (the fitness ENE trains PLAN on).
+fn fitness(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> f64 {
+    score(genome, data, classes).fitness(WalsWeights::default())
 }
 
 /// Accuracy on `data`.
 fn accuracy(genome: &PlanGenome, data: &Scaled, classes: &plan_core::Classes) -> f64 {
-    hits_and_loss(genome, data, classes)
-        .map_or(0.0, |(hits, _)| hits as f64 / data.targets.len() as f64)
+    score(genome, data, classes).accuracy
 }
 
 fn classify_run(

@@ -43,6 +43,7 @@
 
 mod class_sums;
 mod error;
+mod genome_score;
 mod history;
 mod memo;
 mod mlp;
@@ -58,6 +59,7 @@ mod transforms;
 
 pub use ene_fitness::GenerationRecord;
 pub use error::TrainError;
+pub use genome_score::{GenomeScore, score_plan_genome};
 pub use history::{Observer, Silent, StopReason, Trained};
 pub use mlp::train_mlp;
 pub use mlp_genome::MlpGenome;

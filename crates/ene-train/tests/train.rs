@@ -415,3 +415,60 @@ fn bad_parameters_are_typed_errors() {
     ));
     assert!(m().population(4).build().is_ok(), "no fit start for an MLP");
 }
+
+/// The trainers score populations with their own kernel; outside them a
+/// genome is scored by `score_plan_genome`. Both give the same fitness:
+/// the best genome a run returns scores, on the data it was trained on,
+/// the best fitness its history records.
+#[test]
+fn the_trainers_kernel_and_score_plan_genome_agree() {
+    use ene_fitness::WalsWeights;
+    use ene_train::score_plan_genome;
+    for (fixture, mode) in [
+        (Fixture::Iris, Mode::WeightsFitStart),
+        (Fixture::Wine, Mode::Weights),
+        (Fixture::Iris, Mode::Activations),
+    ] {
+        let data = fixture.load().unwrap();
+        for seed in 0..2 {
+            let params = TrainParams::plan()
+                .mode(mode)
+                .generations(8)
+                .seed(seed)
+                .build()
+                .unwrap();
+            let trained = train_plan(&data, &params, &mut Silent).unwrap();
+            let genome = PlanGenome::from_model(&trained.model);
+            let x = match trained.model.input().scaler() {
+                Some(s) => s.transform(data.x()).unwrap(),
+                None => data.x().clone(),
+            };
+            let score =
+                score_plan_genome(&genome, x.view(), data.targets(), data.classes()).unwrap();
+            let recorded = trained
+                .history
+                .iter()
+                .map(|r| r.best_fitness)
+                .fold(f64::MIN, f64::max);
+            let fitness = score.fitness(WalsWeights::default());
+            assert!(
+                (fitness - recorded).abs() <= 1e-5 * recorded.abs().max(1.0),
+                "{fixture:?} {mode:?} seed {seed}: {fitness} scored, {recorded} recorded"
+            );
+        }
+    }
+    // Shapes that do not fit are errors, not scores.
+    let data = Fixture::Iris.load().unwrap();
+    let genome = PlanGenome::new(Matrix::zeros(3, 2).unwrap(), &"linear".parse().unwrap());
+    assert!(score_plan_genome(&genome, data.x().view(), data.targets(), data.classes()).is_err());
+    let genome = PlanGenome::new(Matrix::zeros(3, 4).unwrap(), &"linear".parse().unwrap());
+    assert!(
+        score_plan_genome(
+            &genome,
+            data.x().view(),
+            &data.targets()[1..],
+            data.classes()
+        )
+        .is_err()
+    );
+}

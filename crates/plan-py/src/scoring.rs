@@ -2,9 +2,10 @@
 //! cross-entropy, as the trainers score them), for an evaluator that owns
 //! the loop (`plan_ene.distributed`'s data-set evaluators).
 
-use ene_fitness::{Scored, WalsWeights, accuracy, categorical_crossentropy, wals};
+use ene_fitness::WalsWeights;
+use ene_train::score_plan_genome;
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2};
-use plan_core::{Classes, InputTransform, Label, PlanModel};
+use plan_core::{Classes, Label};
 use pyo3::prelude::*;
 use rayon::prelude::*;
 
@@ -48,23 +49,16 @@ pub(crate) fn plan_fitness<'py>(
             x.rows()
         )));
     }
+    // ene-train's one scoring of a PLAN genome: an overflowing genome
+    // scores 0, as in the trainers, instead of failing the whole batch.
     let fitness = py
         .detach(|| {
             genomes
                 .par_iter()
                 .map(|g| {
-                    let input = InputTransform::new(g.potentiation(), None, false);
-                    let model =
-                        PlanModel::from_weights(g.weights().clone(), input, classes.clone())
-                            .map_err(|e| e.to_string())?;
-                    let proba = model.predict_proba_view(x).map_err(|e| e.to_string())?;
-                    let scored = Scored::new(&targets, proba.as_slice(), classes.len())
-                        .map_err(|e| e.to_string())?;
-                    Ok(wals(
-                        accuracy(&scored),
-                        categorical_crossentropy(&scored),
-                        weights,
-                    ))
+                    score_plan_genome(g, x, &targets, &classes)
+                        .map(|s| s.fitness(weights))
+                        .map_err(|e| e.to_string())
                 })
                 .collect::<Result<Vec<f64>, String>>()
         })
