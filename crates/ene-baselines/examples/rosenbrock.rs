@@ -32,8 +32,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .collect::<Result<Vec<_>, _>>()?;
     let strategies: Vec<Box<dyn Search<Chromosomes>>> = vec![
         Box::new(AskTell::new(population, EvolverParams::default(), 0)?),
-        Box::new(CmaEs::new(start.clone(), CmaEsParams::default().check()?)?),
-        Box::new(Ars::new(start, ArsParams::default().top(4).check()?)?),
+        Box::new(CmaEs::new(start.clone(), CmaEsParams::builder().build()?)?),
+        Box::new(Ars::new(start, ArsParams::builder().top(4).build()?)?),
     ];
     println!("5-D Rosenbrock from x = 0, {BUDGET} evaluations each:");
     for mut search in strategies {

@@ -12,13 +12,14 @@ use crate::error::BaselineError;
 use crate::fitness;
 use crate::stream;
 
-/// Unchecked ARS parameters; [`ArsParams::check`] validates.
+/// ARS parameters, checked: made by [`ArsParams::builder`] (or
+/// [`Default`], the builder's defaults).
 ///
 /// ```
 /// use ene_baselines::ArsParams;
-/// let p = ArsParams::default().directions(16).top(4).check()?;
+/// let p = ArsParams::builder().directions(16).top(4).build()?;
 /// assert_eq!((p.directions_n(), p.top_b(), p.evaluations_per_generation()), (16, 4, 32));
-/// assert!(ArsParams::default().directions(4).top(5).check().is_err());
+/// assert!(ArsParams::builder().directions(4).top(5).build().is_err());
 /// # Ok::<(), ene_baselines::BaselineError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -44,55 +45,68 @@ impl Default for ArsParams {
     }
 }
 
-impl ArsParams {
+/// The unchecked builder of [`ArsParams`], from its documented defaults;
+/// [`ArsParamsBuilder::build`] checks every value.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ArsParamsBuilder(ArsParams);
+
+impl ArsParamsBuilder {
     /// Directions N per generation (2N evaluations), at least 1.
     pub fn directions(mut self, n: usize) -> Self {
-        self.directions = n;
+        self.0.directions = n;
         self
     }
 
     /// Directions b kept, the best by `max(r₊, r₋)`: 1 ≤ b ≤ N (default N).
     pub fn top(mut self, b: usize) -> Self {
-        self.top = Some(b);
+        self.0.top = Some(b);
         self
     }
 
     /// Step size α (finite, positive).
     pub fn step_size(mut self, alpha: f64) -> Self {
-        self.step_size = alpha;
+        self.0.step_size = alpha;
         self
     }
 
     /// Exploration noise ν (finite, positive).
     pub fn noise(mut self, nu: f64) -> Self {
-        self.noise = nu;
+        self.0.noise = nu;
         self
     }
 
     /// Seed of the run.
     pub fn seed(mut self, seed: u64) -> Self {
-        self.seed = seed;
+        self.0.seed = seed;
         self
     }
 
-    /// Validates the ranges above.
-    pub fn check(self) -> Result<ArsParams, BaselineError> {
+    /// The checked parameters, or the first value out of its range.
+    pub fn build(self) -> Result<ArsParams, BaselineError> {
+        let p = self.0;
         let bad = |name, reason: String| Err(BaselineError::InvalidParameter { name, reason });
-        if self.directions == 0 {
+        if p.directions == 0 {
             return bad("directions", "at least one direction is needed".into());
         }
-        if self.top.is_some_and(|b| b == 0 || b > self.directions) {
+        if p.top.is_some_and(|b| b == 0 || b > p.directions) {
             return bad(
                 "top",
-                format!("must be in 1..={}, found {:?}", self.directions, self.top),
+                format!("must be in 1..={}, found {:?}", p.directions, p.top),
             );
         }
-        for (name, v) in [("step_size", self.step_size), ("noise", self.noise)] {
+        for (name, v) in [("step_size", p.step_size), ("noise", p.noise)] {
             if !(v.is_finite() && v > 0.0) {
                 return bad(name, format!("must be finite and positive, found {v}"));
             }
         }
-        Ok(self)
+        Ok(p)
+    }
+}
+
+impl ArsParams {
+    /// The builder, from the defaults.
+    pub fn builder() -> ArsParamsBuilder {
+        ArsParamsBuilder::default()
     }
 
     /// N.
@@ -125,7 +139,7 @@ impl ArsParams {
 ///
 /// // Move 4 weights from 0 towards 1 (fitness −‖x − 1‖²).
 /// let start = Chromosomes::new(vec![Matrix::zeros(2, 2)?], ActivationGenes::PerLayer(vec![]))?;
-/// let mut ars = Ars::new(start, ArsParams::default().step_size(0.05).check()?)?;
+/// let mut ars = Ars::new(start, ArsParams::builder().step_size(0.05).build()?)?;
 /// let distance = |g: &Chromosomes| -> f64 { g.flat_weights().iter().map(|&w| f64::from((w - 1.0).powi(2))).sum() };
 /// for _ in 0..100 {
 ///     let f: Vec<f64> = ars.ask().iter().map(|g| -distance(g)).collect();
@@ -148,7 +162,6 @@ pub struct Ars<G> {
 impl<G: Genome> Ars<G> {
     /// A search from `start`'s weights; the first directions are drawn.
     pub fn new(start: G, params: ArsParams) -> Result<Self, BaselineError> {
-        let params = params.check()?;
         let theta: Vec<f64> = start
             .chromosomes()
             .flat_weights()

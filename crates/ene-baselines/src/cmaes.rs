@@ -11,15 +11,16 @@ use crate::error::BaselineError;
 use crate::fitness;
 use crate::stream;
 
-/// Unchecked CMA-ES parameters; [`CmaEsParams::check`] validates.
+/// CMA-ES parameters, checked: made by [`CmaEsParams::builder`] (or
+/// [`Default`], the builder's defaults).
 ///
 /// ```
 /// use ene_baselines::CmaEsParams;
-/// let p = CmaEsParams::default().sigma(0.3).population(20).seed(4).check()?;
+/// let p = CmaEsParams::builder().sigma(0.3).population(20).seed(4).build()?;
 /// assert_eq!(p.population_for(100), 20);
 /// // Without a population, Hansen's default 4 + ⌊3 ln n⌋.
-/// assert_eq!(CmaEsParams::default().check()?.population_for(100), 17);
-/// assert!(CmaEsParams::default().sigma(0.0).check().is_err());
+/// assert_eq!(CmaEsParams::builder().build()?.population_for(100), 17);
+/// assert!(CmaEsParams::builder().sigma(0.0).build().is_err());
 /// # Ok::<(), ene_baselines::BaselineError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -41,40 +42,53 @@ impl Default for CmaEsParams {
     }
 }
 
-impl CmaEsParams {
+/// The unchecked builder of [`CmaEsParams`], from its documented defaults;
+/// [`CmaEsParamsBuilder::build`] checks every value.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct CmaEsParamsBuilder(CmaEsParams);
+
+impl CmaEsParamsBuilder {
     /// The initial step size σ₀ (finite, positive).
     pub fn sigma(mut self, sigma: f64) -> Self {
-        self.sigma = sigma;
+        self.0.sigma = sigma;
         self
     }
 
     /// Samples per generation λ (at least 2); default `4 + ⌊3 ln n⌋`.
     pub fn population(mut self, lambda: usize) -> Self {
-        self.population = Some(lambda);
+        self.0.population = Some(lambda);
         self
     }
 
     /// Seed of the run.
     pub fn seed(mut self, seed: u64) -> Self {
-        self.seed = seed;
+        self.0.seed = seed;
         self
     }
 
-    /// Validates: σ₀ finite and positive, λ at least 2.
-    pub fn check(self) -> Result<CmaEsParams, BaselineError> {
-        if !(self.sigma.is_finite() && self.sigma > 0.0) {
+    /// The checked parameters, or the first value out of its range.
+    pub fn build(self) -> Result<CmaEsParams, BaselineError> {
+        let p = self.0;
+        if !(p.sigma.is_finite() && p.sigma > 0.0) {
             return Err(BaselineError::InvalidParameter {
                 name: "sigma",
-                reason: format!("must be finite and positive, found {}", self.sigma),
+                reason: format!("must be finite and positive, found {}", p.sigma),
             });
         }
-        if self.population.is_some_and(|l| l < 2) {
+        if p.population.is_some_and(|l| l < 2) {
             return Err(BaselineError::InvalidParameter {
                 name: "population",
                 reason: "CMA-ES needs at least 2 samples a generation".into(),
             });
         }
-        Ok(self)
+        Ok(p)
+    }
+}
+
+impl CmaEsParams {
+    /// The builder, from the defaults.
+    pub fn builder() -> CmaEsParamsBuilder {
+        CmaEsParamsBuilder::default()
     }
 
     /// λ for a search of `n` weights.
@@ -136,7 +150,7 @@ impl Constants {
 ///
 /// // Minimise the sphere ‖x‖² in 5 dimensions from x = 1 (fitness −‖x‖²).
 /// let start = Chromosomes::new(vec![Matrix::new(1, 5, vec![1.0; 5])?], ActivationGenes::PerLayer(vec![]))?;
-/// let mut cma = CmaEs::new(start, CmaEsParams::default().check()?)?;
+/// let mut cma = CmaEs::new(start, CmaEsParams::builder().build()?)?;
 /// let sphere = |g: &Chromosomes| -> f64 { g.flat_weights().iter().map(|&w| f64::from(w * w)).sum() };
 /// for _ in 0..150 {
 ///     let f: Vec<f64> = cma.ask().iter().map(|g| -sphere(g)).collect();
@@ -169,7 +183,6 @@ impl<G: Genome> CmaEs<G> {
     /// A search starting at `start`'s weights (the mean), with C = I and
     /// σ = σ₀; the first generation is sampled.
     pub fn new(start: G, params: CmaEsParams) -> Result<Self, BaselineError> {
-        let params = params.check()?;
         let mean: Vec<f64> = start
             .chromosomes()
             .flat_weights()

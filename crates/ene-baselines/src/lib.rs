@@ -36,8 +36,8 @@
 //!     -g.flat_weights().iter().map(|&w| f64::from((w - 0.3).powi(2))).sum::<f64>()
 //! };
 //! let strategies: Vec<Box<dyn Search<Chromosomes>>> = vec![
-//!     Box::new(CmaEs::new(start.clone(), CmaEsParams::default().population(8).check()?)?),
-//!     Box::new(Ars::new(start.clone(), ArsParams::default().directions(4).step_size(0.05).check()?)?),
+//!     Box::new(CmaEs::new(start.clone(), CmaEsParams::builder().population(8).build()?)?),
+//!     Box::new(Ars::new(start.clone(), ArsParams::builder().directions(4).step_size(0.05).build()?)?),
 //!     Box::new(AskTell::new(vec![start; 8], EvolverParams::default(), 0)?),
 //! ];
 //! for mut s in strategies {
@@ -57,8 +57,8 @@ mod error;
 mod fitness;
 mod stream;
 
-pub use ars::{Ars, ArsParams};
-pub use cmaes::{CmaEs, CmaEsParams};
+pub use ars::{Ars, ArsParams, ArsParamsBuilder};
+pub use cmaes::{CmaEs, CmaEsParams, CmaEsParamsBuilder};
 pub use error::BaselineError;
 
 /// The strategy guide's example, compiled and run as a doctest.

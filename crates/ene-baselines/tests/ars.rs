@@ -22,7 +22,7 @@ fn x(g: &Chromosomes) -> Vec<f64> {
 
 #[test]
 fn ask_gives_antithetic_pairs_around_theta() {
-    let ars = Ars::new(zeros(5), ArsParams::default().noise(0.1)).unwrap();
+    let ars = Ars::new(zeros(5), ArsParams::builder().noise(0.1).build().unwrap()).unwrap();
     let asked = ars.ask();
     assert_eq!(asked.len(), 16);
     for pair in asked.chunks(2) {
@@ -35,7 +35,12 @@ fn ask_gives_antithetic_pairs_around_theta() {
 
 #[test]
 fn the_update_is_the_papers_over_the_top_b_directions() {
-    let params = ArsParams::default().directions(4).top(1).step_size(0.5);
+    let params = ArsParams::builder()
+        .directions(4)
+        .top(1)
+        .step_size(0.5)
+        .build()
+        .unwrap();
     let mut ars = Ars::new(zeros(3), params).unwrap();
     let deltas: Vec<Vec<f64>> = ars
         .ask()
@@ -59,7 +64,11 @@ fn ars_climbs_a_smooth_task_and_equal_returns_do_not_move_it() {
     let target = [0.5, -0.25, 1.0, 0.0, -0.75, 0.3];
     let distance =
         |g: &Chromosomes| -> f64 { x(g).iter().zip(&target).map(|(a, b)| (a - b).powi(2)).sum() };
-    let mut ars = Ars::new(zeros(6), ArsParams::default().top(4).step_size(0.05)).unwrap();
+    let mut ars = Ars::new(
+        zeros(6),
+        ArsParams::builder().top(4).step_size(0.05).build().unwrap(),
+    )
+    .unwrap();
     for _ in 0..150 {
         let f: Vec<f64> = ars.ask().iter().map(|g| -distance(g)).collect();
         ars.tell(&f).unwrap();
@@ -74,7 +83,7 @@ fn ars_climbs_a_smooth_task_and_equal_returns_do_not_move_it() {
 #[test]
 fn the_same_seed_gives_the_same_run_and_errors_are_typed() {
     let run = |seed| {
-        let mut ars = Ars::new(zeros(4), ArsParams::default().seed(seed)).unwrap();
+        let mut ars = Ars::new(zeros(4), ArsParams::builder().seed(seed).build().unwrap()).unwrap();
         for _ in 0..10 {
             let f: Vec<f64> = ars.ask().iter().map(|g| x(g).iter().sum()).collect();
             ars.tell(&f).unwrap();
@@ -98,5 +107,5 @@ fn the_same_seed_gives_the_same_run_and_errors_are_typed() {
     )
     .unwrap();
     assert!(Ars::new(empty, ArsParams::default()).is_err());
-    assert!(ArsParams::default().noise(-1.0).check().is_err());
+    assert!(ArsParams::builder().noise(-1.0).build().is_err());
 }

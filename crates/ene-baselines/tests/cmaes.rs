@@ -9,7 +9,7 @@
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use ene_baselines::{BaselineError, CmaEs, CmaEsParams};
+use ene_baselines::{BaselineError, CmaEs, CmaEsParams, CmaEsParamsBuilder};
 use ene_evolve::{ActivationGenes, Chromosomes, EvolveError, Search};
 use plan_core::Matrix;
 
@@ -47,11 +47,11 @@ fn rastrigin(x: &[f64]) -> f64 {
 fn minimise(
     f: fn(&[f64]) -> f64,
     x0: &[f32],
-    params: CmaEsParams,
+    params: CmaEsParamsBuilder,
     target: f64,
     budget: u64,
 ) -> (f64, u64) {
-    let mut cma = CmaEs::new(start(x0), params.check().unwrap()).unwrap();
+    let mut cma = CmaEs::new(start(x0), params.build().unwrap()).unwrap();
     let mut best = f64::MAX;
     while cma.evaluations() < budget {
         let values: Vec<f64> = cma.ask().iter().map(|g| f(&x(g))).collect();
@@ -71,7 +71,7 @@ fn sphere_10d_is_solved_in_under_2500_evaluations() {
         let (best, evals) = minimise(
             sphere,
             &[1.0; 10],
-            CmaEsParams::default().seed(seed),
+            CmaEsParams::builder().seed(seed),
             1e-10,
             10_000,
         );
@@ -90,7 +90,7 @@ fn rosenbrock_10d_is_solved_in_under_10000_evaluations() {
         let (best, evals) = minimise(
             rosenbrock,
             &[0.0; 10],
-            CmaEsParams::default().seed(seed),
+            CmaEsParams::builder().seed(seed),
             1e-10,
             20_000,
         );
@@ -112,7 +112,7 @@ fn rastrigin_needs_a_large_population() {
         let (best, _) = minimise(
             rastrigin,
             &[3.0; 10],
-            CmaEsParams::default().sigma(2.0).seed(seed),
+            CmaEsParams::builder().sigma(2.0).seed(seed),
             1e-8,
             20_000,
         );
@@ -120,7 +120,7 @@ fn rastrigin_needs_a_large_population() {
     }
     let solved = (0..4)
         .filter(|&seed| {
-            let params = CmaEsParams::default().sigma(2.0).population(200).seed(seed);
+            let params = CmaEsParams::builder().sigma(2.0).population(200).seed(seed);
             minimise(rastrigin, &[3.0; 10], params, 1e-8, 50_000).0 < 1e-8
         })
         .count();
@@ -130,7 +130,11 @@ fn rastrigin_needs_a_large_population() {
 #[test]
 fn the_same_seed_gives_the_same_run_and_another_seed_another() {
     let run = |seed| {
-        let mut cma = CmaEs::new(start(&[0.5; 6]), CmaEsParams::default().seed(seed)).unwrap();
+        let mut cma = CmaEs::new(
+            start(&[0.5; 6]),
+            CmaEsParams::builder().seed(seed).build().unwrap(),
+        )
+        .unwrap();
         for _ in 0..30 {
             let f: Vec<f64> = cma.ask().iter().map(|g| -rosenbrock(&x(g))).collect();
             cma.tell(&f).unwrap();
@@ -174,8 +178,8 @@ fn bad_fitness_and_parameters_are_typed_errors() {
     // A failed tell changes nothing.
     assert_eq!(cma.generation(), 0);
     assert!(matches!(
-        CmaEsParams::default().population(1).check(),
+        CmaEsParams::builder().population(1).build(),
         Err(BaselineError::InvalidParameter { .. })
     ));
-    assert!(CmaEsParams::default().sigma(f64::NAN).check().is_err());
+    assert!(CmaEsParams::builder().sigma(f64::NAN).build().is_err());
 }

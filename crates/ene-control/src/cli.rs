@@ -97,11 +97,11 @@ impl SearchKind {
             SearchKind::Ene | SearchKind::EneReference => None,
             SearchKind::Cmaes => Some(Box::new(CmaEs::new(
                 start,
-                CmaEsParams::default().seed(seed),
+                CmaEsParams::builder().seed(seed).build()?,
             )?)),
             SearchKind::Ars => Some(Box::new(Ars::new(
                 start,
-                ArsParams::default().top(4).seed(seed),
+                ArsParams::builder().top(4).seed(seed).build()?,
             )?)),
         })
     }

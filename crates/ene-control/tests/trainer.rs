@@ -271,14 +271,18 @@ fn other_strategies_train_through_the_same_loop_within_a_step_budget() {
         .held_out(held_out())
         .build()
         .unwrap();
-    let mut cma = CmaEs::new(start.clone(), CmaEsParams::default().seed(1)).unwrap();
+    let mut cma = CmaEs::new(
+        start.clone(),
+        CmaEsParams::builder().seed(1).build().unwrap(),
+    )
+    .unwrap();
     let result = train_search(&env, &params, &mut cma, &mut Silent).unwrap();
     assert!(
         result.solved_at.is_some(),
         "CMA-ES: {:?}",
         result.held_out_returns
     );
-    let mut ars = Ars::new(start.clone(), ArsParams::default().seed(1)).unwrap();
+    let mut ars = Ars::new(start.clone(), ArsParams::builder().seed(1).build().unwrap()).unwrap();
     let result = train_search(&env, &params, &mut ars, &mut Silent).unwrap();
     assert!(
         result.solved_at.is_some(),

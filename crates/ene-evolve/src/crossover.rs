@@ -172,10 +172,26 @@ pub fn tpm_crossover(
     Ok(child)
 }
 
-/// Eugenic crossover of two genomes of the same shape (an error otherwise),
-/// with normalised fitness `nf_first` and `nf_second`, in a generation
-/// whose best genome has `nf_best` (what [`BlockScale::RelativeToBest`](crate::BlockScale)
-/// measures against; 1 outside a generation).
+/// Two parents and the normalised fitness crossover weighs them by, named
+/// (three adjacent numbers in a call would be too easy to swap).
+#[derive(Debug, Clone, Copy)]
+pub struct Parents<'a, G> {
+    /// The first parent.
+    pub first: &'a G,
+    /// The second parent.
+    pub second: &'a G,
+    /// The first parent's normalised fitness.
+    pub nf_first: f64,
+    /// The second parent's.
+    pub nf_second: f64,
+    /// The generation's best genome's (what
+    /// [`BlockScale::RelativeToBest`](crate::BlockScale) measures against;
+    /// 1 outside a generation).
+    pub nf_best: f64,
+}
+
+/// Eugenic crossover of two parents of the same shape (an error
+/// otherwise).
 ///
 /// The dominant parent (the first with probability `1 − bad_selection_prob`)
 /// gives the child its chromosomes; every weight matrix then takes a block
@@ -185,14 +201,17 @@ pub fn tpm_crossover(
 /// written over random positions (`activation_selection_change_prob`),
 /// `max(1, ⌈len / (threshold / f_u)⌉)` of them.
 pub fn crossover<G: Genome>(
-    first: &G,
-    second: &G,
-    nf_first: f64,
-    nf_second: f64,
-    nf_best: f64,
+    parents: Parents<'_, G>,
     params: &EvolverParams,
     rng: &mut impl Rng,
 ) -> Result<G, EvolveError> {
+    let Parents {
+        first,
+        second,
+        nf_first,
+        nf_second,
+        nf_best,
+    } = parents;
     if let Some(what) = first.chromosomes().shape_difference(second.chromosomes()) {
         return Err(EvolveError::ShapeMismatch { index: 1, what });
     }

@@ -3,7 +3,7 @@
 
 use rayon::prelude::*;
 
-use crate::crossover::crossover;
+use crate::crossover::{Parents, crossover};
 use crate::error::EvolveError;
 use crate::genome::Genome;
 use crate::mutation::mutate;
@@ -95,7 +95,17 @@ impl Evolver {
                     if j < half {
                         let (mut rng, a, b) = parents(j);
                         let (pa, pb) = (&population[a], &population[b]);
-                        crossover(pa, pb, nf[a], nf[b], nf[best], p, &mut rng)
+                        crossover(
+                            Parents {
+                                first: pa,
+                                second: pb,
+                                nf_first: nf[a],
+                                nf_second: nf[b],
+                                nf_best: nf[best],
+                            },
+                            p,
+                            &mut rng,
+                        )
                     } else {
                         Ok(mutant(j - half).1)
                     }
@@ -125,7 +135,17 @@ impl Evolver {
                         ParentPolicy::Aggressive => &population[a],
                         ParentPolicy::Explorer => seen(a, i),
                     };
-                    crossover(pa, seen(b, i), nf[a], nf[b], nf[best], p, &mut rng)
+                    crossover(
+                        Parents {
+                            first: pa,
+                            second: seen(b, i),
+                            nf_first: nf[a],
+                            nf_second: nf[b],
+                            nf_best: nf[best],
+                        },
+                        p,
+                        &mut rng,
+                    )
                 })
                 .collect::<Result<_, EvolveError>>()?;
             children

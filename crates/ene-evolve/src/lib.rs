@@ -85,11 +85,11 @@ mod random;
 mod search;
 mod selection;
 
-pub use crossover::{Block, crossover, crossover_block, tpm_crossover};
+pub use crossover::{Block, Parents, crossover, crossover_block, tpm_crossover};
 pub use error::EvolveError;
 pub use evolver::{AskTell, AskTellState, Evolver, check_population, evaluate_parallel};
 pub use genome::{ActivationGenes, Chromosomes, Genome};
-pub use mutation::{mutate, mutate_activations, mutate_weights, weight_mutations};
+pub use mutation::{MutationRate, mutate, mutate_activations, mutate_weights, weight_mutations};
 pub use normalize::normalize_fitness;
 pub use params::{
     BlockScale, Deviations, EvolverParams, EvolverParamsBuilder, ParentPolicy, Strategy,

@@ -7,9 +7,27 @@ use crate::genome::{ActivationGenes, Genome};
 use crate::params::EvolverParams;
 use crate::random;
 
-/// Number of weights mutated in a `len`-element matrix of a genome of
-/// normalised fitness `nf`: `min(⌊threshold / (nf + ε)⌋, len)`.
-pub fn weight_mutations(threshold: f64, nf: f64, len: usize) -> usize {
+/// How strongly a genome's weights are mutated: its normalised fitness
+/// and the evolver's weight-mutation threshold (named, so that the two
+/// numbers cannot be swapped).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MutationRate {
+    /// The genome's normalised fitness, 0 to 1.
+    pub nf: f64,
+    /// `EvolverParams::weight_mutate_threshold`.
+    pub threshold: f64,
+}
+
+/// Number of weights mutated in a `len`-element matrix at `rate`:
+/// `min(⌊threshold / (nf + ε)⌋, len)`.
+///
+/// ```
+/// use ene_evolve::{weight_mutations, MutationRate};
+/// assert_eq!(weight_mutations(MutationRate { nf: 0.5, threshold: 16.0 }, 100), 31);
+/// assert_eq!(weight_mutations(MutationRate { nf: 0.0, threshold: 16.0 }, 100), 100);
+/// ```
+pub fn weight_mutations(rate: MutationRate, len: usize) -> usize {
+    let MutationRate { nf, threshold } = rate;
     let n = (threshold / (nf + f64::EPSILON)).floor();
     if n >= len as f64 { len } else { n as usize }
 }
@@ -17,9 +35,9 @@ pub fn weight_mutations(threshold: f64, nf: f64, len: usize) -> usize {
 /// Gives [`weight_mutations`] uniformly drawn positions of `matrix` new
 /// values from U(−1, 1). Positions are drawn with replacement, so at most
 /// that many elements change. Returns the number of draws.
-pub fn mutate_weights(matrix: &mut Matrix, nf: f64, threshold: f64, rng: &mut impl Rng) -> usize {
+pub fn mutate_weights(matrix: &mut Matrix, rate: MutationRate, rng: &mut impl Rng) -> usize {
     let data = matrix.as_mut_slice();
-    let n = weight_mutations(threshold, nf, data.len());
+    let n = weight_mutations(rate, data.len());
     for _ in 0..n {
         let at = random::index(rng, data.len());
         data[at] = random::weight(rng);
@@ -71,7 +89,8 @@ pub fn mutate<G: Genome>(genome: &G, nf: f64, params: &EvolverParams, rng: &mut 
     let c = m.chromosomes_mut();
     if params.weight_evolve && random::chance(rng, params.weight_mutate_prob) {
         for matrix in c.matrices_mut() {
-            mutate_weights(matrix, nf, params.weight_mutate_threshold, rng);
+            let threshold = params.weight_mutate_threshold;
+            mutate_weights(matrix, MutationRate { nf, threshold }, rng);
         }
     }
     if random::chance(rng, params.activation_mutate_prob) {

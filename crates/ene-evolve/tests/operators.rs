@@ -8,8 +8,9 @@ mod common;
 use common::Parts;
 
 use ene_evolve::{
-    ActivationGenes, Chromosomes, Deviations, EvolverParams, crossover, crossover_block, mutate,
-    mutate_activations, mutate_weights, normalize_fitness, tpm_crossover, weight_mutations,
+    ActivationGenes, Chromosomes, Deviations, EvolverParams, MutationRate, Parents, crossover,
+    crossover_block, mutate, mutate_activations, mutate_weights, normalize_fitness, tpm_crossover,
+    weight_mutations,
 };
 use plan_activations::{Activation, Potentiation};
 use plan_core::Matrix;
@@ -86,7 +87,7 @@ proptest! {
     ) {
         let a = Chromosomes::potentiated(tagged(rows, cols, 1.0), &Potentiation::linear());
         let b = Chromosomes::potentiated(tagged(rows, cols, -1.0), &"tanh+relu".parse().unwrap());
-        let child = crossover(&a, &b, nf1, nf2, 1.0, &EvolverParams::default(), &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
+        let child = crossover(Parents { first: &a, second: &b, nf_first: nf1, nf_second: nf2, nf_best: 1.0 }, &EvolverParams::default(), &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
         let (w, wa, wb) = (child.weights().as_slice(), a.weights().as_slice(), b.weights().as_slice());
         prop_assert!(w.iter().zip(wa).zip(wb).all(|((x, y), z)| x == y || x == z));
         // One parent's weights form a single rectangle of at most half the
@@ -103,8 +104,8 @@ proptest! {
     ) {
         let before = tagged(rows, cols, 5.0); // outside [−1, 1], so changes are visible
         let mut m = before.clone();
-        let n = mutate_weights(&mut m, nf, threshold, &mut ChaCha8Rng::seed_from_u64(seed));
-        prop_assert_eq!(n, weight_mutations(threshold, nf, rows * cols));
+        let n = mutate_weights(&mut m, MutationRate { nf, threshold }, &mut ChaCha8Rng::seed_from_u64(seed));
+        prop_assert_eq!(n, weight_mutations(MutationRate { nf, threshold }, rows * cols));
         prop_assert_eq!(n, ((threshold / (nf + f64::EPSILON)).floor() as usize).min(rows * cols));
         let changed: Vec<f32> = m.as_slice().iter().zip(before.as_slice()).filter(|(a, b)| a != b).map(|(a, _)| *a).collect();
         prop_assert!(changed.len() <= n);
@@ -135,7 +136,7 @@ proptest! {
             .activation_mutate_prob(1.0).activation_add_prob(1.0).activation_delete_prob(1.0)
             .activation_selection_add_prob(1.0).build().unwrap();
         let m = mutate(&a, nf, &p, &mut rng);
-        let c = crossover(&a, &b, nf, nf2, 1.0, &p, &mut rng).unwrap();
+        let c = crossover(Parents { first: &a, second: &b, nf_first: nf, nf_second: nf2, nf_best: 1.0 }, &p, &mut rng).unwrap();
         prop_assert_eq!(m.genes().len(), 2);
         prop_assert_eq!(c.genes().len(), 2);
         for (g, orig) in [(&m, &a), (&c, &a)] {
@@ -184,7 +185,18 @@ fn one_by_one_matrices_take_no_block_and_thin_ones_work() {
     // A one-output policy (1 × F), the reference's endless loop.
     let a = common::plan(1, 6, &mut rng);
     let b = common::plan(1, 6, &mut rng);
-    let c = crossover(&a, &b, 1.0, 1.0, 1.0, &EvolverParams::default(), &mut rng).unwrap();
+    let c = crossover(
+        Parents {
+            first: &a,
+            second: &b,
+            nf_first: 1.0,
+            nf_second: 1.0,
+            nf_best: 1.0,
+        },
+        &EvolverParams::default(),
+        &mut rng,
+    )
+    .unwrap();
     assert_eq!((c.weights().rows(), c.weights().cols()), (1, 6));
 }
 
@@ -304,11 +316,34 @@ fn operators_refuse_parents_of_other_shapes_instead_of_panicking() {
     let (a, b) = (common::plan(2, 3, &mut rng), common::plan(3, 2, &mut rng));
     let p = EvolverParams::default();
     assert!(matches!(
-        crossover(&a, &b, 0.5, 0.5, 1.0, &p, &mut rng),
+        crossover(
+            Parents {
+                first: &a,
+                second: &b,
+                nf_first: 0.5,
+                nf_second: 0.5,
+                nf_best: 1.0
+            },
+            &p,
+            &mut rng
+        ),
         Err(ene_evolve::EvolveError::ShapeMismatch { .. })
     ));
     let m = common::mlp(&[3, 4, 2], &mut rng);
-    assert!(crossover(&a, &m, 0.5, 0.5, 1.0, &p, &mut rng).is_err());
+    assert!(
+        crossover(
+            Parents {
+                first: &a,
+                second: &m,
+                nf_first: 0.5,
+                nf_second: 0.5,
+                nf_best: 1.0
+            },
+            &p,
+            &mut rng
+        )
+        .is_err()
+    );
     let (w23, w32) = (a.weights().clone(), b.weights().clone());
     let inside = crossover_block(&mut rng, 2, 3, 1.0, &with_bias(1.0));
     assert!(tpm_crossover(&w23, &w32, &inside).is_err(), "other shapes");
