@@ -50,6 +50,7 @@ mod peers_steps;
 mod python;
 mod report;
 mod toy_data;
+mod units;
 mod venv;
 
 use std::path::PathBuf;

@@ -15,6 +15,7 @@ use rand::SeedableRng;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::units::seconds;
 use crate::{peers_baselines, peers_control, peers_lunarlander, peers_mujoco};
 use plan_experiments::stats::median;
 
@@ -296,16 +297,6 @@ fn warm_up(run: &mut dyn FnMut() -> Result<(), String>) -> Result<(), String> {
         if start.elapsed().as_secs_f64() >= WARM_UP_S {
             return Ok(());
         }
-    }
-}
-
-pub(crate) fn seconds(s: f64) -> String {
-    if s >= 1.0 {
-        format!("{s:.2} s")
-    } else if s >= 1e-3 {
-        format!("{:.2} ms", s * 1e3)
-    } else {
-        format!("{:.1} µs", s * 1e6)
     }
 }
 

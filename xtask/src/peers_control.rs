@@ -227,7 +227,7 @@ fn run_reference(python: &Path, run: &Run<'_>) -> Result<String, String> {
 
 /// The Markdown table of the rows.
 pub(crate) fn print(rows: &[ControlRow]) {
-    let secs = |v: Option<f64>| v.map_or("—".to_owned(), crate::peers::seconds);
+    let secs = |v: Option<f64>| v.map_or("—".to_owned(), crate::units::seconds);
     println!(
         "\n| control case | side | solved | generation | seconds to solve | seconds / generation | best held-out |\n|---|---|---|---|---|---|---|"
     );

@@ -176,10 +176,10 @@ pub(crate) fn bench(python: &str, rounds: usize, reps: usize) -> Result<(), Stri
             let overhead = binding / rust - 1.0;
             md.push_str(&format!(
                 "| {op}, {workload} | {} | {} | {:+.1} % | {} | {:.1}× |\n",
-                crate::peers::seconds(rust),
-                crate::peers::seconds(binding),
+                crate::units::seconds(rust),
+                crate::units::seconds(binding),
                 overhead * 100.0,
-                crate::peers::seconds(reference),
+                crate::units::seconds(reference),
                 reference / binding
             ));
             rows.push(serde_json::json!({
