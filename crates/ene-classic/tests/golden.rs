@@ -52,11 +52,7 @@ fn close(a: f64, b: f64) -> bool {
 
 #[test]
 fn every_environment_replays_gymnasium() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../fixtures/golden/control.json"
-    );
-    let golden: Golden = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let golden: Golden = plan_fixtures::golden_file("control.json").unwrap();
     assert_eq!(golden.episodes.len(), 12);
     for ep in &golden.episodes {
         let mut e = env(&ep.task);

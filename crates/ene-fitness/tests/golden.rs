@@ -51,11 +51,7 @@ struct WalsCase {
 }
 
 fn golden() -> Golden {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../fixtures/golden/reference.json"
-    );
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    plan_fixtures::golden_file("reference.json").unwrap()
 }
 
 fn close(a: f64, b: f64) -> bool {

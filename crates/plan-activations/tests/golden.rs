@@ -20,12 +20,7 @@ struct Golden {
 }
 
 fn golden() -> Golden {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../fixtures/golden/reference.json"
-    );
-    let text = std::fs::read_to_string(path).expect("golden file is committed");
-    serde_json::from_str(&text).expect("golden file parses")
+    plan_fixtures::golden_file("reference.json").expect("the committed golden file parses")
 }
 
 const TOLERANCE: f64 = 2e-6;

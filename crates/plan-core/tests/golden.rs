@@ -36,11 +36,7 @@ struct Case {
 }
 
 fn golden() -> Fit {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../fixtures/golden/reference.json"
-    );
-    let g: Golden = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let g: Golden = plan_fixtures::golden_file("reference.json").unwrap();
     g.fit
 }
 

@@ -4,6 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
+use serde::de::DeserializeOwned;
+
 use crate::error::FixtureError;
 
 /// Where `fixtures/golden/{dir}/{name}.json` lives.
@@ -17,7 +19,21 @@ pub fn golden_path(dir: &str, name: &str) -> PathBuf {
 /// `fixtures/golden/{dir}/{name}.json`, parsed; floats are read exactly
 /// (golden values are compared bit for bit).
 pub fn golden_json(dir: &str, name: &str) -> Result<serde_json::Value, FixtureError> {
-    let path = golden_path(dir, name);
+    read(golden_path(dir, name))
+}
+
+/// `fixtures/golden/{file}` (`reference.json`, `control.json`, …) parsed
+/// into the test's own type: the one reader of the golden files, floats
+/// read exactly.
+pub fn golden_file<T: DeserializeOwned>(file: &str) -> Result<T, FixtureError> {
+    read(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fixtures/golden")
+            .join(file),
+    )
+}
+
+fn read<T: DeserializeOwned>(path: PathBuf) -> Result<T, FixtureError> {
     let text = std::fs::read_to_string(&path).map_err(|source| FixtureError::Io {
         path: path.clone(),
         source,

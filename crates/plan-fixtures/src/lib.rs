@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 use plan_core::{Classes, Dataset, Label, Matrix};
 
 pub use error::FixtureError;
-pub use golden::{golden_json, golden_path, json_floats};
+pub use golden::{golden_file, golden_json, golden_path, json_floats};
 
 /// One of the shipped data sets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
