@@ -36,7 +36,7 @@ pub enum EnvError {
         found: usize,
     },
     /// A continuous action with another number of values.
-    #[error("{env} takes {expected} action values, but was given {found}")]
+    #[error("{env} takes actions of length {expected}, but was given one of length {found}")]
     ActionLength {
         /// The task.
         env: &'static str,

@@ -62,7 +62,7 @@ def test_bad_environment_input():
         env.step(-1)
     pendulum = plan_ene._plan_ene.Env("Pendulum-v1")
     pendulum.reset(0)
-    with pytest.raises(PlanError, match="Pendulum-v1 takes 1 action values, but was given 2"):
+    with pytest.raises(PlanError, match="Pendulum-v1 takes actions of length 1, but was given one of length 2"):
         pendulum.step(np.zeros(2, np.float32))
     with pytest.raises(PlanError, match="non-finite"):
         pendulum.step(np.array([np.nan], np.float32))
