@@ -183,7 +183,7 @@ struct Verdict {
 
 /// How far gymnasium's mean held-out return may be from ours, in return
 /// units: a fixed bar (5 % of LunarLander's solved threshold of 200),
-/// whatever the spread of the episodes. Measured: 3.99 apart on 100
+/// whatever the spread of the episodes. Measured: 1.22 apart on 100
 /// episodes (docs/CONTROL.md).
 const TOLERANCE: f64 = 10.0;
 
