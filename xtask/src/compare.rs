@@ -28,6 +28,14 @@ pub(crate) struct CompareArgs {
     /// Only the tasks whose id contains this text (e.g. `pendulum`).
     #[arg(long)]
     only: Option<String>,
+    /// Leave out the native tasks (MuJoCo, Box2D), as --quick does.
+    #[arg(long)]
+    no_native: bool,
+    /// Only these strategies (ids as report.json spells them,
+    /// comma-separated); ENE's default always runs, first, as the one the
+    /// others are tested against.
+    #[arg(long, value_delimiter = ',')]
+    strategies: Vec<String>,
     /// The Python whose pip fetches MuJoCo and cmake for the native tasks
     /// (Pusher, LunarLander; not run with --quick unless --only names
     /// them).
@@ -78,6 +86,13 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
     if seeds == 0 {
         return Err("--seeds must be at least 1".into());
     }
+    let known: Vec<String> = Strategy::all(false).iter().map(|s| s.id()).collect();
+    if let Some(unknown) = args.strategies.iter().find(|s| !known.contains(s)) {
+        return Err(format!(
+            "no strategy is called {unknown:?}; these are: {}",
+            known.join(", ")
+        ));
+    }
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let native = |t: &Task| matches!(t.kind, compare_task::Kind::Native { .. });
@@ -85,7 +100,7 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
         .iter()
         .filter(|t| match &args.only {
             Some(o) => t.id.contains(o.as_str()),
-            None => !(args.quick && native(t)),
+            None => !((args.quick || args.no_native) && native(t)),
         })
         .collect();
     if tasks.is_empty() {
@@ -96,7 +111,12 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
     for task in tasks {
         let strategies: Vec<Strategy> = Strategy::all(args.quick)
             .into_iter()
-            .filter(|s| !native(task) || s.cli_name().is_some())
+            .filter(|s| !native(task) || s.train_flags().is_some())
+            .filter(|s| {
+                *s == Strategy::Ene
+                    || args.strategies.is_empty()
+                    || args.strategies.contains(&s.id())
+            })
             .collect();
         let mut per_strategy = Vec::new();
         let mut skipped = None;
@@ -105,11 +125,7 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
                 "[compare-strategies] {} · {}: {} seeds",
                 task.id,
                 strategy.id(),
-                if native(task) {
-                    seeds.min(compare_task::NATIVE_SEEDS)
-                } else {
-                    seeds
-                }
+                task.seeds(seeds)
             );
             match compare_task::runs(task, strategy, seeds, &mut natives, &args.out)? {
                 Ok(runs) => per_strategy.push((strategy, runs)),

@@ -3,7 +3,9 @@
 
 use clap::ValueEnum;
 use ene_control::cli::SearchKind;
-use ene_evolve::{AskTell, BlockScale, Deviations, EvolverParams, Genome, Search};
+use ene_evolve::{
+    AskTell, BlockScale, Deviations, EvolverParams, FitnessShaping, Genome, Search, WeightMutation,
+};
 
 /// A strategy of the comparison.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -18,12 +20,22 @@ pub(crate) enum Strategy {
     /// ENE with crossover blocks scaled relative to the generation's best
     /// (`BlockScale::RelativeToBest`), the candidate default.
     EneRelative,
+    /// ENE with fitness normalised by rank (`FitnessShaping::Ranks`).
+    EneRanks,
+    /// ENE with ranks, weights mutated by Gaussian perturbation
+    /// (`WeightMutation::Perturb`, a fixed σ) and mutants made from the
+    /// good half only.
+    EnePerturb,
     /// CMA-ES from zero weights, σ₀ = 0.5, Hansen's default λ.
     Cmaes,
     /// ARS V1-t (V2-t on control, whose observations are normalised), from
     /// zero weights: N = 8 directions, the best b = 4, α = 0.02, ν = 0.03.
     Ars,
 }
+
+/// `ene-perturb`'s step (fixed) and probability of mutating a bad genome.
+const PERTURB_SIGMA: f64 = 0.1;
+const PERTURB_BAD_MUTATION: f64 = 0.0;
 
 /// One of our departures from the reference's operators.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -70,7 +82,11 @@ impl Strategy {
         let mut v = Strategy::MAIN.to_vec();
         if !quick {
             v.extend(Deviation::ALL.map(Strategy::EneWithout));
-            v.push(Strategy::EneRelative);
+            v.extend([
+                Strategy::EneRelative,
+                Strategy::EneRanks,
+                Strategy::EnePerturb,
+            ]);
         }
         v
     }
@@ -82,6 +98,8 @@ impl Strategy {
             Strategy::EneReference => "ene-reference".into(),
             Strategy::EneWithout(d) => format!("ene-without-{}", d.id().0),
             Strategy::EneRelative => "ene-relative".into(),
+            Strategy::EneRanks => "ene-ranks".into(),
+            Strategy::EnePerturb => "ene-perturb".into(),
             Strategy::Cmaes => "cmaes".into(),
             Strategy::Ars => "ars".into(),
         }
@@ -94,6 +112,10 @@ impl Strategy {
             Strategy::EneReference => "ENE, the reference's operator semantics".into(),
             Strategy::EneWithout(d) => format!("ENE without #{} ({})", d.id().0, d.id().1),
             Strategy::EneRelative => "ENE, blocks scaled relative to the best".into(),
+            Strategy::EneRanks => "ENE, fitness normalised by rank".into(),
+            Strategy::EnePerturb => format!(
+                "ENE, ranks, Gaussian weight steps (σ {PERTURB_SIGMA}), mutants of the good half"
+            ),
             Strategy::Cmaes => "CMA-ES (σ₀ 0.5, default λ, from 0)".into(),
             Strategy::Ars => "ARS V1-t (N 8, b 4, α 0.02, ν 0.03, from 0)".into(),
         }
@@ -107,22 +129,41 @@ impl Strategy {
             Strategy::EneReference => Some(SearchKind::EneReference),
             Strategy::Cmaes => Some(SearchKind::Cmaes),
             Strategy::Ars => Some(SearchKind::Ars),
-            Strategy::EneWithout(_) | Strategy::EneRelative => None,
+            Strategy::EneWithout(_)
+            | Strategy::EneRelative
+            | Strategy::EneRanks
+            | Strategy::EnePerturb => None,
         }
     }
 
-    /// That flag's value, as the examples spell it.
-    pub(crate) fn cli_name(self) -> Option<String> {
-        self.search_kind()
+    /// The flags of the native `train` examples that run it (`None` for
+    /// the ablations, which run on the in-process tasks only).
+    pub(crate) fn train_flags(self) -> Option<Vec<String>> {
+        if self == Strategy::EnePerturb {
+            let mut flags = vec![
+                "--search".to_owned(),
+                "ene".to_owned(),
+                "--ranks".to_owned(),
+            ];
+            flags.extend(["--sigma".to_owned(), PERTURB_SIGMA.to_string()]);
+            flags.extend(["--fixed-sigma".to_owned(), "--bad-mutation-prob".to_owned()]);
+            flags.push(PERTURB_BAD_MUTATION.to_string());
+            return Some(flags);
+        }
+        let name = self
+            .search_kind()
             .and_then(|k| k.to_possible_value())
-            .map(|v| v.get_name().to_owned())
+            .map(|v| v.get_name().to_owned())?;
+        Some(vec!["--search".to_owned(), name])
     }
 
     /// ENE's parameters (ENE searches activations too, from a random
     /// population); an error for a weight-vector strategy.
     fn evolver_params(self) -> Result<EvolverParams, String> {
         let deviations = match self {
-            Strategy::Ene | Strategy::EneRelative => Deviations::OURS,
+            Strategy::Ene | Strategy::EneRelative | Strategy::EneRanks | Strategy::EnePerturb => {
+                Deviations::OURS
+            }
             Strategy::EneReference => Deviations::REFERENCE,
             Strategy::EneWithout(d) => Deviations::OURS
                 .without(d.id().0)
@@ -134,11 +175,28 @@ impl Strategy {
         } else {
             BlockScale::Fitness
         };
-        EvolverParams::builder()
+        let shaping = if matches!(self, Strategy::EneRanks | Strategy::EnePerturb) {
+            FitnessShaping::Ranks
+        } else {
+            FitnessShaping::MaxAbs
+        };
+        let mutation = if self == Strategy::EnePerturb {
+            WeightMutation::Perturb {
+                sigma: PERTURB_SIGMA,
+                adaptive: false,
+            }
+        } else {
+            WeightMutation::Redraw
+        };
+        let mut b = EvolverParams::builder()
             .deviations(deviations)
             .block_scale(scale)
-            .build()
-            .map_err(|e| e.to_string())
+            .fitness_shaping(shaping)
+            .weight_mutation(mutation);
+        if self == Strategy::EnePerturb {
+            b = b.bad_mutation_prob(PERTURB_BAD_MUTATION);
+        }
+        b.build().map_err(|e| e.to_string())
     }
 
     /// The search: ENE over `population`, or CMA-ES / ARS from `start`.

@@ -71,6 +71,8 @@ pub(crate) enum Kind {
         steps: u64,
         /// Further arguments of the example.
         extra: &'static [&'static str],
+        /// At most this many seeds (a run takes minutes).
+        max_seeds: u64,
     },
 }
 
@@ -90,9 +92,6 @@ impl Engine {
         }
     }
 }
-
-/// At most this many seeds of a native task (its runs take minutes).
-pub(crate) const NATIVE_SEEDS: u64 = 3;
 
 /// The native crates' example folders, built on first use.
 pub(crate) struct Natives {
@@ -169,7 +168,7 @@ const fn classify(id: &'static str, data: Data, population: usize, evaluations: 
 /// for 50 generations; LunarLander's PLAN setup, 300 × 3, raw
 /// observations) and the paper's heart-disease budget (pop 100 × 100
 /// generations).
-pub(crate) const TASKS: [Task; 13] = [
+pub(crate) const TASKS: [Task; 14] = [
     control(
         "cartpole",
         "CartPole-v1",
@@ -236,6 +235,7 @@ pub(crate) const TASKS: [Task; 13] = [
             episodes: 3,
             steps: 750_000,
             extra: &[],
+            max_seeds: 10,
         },
     },
     Task {
@@ -248,6 +248,22 @@ pub(crate) const TASKS: [Task; 13] = [
             episodes: 3,
             steps: 15_000_000,
             extra: &["--normalize", "false"],
+            max_seeds: 10,
+        },
+    },
+    // reproduce-paper's HalfCheetah-v5 row: PLAN, max-abs actions on raw
+    // observations, pop 50 × 1 episode; 3000 is random search's bar.
+    Task {
+        id: "halfcheetah",
+        kind: Kind::Native {
+            engine: Engine::Mujoco,
+            task: "halfcheetah",
+            threshold: Some(3000.0),
+            population: 50,
+            episodes: 1,
+            steps: 10_000_000,
+            extra: &["--action-map", "max-abs", "--normalize", "false"],
+            max_seeds: 5,
         },
     },
 ];
@@ -259,6 +275,15 @@ impl Task {
             Kind::Control { threshold, .. } => Some(threshold),
             Kind::Native { threshold, .. } => threshold,
             Kind::Classify { .. } => None,
+        }
+    }
+
+    /// The seeds it runs of the `seeds` asked for (a native task's runs
+    /// take minutes, so it caps them).
+    pub(crate) fn seeds(&self, seeds: u64) -> u64 {
+        match self.kind {
+            Kind::Native { max_seeds, .. } => seeds.min(max_seeds),
+            _ => seeds,
         }
     }
 
@@ -357,7 +382,7 @@ impl Run {
 }
 
 /// The runs of `strategy` on `task`, seeds `0..seeds` (at most
-/// [`NATIVE_SEEDS`] for a native task); a native task whose library could
+/// a native task's `max_seeds`); a native task whose library could
 /// not be set up is an `Ok(Err(why))`.
 pub(crate) fn runs(
     task: &Task,
@@ -374,25 +399,24 @@ pub(crate) fn runs(
         episodes,
         steps,
         extra,
+        max_seeds,
     } = task.kind
     {
         let dir = match natives.examples(engine) {
             Ok(dir) => dir,
             Err(why) => return Ok(Err(why)),
         };
-        let search = match strategy.cli_name() {
-            Some(s) => s,
-            None => {
-                return Ok(Err(format!(
-                    "{} is not a flag of the train examples",
-                    strategy.id()
-                )));
-            }
+        let Some(flags) = strategy.train_flags() else {
+            return Ok(Err(format!(
+                "{} is not a flag of the train examples",
+                strategy.id()
+            )));
         };
         let json = out.join(format!("{}-{}.json", task.id, strategy.id()));
         let mut cmd = Command::new(dir.join(engine.binary()));
-        cmd.args(["--task", name, "--policy", "plan", "--search", &search])
-            .args(["--seeds", &seeds.min(NATIVE_SEEDS).to_string()])
+        cmd.args(["--task", name, "--policy", "plan"])
+            .args(&flags)
+            .args(["--seeds", &seeds.min(max_seeds).to_string()])
             .args(["--population", &population.to_string()])
             .args(["--episodes", &episodes.to_string()])
             .args(["--generations", "1000000", "--held-out", "10"])

@@ -9,7 +9,10 @@ use std::time::{Duration, Instant};
 
 use clap::ValueEnum;
 use ene_baselines::{Ars, ArsParams, BaselineError, CmaEs, CmaEsParams};
-use ene_evolve::{BlockScale, Deviations, EvolveError, EvolverParams, Genome, Search, Strategy};
+use ene_evolve::{
+    BlockScale, Deviations, EvolveError, EvolverParams, FitnessShaping, Genome, Search, Strategy,
+    WeightMutation,
+};
 use ene_train::{GenerationRecord, MlpGenome, PlanGenome};
 use plan_activations::{Activation, Potentiation};
 use plan_core::Matrix;
@@ -204,6 +207,22 @@ pub struct TrainArgs {
     /// few weights, such as LunarLander's 2×8).
     #[arg(long, default_value_t = 16.0)]
     pub weight_mutate_threshold: f64,
+    /// Mutate weights by Gaussian perturbation of this step (σ at the
+    /// middle normalised fitness; `WeightMutation::Perturb`) instead of
+    /// the paper's uniform redraws.
+    #[arg(long)]
+    pub sigma: Option<f64>,
+    /// The probability that a mutant is a copy of a bad genome (default:
+    /// the selection preset's).
+    #[arg(long)]
+    pub bad_mutation_prob: Option<f64>,
+    /// With `--sigma`: a fixed step instead of the success rule's.
+    #[arg(long)]
+    pub fixed_sigma: bool,
+    /// Normalise fitness by rank (`FitnessShaping::Ranks`) instead of the
+    /// paper's `(f + M) / 2M`.
+    #[arg(long)]
+    pub ranks: bool,
     /// The evolver's probability of mutating activations.
     #[arg(long, default_value_t = 0.5)]
     pub activation_mutate_prob: f64,
@@ -316,8 +335,11 @@ impl TrainArgs {
         let add = self
             .activation_add_prob
             .unwrap_or(defaults.activation_add_prob);
-        let evolver = EvolverParams::builder()
-            .strategy(strategy)
+        let mut evolver = EvolverParams::builder().strategy(strategy);
+        if let Some(p) = self.bad_mutation_prob {
+            evolver = evolver.bad_mutation_prob(p);
+        }
+        let evolver = evolver
             .weight_mutate_threshold(self.weight_mutate_threshold)
             .activation_mutate_prob(self.activation_mutate_prob)
             .activation_add_prob(add)
@@ -327,6 +349,18 @@ impl TrainArgs {
                 BlockScale::RelativeToBest
             } else {
                 BlockScale::Fitness
+            })
+            .weight_mutation(match self.sigma {
+                Some(sigma) => WeightMutation::Perturb {
+                    sigma,
+                    adaptive: !self.fixed_sigma,
+                },
+                None => WeightMutation::Redraw,
+            })
+            .fitness_shaping(if self.ranks {
+                FitnessShaping::Ranks
+            } else {
+                FitnessShaping::MaxAbs
             })
             .build()?;
         builder

@@ -5,6 +5,8 @@ use ene_evolve::EvolveError;
 use ene_train::TrainError;
 use thiserror::Error;
 
+use crate::policy_file::TaskMismatch;
+
 /// Bad control-training parameters or genomes that do not fit the task.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ControlError {
@@ -39,6 +41,9 @@ pub enum ControlError {
     /// A policy computation failed (an activation refused its input).
     #[error("the policy could not act: {0}")]
     Policy(String),
+    /// A saved policy asked to act in a task it does not fit.
+    #[error(transparent)]
+    WrongTask(#[from] TaskMismatch),
     /// The environment refused a buffer, an action or a state.
     #[error(transparent)]
     Env(#[from] EnvError),

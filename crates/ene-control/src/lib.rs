@@ -73,7 +73,7 @@ pub use plan_policy::PlanPolicy;
 pub use policy::{Actor, Policy, PolicyGenome};
 pub use policy_file::{
     POLICY_FORMAT_VERSION, POLICY_MAGIC, PolicyFile, PolicyFileError, PolicyTraining, SavedPolicy,
-    TaskSpec,
+    TaskMismatch, TaskSpec,
 };
 pub use run_log::{CurvePoint, RunLog, TrainLog};
 /// The control guide's example, compiled as a doctest.

@@ -167,20 +167,22 @@ pub enum PolicyFileError {
         /// What is wrong.
         reason: String,
     },
-    /// The policy does not fit the task it is asked to act in.
-    #[error("the policy was trained for {trained} and does not fit {task}: {reason}")]
-    WrongTask {
-        /// The task it was trained for.
-        trained: String,
-        /// The task given.
-        task: String,
-        /// What differs.
-        reason: String,
-    },
     /// The policy and the task it names disagree (a controller saved for
     /// a task it does not fit).
     #[error("cannot save the policy: {0}")]
     Encode(String),
+}
+
+/// A policy asked to act in a task it does not fit.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("the policy was trained for {trained} and does not fit {task}: {reason}")]
+pub struct TaskMismatch {
+    /// The task it was trained for.
+    pub trained: String,
+    /// The task given.
+    pub task: String,
+    /// What differs.
+    pub reason: String,
 }
 
 impl PolicyFile {
@@ -202,7 +204,7 @@ impl PolicyFile {
 
     /// `Ok` when `env` is a task this policy can act in: the task it was
     /// trained for, with the same observation and actions.
-    pub fn check_task<E: Environment>(&self, env: &E) -> Result<(), PolicyFileError> {
+    pub fn check_task<E: Environment>(&self, env: &E) -> Result<(), TaskMismatch> {
         let given = TaskSpec::of(env);
         let reason = if given.name != self.task.name {
             Some("another task".to_owned())
@@ -220,7 +222,7 @@ impl PolicyFile {
             None
         };
         match reason {
-            Some(reason) => Err(PolicyFileError::WrongTask {
+            Some(reason) => Err(TaskMismatch {
                 trained: self.task.name.clone(),
                 task: given.name,
                 reason,
@@ -236,11 +238,7 @@ impl PolicyFile {
         env: &E,
         seeds: &[u64],
     ) -> Result<f64, ControlError> {
-        self.check_task(env)
-            .map_err(|e| ControlError::InvalidParameter {
-                name: "task",
-                reason: e.to_string(),
-            })?;
+        self.check_task(env)?;
         match &self.policy {
             SavedPolicy::Plan(c) => c.evaluate(env, seeds),
             SavedPolicy::Mlp(c) => c.evaluate(env, seeds),

@@ -9,8 +9,9 @@ use std::path::{Path, PathBuf};
 
 use ene_classic::{Acrobot, CartPole, Pendulum};
 use ene_control::{
-    ActionMap, ControlParams, Controller, ObsFeatures, ObsNormalizer, POLICY_FORMAT_VERSION,
-    PolicyFile, PolicyFileError, PolicyTraining, SavedPolicy, train_control, train_control_mlp,
+    ActionMap, ControlError, ControlParams, Controller, ObsFeatures, ObsNormalizer,
+    POLICY_FORMAT_VERSION, PolicyFile, PolicyFileError, PolicyTraining, SavedPolicy, train_control,
+    train_control_mlp,
 };
 use ene_train::{MlpGenome, PlanGenome, Silent};
 use plan_activations::{Activation, Potentiation};
@@ -89,12 +90,18 @@ fn a_trained_controller_saves_loads_and_replays_to_the_same_returns() {
 fn a_policy_refuses_a_task_it_does_not_fit() {
     let file = cartpole_file();
     let err = file.check_task(&Acrobot::new()).unwrap_err();
-    assert!(matches!(err, PolicyFileError::WrongTask { .. }));
+    assert_eq!(
+        (err.trained.as_str(), err.task.as_str()),
+        ("CartPole-v1", "Acrobot-v1")
+    );
     assert_eq!(
         err.to_string(),
         "the policy was trained for CartPole-v1 and does not fit Acrobot-v1: another task"
     );
-    assert!(file.evaluate(&Acrobot::new(), &[0]).is_err());
+    assert_eq!(
+        file.evaluate(&Acrobot::new(), &[0]),
+        Err(ControlError::WrongTask(err))
+    );
     // A controller saved for a task it does not fit.
     let SavedPolicy::Plan(c) = file.policy else {
         panic!("a PLAN policy")

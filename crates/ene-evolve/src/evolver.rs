@@ -7,8 +7,7 @@ use crate::crossover::{Parents, crossover};
 use crate::error::EvolveError;
 use crate::genome::Genome;
 use crate::mutation::mutate;
-use crate::normalize::normalize_fitness;
-use crate::params::{EvolverParams, ParentPolicy};
+use crate::params::{EvolverParams, ParentPolicy, WeightMutation};
 use crate::random::{self, Purpose};
 use crate::search::Search;
 use crate::selection::select_second_parent;
@@ -23,6 +22,55 @@ pub struct Evolver {
     params: EvolverParams,
     seed: u64,
     generation: u64,
+    step: StepScale,
+}
+
+/// The success rule's state ([`WeightMutation::Perturb`] with `adaptive`):
+/// the factor on every perturbation step, and the fitness of the genome
+/// each mutant of the last generation made was made from, to tell whether
+/// it beat it. Part of a checkpoint ([`AskTellState`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepScale {
+    /// The factor on the steps, 1 at the start.
+    pub scale: f64,
+    /// The fitness of each last-made mutant's source, in mutant order
+    /// (empty before the first generation is made).
+    pub sources: Vec<f64>,
+}
+
+impl Default for StepScale {
+    fn default() -> Self {
+        Self {
+            scale: 1.0,
+            sources: Vec::new(),
+        }
+    }
+}
+
+/// The success rate the rule keeps the steps at (Rechenberg's fifth).
+const TARGET_SUCCESS: f64 = 0.2;
+/// How far the factor may drift from 1, so that a run of noise or of
+/// ties can neither freeze the search nor blow its steps up.
+const SCALE_RANGE: (f64, f64) = (1e-3, 1e2);
+
+impl StepScale {
+    /// The factor after a generation whose mutants (`mutant_fitness`, in
+    /// mutant order) were made from genomes of `self.sources`' fitness:
+    /// `× e^(rate − 1/5)`, within [`SCALE_RANGE`]. Unchanged when the
+    /// counts differ (the first generation, a population of other size).
+    fn update(&mut self, mutant_fitness: &[f64]) {
+        if self.sources.len() != mutant_fitness.len() || mutant_fitness.is_empty() {
+            return;
+        }
+        let wins = mutant_fitness
+            .iter()
+            .zip(&self.sources)
+            .filter(|(m, s)| m > s)
+            .count();
+        let rate = wins as f64 / mutant_fitness.len() as f64;
+        self.scale =
+            (self.scale * (rate - TARGET_SUCCESS).exp()).clamp(SCALE_RANGE.0, SCALE_RANGE.1);
+    }
 }
 
 impl Evolver {
@@ -32,7 +80,14 @@ impl Evolver {
             params,
             seed,
             generation: 0,
+            step: StepScale::default(),
         }
+    }
+
+    /// The success rule's state (the factor stays 1 unless the weight
+    /// mutation is an adaptive perturbation).
+    pub fn step_scale(&self) -> &StepScale {
+        &self.step
     }
 
     /// The parameters.
@@ -54,14 +109,35 @@ impl Evolver {
         fitness: &[f64],
     ) -> Result<Vec<G>, EvolveError> {
         check_population(population, fitness)?;
-        let nf = normalize_fitness(fitness)?;
+        let nf = self.params.fitness_shaping.normalize(fitness)?;
         // Ascending by fitness, ties by position: the first half is bad.
         let mut order: Vec<usize> = (0..population.len()).collect();
         order.sort_by(|&a, &b| fitness[a].total_cmp(&fitness[b]).then(a.cmp(&b)));
         let half = population.len() / 2;
         let (bad, good) = order.split_at(half);
         let best = good[half - 1];
-        let (p, seed, generation) = (&self.params, self.seed, self.generation);
+        let adaptive = matches!(
+            self.params.weight_mutation,
+            WeightMutation::Perturb { adaptive: true, .. }
+        );
+        if adaptive {
+            self.step.update(&fitness[half..2 * half]);
+        }
+        // The steps of this generation: the rule's factor on the sigma.
+        let scaled;
+        let p = match self.params.weight_mutation {
+            WeightMutation::Perturb { sigma, adaptive } if self.step.scale != 1.0 => {
+                let mut q = self.params.clone();
+                q.weight_mutation = WeightMutation::Perturb {
+                    sigma: sigma * self.step.scale,
+                    adaptive,
+                };
+                scaled = q;
+                &scaled
+            }
+            _ => &self.params,
+        };
+        let (seed, generation) = (self.seed, self.generation);
 
         let uniform = p.deviations.uniform_indices;
         // Child i's parents (positions in the population) and the stream
@@ -84,6 +160,7 @@ impl Evolver {
             };
             (source, mutate(&population[source], nf[source], p, &mut rng))
         };
+        let mut sources = Vec::with_capacity(half);
         let mut next: Vec<G> = if p.deviations.mutate_copies {
             // Children, then mutants, in one parallel section: each waking
             // of the thread pool costs about as much as making a small
@@ -95,7 +172,7 @@ impl Evolver {
                     if j < half {
                         let (mut rng, a, b) = parents(j);
                         let (pa, pb) = (&population[a], &population[b]);
-                        crossover(
+                        let child = crossover(
                             Parents {
                                 first: pa,
                                 second: pb,
@@ -105,18 +182,27 @@ impl Evolver {
                             },
                             p,
                             &mut rng,
-                        )
+                        )?;
+                        Ok((None, child))
                     } else {
-                        Ok(mutant(j - half).1)
+                        let (source, m) = mutant(j - half);
+                        Ok((Some(source), m))
                     }
                 })
-                .collect::<Result<_, EvolveError>>()?
+                .collect::<Result<Vec<_>, EvolveError>>()?
+                .into_iter()
+                .map(|(source, g)| {
+                    sources.extend(source);
+                    g
+                })
+                .collect()
         } else {
             // The reference makes child i, then mutant i, in place, for i
             // in order: child i sees the genomes mutants 0..i changed. Each
             // genome is the source of at most one mutant (bad[i] or
             // good[i]), so the mutants can be made first, in parallel.
             let mutants: Vec<(usize, G)> = (0..half).into_par_iter().map(mutant).collect();
+            sources.extend(mutants.iter().map(|(source, _)| *source));
             let mut mutated_by = vec![usize::MAX; population.len()];
             for (k, (source, _)) in mutants.iter().enumerate() {
                 mutated_by[*source] = k;
@@ -155,6 +241,9 @@ impl Evolver {
         };
         if p.save_best_genome {
             next[0] = population[best].clone();
+        }
+        if adaptive {
+            self.step.sources = sources.iter().map(|&i| fitness[i]).collect();
         }
         self.generation += 1;
         Ok(next)
@@ -278,6 +367,7 @@ impl<G: Genome> AskTell<G> {
             generation: self.evolver.generation,
             best: self.best.clone(),
             last_best: self.last_best.clone(),
+            step: self.evolver.step.clone(),
         }
     }
 
@@ -311,6 +401,7 @@ impl<G: Genome> AskTell<G> {
     ) -> Result<Self, EvolveError> {
         let mut search = Self::new(state.population, params, seed)?;
         search.evolver.generation = state.generation;
+        search.evolver.step = state.step;
         search.best = state.best;
         search.last_best = state.last_best;
         Ok(search)
@@ -343,6 +434,9 @@ pub struct AskTellState<G> {
     pub best: Option<(G, f64)>,
     /// The best genome of the last generation told (what `recommend` gives).
     pub last_best: Option<G>,
+    /// The success rule's state (its default where the weight mutation
+    /// does not adapt).
+    pub step: StepScale,
 }
 
 impl<G: Genome> Search<G> for AskTell<G> {

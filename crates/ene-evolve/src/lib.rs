@@ -27,7 +27,11 @@
 //!   [`Deviations`] switches each of our departures from the reference's
 //!   operators, to run the reference's semantics; [`BlockScale`] says
 //!   what scales a crossover block (relative to the best suits tasks
-//!   whose every return is negative).
+//!   whose every return is negative). Beyond the paper,
+//!   [`WeightMutation::Perturb`] mutates weights by Gaussian steps (fixed,
+//!   or scaled over the run by a success rule, [`StepScale`]) instead of
+//!   redrawing them, and [`FitnessShaping::Ranks`] normalises fitness by
+//!   rank ([`rank_fitness`], [`perturb_weights`]); both are off by default.
 //! - [`EvolverParams`] is built by a builder with the paper's defaults and
 //!   validated by `build()`; [`Strategy`] presets the selection
 //!   probabilities and [`ParentPolicy`] picks the first parent.
@@ -87,12 +91,15 @@ mod selection;
 
 pub use crossover::{Block, Parents, crossover, crossover_block, tpm_crossover};
 pub use error::EvolveError;
-pub use evolver::{AskTell, AskTellState, Evolver, check_population, evaluate_parallel};
+pub use evolver::{AskTell, AskTellState, Evolver, StepScale, check_population, evaluate_parallel};
 pub use genome::{ActivationGenes, Chromosomes, Genome};
-pub use mutation::{MutationRate, mutate, mutate_activations, mutate_weights, weight_mutations};
-pub use normalize::normalize_fitness;
+pub use mutation::{
+    MutationRate, mutate, mutate_activations, mutate_weights, perturb_weights, weight_mutations,
+};
+pub use normalize::{normalize_fitness, rank_fitness};
 pub use params::{
-    BlockScale, Deviations, EvolverParams, EvolverParamsBuilder, ParentPolicy, Strategy,
+    BlockScale, Deviations, EvolverParams, EvolverParamsBuilder, FitnessShaping, ParentPolicy,
+    Strategy, WeightMutation,
 };
 pub use random::{activation as random_activation, weight as random_weight};
 pub use search::Search;

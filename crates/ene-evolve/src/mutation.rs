@@ -2,9 +2,10 @@
 
 use plan_core::Matrix;
 use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
 
 use crate::genome::{ActivationGenes, Genome};
-use crate::params::EvolverParams;
+use crate::params::{EvolverParams, WeightMutation};
 use crate::random;
 
 /// How strongly a genome's weights are mutated: its normalised fitness
@@ -45,6 +46,26 @@ pub fn mutate_weights(matrix: &mut Matrix, rate: MutationRate, rng: &mut impl Rn
     n
 }
 
+/// Moves every weight of `matrix` by `sigma·N(0, 1)`
+/// ([`WeightMutation::Perturb`]'s step for the genome).
+///
+/// ```
+/// use ene_evolve::perturb_weights;
+/// use plan_core::Matrix;
+/// use rand::SeedableRng;
+/// let mut m = Matrix::new(1, 3, vec![0.5, -0.5, 0.0])?;
+/// perturb_weights(&mut m, 0.01, &mut rand_chacha::ChaCha8Rng::seed_from_u64(0));
+/// let moved: Vec<f32> = m.as_slice().iter().zip([0.5, -0.5, 0.0]).map(|(a, b)| a - b).collect();
+/// assert!(moved.iter().all(|d| *d != 0.0 && d.abs() < 0.06));
+/// # Ok::<(), plan_core::CoreError>(())
+/// ```
+pub fn perturb_weights(matrix: &mut Matrix, sigma: f64, rng: &mut impl Rng) {
+    for w in matrix.as_mut_slice() {
+        let z: f64 = StandardNormal.sample(rng);
+        *w = (f64::from(*w) + sigma * z) as f32;
+    }
+}
+
 /// `max(1, ⌈len / (threshold / (nf + ε))⌉)` rounds; in each, with their
 /// probabilities: delete a random activation (never the last), append a
 /// random pool activation, change a random one (the picks as
@@ -81,7 +102,8 @@ pub fn mutate_activations(
 }
 
 /// A mutated copy of `genome` (normalised fitness `nf`): its weights with
-/// probability `weight_mutate_prob` (when `weight_evolve` is on), its
+/// probability `weight_mutate_prob` (when `weight_evolve` is on, as
+/// [`EvolverParams::weight_mutation`] says), its
 /// activations with probability `activation_mutate_prob`. The genome
 /// itself is left alone, so parents stay intact for later crossovers.
 pub fn mutate<G: Genome>(genome: &G, nf: f64, params: &EvolverParams, rng: &mut impl Rng) -> G {
@@ -89,8 +111,15 @@ pub fn mutate<G: Genome>(genome: &G, nf: f64, params: &EvolverParams, rng: &mut 
     let c = m.chromosomes_mut();
     if params.weight_evolve && random::chance(rng, params.weight_mutate_prob) {
         for matrix in c.matrices_mut() {
-            let threshold = params.weight_mutate_threshold;
-            mutate_weights(matrix, MutationRate { nf, threshold }, rng);
+            match params.weight_mutation {
+                WeightMutation::Redraw => {
+                    let threshold = params.weight_mutate_threshold;
+                    mutate_weights(matrix, MutationRate { nf, threshold }, rng);
+                }
+                perturb @ WeightMutation::Perturb { .. } => {
+                    perturb_weights(matrix, perturb.sigma(nf), rng);
+                }
+            }
         }
     }
     if random::chance(rng, params.activation_mutate_prob) {

@@ -85,6 +85,96 @@ impl BlockScale {
     }
 }
 
+/// How a mutant's weights change (docs/DEVIATIONS.md #16).
+///
+/// The paper's mutation gives `⌊threshold / nf⌋` uniformly drawn
+/// positions fresh U(−1, 1) values: a weak genome is nearly remade, the
+/// best still loses about `threshold` weights outright. That moves far but
+/// cannot refine a good genome. [`WeightMutation::Perturb`] adds Gaussian
+/// noise to every weight instead, as the simple GA of Such et al. (2017)
+/// and random search (Mania et al., 2018) do, keeping the paper's rule
+/// that the fitter a genome, the smaller its change.
+///
+/// ```
+/// use ene_evolve::{EvolverParams, WeightMutation};
+/// let s = WeightMutation::Perturb { sigma: 0.05, adaptive: true };
+/// let p = EvolverParams::builder().weight_mutation(s).build()?;
+/// assert_eq!(p.weight_mutation(), s);
+/// // The best genome moves half as far as the median one, the worst twice as far:
+/// assert_eq!((s.sigma(1.0), s.sigma(0.5), s.sigma(0.0)), (0.025, 0.05, 0.1));
+/// let zero = WeightMutation::Perturb { sigma: 0.0, adaptive: false };
+/// assert!(EvolverParams::builder().weight_mutation(zero).build().is_err());
+/// # Ok::<(), ene_evolve::EvolveError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub enum WeightMutation {
+    /// The paper's: `⌊weight_mutate_threshold / nf⌋` positions redrawn
+    /// from U(−1, 1) (the default).
+    #[default]
+    Redraw,
+    /// Every weight moves by `σ_g·N(0, 1)`, with `σ_g = s · sigma · 2^(1 − 2·nf)`
+    /// for a genome of normalised fitness `nf`: half the step for the
+    /// best, the step at the middle, twice it for the worst. `s` is 1, or
+    /// with `adaptive` the evolver's success rule: after each generation
+    /// `s` grows when more than a fifth of the mutants beat the genome
+    /// they were made from, and shrinks when fewer do (Rechenberg's 1/5
+    /// rule), so steps are long while long steps pay and fine when only
+    /// fine ones do.
+    Perturb {
+        /// The step of a genome of normalised fitness 0.5 (at `s` = 1).
+        sigma: f64,
+        /// Whether the success rule scales the steps over the run.
+        adaptive: bool,
+    },
+}
+
+impl WeightMutation {
+    /// [`WeightMutation::Perturb`]'s step for a genome of normalised
+    /// fitness `nf` at `s` = 1 (0 for [`WeightMutation::Redraw`], which
+    /// has none).
+    pub fn sigma(self, nf: f64) -> f64 {
+        match self {
+            WeightMutation::Redraw => 0.0,
+            WeightMutation::Perturb { sigma, .. } => {
+                sigma * (1.0 - 2.0 * nf.clamp(0.0, 1.0)).exp2()
+            }
+        }
+    }
+}
+
+/// How fitness values become the normalised fitness `nf` in [0, 1] that
+/// scales every operator (docs/DEVIATIONS.md #17).
+///
+/// ```
+/// use ene_evolve::FitnessShaping;
+/// // The paper's `(f + M) / 2M` puts every genome of all-negative returns below 0.5;
+/// assert_eq!(FitnessShaping::MaxAbs.normalize(&[-4.0, -2.0, -1.0])?, vec![0.0, 0.25, 0.375]);
+/// // ranks spread them over [0, 1] whatever the shift and scale:
+/// assert_eq!(FitnessShaping::Ranks.normalize(&[-4.0, -2.0, -1.0])?, vec![0.0, 0.5, 1.0]);
+/// assert_eq!(FitnessShaping::Ranks.normalize(&[400.0, 200.0, 100.0])?, vec![1.0, 0.5, 0.0]);
+/// # Ok::<(), ene_evolve::EvolveError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum FitnessShaping {
+    /// The paper's `nf = (f + M) / 2M`, `M = max|f|` (the default).
+    #[default]
+    MaxAbs,
+    /// A genome's rank over the population, scaled to [0, 1] (ties share
+    /// their mean rank): invariant to shifting and scaling the fitness, so
+    /// costs (all-negative returns) behave like rewards.
+    Ranks,
+}
+
+impl FitnessShaping {
+    /// The normalised fitness of `fitness` (non-empty, finite).
+    pub fn normalize(self, fitness: &[f64]) -> Result<Vec<f64>, EvolveError> {
+        match self {
+            FitnessShaping::MaxAbs => crate::normalize::normalize_fitness(fitness),
+            FitnessShaping::Ranks => crate::normalize::rank_fitness(fitness),
+        }
+    }
+}
+
 /// Where ENE's operators depart from the reference implementation's
 /// (docs/DEVIATIONS.md #7, #8, #10, #11 and #15), each switchable, so that the
 /// reference's semantics can be run and compared. `true` is our
@@ -236,6 +326,8 @@ pub struct EvolverParams {
     pub(crate) save_best_genome: bool,
     pub(crate) deviations: Deviations,
     pub(crate) block_scale: BlockScale,
+    pub(crate) weight_mutation: WeightMutation,
+    pub(crate) fitness_shaping: FitnessShaping,
 }
 
 impl Default for EvolverParams {
@@ -260,6 +352,8 @@ impl Default for EvolverParams {
             save_best_genome: true,
             deviations: Deviations::OURS,
             block_scale: BlockScale::Fitness,
+            weight_mutation: WeightMutation::Redraw,
+            fitness_shaping: FitnessShaping::MaxAbs,
         }
     }
 }
@@ -327,6 +421,12 @@ fields! {
     deviations: Deviations;
     /// What scales a crossover block (default [`BlockScale::Fitness`]).
     block_scale: BlockScale;
+    /// How a mutant's weights change (default [`WeightMutation::Redraw`],
+    /// the paper's).
+    weight_mutation: WeightMutation;
+    /// How fitness becomes normalised fitness (default
+    /// [`FitnessShaping::MaxAbs`], the paper's).
+    fitness_shaping: FitnessShaping;
 }
 
 impl EvolverParams {
@@ -441,6 +541,14 @@ impl EvolverParamsBuilder {
                     reason: format!("must be finite and positive, found {value}"),
                 });
             }
+        }
+        if let WeightMutation::Perturb { sigma, .. } = p.weight_mutation
+            && !(sigma.is_finite() && sigma > 0.0)
+        {
+            return Err(EvolveError::InvalidParameter {
+                name: "weight_mutation",
+                reason: format!("Perturb's sigma must be finite and positive, found {sigma}"),
+            });
         }
         Ok(p)
     }

@@ -8,8 +8,8 @@ mod common;
 use common::Parts;
 
 use ene_evolve::{
-    AskTell, BlockScale, Chromosomes, Deviations, EvolveError, Evolver, EvolverParams, Genome,
-    ParentPolicy, Strategy,
+    AskTell, BlockScale, Chromosomes, Deviations, EvolveError, Evolver, EvolverParams,
+    FitnessShaping, Genome, ParentPolicy, Strategy, WeightMutation,
 };
 use plan_core::Matrix;
 use proptest::prelude::*;
@@ -173,16 +173,27 @@ fn in_place_mutation_shows_through_to_later_children() {
 
 #[test]
 fn a_run_is_the_same_on_one_and_two_threads() {
-    for deviations in [Deviations::OURS, Deviations::REFERENCE] {
-        same_on_one_and_two_threads(deviations);
+    let adaptive = WeightMutation::Perturb {
+        sigma: 0.1,
+        adaptive: true,
+    };
+    for (deviations, mutation) in [
+        (Deviations::OURS, WeightMutation::Redraw),
+        (Deviations::REFERENCE, WeightMutation::Redraw),
+        (Deviations::OURS, adaptive),
+        (Deviations::REFERENCE, adaptive),
+    ] {
+        let params = EvolverParams::builder()
+            .deviations(deviations)
+            .weight_mutation(mutation)
+            .fitness_shaping(FitnessShaping::Ranks)
+            .build()
+            .unwrap();
+        same_on_one_and_two_threads(params);
     }
 }
 
-fn same_on_one_and_two_threads(deviations: Deviations) {
-    let params = EvolverParams::builder()
-        .deviations(deviations)
-        .build()
-        .unwrap();
+fn same_on_one_and_two_threads(params: EvolverParams) {
     let run = || {
         let mut pop = population(26, 10, 8, 5);
         let mut ev = Evolver::new(params.clone(), 11);
@@ -305,4 +316,73 @@ fn bad_parameters_and_populations_are_typed_errors() {
             .shape_difference(mixed[2].chromosomes())
             .is_some()
     );
+}
+
+/// The success rule: steps grow while more than a fifth of the mutants
+/// beat their sources, shrink while fewer do, and stay put when the
+/// weight mutation does not adapt.
+#[test]
+fn the_success_rule_follows_the_mutants_wins() {
+    let params = |adaptive| {
+        EvolverParams::builder()
+            .weight_mutation(WeightMutation::Perturb {
+                sigma: 0.1,
+                adaptive,
+            })
+            .build()
+            .unwrap()
+    };
+    // Mutants (the second half) told a fitness beyond every earlier one,
+    // above or below.
+    let run = |adaptive, mutants_win: bool| {
+        let mut ev = Evolver::new(params(adaptive), 3);
+        let mut pop = population(20, 3, 4, 1);
+        for g in 0..5 {
+            let mut fit = fitness_of(&pop);
+            let beyond = 1e3 * f64::from(g + 1);
+            for f in &mut fit[10..] {
+                *f = if mutants_win { beyond } else { -beyond };
+            }
+            pop = ev.next_generation(&pop, &fit).unwrap();
+        }
+        ev.step_scale().scale
+    };
+    // Four updates (the first generation has no mutants to judge).
+    let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-12;
+    assert!(close(run(true, true), (4.0f64 * 0.8).exp()));
+    assert!(close(run(true, false), (-4.0f64 * 0.2).exp()));
+    assert_eq!(run(false, true), 1.0);
+    assert_eq!(run(false, false), 1.0);
+}
+
+/// A checkpoint of an adaptive run carries the rule's state: the resumed
+/// run continues as the uninterrupted one, not from a fresh step.
+#[test]
+fn an_adaptive_run_resumes_exactly() {
+    let params = EvolverParams::builder()
+        .weight_mutation(WeightMutation::Perturb {
+            sigma: 0.2,
+            adaptive: true,
+        })
+        .build()
+        .unwrap();
+    let mut a = AskTell::new(population(12, 3, 5, 2), params.clone(), 4).unwrap();
+    for _ in 0..4 {
+        let f = fitness_of(a.ask());
+        a.tell(&f).unwrap();
+    }
+    let state = a.state();
+    assert_ne!(state.step.scale, 1.0);
+    let mut b = AskTell::from_state(state.clone(), params.clone(), 4).unwrap();
+    let mut fresh = state;
+    fresh.step = Default::default();
+    let mut c = AskTell::from_state(fresh, params, 4).unwrap();
+    for _ in 0..3 {
+        let f = fitness_of(a.ask());
+        a.tell(&f).unwrap();
+        b.tell(&f).unwrap();
+        c.tell(&f).unwrap();
+    }
+    assert_eq!(a.ask(), b.ask());
+    assert_ne!(a.ask(), c.ask());
 }

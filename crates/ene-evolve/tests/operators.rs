@@ -8,9 +8,9 @@ mod common;
 use common::Parts;
 
 use ene_evolve::{
-    ActivationGenes, Chromosomes, Deviations, EvolverParams, MutationRate, Parents, crossover,
-    crossover_block, mutate, mutate_activations, mutate_weights, normalize_fitness, tpm_crossover,
-    weight_mutations,
+    ActivationGenes, Chromosomes, Deviations, EvolverParams, FitnessShaping, MutationRate, Parents,
+    WeightMutation, crossover, crossover_block, mutate, mutate_activations, mutate_weights,
+    normalize_fitness, perturb_weights, rank_fitness, tpm_crossover, weight_mutations,
 };
 use plan_activations::{Activation, Potentiation};
 use plan_core::Matrix;
@@ -156,6 +156,102 @@ proptest! {
             }
         }
     }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn ranks_keep_order_span_the_unit_interval_and_ignore_shift_and_scale(
+        f in prop::collection::vec(-100.0f64..100.0, 2..30), shift in -1e3f64..1e3, scale in 0.01f64..100.0,
+    ) {
+        let nf = rank_fitness(&f).unwrap();
+        let moved: Vec<f64> = f.iter().map(|v| v * scale + shift).collect();
+        prop_assert_eq!(&rank_fitness(&moved).unwrap(), &nf);
+        for i in 0..f.len() {
+            for j in 0..f.len() {
+                if f[i] < f[j] { prop_assert!(nf[i] < nf[j]); }
+                if f[i] == f[j] { prop_assert_eq!(nf[i], nf[j]); }
+            }
+        }
+        // Distinct values: the worst 0, the best 1, the mean rank one half.
+        let mut distinct = f.clone();
+        distinct.sort_by(f64::total_cmp);
+        distinct.dedup();
+        if distinct.len() == f.len() {
+            prop_assert_eq!(nf.iter().copied().fold(f64::MAX, f64::min), 0.0);
+            prop_assert_eq!(nf.iter().copied().fold(f64::MIN, f64::max), 1.0);
+        }
+        let mean = nf.iter().sum::<f64>() / nf.len() as f64;
+        prop_assert!((mean - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn perturbation_moves_every_weight_by_about_sigma(
+        rows in 1usize..10, cols in 1usize..10, sigma in 0.001f64..1.0, seed in any::<u64>(),
+    ) {
+        let before = tagged(rows, cols, 0.0);
+        let mut m = before.clone();
+        perturb_weights(&mut m, sigma, &mut ChaCha8Rng::seed_from_u64(seed));
+        let steps: Vec<f64> = m.as_slice().iter().zip(before.as_slice()).map(|(a, b)| f64::from(a - b)).collect();
+        prop_assert!(steps.iter().all(|d| *d != 0.0));
+        // |N(0, 1)| < 6 everywhere but with probability ~2e−9 a draw.
+        prop_assert!(steps.iter().all(|d| d.abs() < 6.0 * sigma));
+    }
+
+    #[test]
+    fn a_fitter_genome_is_perturbed_less(sigma in 0.001f64..1.0, nf in 0.0f64..1.0, more in 0.0f64..1.0) {
+        let s = WeightMutation::Perturb { sigma, adaptive: false };
+        let fitter = nf + more * (1.0 - nf);
+        prop_assert!(s.sigma(fitter) <= s.sigma(nf));
+        prop_assert!(s.sigma(1.0) > 0.0 && s.sigma(0.0) <= 4.0 * s.sigma(1.0));
+    }
+}
+
+/// The perturbed mutant's weight steps over many weights: mean about 0,
+/// spread about σ of its normalised fitness.
+#[test]
+fn perturbed_mutants_step_by_sigma_of_their_fitness() {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let g = common::plan(20, 50, &mut rng);
+    let mutation = WeightMutation::Perturb {
+        sigma: 0.1,
+        adaptive: false,
+    };
+    let p = EvolverParams::builder()
+        .weight_mutation(mutation)
+        .activation_mutate_prob(0.0)
+        .build()
+        .unwrap();
+    for nf in [0.0, 0.5, 1.0] {
+        let m = mutate(&g, nf, &p, &mut rng);
+        let steps: Vec<f64> = m
+            .weights()
+            .as_slice()
+            .iter()
+            .zip(g.weights().as_slice())
+            .map(|(a, b)| f64::from(a - b))
+            .collect();
+        let n = steps.len() as f64;
+        let mean = steps.iter().sum::<f64>() / n;
+        let sd = (steps.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+        let want = mutation.sigma(nf);
+        // 1000 draws: the mean within 4 standard errors, the spread within 10 %.
+        assert!(mean.abs() < 4.0 * want / n.sqrt(), "nf {nf}: mean {mean}");
+        assert!((sd / want - 1.0).abs() < 0.1, "nf {nf}: sd {sd}, σ {want}");
+    }
+}
+
+#[test]
+fn shapings_agree_on_order_and_ranks_ignore_the_sign_of_costs() {
+    let costs = [-40.0, -55.0, -48.0, -90.0];
+    let paper = FitnessShaping::MaxAbs.normalize(&costs).unwrap();
+    let ranks = FitnessShaping::Ranks.normalize(&costs).unwrap();
+    assert!(paper.iter().all(|&v| v < 0.5), "{paper:?}");
+    assert_eq!(ranks, vec![1.0, 1.0 / 3.0, 2.0 / 3.0, 0.0]);
+    assert!(rank_fitness(&[]).is_err());
+    assert!(rank_fitness(&[1.0, f64::INFINITY]).is_err());
+    assert_eq!(rank_fitness(&[2.0; 3]).unwrap(), vec![0.5; 3]);
 }
 
 #[test]

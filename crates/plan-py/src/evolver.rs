@@ -4,7 +4,8 @@
 //! and the search is `ene_evolve::AskTell`.
 
 use ene_evolve::{
-    ActivationGenes, AskTell, AskTellState, Chromosomes, EvolverParams, Genome, random_weight,
+    ActivationGenes, AskTell, AskTellState, Chromosomes, EvolverParams, Genome, StepScale,
+    random_weight,
 };
 use ene_train::{MlpGenome, PlanGenome};
 use numpy::PyReadonlyArray1;
@@ -62,6 +63,7 @@ type Checkpoint = (
     Population,
     Option<(Population, f64)>,
     Option<Population>,
+    (f64, Vec<f64>),
 );
 
 fn checkpoint<G: Kind>(s: &AskTell<G>) -> Checkpoint {
@@ -76,6 +78,7 @@ fn checkpoint<G: Kind>(s: &AskTell<G>) -> Checkpoint {
         },
         st.best.map(|(g, f)| (one(g), f)),
         st.last_best.map(one),
+        (st.step.scale, st.step.sources),
     )
 }
 
@@ -95,6 +98,7 @@ fn restored<G: Kind>(
     generation: u64,
     best: Option<(&Genomes, f64)>,
     last_best: Option<&Genomes>,
+    step: Option<(f64, Vec<f64>)>,
     params: EvolverParams,
 ) -> PyResult<AskTell<G>> {
     let state = AskTellState {
@@ -102,6 +106,9 @@ fn restored<G: Kind>(
         generation,
         best: first::<G>(best.map(|(g, _)| g))?.zip(best.map(|(_, f)| f)),
         last_best: first(last_best)?,
+        step: step
+            .map(|(scale, sources)| StepScale { scale, sources })
+            .unwrap_or_default(),
     };
     AskTell::from_state(state, params, seed).map_err(to_py)
 }
@@ -203,9 +210,10 @@ impl Evolver {
         Some((Population { genomes }, f))
     }
 
-    /// What a checkpoint holds: `(generation, population, best, last_best)`
-    /// (`best` as a population of one and its fitness; `last_best` the best
-    /// of the last generation told).
+    /// What a checkpoint holds: `(generation, population, best, last_best,
+    /// step)` (`best` as a population of one and its fitness; `last_best`
+    /// the best of the last generation told; `step` the success rule's
+    /// factor and the fitness of the last mutants' sources).
     fn state(&self) -> Checkpoint {
         match &self.search {
             Search::Plan(s) => checkpoint(s),
@@ -218,7 +226,7 @@ impl Evolver {
     /// parameters it ran with: it continues exactly as the one it was
     /// taken from.
     #[staticmethod]
-    #[pyo3(signature = (population, seed, generation, best=None, last_best=None, evolver=None))]
+    #[pyo3(signature = (population, seed, generation, best=None, last_best=None, evolver=None, step=None))]
     fn restore(
         population: &Population,
         seed: u64,
@@ -226,14 +234,21 @@ impl Evolver {
         best: Option<(PyRef<'_, Population>, f64)>,
         last_best: Option<PyRef<'_, Population>>,
         evolver: Option<&Bound<'_, PyDict>>,
+        step: Option<(f64, Vec<f64>)>,
     ) -> PyResult<Self> {
         let params = evolver_params(evolver)?;
         let best = best.as_ref().map(|(p, f)| (&p.genomes, *f));
         let last = last_best.as_ref().map(|p| &p.genomes);
         let search = match &population.genomes {
-            Genomes::Plan(g) => Search::Plan(restored(g, seed, generation, best, last, params)?),
-            Genomes::Mlp(g) => Search::Mlp(restored(g, seed, generation, best, last, params)?),
-            Genomes::Flat(g) => Search::Flat(restored(g, seed, generation, best, last, params)?),
+            Genomes::Plan(g) => {
+                Search::Plan(restored(g, seed, generation, best, last, step, params)?)
+            }
+            Genomes::Mlp(g) => {
+                Search::Mlp(restored(g, seed, generation, best, last, step, params)?)
+            }
+            Genomes::Flat(g) => {
+                Search::Flat(restored(g, seed, generation, best, last, step, params)?)
+            }
         };
         Ok(Self { search })
     }

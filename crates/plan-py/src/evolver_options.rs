@@ -1,14 +1,16 @@
 //! ENE's evolver parameters from a Python dict (`evolver={...}` of the
 //! estimator, the keyword arguments of `Evolver`), every key checked.
 
-use ene_evolve::{BlockScale, Deviations, EvolverParams, ParentPolicy, Strategy};
+use ene_evolve::{
+    BlockScale, Deviations, EvolverParams, FitnessShaping, ParentPolicy, Strategy, WeightMutation,
+};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::error::{PlanError, to_py};
 
 /// The keys a dict of evolver parameters may hold.
-pub(crate) const KEYS: [&str; 19] = [
+pub(crate) const KEYS: [&str; 22] = [
     "policy",
     "strategy",
     "bad_selection_prob",
@@ -28,6 +30,9 @@ pub(crate) const KEYS: [&str; 19] = [
     "save_best_genome",
     "deviations",
     "block_scale",
+    "weight_sigma",
+    "weight_sigma_fixed",
+    "fitness_shaping",
 ];
 
 /// Checked evolver parameters from `options` (`None`: the defaults).
@@ -36,6 +41,7 @@ pub(crate) fn evolver_params(options: Option<&Bound<'_, PyDict>>) -> PyResult<Ev
     let Some(options) = options else {
         return b.build().map_err(to_py);
     };
+    let (mut sigma, mut fixed) = (None, false);
     for (key, value) in options.iter() {
         let key: String = key.extract()?;
         let f = || value.extract::<f64>();
@@ -68,6 +74,21 @@ pub(crate) fn evolver_params(options: Option<&Bound<'_, PyDict>>) -> PyResult<Ev
                 "relative-to-best" => BlockScale::RelativeToBest,
                 other => return Err(bad(&key, other, "fitness, relative-to-best")),
             }),
+            "fitness_shaping" => b.fitness_shaping(match value.extract::<String>()?.as_str() {
+                "max-abs" => FitnessShaping::MaxAbs,
+                "ranks" => FitnessShaping::Ranks,
+                other => return Err(bad(&key, other, "max-abs, ranks")),
+            }),
+            // A step: Gaussian perturbation, adapted by the success rule
+            // unless weight_sigma_fixed; None: the paper's redraws.
+            "weight_sigma" => {
+                sigma = Some(value.extract::<Option<f64>>()?);
+                b
+            }
+            "weight_sigma_fixed" => {
+                fixed = on()?;
+                b
+            }
             "bad_selection_prob" => b.bad_selection_prob(f()?),
             "bad_mutation_prob" => b.bad_mutation_prob(f()?),
             "fitness_bias" => b.fitness_bias(f()?),
@@ -90,6 +111,15 @@ pub(crate) fn evolver_params(options: Option<&Bound<'_, PyDict>>) -> PyResult<Ev
                 )));
             }
         };
+    }
+    if let Some(sigma) = sigma {
+        b = b.weight_mutation(match sigma {
+            Some(sigma) => WeightMutation::Perturb {
+                sigma,
+                adaptive: !fixed,
+            },
+            None => WeightMutation::Redraw,
+        });
     }
     b.build().map_err(to_py)
 }

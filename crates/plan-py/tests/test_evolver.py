@@ -64,6 +64,11 @@ def test_ask_tell_with_rollout_is_the_rust_trainer():
 def test_evolver_options_are_checked():
     Evolver.flat(dim=3, population=4, seed=0, strategy="less-selective", deviations="reference")
     Evolver.flat(dim=3, population=4, seed=0, block_scale="relative-to-best")
+    Evolver.flat(dim=3, population=4, seed=0, weight_sigma=0.05, fitness_shaping="ranks")
+    with pytest.raises(PlanError, match="sigma must be finite and positive"):
+        Evolver.flat(dim=3, population=4, seed=0, weight_sigma=0.0)
+    with pytest.raises(PlanError, match="max-abs, ranks"):
+        Evolver.flat(dim=3, population=4, seed=0, fitness_shaping="rank")
     with pytest.raises(PlanError, match="fitness, relative-to-best"):
         Evolver.flat(dim=3, population=4, seed=0, block_scale="best")
     with pytest.raises(PlanError, match="unknown evolver parameter `nope`"):
@@ -125,10 +130,15 @@ def plan_ene_population(kind, matrices, activations):
     return _plan_ene.Population.from_arrays(kind, matrices, activations)
 
 
-def test_checkpoint_and_resume_continue_the_same_run(tmp_path):
-    whole = Evolver.flat(dim=4, population=10, seed=2, strategy="less-selective")
+@pytest.mark.parametrize(
+    "options",
+    [{}, {"weight_sigma": 0.3, "fitness_shaping": "ranks"}],
+    ids=["paper", "adaptive-steps"],
+)
+def test_checkpoint_and_resume_continue_the_same_run(tmp_path, options):
+    whole = Evolver.flat(dim=4, population=10, seed=2, strategy="less-selective", **options)
     expected = whole.run(sphere, 8)
-    part = Evolver.flat(dim=4, population=10, seed=2, strategy="less-selective")
+    part = Evolver.flat(dim=4, population=10, seed=2, strategy="less-selective", **options)
     history = part.run(sphere, 5)
     part.checkpoint(tmp_path / "c.ckpt")
     resumed = Evolver.resume(tmp_path / "c.ckpt")

@@ -63,15 +63,16 @@ class Evolver:
     def checkpoint(self, path):
         """Saves everything the run's next generations depend on (written
         atomically): :meth:`resume` continues exactly where this left off."""
-        generation, population, best, last_best = self._inner.state()
+        generation, population, best, last_best, step = self._inner.state()
         state = {
-            "format": 1,
+            "format": 2,
             "seed": self._seed,
             "evolver": self._evolver,
             "generation": generation,
             "population": population,
             "best": best,
             "last_best": last_best,
+            "step": step,
         }
         path = os.fspath(path)
         tmp = f"{path}.tmp-{os.getpid()}"
@@ -86,7 +87,8 @@ class Evolver:
         """The evolver of a :meth:`checkpoint`."""
         with open(path, "rb") as f:
             state = pickle.load(f)
-        if not isinstance(state, dict) or state.get("format") != 1:
+        # Format 1 came before the success rule's state: its runs had none.
+        if not isinstance(state, dict) or state.get("format") not in (1, 2):
             raise ValueError(f"{path}: not an Evolver checkpoint")
         inner = _plan_ene.Evolver.restore(
             state["population"],
@@ -95,6 +97,7 @@ class Evolver:
             state["best"],
             state["last_best"],
             state["evolver"] or None,
+            state.get("step"),
         )
         return cls(inner, state["seed"], state["evolver"])
 
