@@ -140,15 +140,18 @@ impl Strategy {
     /// the ablations, which run on the in-process tasks only).
     pub(crate) fn train_flags(self) -> Option<Vec<String>> {
         if self == Strategy::EnePerturb {
-            let mut flags = vec![
-                "--search".to_owned(),
-                "ene".to_owned(),
-                "--ranks".to_owned(),
+            // evolver_params' settings of ene-perturb, as the flags say them.
+            let (sigma, bad) = (PERTURB_SIGMA.to_string(), PERTURB_BAD_MUTATION.to_string());
+            let flags = [
+                "--search",
+                "ene",
+                "--ranks",
+                "--sigma",
+                &sigma,
+                "--fixed-sigma",
             ];
-            flags.extend(["--sigma".to_owned(), PERTURB_SIGMA.to_string()]);
-            flags.extend(["--fixed-sigma".to_owned(), "--bad-mutation-prob".to_owned()]);
-            flags.push(PERTURB_BAD_MUTATION.to_string());
-            return Some(flags);
+            let flags = flags.into_iter().chain(["--bad-mutation-prob", &bad]);
+            return Some(flags.map(str::to_owned).collect());
         }
         let name = self
             .search_kind()

@@ -151,16 +151,21 @@ impl Evolver {
             let second = select_second_parent(&mut rng, good, bad, p.bad_selection_prob, uniform);
             (rng, first, second)
         };
-        let mutant = |i: usize| {
+        // Mutant i's source (a position in the population) and the stream
+        // its mutation goes on drawing from.
+        let mutant_source = |i: usize| {
             let mut rng = random::stream(seed, generation, i, Purpose::Mutant);
             let source = if random::chance(&mut rng, p.bad_mutation_prob) {
                 bad[i]
             } else {
                 good[i]
             };
+            (rng, source)
+        };
+        let mutant = |i: usize| {
+            let (mut rng, source) = mutant_source(i);
             (source, mutate(&population[source], nf[source], p, &mut rng))
         };
-        let mut sources = Vec::with_capacity(half);
         let mut next: Vec<G> = if p.deviations.mutate_copies {
             // Children, then mutants, in one parallel section: each waking
             // of the thread pool costs about as much as making a small
@@ -172,7 +177,7 @@ impl Evolver {
                     if j < half {
                         let (mut rng, a, b) = parents(j);
                         let (pa, pb) = (&population[a], &population[b]);
-                        let child = crossover(
+                        crossover(
                             Parents {
                                 first: pa,
                                 second: pb,
@@ -182,27 +187,18 @@ impl Evolver {
                             },
                             p,
                             &mut rng,
-                        )?;
-                        Ok((None, child))
+                        )
                     } else {
-                        let (source, m) = mutant(j - half);
-                        Ok((Some(source), m))
+                        Ok(mutant(j - half).1)
                     }
                 })
-                .collect::<Result<Vec<_>, EvolveError>>()?
-                .into_iter()
-                .map(|(source, g)| {
-                    sources.extend(source);
-                    g
-                })
-                .collect()
+                .collect::<Result<_, EvolveError>>()?
         } else {
             // The reference makes child i, then mutant i, in place, for i
             // in order: child i sees the genomes mutants 0..i changed. Each
             // genome is the source of at most one mutant (bad[i] or
             // good[i]), so the mutants can be made first, in parallel.
             let mutants: Vec<(usize, G)> = (0..half).into_par_iter().map(mutant).collect();
-            sources.extend(mutants.iter().map(|(source, _)| *source));
             let mut mutated_by = vec![usize::MAX; population.len()];
             for (k, (source, _)) in mutants.iter().enumerate() {
                 mutated_by[*source] = k;
@@ -243,7 +239,11 @@ impl Evolver {
             next[0] = population[best].clone();
         }
         if adaptive {
-            self.step.sources = sources.iter().map(|&i| fitness[i]).collect();
+            // Only the first draw of each mutant's stream picks its
+            // source: redrawing it here is cheap, and keeps the bookkeeping
+            // off runs that do not adapt.
+            let sources = (0..half).map(|i| fitness[mutant_source(i).1]).collect();
+            self.step.sources = sources;
         }
         self.generation += 1;
         Ok(next)

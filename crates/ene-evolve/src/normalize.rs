@@ -43,18 +43,13 @@ pub fn rank_fitness(fitness: &[f64]) -> Result<Vec<f64>, EvolveError> {
     order.sort_by(|&a, &b| fitness[a].total_cmp(&fitness[b]));
     let mut nf = vec![0.0; n];
     let mut start = 0;
-    while start < n {
-        // The run of equal values order[start..end] shares its mean rank.
-        let end = start
-            + order[start..]
-                .iter()
-                .take_while(|&&i| fitness[i] == fitness[order[start]])
-                .count();
-        let rank = (start + end - 1) as f64 / 2.0;
-        for &i in &order[start..end] {
+    // Each run of equal values shares its mean rank.
+    for run in order.chunk_by(|&a, &b| fitness[a] == fitness[b]) {
+        let rank = (2 * start + run.len() - 1) as f64 / 2.0;
+        for &i in run {
             nf[i] = rank / (n - 1) as f64;
         }
-        start = end;
+        start += run.len();
     }
     Ok(nf)
 }
