@@ -46,7 +46,7 @@ const EXPERIMENTS: [Experiment; 2] = [
         population: 300,
         episodes: 10,
         generations: 30,
-        quick_generations: 2,
+        quick_generations: 1,
         held_out: 100,
         max_seeds: 1,
         threshold: Some(200.0),

@@ -16,7 +16,8 @@ use plan_experiments::stats::{median, quantile};
 /// Options of `compare-strategies`.
 #[derive(clap::Args)]
 pub(crate) struct CompareArgs {
-    /// Three seeds and no ablations (the main four strategies).
+    /// Three seeds, a quarter of each budget and no ablations (the main
+    /// four strategies).
     #[arg(long)]
     quick: bool,
     /// Seeds per task and strategy (default 10, or 3 with --quick).
@@ -96,19 +97,20 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let native = |t: &Task| matches!(t.kind, compare_task::Kind::Native { .. });
-    let tasks: Vec<&Task> = TASKS
+    let tasks: Vec<Task> = TASKS
         .iter()
         .filter(|t| match &args.only {
             Some(o) => t.id.contains(o.as_str()),
             None => !((args.quick || args.no_native) && native(t)),
         })
+        .map(|&t| if args.quick { t.quick() } else { t })
         .collect();
     if tasks.is_empty() {
         return Err(format!("no task's id contains {:?}", args.only));
     }
     let mut natives = Natives::new(&args.python);
     let mut results = Vec::new();
-    for task in tasks {
+    for task in &tasks {
         let strategies: Vec<Strategy> = Strategy::all(args.quick)
             .into_iter()
             .filter(|s| !native(task) || s.train_flags().is_some())

@@ -268,6 +268,9 @@ pub(crate) const TASKS: [Task; 14] = [
     },
 ];
 
+/// The share of each budget `--quick` spends.
+const QUICK_SHARE: u64 = 4;
+
 impl Task {
     /// The threshold a control task is solved at.
     pub(crate) fn threshold(&self) -> Option<f64> {
@@ -320,6 +323,16 @@ impl Task {
         } else {
             "genome evaluations"
         }
+    }
+
+    /// The task on a quarter of its budget: `--quick` checks that every
+    /// strategy runs and reports, not how far it gets.
+    pub(crate) fn quick(mut self) -> Task {
+        match &mut self.kind {
+            Kind::Control { steps, .. } | Kind::Native { steps, .. } => *steps /= QUICK_SHARE,
+            Kind::Classify { evaluations, .. } => *evaluations /= QUICK_SHARE,
+        }
+        self
     }
 
     /// The budget on that axis.
@@ -695,6 +708,16 @@ mod tests {
                 );
             }
             None => assert!(r.curve.iter().all(|q| q.score < 475.0)),
+        }
+    }
+
+    #[test]
+    fn quick_keeps_every_task_but_a_quarter_of_its_budget() {
+        for task in TASKS {
+            let quick = task.quick();
+            assert_eq!(quick.id, task.id);
+            assert_eq!(quick.x_budget() * 4.0, task.x_budget(), "{}", task.id);
+            assert_eq!(quick.threshold(), task.threshold());
         }
     }
 }

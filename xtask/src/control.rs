@@ -261,7 +261,7 @@ fn train<E: Environment + Clone + Sync>(
 }
 
 /// Every task with both genome kinds over `seeds` seeds, and the figure.
-/// `quick` caps every budget at 100 generations (Pendulum's PLAN runs,
+/// `quick` caps every budget at 50 generations (Pendulum's PLAN runs,
 /// which never solve, would otherwise take minutes).
 pub(crate) fn experiments(
     seeds: u64,
@@ -274,7 +274,7 @@ pub(crate) fn experiments(
     for task in &TASKS {
         let task = &Task {
             generations: if quick {
-                task.generations.min(100)
+                task.generations.min(50)
             } else {
                 task.generations
             },
