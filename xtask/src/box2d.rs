@@ -22,13 +22,12 @@ const EXPERIMENTS: [Experiment; 2] = [
         describe: "ENE + PLAN policy (no hidden layer), pop 300, weight-mutation threshold 4",
         population: 300,
         episodes: 3,
-        generations: 200,
+        generations: 150,
         quick_generations: 5,
         held_out: 100,
         max_seeds: 5,
         threshold: Some(200.0),
         stop: Stop::At(300.0),
-        seconds: Some(300.0),
         // The reference's threshold 16 makes a mutant of this 2×8 matrix
         // draw 16 or more of its 16 weights anew (about ten distinct);
         // 4 draws about five for a good genome (docs/CONTROL.md).
@@ -51,7 +50,6 @@ const EXPERIMENTS: [Experiment; 2] = [
         max_seeds: 1,
         threshold: Some(200.0),
         stop: Stop::Never,
-        seconds: None,
         extra: &[
             "--hidden",
             "256,256",
@@ -70,8 +68,8 @@ const EXPERIMENTS: [Experiment; 2] = [
 ];
 
 /// The LunarLander rows: up to 5 seeds of the PLAN setup (each at most
-/// 5 minutes) and one of the expert MLP (30 generations of 3000 episodes,
-/// about 8 minutes), or one run each on the quick budgets if `quick`.
+/// 150 generations of 900 episodes) and one of the expert MLP (30
+/// generations of 3000 episodes), or one run each on the quick budgets if `quick`.
 pub(crate) fn experiments(
     seeds: u64,
     quick: bool,

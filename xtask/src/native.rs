@@ -31,9 +31,6 @@ pub(crate) struct Experiment {
     pub(crate) threshold: Option<f64>,
     /// When a run stops early.
     pub(crate) stop: Stop,
-    /// Wall-clock cap of a run in the full budget, seconds (a run stops
-    /// after the generation that passes it).
-    pub(crate) seconds: Option<f64>,
     /// Further arguments of the example.
     pub(crate) extra: &'static [&'static str],
     /// The figure it is drawn in.
@@ -218,9 +215,6 @@ fn run(
         if let Some(t) = target {
             cmd.args(["--target", &t.to_string()]);
         }
-        if let (Some(limit), false) = (e.seconds, quick) {
-            cmd.args(["--seconds", &limit.to_string()]);
-        }
         let status = cmd
             .status()
             .map_err(|err| format!("{}: {err}", binary.display()))?;
@@ -317,14 +311,10 @@ fn entry(
         method: e.describe.into(),
         threshold: e.threshold,
         budget: format!(
-            "pop {} × {} episode{}, ≤ {generations} generations{}{}",
+            "pop {} × {} episode{}, ≤ {generations} generations{}",
             e.population,
             e.episodes,
             if e.episodes == 1 { "" } else { "s" },
-            match (e.seconds, quick) {
-                (Some(limit), false) => format!(" or {limit:.0} s"),
-                _ => String::new(),
-            },
             if quick { " (quick budget)" } else { "" }
         ),
         figures: if runs.is_empty() {
