@@ -4,7 +4,8 @@
 use clap::ValueEnum;
 use ene_control::cli::SearchKind;
 use ene_evolve::{
-    AskTell, BlockScale, Deviations, EvolverParams, FitnessShaping, Genome, Search, WeightMutation,
+    AskTell, BlockScale, Deviations, EvolverParams, FitnessShaping, Genome, Recombination, Search,
+    WeightMutation,
 };
 
 /// A strategy of the comparison.
@@ -26,6 +27,9 @@ pub(crate) enum Strategy {
     /// (`WeightMutation::Perturb`, a fixed σ) and mutants made from the
     /// good half only.
     EnePerturb,
+    /// `EnePerturb` whose children are the good half's weighted mean
+    /// moved by an adapted Gaussian step (`Recombination::Weighted`).
+    EneRecombine,
     /// CMA-ES from zero weights, σ₀ = 0.5, Hansen's default λ.
     Cmaes,
     /// ARS V1-t (V2-t on control, whose observations are normalised), from
@@ -36,6 +40,9 @@ pub(crate) enum Strategy {
 /// `ene-perturb`'s step (fixed) and probability of mutating a bad genome.
 const PERTURB_SIGMA: f64 = 0.1;
 const PERTURB_BAD_MUTATION: f64 = 0.0;
+/// `ene-recombine`'s first step, of its children and of its mutants
+/// (both then scaled by the adaptation).
+const RECOMBINE_SIGMA: f64 = 0.2;
 
 /// One of our departures from the reference's operators.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -86,6 +93,7 @@ impl Strategy {
                 Strategy::EneRelative,
                 Strategy::EneRanks,
                 Strategy::EnePerturb,
+                Strategy::EneRecombine,
             ]);
         }
         v
@@ -100,6 +108,7 @@ impl Strategy {
             Strategy::EneRelative => "ene-relative".into(),
             Strategy::EneRanks => "ene-ranks".into(),
             Strategy::EnePerturb => "ene-perturb".into(),
+            Strategy::EneRecombine => "ene-recombine".into(),
             Strategy::Cmaes => "cmaes".into(),
             Strategy::Ars => "ars".into(),
         }
@@ -115,6 +124,9 @@ impl Strategy {
             Strategy::EneRanks => "ENE, fitness normalised by rank".into(),
             Strategy::EnePerturb => format!(
                 "ENE, ranks, Gaussian weight steps (σ {PERTURB_SIGMA}), mutants of the good half"
+            ),
+            Strategy::EneRecombine => format!(
+                "ENE, ranks, children of the good half's weighted mean and mutants of the good half, Gaussian steps from σ {RECOMBINE_SIGMA}, adapted"
             ),
             Strategy::Cmaes => "CMA-ES (σ₀ 0.5, default λ, from 0)".into(),
             Strategy::Ars => "ARS V1-t (N 8, b 4, α 0.02, ν 0.03, from 0)".into(),
@@ -132,16 +144,21 @@ impl Strategy {
             Strategy::EneWithout(_)
             | Strategy::EneRelative
             | Strategy::EneRanks
-            | Strategy::EnePerturb => None,
+            | Strategy::EnePerturb
+            | Strategy::EneRecombine => None,
         }
     }
 
     /// The flags of the native `train` examples that run it (`None` for
     /// the ablations, which run on the in-process tasks only).
     pub(crate) fn train_flags(self) -> Option<Vec<String>> {
-        if self == Strategy::EnePerturb {
-            // evolver_params' settings of ene-perturb, as the flags say them.
-            let (sigma, bad) = (PERTURB_SIGMA.to_string(), PERTURB_BAD_MUTATION.to_string());
+        if matches!(self, Strategy::EnePerturb | Strategy::EneRecombine) {
+            // evolver_params' settings, as the flags say them.
+            let (sigma, bad) = (
+                self.perturb_sigma().to_string(),
+                PERTURB_BAD_MUTATION.to_string(),
+            );
+            let recombine = RECOMBINE_SIGMA.to_string();
             let flags = [
                 "--search",
                 "ene",
@@ -151,7 +168,13 @@ impl Strategy {
                 "--fixed-sigma",
             ];
             let flags = flags.into_iter().chain(["--bad-mutation-prob", &bad]);
-            return Some(flags.map(str::to_owned).collect());
+            let extra = (self == Strategy::EneRecombine).then_some(["--recombine", &recombine]);
+            return Some(
+                flags
+                    .chain(extra.into_iter().flatten())
+                    .map(str::to_owned)
+                    .collect(),
+            );
         }
         let name = self
             .search_kind()
@@ -160,13 +183,24 @@ impl Strategy {
         Some(vec!["--search".to_owned(), name])
     }
 
+    /// The mutants' Gaussian step of `ene-perturb` and `ene-recombine`.
+    fn perturb_sigma(self) -> f64 {
+        if self == Strategy::EneRecombine {
+            RECOMBINE_SIGMA
+        } else {
+            PERTURB_SIGMA
+        }
+    }
+
     /// ENE's parameters (ENE searches activations too, from a random
     /// population); an error for a weight-vector strategy.
     fn evolver_params(self) -> Result<EvolverParams, String> {
         let deviations = match self {
-            Strategy::Ene | Strategy::EneRelative | Strategy::EneRanks | Strategy::EnePerturb => {
-                Deviations::OURS
-            }
+            Strategy::Ene
+            | Strategy::EneRelative
+            | Strategy::EneRanks
+            | Strategy::EnePerturb
+            | Strategy::EneRecombine => Deviations::OURS,
             Strategy::EneReference => Deviations::REFERENCE,
             Strategy::EneWithout(d) => Deviations::OURS
                 .without(d.id().0)
@@ -178,14 +212,15 @@ impl Strategy {
         } else {
             BlockScale::Fitness
         };
-        let shaping = if matches!(self, Strategy::EneRanks | Strategy::EnePerturb) {
+        let perturb = matches!(self, Strategy::EnePerturb | Strategy::EneRecombine);
+        let shaping = if perturb || self == Strategy::EneRanks {
             FitnessShaping::Ranks
         } else {
             FitnessShaping::MaxAbs
         };
-        let mutation = if self == Strategy::EnePerturb {
+        let mutation = if perturb {
             WeightMutation::Perturb {
-                sigma: PERTURB_SIGMA,
+                sigma: self.perturb_sigma(),
                 adaptive: false,
             }
         } else {
@@ -196,8 +231,13 @@ impl Strategy {
             .block_scale(scale)
             .fitness_shaping(shaping)
             .weight_mutation(mutation);
-        if self == Strategy::EnePerturb {
+        if perturb {
             b = b.bad_mutation_prob(PERTURB_BAD_MUTATION);
+        }
+        if self == Strategy::EneRecombine {
+            b = b.recombination(Recombination::Weighted {
+                sigma: RECOMBINE_SIGMA,
+            });
         }
         b.build().map_err(|e| e.to_string())
     }

@@ -10,8 +10,8 @@ use std::time::{Duration, Instant};
 use clap::ValueEnum;
 use ene_baselines::{Ars, ArsParams, BaselineError, CmaEs, CmaEsParams};
 use ene_evolve::{
-    BlockScale, Deviations, EvolveError, EvolverParams, FitnessShaping, Genome, Search, Strategy,
-    WeightMutation,
+    BlockScale, Deviations, EvolveError, EvolverParams, FitnessShaping, Genome, Recombination,
+    Search, Strategy, WeightMutation,
 };
 use ene_train::{GenerationRecord, MlpGenome, PlanGenome};
 use plan_activations::{Activation, Potentiation};
@@ -219,6 +219,13 @@ pub struct TrainArgs {
     /// With `--sigma`: a fixed step instead of the success rule's.
     #[arg(long)]
     pub fixed_sigma: bool,
+    /// Make every child the good half's mean weighted by rank, moved by a
+    /// Gaussian step starting at this σ and adapted over the run
+    /// (`Recombination::Weighted`), instead of the paper's crossover of
+    /// two parents; with `--sigma`, mutants' steps are scaled alike
+    /// (give `--fixed-sigma`).
+    #[arg(long)]
+    pub recombine: Option<f64>,
     /// Normalise fitness by rank (`FitnessShaping::Ranks`) instead of the
     /// paper's `(f + M) / 2M`.
     #[arg(long)]
@@ -361,6 +368,10 @@ impl TrainArgs {
                 FitnessShaping::Ranks
             } else {
                 FitnessShaping::MaxAbs
+            })
+            .recombination(match self.recombine {
+                Some(sigma) => Recombination::Weighted { sigma },
+                None => Recombination::Pairs,
             })
             .build()?;
         builder

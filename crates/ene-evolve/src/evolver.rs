@@ -7,8 +7,9 @@ use crate::crossover::{Parents, crossover};
 use crate::error::EvolveError;
 use crate::genome::Genome;
 use crate::mutation::mutate;
-use crate::params::{EvolverParams, ParentPolicy, WeightMutation};
+use crate::params::{EvolverParams, ParentPolicy, Recombination, WeightMutation};
 use crate::random::{self, Purpose};
+use crate::recombination;
 use crate::search::Search;
 use crate::selection::select_second_parent;
 
@@ -25,17 +26,23 @@ pub struct Evolver {
     step: StepScale,
 }
 
-/// The success rule's state ([`WeightMutation::Perturb`] with `adaptive`):
-/// the factor on every perturbation step, and the fitness of the genome
-/// each mutant of the last generation made was made from, to tell whether
-/// it beat it. Part of a checkpoint ([`AskTellState`]).
+/// The state of whatever adapts the steps over a run: the success rule
+/// ([`WeightMutation::Perturb`] with `adaptive`) or the step-size
+/// adaptation of [`Recombination::Weighted`]. Part of a checkpoint
+/// ([`AskTellState`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepScale {
     /// The factor on the steps, 1 at the start.
     pub scale: f64,
-    /// The fitness of each last-made mutant's source, in mutant order
-    /// (empty before the first generation is made).
+    /// The success rule: the fitness of each last-made mutant's source,
+    /// in mutant order (empty before the first generation is made).
     pub sources: Vec<f64>,
+    /// Weighted recombination: the evolution path of the children's
+    /// selected steps (empty before the first adaptation).
+    pub path: Vec<f64>,
+    /// Weighted recombination: the mean the last children were made
+    /// from (empty before the first generation is made).
+    pub mean: Vec<f64>,
 }
 
 impl Default for StepScale {
@@ -43,6 +50,8 @@ impl Default for StepScale {
         Self {
             scale: 1.0,
             sources: Vec::new(),
+            path: Vec::new(),
+            mean: Vec::new(),
         }
     }
 }
@@ -68,8 +77,12 @@ impl StepScale {
             .filter(|(m, s)| m > s)
             .count();
         let rate = wins as f64 / mutant_fitness.len() as f64;
-        self.scale =
-            (self.scale * (rate - TARGET_SUCCESS).exp()).clamp(SCALE_RANGE.0, SCALE_RANGE.1);
+        self.rescale((rate - TARGET_SUCCESS).exp());
+    }
+
+    /// Multiplies the factor by `by`, within [`SCALE_RANGE`].
+    pub(crate) fn rescale(&mut self, by: f64) {
+        self.scale = (self.scale * by).clamp(SCALE_RANGE.0, SCALE_RANGE.1);
     }
 }
 
@@ -123,6 +136,38 @@ impl Evolver {
         if adaptive {
             self.step.update(&fitness[half..2 * half]);
         }
+        // Weighted recombination: the step adapts to the children the good
+        // half kept, then the next children's mean is the good half's.
+        let recombine = match self.params.recombination {
+            Recombination::Weighted { sigma } if self.params.weight_evolve => Some(sigma),
+            _ => None,
+        };
+        let first_child = usize::from(self.params.save_best_genome);
+        if let Some(sigma) = recombine {
+            let ranked: Vec<usize> = good.iter().rev().copied().collect();
+            let weights = recombination::recombination_weights(half);
+            let children = first_child..half;
+            recombination::adapt(
+                &mut self.step,
+                population,
+                &ranked,
+                &weights,
+                sigma,
+                children,
+            );
+            self.step.mean = recombination::weighted_mean(population, &ranked, &weights);
+        }
+        let (mean, child_sigma) = (&self.step.mean, recombine.map(|s| s * self.step.scale));
+        // A child of weighted recombination: the paper's crossover gives
+        // its activations, the mean and a step its weights.
+        let recombined = |child: Result<G, EvolveError>, rng: &mut _| {
+            child.map(|mut c| {
+                if let Some(sigma) = child_sigma {
+                    recombination::step_from(&mut c, mean, sigma, rng);
+                }
+                c
+            })
+        };
         // The steps of this generation: the rule's factor on the sigma.
         let scaled;
         let p = match self.params.weight_mutation {
@@ -177,7 +222,7 @@ impl Evolver {
                     if j < half {
                         let (mut rng, a, b) = parents(j);
                         let (pa, pb) = (&population[a], &population[b]);
-                        crossover(
+                        let child = crossover(
                             Parents {
                                 first: pa,
                                 second: pb,
@@ -187,7 +232,8 @@ impl Evolver {
                             },
                             p,
                             &mut rng,
-                        )
+                        );
+                        recombined(child, &mut rng)
                     } else {
                         Ok(mutant(j - half).1)
                     }
@@ -217,7 +263,7 @@ impl Evolver {
                         ParentPolicy::Aggressive => &population[a],
                         ParentPolicy::Explorer => seen(a, i),
                     };
-                    crossover(
+                    let child = crossover(
                         Parents {
                             first: pa,
                             second: seen(b, i),
@@ -227,7 +273,8 @@ impl Evolver {
                         },
                         p,
                         &mut rng,
-                    )
+                    );
+                    recombined(child, &mut rng)
                 })
                 .collect::<Result<_, EvolveError>>()?;
             children

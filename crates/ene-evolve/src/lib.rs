@@ -30,8 +30,11 @@
 //!   whose every return is negative). Beyond the paper,
 //!   [`WeightMutation::Perturb`] mutates weights by Gaussian steps (fixed,
 //!   or scaled over the run by a success rule, [`StepScale`]) instead of
-//!   redrawing them, and [`FitnessShaping::Ranks`] normalises fitness by
-//!   rank ([`rank_fitness`], [`perturb_weights`]); both are off by default.
+//!   redrawing them, [`FitnessShaping::Ranks`] normalises fitness by
+//!   rank ([`rank_fitness`], [`perturb_weights`]), and
+//!   [`Recombination::Weighted`] makes every child from the good half's
+//!   mean weighted by rank ([`recombination_weights`]), moved by a step
+//!   that adapts over the run; all three are off by default.
 //! - [`EvolverParams`] is built by a builder with the paper's defaults and
 //!   validated by `build()`; [`Strategy`] presets the selection
 //!   probabilities and [`ParentPolicy`] picks the first parent.
@@ -86,6 +89,7 @@ mod mutation;
 mod normalize;
 mod params;
 mod random;
+mod recombination;
 mod search;
 mod selection;
 
@@ -99,9 +103,10 @@ pub use mutation::{
 pub use normalize::{normalize_fitness, rank_fitness};
 pub use params::{
     BlockScale, Deviations, EvolverParams, EvolverParamsBuilder, FitnessShaping, ParentPolicy,
-    Strategy, WeightMutation,
+    Recombination, Strategy, WeightMutation,
 };
 pub use random::{activation as random_activation, weight as random_weight};
+pub use recombination::recombination_weights;
 pub use search::Search;
 pub use selection::{first_parent_dominates, select_second_parent};
 

@@ -142,6 +142,43 @@ impl WeightMutation {
     }
 }
 
+/// How the crossover half of a generation is made (docs/DEVIATIONS.md #18).
+///
+/// The paper's children each take a block of one parent's matrices into a
+/// copy of another's: in a space of hundreds of weights that keeps most of
+/// one genome and learns little from the rest of the population.
+/// [`Recombination::Weighted`] gives every child the weighted mean of the
+/// good half, the fitter a genome the larger its share, and moves it by a
+/// Gaussian step whose length cumulative step-size adaptation sets (as
+/// CMA-ES does for its mean): steps grow while the selected children keep
+/// moving one way and shrink when they cancel out.
+///
+/// ```
+/// use ene_evolve::{EvolverParams, Recombination, WeightMutation};
+/// let r = Recombination::Weighted { sigma: 0.5 };
+/// let p = EvolverParams::builder().recombination(r).build()?;
+/// assert_eq!(p.recombination(), r);
+/// // One rule sets the steps' length: the success rule cannot join it.
+/// let ruled = WeightMutation::Perturb { sigma: 0.1, adaptive: true };
+/// assert!(EvolverParams::builder().recombination(r).weight_mutation(ruled).build().is_err());
+/// # Ok::<(), ene_evolve::EvolveError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub enum Recombination {
+    /// The paper's eugenic crossover of two parents (the default).
+    #[default]
+    Pairs,
+    /// Every child's weights are the good half's weighted mean
+    /// ([`recombination_weights`](crate::recombination_weights) by rank)
+    /// plus `s · sigma · N(0, I)`, `s` adapted over the run; its
+    /// activations come from the paper's crossover. A
+    /// [`WeightMutation::Perturb`] mutant's step is scaled by the same `s`.
+    Weighted {
+        /// The children's step at the start (`s` = 1).
+        sigma: f64,
+    },
+}
+
 /// How fitness values become the normalised fitness `nf` in [0, 1] that
 /// scales every operator (docs/DEVIATIONS.md #17).
 ///
@@ -328,6 +365,7 @@ pub struct EvolverParams {
     pub(crate) block_scale: BlockScale,
     pub(crate) weight_mutation: WeightMutation,
     pub(crate) fitness_shaping: FitnessShaping,
+    pub(crate) recombination: Recombination,
 }
 
 impl Default for EvolverParams {
@@ -354,6 +392,7 @@ impl Default for EvolverParams {
             block_scale: BlockScale::Fitness,
             weight_mutation: WeightMutation::Redraw,
             fitness_shaping: FitnessShaping::MaxAbs,
+            recombination: Recombination::Pairs,
         }
     }
 }
@@ -427,6 +466,9 @@ fields! {
     /// How fitness becomes normalised fitness (default
     /// [`FitnessShaping::MaxAbs`], the paper's).
     fitness_shaping: FitnessShaping;
+    /// How the crossover half is made (default [`Recombination::Pairs`],
+    /// the paper's).
+    recombination: Recombination;
 }
 
 impl EvolverParams {
@@ -549,6 +591,22 @@ impl EvolverParamsBuilder {
                 name: "weight_mutation",
                 reason: format!("Perturb's sigma must be finite and positive, found {sigma}"),
             });
+        }
+        if let Recombination::Weighted { sigma } = p.recombination {
+            if !(sigma.is_finite() && sigma > 0.0) {
+                return Err(EvolveError::InvalidParameter {
+                    name: "recombination",
+                    reason: format!("Weighted's sigma must be finite and positive, found {sigma}"),
+                });
+            }
+            if let WeightMutation::Perturb { adaptive: true, .. } = p.weight_mutation {
+                return Err(EvolveError::InvalidParameter {
+                    name: "weight_mutation",
+                    reason: "weighted recombination adapts the steps itself; \
+                             the success rule (adaptive Perturb) cannot also set them"
+                        .into(),
+                });
+            }
         }
         Ok(p)
     }

@@ -63,8 +63,12 @@ type Checkpoint = (
     Population,
     Option<(Population, f64)>,
     Option<Population>,
-    (f64, Vec<f64>),
+    Step,
 );
+
+/// The steps' adaptation in a checkpoint: the factor, the success rule's
+/// sources, weighted recombination's path and mean.
+type Step = (f64, Vec<f64>, Vec<f64>, Vec<f64>);
 
 fn checkpoint<G: Kind>(s: &AskTell<G>) -> Checkpoint {
     let st = s.state();
@@ -78,7 +82,7 @@ fn checkpoint<G: Kind>(s: &AskTell<G>) -> Checkpoint {
         },
         st.best.map(|(g, f)| (one(g), f)),
         st.last_best.map(one),
-        (st.step.scale, st.step.sources),
+        (st.step.scale, st.step.sources, st.step.path, st.step.mean),
     )
 }
 
@@ -98,7 +102,7 @@ fn restored<G: Kind>(
     generation: u64,
     best: Option<(&Genomes, f64)>,
     last_best: Option<&Genomes>,
-    step: Option<(f64, Vec<f64>)>,
+    step: Option<Step>,
     params: EvolverParams,
 ) -> PyResult<AskTell<G>> {
     let state = AskTellState {
@@ -107,7 +111,12 @@ fn restored<G: Kind>(
         best: first::<G>(best.map(|(g, _)| g))?.zip(best.map(|(_, f)| f)),
         last_best: first(last_best)?,
         step: step
-            .map(|(scale, sources)| StepScale { scale, sources })
+            .map(|(scale, sources, path, mean)| StepScale {
+                scale,
+                sources,
+                path,
+                mean,
+            })
             .unwrap_or_default(),
     };
     AskTell::from_state(state, params, seed).map_err(to_py)
@@ -212,8 +221,9 @@ impl Evolver {
 
     /// What a checkpoint holds: `(generation, population, best, last_best,
     /// step)` (`best` as a population of one and its fitness; `last_best`
-    /// the best of the last generation told; `step` the success rule's
-    /// factor and the fitness of the last mutants' sources).
+    /// the best of the last generation told; `step` the steps' factor,
+    /// the fitness of the last mutants' sources, and weighted
+    /// recombination's path and mean).
     fn state(&self) -> Checkpoint {
         match &self.search {
             Search::Plan(s) => checkpoint(s),
@@ -234,7 +244,7 @@ impl Evolver {
         best: Option<(PyRef<'_, Population>, f64)>,
         last_best: Option<PyRef<'_, Population>>,
         evolver: Option<&Bound<'_, PyDict>>,
-        step: Option<(f64, Vec<f64>)>,
+        step: Option<Step>,
     ) -> PyResult<Self> {
         let params = evolver_params(evolver)?;
         let best = best.as_ref().map(|(p, f)| (&p.genomes, *f));

@@ -2,7 +2,8 @@
 //! estimator, the keyword arguments of `Evolver`), every key checked.
 
 use ene_evolve::{
-    BlockScale, Deviations, EvolverParams, FitnessShaping, ParentPolicy, Strategy, WeightMutation,
+    BlockScale, Deviations, EvolverParams, FitnessShaping, ParentPolicy, Recombination, Strategy,
+    WeightMutation,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -10,7 +11,7 @@ use pyo3::types::PyDict;
 use crate::error::{PlanError, to_py};
 
 /// The keys a dict of evolver parameters may hold.
-pub(crate) const KEYS: [&str; 22] = [
+pub(crate) const KEYS: [&str; 23] = [
     "policy",
     "strategy",
     "bad_selection_prob",
@@ -33,6 +34,7 @@ pub(crate) const KEYS: [&str; 22] = [
     "weight_sigma",
     "weight_sigma_fixed",
     "fitness_shaping",
+    "recombine_sigma",
 ];
 
 /// Checked evolver parameters from `options` (`None`: the defaults).
@@ -89,6 +91,12 @@ pub(crate) fn evolver_params(options: Option<&Bound<'_, PyDict>>) -> PyResult<Ev
                 fixed = on()?;
                 b
             }
+            // Children of the good half's weighted mean, from this step;
+            // None: the paper's crossover of two parents.
+            "recombine_sigma" => b.recombination(match value.extract::<Option<f64>>()? {
+                Some(sigma) => Recombination::Weighted { sigma },
+                None => Recombination::Pairs,
+            }),
             "bad_selection_prob" => b.bad_selection_prob(f()?),
             "bad_mutation_prob" => b.bad_mutation_prob(f()?),
             "fitness_bias" => b.fitness_bias(f()?),

@@ -67,6 +67,11 @@ def test_evolver_options_are_checked():
     Evolver.flat(dim=3, population=4, seed=0, weight_sigma=0.05, fitness_shaping="ranks")
     with pytest.raises(PlanError, match="sigma must be finite and positive"):
         Evolver.flat(dim=3, population=4, seed=0, weight_sigma=0.0)
+    Evolver.flat(dim=3, population=4, seed=0, recombine_sigma=0.2)
+    with pytest.raises(PlanError, match="Weighted's sigma must be finite and positive"):
+        Evolver.flat(dim=3, population=4, seed=0, recombine_sigma=float("nan"))
+    with pytest.raises(PlanError, match="success rule"):
+        Evolver.flat(dim=3, population=4, seed=0, recombine_sigma=0.2, weight_sigma=0.1)
     with pytest.raises(PlanError, match="max-abs, ranks"):
         Evolver.flat(dim=3, population=4, seed=0, fitness_shaping="rank")
     with pytest.raises(PlanError, match="fitness, relative-to-best"):
@@ -132,8 +137,12 @@ def plan_ene_population(kind, matrices, activations):
 
 @pytest.mark.parametrize(
     "options",
-    [{}, {"weight_sigma": 0.3, "fitness_shaping": "ranks"}],
-    ids=["paper", "adaptive-steps"],
+    [
+        {},
+        {"weight_sigma": 0.3, "fitness_shaping": "ranks"},
+        {"recombine_sigma": 0.3, "weight_sigma": 0.1, "weight_sigma_fixed": True},
+    ],
+    ids=["paper", "adaptive-steps", "recombination"],
 )
 def test_checkpoint_and_resume_continue_the_same_run(tmp_path, options):
     whole = Evolver.flat(dim=4, population=10, seed=2, strategy="less-selective", **options)

@@ -1,0 +1,171 @@
+//! Weighted recombination (DEVIATIONS.md #18): where children start, how
+//! their steps adapt, and that a checkpoint carries the adaptation.
+
+// Test helpers may unwrap: a failure is the test failing.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use ene_evolve::{
+    AskTell, Chromosomes, Evolver, EvolverParams, FitnessShaping, Genome, Recombination,
+    WeightMutation, recombination_weights,
+};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+fn population(p: usize, rows: usize, cols: usize, seed: u64) -> Vec<Chromosomes> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..p).map(|_| common::plan(rows, cols, &mut rng)).collect()
+}
+
+fn weighted(sigma: f64) -> EvolverParams {
+    EvolverParams::builder()
+        .recombination(Recombination::Weighted { sigma })
+        .build()
+        .unwrap()
+}
+
+/// A fitness of the weights alone.
+fn scored(pop: &[Chromosomes], f: impl Fn(&[f32]) -> f64) -> Vec<f64> {
+    pop.iter()
+        .map(|g| f(&g.chromosomes().flat_weights()))
+        .collect()
+}
+
+fn slope(w: &[f32]) -> f64 {
+    w.iter().map(|&x| f64::from(x)).sum()
+}
+
+fn bowl(w: &[f32]) -> f64 {
+    -w.iter().map(|&x| f64::from(x).powi(2)).sum::<f64>()
+}
+
+/// With a vanishing step every child (positions 1 to half − 1; 0 keeps the
+/// best) is the good half's mean, weighted by rank, the best first.
+#[test]
+fn children_start_from_the_good_halfs_weighted_mean() {
+    let pop = population(12, 3, 4, 7);
+    let fit = scored(&pop, slope);
+    let mut order: Vec<usize> = (0..pop.len()).collect();
+    order.sort_by(|&a, &b| fit[b].total_cmp(&fit[a]));
+    let weights = recombination_weights(6);
+    let mean: Vec<f64> = (0..12)
+        .map(|k| {
+            order[..6]
+                .iter()
+                .zip(&weights)
+                .map(|(&g, w)| w * f64::from(pop[g].chromosomes().flat_weights()[k]))
+                .sum()
+        })
+        .collect();
+    let next = Evolver::new(weighted(1e-12), 3)
+        .next_generation(&pop, &fit)
+        .unwrap();
+    assert_eq!(next[0], pop[order[0]]);
+    for child in &next[1..6] {
+        for (w, m) in child.chromosomes().flat_weights().iter().zip(&mean) {
+            assert!((f64::from(*w) - m).abs() < 1e-6, "{w} vs {m}");
+        }
+    }
+    // The paper's crossover makes no such mean.
+    let paired = Evolver::new(EvolverParams::default(), 3)
+        .next_generation(&pop, &fit)
+        .unwrap();
+    assert!(
+        paired[1..6].iter().all(|c| c.chromosomes().flat_weights()
+            != mean.iter().map(|&m| m as f32).collect::<Vec<_>>())
+    );
+}
+
+/// The scale after `generations` on `f`, from a start of step `sigma`.
+fn scale_after(f: fn(&[f32]) -> f64, sigma: f64, generations: usize, seed: u64) -> f64 {
+    let mut pop = population(20, 2, 10, seed);
+    let mut ev = Evolver::new(weighted(sigma), seed);
+    for _ in 0..generations {
+        let fit = scored(&pop, f);
+        pop = ev.next_generation(&pop, &fit).unwrap();
+    }
+    ev.step_scale().scale
+}
+
+/// On a slope the kept children keep stepping one way, so their steps
+/// grow; at the bottom of a bowl, from steps far too long, they cancel
+/// out and shrink. Over seeds, not one chosen.
+#[test]
+fn steps_grow_on_a_slope_and_shrink_in_a_bowl() {
+    for seed in 0..8 {
+        let climbing = scale_after(slope, 0.01, 30, seed);
+        assert!(climbing > 3.0, "seed {seed}: {climbing}");
+        let settling = scale_after(bowl, 3.0, 30, seed);
+        assert!(settling < 0.3, "seed {seed}: {settling}");
+    }
+}
+
+/// Without weight evolution the switch leaves weights to the paper's
+/// operators, and the scale never moves.
+#[test]
+fn without_weight_evolution_nothing_is_recombined() {
+    let params = weighted(0.5)
+        .to_builder()
+        .weight_evolve(false)
+        .build()
+        .unwrap();
+    let mut pop = population(10, 2, 3, 1);
+    let mut ev = Evolver::new(params, 2);
+    for _ in 0..5 {
+        let fit = scored(&pop, slope);
+        let next = ev.next_generation(&pop, &fit).unwrap();
+        let before: Vec<_> = pop.iter().map(|g| g.chromosomes().flat_weights()).collect();
+        for g in &next {
+            assert!(before.contains(&g.chromosomes().flat_weights()));
+        }
+        pop = next;
+    }
+    assert_eq!(ev.step_scale().scale, 1.0);
+    assert!(ev.step_scale().mean.is_empty());
+}
+
+/// A checkpoint carries the path and the mean: a resumed run continues as
+/// the uninterrupted one, on one thread or two, and differs from one that
+/// starts its adaptation afresh.
+#[test]
+fn a_recombining_run_resumes_exactly_on_any_thread_count() {
+    let params = EvolverParams::builder()
+        .recombination(Recombination::Weighted { sigma: 0.3 })
+        .weight_mutation(WeightMutation::Perturb {
+            sigma: 0.1,
+            adaptive: false,
+        })
+        .fitness_shaping(FitnessShaping::Ranks)
+        .build()
+        .unwrap();
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| {
+                let mut a = AskTell::new(population(16, 3, 5, 2), params.clone(), 4).unwrap();
+                for _ in 0..4 {
+                    let f = scored(a.ask(), slope);
+                    a.tell(&f).unwrap();
+                }
+                let state = a.state();
+                let mut b = AskTell::from_state(state.clone(), params.clone(), 4).unwrap();
+                let mut fresh = state;
+                fresh.step = Default::default();
+                let mut c = AskTell::from_state(fresh, params.clone(), 4).unwrap();
+                for _ in 0..3 {
+                    let f = scored(a.ask(), slope);
+                    a.tell(&f).unwrap();
+                    b.tell(&f).unwrap();
+                    c.tell(&f).unwrap();
+                }
+                assert_eq!(a.ask(), b.ask());
+                assert_ne!(a.ask(), c.ask());
+                assert_ne!(a.state().step.scale, 1.0);
+                a.ask().to_vec()
+            })
+    };
+    assert_eq!(run(1), run(2));
+}
