@@ -1,5 +1,7 @@
 """ENE's ask/tell over numpy."""
 
+import pickle
+
 import numpy as np
 import pytest
 
@@ -158,6 +160,22 @@ def test_checkpoint_and_resume_continue_the_same_run(tmp_path, options):
     (tmp_path / "bad.ckpt").write_bytes(b"\x80\x04N.")
     with pytest.raises(ValueError, match="not an Evolver checkpoint"):
         Evolver.resume(tmp_path / "bad.ckpt")
+
+
+def test_a_checkpoint_of_the_format_before_recombination_resumes(tmp_path):
+    options = {"weight_sigma": 0.3, "fitness_shaping": "ranks"}
+    ev = Evolver.flat(dim=4, population=10, seed=2, **options)
+    ev.run(sphere, 3)
+    ev.checkpoint(tmp_path / "now.ckpt")
+    with open(tmp_path / "now.ckpt", "rb") as f:
+        state = pickle.load(f)
+    assert state["format"] == 3
+    # Format 2 kept the factor and the sources only.
+    state["format"], state["step"] = 2, state["step"][:2]
+    with open(tmp_path / "old.ckpt", "wb") as f:
+        pickle.dump(state, f)
+    now, old = Evolver.resume(tmp_path / "now.ckpt"), Evolver.resume(tmp_path / "old.ckpt")
+    assert now.run(sphere, 3) == old.run(sphere, 3)
 
 
 def test_an_evolver_from_your_own_population():

@@ -65,7 +65,7 @@ class Evolver:
         atomically): :meth:`resume` continues exactly where this left off."""
         generation, population, best, last_best, step = self._inner.state()
         state = {
-            "format": 2,
+            "format": 3,
             "seed": self._seed,
             "evolver": self._evolver,
             "generation": generation,
@@ -87,9 +87,14 @@ class Evolver:
         """The evolver of a :meth:`checkpoint`."""
         with open(path, "rb") as f:
             state = pickle.load(f)
-        # Format 1 came before the success rule's state: its runs had none.
-        if not isinstance(state, dict) or state.get("format") not in (1, 2):
+        # Format 1 came before the success rule's state: its runs had none;
+        # format 2 before weighted recombination's path and mean, which
+        # its runs could not use.
+        if not isinstance(state, dict) or state.get("format") not in (1, 2, 3):
             raise ValueError(f"{path}: not an Evolver checkpoint")
+        step = state.get("step")
+        if state["format"] == 2 and step is not None:
+            step = (*step, [], [])
         inner = _plan_ene.Evolver.restore(
             state["population"],
             state["seed"],
@@ -97,7 +102,7 @@ class Evolver:
             state["best"],
             state["last_best"],
             state["evolver"] or None,
-            state.get("step"),
+            step,
         )
         return cls(inner, state["seed"], state["evolver"])
 
