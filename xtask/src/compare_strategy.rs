@@ -154,27 +154,16 @@ impl Strategy {
     pub(crate) fn train_flags(self) -> Option<Vec<String>> {
         if matches!(self, Strategy::EnePerturb | Strategy::EneRecombine) {
             // evolver_params' settings, as the flags say them.
-            let (sigma, bad) = (
-                self.perturb_sigma().to_string(),
-                PERTURB_BAD_MUTATION.to_string(),
-            );
-            let recombine = RECOMBINE_SIGMA.to_string();
-            let flags = [
-                "--search",
-                "ene",
-                "--ranks",
-                "--sigma",
-                &sigma,
-                "--fixed-sigma",
-            ];
-            let flags = flags.into_iter().chain(["--bad-mutation-prob", &bad]);
-            let extra = (self == Strategy::EneRecombine).then_some(["--recombine", &recombine]);
-            return Some(
-                flags
-                    .chain(extra.into_iter().flatten())
-                    .map(str::to_owned)
-                    .collect(),
-            );
+            let mut flags: Vec<String> = ["--search", "ene", "--ranks", "--sigma"]
+                .map(str::to_owned)
+                .into();
+            flags.push(self.perturb_sigma().to_string());
+            flags.extend(["--fixed-sigma".into(), "--bad-mutation-prob".into()]);
+            flags.push(PERTURB_BAD_MUTATION.to_string());
+            if self == Strategy::EneRecombine {
+                flags.extend(["--recombine".into(), RECOMBINE_SIGMA.to_string()]);
+            }
+            return Some(flags);
         }
         let name = self
             .search_kind()

@@ -4,7 +4,7 @@
 //! and rank-μ updates of the covariance matrix, which is decomposed (faer's
 //! symmetric eigensolver) lazily, every `λ / ((c1 + cμ)·n·10)` generations.
 
-use ene_evolve::{EvolveError, Genome, Search};
+use ene_evolve::{EvolveError, Genome, Search, StepSizeConstants};
 use faer::{Mat, Side};
 
 use crate::error::BaselineError;
@@ -121,12 +121,10 @@ impl Constants {
         let sum: f64 = raw.iter().sum();
         let weights: Vec<f64> = raw.iter().map(|w| w / sum).collect();
         let mueff = 1.0 / weights.iter().map(|w| w * w).sum::<f64>();
-        let cs = (mueff + 2.0) / (nf + mueff + 5.0);
-        let ds = 1.0 + 2.0 * (((mueff - 1.0) / (nf + 1.0)).sqrt() - 1.0).max(0.0) + cs;
+        let StepSizeConstants { cs, ds, chi_n } = StepSizeConstants::new(n, mueff);
         let cc = (4.0 + mueff / nf) / (nf + 4.0 + 2.0 * mueff / nf);
         let c1 = 2.0 / ((nf + 1.3).powi(2) + mueff);
         let cmu = (1.0 - c1).min(2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nf + 2.0).powi(2) + mueff));
-        let chi_n = nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf));
         Self {
             weights,
             mueff,

@@ -142,11 +142,11 @@ impl Evolver {
             Recombination::Weighted { sigma } if self.params.weight_evolve => Some(sigma),
             _ => None,
         };
-        let first_child = usize::from(self.params.save_best_genome);
         if let Some(sigma) = recombine {
             let ranked: Vec<usize> = good.iter().rev().copied().collect();
             let weights = recombination::recombination_weights(half);
-            let children = first_child..half;
+            // Position 0 holds the kept best, not a child, when it is saved.
+            let children = usize::from(self.params.save_best_genome)..half;
             recombination::adapt(
                 &mut self.step,
                 population,

@@ -125,10 +125,23 @@ impl Chromosomes {
     /// strategies over weight vectors (CMA-ES, ARS) search.
     pub fn flat_weights(&self) -> Vec<f32> {
         let mut out = Vec::with_capacity(self.n_weights());
-        for m in &self.matrices {
-            out.extend_from_slice(m.as_slice());
-        }
+        out.extend(self.iter_weights());
         out
+    }
+
+    /// Every weight in [`Chromosomes::flat_weights`]' order, without a copy.
+    pub fn iter_weights(&self) -> impl Iterator<Item = f32> + '_ {
+        self.matrices
+            .iter()
+            .flat_map(|m| m.as_slice().iter().copied())
+    }
+
+    /// Every weight in [`Chromosomes::flat_weights`]' order, to change in
+    /// place.
+    pub(crate) fn iter_weights_mut(&mut self) -> impl Iterator<Item = &mut f32> + '_ {
+        self.matrices
+            .iter_mut()
+            .flat_map(|m| m.as_mut_slice().iter_mut())
     }
 
     /// Writes `flat` (in [`Chromosomes::flat_weights`]' order) into the

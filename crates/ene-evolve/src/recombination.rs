@@ -29,6 +29,40 @@ pub fn recombination_weights(mu: usize) -> Vec<f64> {
     raw.into_iter().map(|w| w / sum).collect()
 }
 
+/// Cumulative step-size adaptation's constants in `n` dimensions for
+/// parents of effective number `mu_eff` (Hansen's tutorial): the path's
+/// rate `cs`, the damping `ds`, and `chi_n = E‖N(0, I)‖`. Weighted
+/// recombination and ene-baselines' CMA-ES adapt their steps with them.
+///
+/// ```
+/// use ene_evolve::StepSizeConstants;
+/// let k = StepSizeConstants::new(10, 3.0);
+/// assert!((k.cs - 5.0 / 18.0).abs() < 1e-15 && k.ds > 1.0);
+/// assert!((k.chi_n - 10f64.sqrt()).abs() < 0.1);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepSizeConstants {
+    /// The evolution path's rate.
+    pub cs: f64,
+    /// The damping of the step's change.
+    pub ds: f64,
+    /// E‖N(0, I)‖ in `n` dimensions.
+    pub chi_n: f64,
+}
+
+impl StepSizeConstants {
+    /// The constants for `n` dimensions and `mu_eff`.
+    pub fn new(n: usize, mu_eff: f64) -> Self {
+        let nf = n as f64;
+        let cs = (mu_eff + 2.0) / (nf + mu_eff + 5.0);
+        Self {
+            cs,
+            ds: 1.0 + 2.0 * (((mu_eff - 1.0) / (nf + 1.0)).sqrt() - 1.0).max(0.0) + cs,
+            chi_n: nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf)),
+        }
+    }
+}
+
 /// The weighted mean of `ranked` genomes' weights (positions in
 /// `population`, the best first), in [`crate::Chromosomes::flat_weights`]'
 /// order.
@@ -40,29 +74,19 @@ pub(crate) fn weighted_mean<G: Genome>(
     let n = population[ranked[0]].chromosomes().n_weights();
     let mut mean = vec![0.0; n];
     for (&g, &w) in ranked.iter().zip(weights) {
-        for (m, x) in mean.iter_mut().zip(flat(&population[g])) {
+        for (m, x) in mean
+            .iter_mut()
+            .zip(population[g].chromosomes().iter_weights())
+        {
             *m += w * f64::from(x);
         }
     }
     mean
 }
 
-/// A genome's weights, matrix after matrix.
-fn flat<G: Genome>(g: &G) -> impl Iterator<Item = f32> + '_ {
-    g.chromosomes()
-        .matrices()
-        .iter()
-        .flat_map(|m| m.as_slice().iter().copied())
-}
-
 /// Writes `mean + sigma·N(0, I)` into `child`'s weights.
 pub(crate) fn step_from<G: Genome>(child: &mut G, mean: &[f64], sigma: f64, rng: &mut impl Rng) {
-    let weights = child
-        .chromosomes_mut()
-        .matrices_mut()
-        .iter_mut()
-        .flat_map(|m| m.as_mut_slice().iter_mut());
-    for (w, m) in weights.zip(mean) {
+    for (w, m) in child.chromosomes_mut().iter_weights_mut().zip(mean) {
         let z: f64 = StandardNormal.sample(rng);
         *w = (m + sigma * z) as f32;
     }
@@ -102,14 +126,13 @@ pub(crate) fn adapt<G: Genome>(
             continue;
         }
         square += w * w;
-        for ((p, x), m) in pulled.iter_mut().zip(flat(&population[g])).zip(&step.mean) {
+        let kept = population[g].chromosomes().iter_weights();
+        for ((p, x), m) in pulled.iter_mut().zip(kept).zip(&step.mean) {
             *p += w * (f64::from(x) - m) / s;
         }
     }
     let mu_eff = 1.0 / weights.iter().map(|w| w * w).sum::<f64>();
-    let nf = n as f64;
-    let c = (mu_eff + 2.0) / (nf + mu_eff + 5.0);
-    let damping = 1.0 + 2.0 * (((mu_eff - 1.0) / (nf + 1.0)).sqrt() - 1.0).max(0.0) + c;
+    let StepSizeConstants { cs: c, ds, chi_n } = StepSizeConstants::new(n, mu_eff);
     let gain = if square > 0.0 {
         (c * (2.0 - c) / square).sqrt()
     } else {
@@ -119,7 +142,5 @@ pub(crate) fn adapt<G: Genome>(
         *p = (1.0 - c) * *p + gain * y;
     }
     let length = step.path.iter().map(|p| p * p).sum::<f64>().sqrt();
-    // E‖N(0, I)‖ in n dimensions.
-    let expected = nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf));
-    step.rescale((c / damping * (length / expected - 1.0)).exp());
+    step.rescale((c / ds * (length / chi_n - 1.0)).exp());
 }
