@@ -14,8 +14,9 @@ use crate::baselines;
 use crate::venv::pinned_venv;
 use plan_experiments::stats::median;
 
-const VENV: &str = "target/peer-venv-sklearn";
-const REQUIREMENTS: &str = "benches/peers/sklearn-requirements.txt";
+/// scikit-learn 1.5.2's venv (also `cross-check-text`'s).
+pub(crate) const VENV: &str = "target/peer-venv-sklearn";
+pub(crate) const REQUIREMENTS: &str = "benches/peers/sklearn-requirements.txt";
 const CASES: &str = "target/baseline-splits.json";
 /// How far from scikit-learn's accuracy ours may be.
 pub(crate) const TOLERANCE: f64 = 0.01;

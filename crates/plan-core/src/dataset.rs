@@ -2,7 +2,7 @@
 
 use crate::error::CoreError;
 use crate::labels::{Classes, Label};
-use crate::matrix::{Matrix, MatrixRef};
+use crate::matrix::Matrix;
 
 /// Features (samples × features), each sample's class index, and the class
 /// labels the indices stand for. Construction checks that the data is
@@ -40,7 +40,7 @@ impl Dataset {
         targets: Vec<usize>,
         classes: Classes,
     ) -> Result<Self, CoreError> {
-        check_labelled(x.view(), &targets, &classes)?;
+        check_labelled((x.rows(), x.cols()), &targets, &classes)?;
         x.check_finite()?;
         Ok(Self {
             x,
@@ -114,24 +114,24 @@ impl Dataset {
     }
 }
 
-/// Checks the shape of a labelled data set: samples and features, one
+/// Checks the shape (rows, columns) of a labelled data set: samples and features, one
 /// class index below `classes.len()` per sample (the values' finiteness is
 /// the caller's to check, in one pass of its own or block by block).
 pub(crate) fn check_labelled(
-    x: MatrixRef<'_>,
+    (rows, cols): (usize, usize),
     targets: &[usize],
     classes: &Classes,
 ) -> Result<(), CoreError> {
-    if x.rows() == 0 {
+    if rows == 0 {
         return Err(CoreError::Empty("no samples"));
     }
-    if x.cols() == 0 {
+    if cols == 0 {
         return Err(CoreError::Empty("no features"));
     }
-    if targets.len() != x.rows() {
+    if targets.len() != rows {
         return Err(CoreError::ShapeMismatch {
             what: "labels per sample",
-            expected: x.rows(),
+            expected: rows,
             found: targets.len(),
         });
     }

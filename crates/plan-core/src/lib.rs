@@ -63,6 +63,8 @@ mod mlp;
 mod plan;
 mod products;
 mod scaler;
+mod sparse;
+mod sparse_products;
 mod split;
 
 pub use classifier::Classifier;
@@ -75,4 +77,5 @@ pub use mlp::MlpModel;
 pub use plan::{PlanModel, PlanParams, PlanParamsBuilder};
 pub use plan_activations;
 pub use scaler::StandardScaler;
+pub use sparse::SparseMatrix;
 pub use split::{balance, split_indices, train_test_split};

@@ -10,6 +10,8 @@ use crate::labels::{Classes, Label};
 use crate::matrix::{Matrix, MatrixRef};
 use crate::products::{self, Output};
 use crate::scaler::StandardScaler;
+use crate::sparse::SparseMatrix;
+use crate::sparse_products;
 
 /// Checked hyper-parameters of a cumulative PLAN fit. Built by
 /// [`PlanModel::params`] (or [`PlanParams::builder`]), as every parameter
@@ -77,6 +79,16 @@ impl PlanParamsBuilder {
     pub fn fit(&self, data: &Dataset) -> Result<PlanModel, CoreError> {
         self.clone().build()?.fit(data)
     }
+
+    /// [`PlanParamsBuilder::build`], then [`PlanParams::fit_sparse`].
+    pub fn fit_sparse(
+        &self,
+        x: &SparseMatrix,
+        targets: &[usize],
+        classes: Classes,
+    ) -> Result<PlanModel, CoreError> {
+        self.clone().build()?.fit_sparse(x, targets, classes)
+    }
 }
 
 impl PlanParams {
@@ -123,8 +135,42 @@ impl PlanParams {
         targets: &[usize],
         classes: Classes,
     ) -> Result<PlanModel, CoreError> {
-        check_labelled(x, targets, &classes)?;
+        check_labelled((x.rows(), x.cols()), targets, &classes)?;
         self.fit_checked(x, targets, classes, true)
+    }
+
+    /// [`PlanParams::fit`] on sparse samples (e.g. TF-IDF features), each
+    /// sample's class index in `targets`, and the `classes` those index, in
+    /// O(non-zeros + classes × features): no dense copy of `x` is made.
+    /// The scaler's centring and any element-wise potentiation become a
+    /// per-column constant for the entries not stored (so the model equals
+    /// the dense fit of the same values, up to rounding); a potentiation
+    /// that mixes a sample's features (`sglu`) is refused.
+    ///
+    /// ```
+    /// use plan_core::{Classes, Label, PlanModel, SparseMatrix};
+    /// // Word counts of four documents over the words "goal", "vote", "team".
+    /// let x = SparseMatrix::from_csr(
+    ///     4, 3, vec![0, 2, 3, 4, 6],
+    ///     vec![0, 2, 1, 1, 0, 2], vec![2.0, 1.0, 3.0, 1.0, 1.0, 1.0],
+    /// )?;
+    /// let classes = Classes::new(vec![Label::from("sport"), Label::from("politics")])?;
+    /// let model = PlanModel::params().fit_sparse(&x, &[0, 1, 1, 0], classes)?;
+    /// assert_eq!(model.predict_indices_sparse(&x)?, [0, 1, 1, 0]);
+    /// # Ok::<(), plan_core::CoreError>(())
+    /// ```
+    pub fn fit_sparse(
+        &self,
+        x: &SparseMatrix,
+        targets: &[usize],
+        classes: Classes,
+    ) -> Result<PlanModel, CoreError> {
+        check_labelled((x.rows(), x.cols()), targets, &classes)?;
+        let n_classes = classes.len();
+        let scaler = || StandardScaler::fit_sparse(x);
+        self.fit_with(targets, classes, x.cols(), scaler, |raw, input| {
+            sparse_products::add_class_sums(raw, input, x, targets, n_classes)
+        })
     }
 
     /// The fit of checked shapes; the values are checked block by block
@@ -136,6 +182,25 @@ impl PlanParams {
         classes: Classes,
         check_finite: bool,
     ) -> Result<PlanModel, CoreError> {
+        let n_classes = classes.len();
+        let scaler = || StandardScaler::fit_view(x);
+        self.fit_with(targets, classes, x.cols(), scaler, |raw, input| {
+            products::add_class_sums(raw, input, x, targets, n_classes, check_finite)
+        })
+    }
+
+    /// The model whose raw sums `add_sums` writes (into zeros) through the
+    /// input transform of this fit (with the scaler `fit_scaler` makes, if
+    /// this fit standardises), after checking that the targets hold two
+    /// classes or more.
+    fn fit_with(
+        &self,
+        targets: &[usize],
+        classes: Classes,
+        n_features: usize,
+        fit_scaler: impl FnOnce() -> Result<StandardScaler, CoreError>,
+        add_sums: impl FnOnce(&mut [f32], &InputTransform) -> Result<(), CoreError>,
+    ) -> Result<PlanModel, CoreError> {
         let present = class_counts(targets, classes.len())
             .iter()
             .filter(|&&n| n > 0)
@@ -144,21 +209,10 @@ impl PlanParams {
             let only = targets.first().and_then(|&t| classes.label(t)).cloned();
             return Err(CoreError::SingleClass(only.unwrap_or(Label::Int(0))));
         }
-        let scaler = if self.standardize {
-            Some(StandardScaler::fit_view(x)?)
-        } else {
-            None
-        };
+        let scaler = self.standardize.then(fit_scaler).transpose()?;
         let input = InputTransform::new(self.potentiation.clone(), scaler, self.auto_normalize);
-        let mut raw = Matrix::zeros(classes.len(), x.cols())?;
-        products::add_class_sums(
-            raw.as_mut_slice(),
-            &input,
-            x,
-            targets,
-            classes.len(),
-            check_finite,
-        )?;
+        let mut raw = Matrix::zeros(classes.len(), n_features)?;
+        add_sums(raw.as_mut_slice(), &input)?;
         let mut model = PlanModel {
             input,
             weights: Matrix::zeros(raw.rows(), raw.cols())?,
@@ -321,8 +375,26 @@ impl PlanModel {
     /// index among the model's classes; checked as a [`Dataset`] is.
     pub fn update_view(&mut self, x: MatrixRef<'_>, targets: &[usize]) -> Result<(), CoreError> {
         self.check_features(x.cols())?;
-        check_labelled(x, targets, &self.classes)?;
+        check_labelled((x.rows(), x.cols()), targets, &self.classes)?;
         self.update_checked(x, targets, true)
+    }
+
+    /// [`PlanModel::update`] with sparse samples and each sample's index
+    /// among the model's classes, in O(non-zeros) as
+    /// [`PlanParams::fit_sparse`] is.
+    pub fn update_sparse(&mut self, x: &SparseMatrix, targets: &[usize]) -> Result<(), CoreError> {
+        self.check_features(x.cols())?;
+        check_labelled((x.rows(), x.cols()), targets, &self.classes)?;
+        let raw = self.raw.as_mut().ok_or(CoreError::NotCumulative)?;
+        sparse_products::add_class_sums(
+            raw.as_mut_slice(),
+            &self.input,
+            x,
+            targets,
+            self.classes.len(),
+        )?;
+        self.renormalize();
+        Ok(())
     }
 
     fn update_checked(
@@ -370,6 +442,28 @@ impl PlanModel {
     pub fn predict_proba_view(&self, x: MatrixRef<'_>) -> Result<Matrix, CoreError> {
         self.check_features(x.cols())?;
         products::scores(&self.input, x, &self.weights, Output::Probabilities)
+    }
+
+    /// [`PlanModel::logits`] of sparse samples, in O(non-zeros × classes).
+    pub fn logits_sparse(&self, x: &SparseMatrix) -> Result<Matrix, CoreError> {
+        self.check_features(x.cols())?;
+        sparse_products::scores(&self.input, x, &self.weights, Output::Logits)
+    }
+
+    /// [`Classifier::predict_proba`] of sparse samples.
+    pub fn predict_proba_sparse(&self, x: &SparseMatrix) -> Result<Matrix, CoreError> {
+        self.check_features(x.cols())?;
+        sparse_products::scores(&self.input, x, &self.weights, Output::Probabilities)
+    }
+
+    /// [`Classifier::predict_indices`] of sparse samples (argmax of the
+    /// logits, the first on ties).
+    pub fn predict_indices_sparse(&self, x: &SparseMatrix) -> Result<Vec<usize>, CoreError> {
+        Ok(self
+            .logits_sparse(x)?
+            .iter_rows()
+            .map(plan_activations::argmax)
+            .collect())
     }
 
     /// "What does this output look like": `x̂ = p · W` for an output vector

@@ -2,6 +2,7 @@
 
 use crate::error::CoreError;
 use crate::matrix::{Matrix, MatrixRef};
+use crate::sparse::SparseMatrix;
 
 /// Per-feature mean and population standard deviation of the training data;
 /// a feature with standard deviation 0 is divided by 1.
@@ -50,6 +51,42 @@ impl StandardScaler {
                 *s += d * d;
             }
         }
+        Ok(Self::from_moments(&mean, &sq, n))
+    }
+
+    /// [`StandardScaler::fit`] on the non-zeros of a sparse matrix, in
+    /// O(non-zeros): the entries not stored count as zeros. The scaler
+    /// itself is dense (one mean and deviation per column), and a model
+    /// applies it to sparse samples without densifying them (see
+    /// [`PlanParams::fit_sparse`](crate::PlanParams::fit_sparse)).
+    pub fn fit_sparse(x: &SparseMatrix) -> Result<Self, CoreError> {
+        if x.rows() == 0 || x.cols() == 0 {
+            return Err(CoreError::Empty("no samples to fit a scaler on"));
+        }
+        let n = x.rows() as f64;
+        let mut sum = vec![0.0f64; x.cols()];
+        let mut stored = vec![0usize; x.cols()];
+        for (&j, &v) in x.indices().iter().zip(x.values()) {
+            sum[j as usize] += f64::from(v);
+            stored[j as usize] += 1;
+        }
+        let mean: Vec<f64> = sum.iter().map(|s| s / n).collect();
+        // The zeros' share of the squared deviations, m² for each of them.
+        let mut sq: Vec<f64> = mean
+            .iter()
+            .zip(&stored)
+            .map(|(m, &k)| (n - k as f64) * m * m)
+            .collect();
+        for (&j, &v) in x.indices().iter().zip(x.values()) {
+            let d = f64::from(v) - mean[j as usize];
+            sq[j as usize] += d * d;
+        }
+        Ok(Self::from_moments(&mean, &sq, n))
+    }
+
+    /// The scaler of per-feature means and sums of squared deviations over
+    /// `n` samples; a deviation of 0 becomes 1.
+    fn from_moments(mean: &[f64], sq: &[f64], n: f64) -> Self {
         let std = sq
             .iter()
             .map(|s| {
@@ -57,10 +94,10 @@ impl StandardScaler {
                 if sd > 0.0 && sd.is_finite() { sd } else { 1.0 }
             })
             .collect();
-        Ok(Self {
+        Self {
             mean: mean.iter().map(|&m| m as f32).collect(),
             std,
-        })
+        }
     }
 
     /// A scaler of known per-feature means and standard deviations (e.g. from

@@ -1,0 +1,363 @@
+//! TF-IDF features, equal to scikit-learn's `TfidfVectorizer`.
+
+use plan_core::SparseMatrix;
+use rayon::prelude::*;
+use rustc_hash::FxHashMap;
+use serde::{Deserialize, Serialize};
+
+use crate::error::TextError;
+use crate::tokenize::Tokens;
+
+/// A document-frequency bound: a number of documents, or a share of them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum DocFrequency {
+    /// At least (for `min_df`) or at most (`max_df`) this many documents.
+    Count(usize),
+    /// This share of the documents, in [0, 1].
+    Share(f64),
+}
+
+impl DocFrequency {
+    /// The bound as a number of documents of a corpus of `n_docs`.
+    fn documents(self, n_docs: usize) -> f64 {
+        match self {
+            DocFrequency::Count(n) => n as f64,
+            DocFrequency::Share(s) => s * n_docs as f64,
+        }
+    }
+
+    fn check(self, name: &'static str) -> Result<(), TextError> {
+        match self {
+            DocFrequency::Share(s) if !(0.0..=1.0).contains(&s) => Err(TextError::InvalidOption {
+                name,
+                reason: format!("a share of the documents is in [0, 1], not {s}"),
+            }),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// Checked options of a [`TfidfVectorizer`], scikit-learn's defaults
+/// unless set: lower-casing on, words only (`ngram_range` (1, 1)), every
+/// term kept (`min_df` 1 document, `max_df` all of them, no
+/// `max_features`), raw term counts (`sublinear_tf` off). The idf is always
+/// smoothed and rows always have unit L2 norm, as by default there.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TfidfParams {
+    lowercase: bool,
+    ngram_range: (usize, usize),
+    min_df: DocFrequency,
+    max_df: DocFrequency,
+    max_features: Option<usize>,
+    sublinear_tf: bool,
+}
+
+impl Default for TfidfParams {
+    fn default() -> Self {
+        Self {
+            lowercase: true,
+            ngram_range: (1, 1),
+            min_df: DocFrequency::Count(1),
+            max_df: DocFrequency::Share(1.0),
+            max_features: None,
+            sublinear_tf: false,
+        }
+    }
+}
+
+impl TfidfParams {
+    /// Whether documents are lower-cased before tokenising.
+    pub fn lowercase(mut self, on: bool) -> Self {
+        self.lowercase = on;
+        self
+    }
+
+    /// The n-grams to count, `(min_n, max_n)`: `(1, 2)` counts words and
+    /// pairs of neighbouring words.
+    pub fn ngram_range(mut self, min_n: usize, max_n: usize) -> Self {
+        self.ngram_range = (min_n, max_n);
+        self
+    }
+
+    /// Drops terms in fewer documents than this.
+    pub fn min_df(mut self, bound: DocFrequency) -> Self {
+        self.min_df = bound;
+        self
+    }
+
+    /// Drops terms in more documents than this.
+    pub fn max_df(mut self, bound: DocFrequency) -> Self {
+        self.max_df = bound;
+        self
+    }
+
+    /// Keeps only the terms of the largest counts over the corpus.
+    pub fn max_features(mut self, n: Option<usize>) -> Self {
+        self.max_features = n;
+        self
+    }
+
+    /// Uses `1 + ln(count)` instead of the count.
+    pub fn sublinear_tf(mut self, on: bool) -> Self {
+        self.sublinear_tf = on;
+        self
+    }
+
+    fn check(&self) -> Result<(), TextError> {
+        let (lo, hi) = self.ngram_range;
+        if lo == 0 || lo > hi {
+            return Err(TextError::InvalidOption {
+                name: "ngram_range",
+                reason: format!("({lo}, {hi}) must have 1 ≤ min_n ≤ max_n"),
+            });
+        }
+        self.min_df.check("min_df")?;
+        self.max_df.check("max_df")?;
+        if self.max_features == Some(0) {
+            return Err(TextError::InvalidOption {
+                name: "max_features",
+                reason: "keeping 0 terms leaves nothing to learn from".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Learns the vocabulary and idf of `docs`.
+    pub fn fit<S: AsRef<str> + Sync>(&self, docs: &[S]) -> Result<TfidfVectorizer, TextError> {
+        Ok(self.fit_transform(docs)?.0)
+    }
+
+    /// Learns the vocabulary and idf of `docs` and returns their TF-IDF
+    /// matrix (documents × terms) with it, in one pass over the text.
+    pub fn fit_transform<S: AsRef<str> + Sync>(
+        &self,
+        docs: &[S],
+    ) -> Result<(TfidfVectorizer, SparseMatrix), TextError> {
+        self.check()?;
+        // Documents are tokenised in parallel; their terms are then numbered
+        // in one pass, in the order of first appearance, and each document
+        // becomes its distinct terms' numbers and counts.
+        let tokenized: Vec<Tokens> = docs
+            .par_iter()
+            .map(|doc| Tokens::new(doc.as_ref(), self.lowercase, self.ngram_range))
+            .collect();
+        let mut number: FxHashMap<&str, u32> = FxHashMap::default();
+        let mut terms: Vec<&str> = Vec::new();
+        let mut counted: Vec<Vec<(u32, u32)>> = Vec::with_capacity(docs.len());
+        let mut ids = Vec::new();
+        for doc in &tokenized {
+            ids.clear();
+            ids.extend(doc.terms().map(|term| {
+                *number.entry(term).or_insert_with(|| {
+                    terms.push(term);
+                    (terms.len() - 1) as u32
+                })
+            }));
+            counted.push(count_runs(&mut ids));
+        }
+        if terms.is_empty() {
+            return Err(TextError::EmptyVocabulary(
+                "empty vocabulary: the documents hold no words of two or more letters or digits",
+            ));
+        }
+        let mut df = vec![0usize; terms.len()];
+        let mut total = vec![0u64; terms.len()];
+        for doc in &counted {
+            for &(j, n) in doc {
+                df[j as usize] += 1;
+                total[j as usize] += u64::from(n);
+            }
+        }
+        let keep = self.kept_terms(&terms, &df, &total, docs.len())?;
+        // The vocabulary in sorted order, as scikit-learn numbers it.
+        let mut vocabulary: Vec<(&str, usize)> = keep.iter().map(|&j| (terms[j], j)).collect();
+        vocabulary.sort_unstable();
+        let mut column = vec![u32::MAX; terms.len()];
+        for (c, &(_, j)) in vocabulary.iter().enumerate() {
+            column[j] = c as u32;
+        }
+        let n = docs.len() as f64;
+        let vectorizer = TfidfVectorizer {
+            params: self.clone(),
+            vocabulary: vocabulary.iter().map(|&(t, _)| t.to_owned()).collect(),
+            idf: vocabulary
+                .iter()
+                .map(|&(_, j)| ((1.0 + n) / (1.0 + df[j] as f64)).ln() + 1.0)
+                .collect(),
+        };
+        let rows: Vec<Vec<(u32, u32)>> = counted
+            .into_par_iter()
+            .map(|doc| {
+                let mut row: Vec<(u32, u32)> = doc
+                    .into_iter()
+                    .filter_map(|(j, n)| {
+                        let c = column[j as usize];
+                        (c != u32::MAX).then_some((c, n))
+                    })
+                    .collect();
+                row.sort_unstable_by_key(|&(c, _)| c);
+                row
+            })
+            .collect();
+        let matrix = vectorizer.matrix(rows)?;
+        Ok((vectorizer, matrix))
+    }
+
+    /// The numbers of the terms kept by the document-frequency bounds and
+    /// `max_features`, as scikit-learn's `_limit_features` keeps them
+    /// (ties in corpus count broken by the sorted vocabulary's order).
+    fn kept_terms(
+        &self,
+        terms: &[&str],
+        df: &[usize],
+        total: &[u64],
+        n_docs: usize,
+    ) -> Result<Vec<usize>, TextError> {
+        let high = self.max_df.documents(n_docs);
+        let low = self.min_df.documents(n_docs);
+        if high < low {
+            return Err(TextError::InvalidOption {
+                name: "max_df",
+                reason: format!("it allows at most {high} documents, fewer than min_df's {low}"),
+            });
+        }
+        let mut keep: Vec<usize> = (0..terms.len())
+            .filter(|&j| (df[j] as f64) <= high && (df[j] as f64) >= low)
+            .collect();
+        if let Some(limit) = self.max_features
+            && keep.len() > limit
+        {
+            keep.sort_by(|&a, &b| total[b].cmp(&total[a]).then(terms[a].cmp(terms[b])));
+            keep.truncate(limit);
+        }
+        if keep.is_empty() {
+            return Err(TextError::EmptyVocabulary(
+                "after pruning, no terms remain: try a lower min_df or a higher max_df",
+            ));
+        }
+        Ok(keep)
+    }
+}
+
+/// A fitted TF-IDF vectoriser: the sorted vocabulary and each term's
+/// smoothed idf, `ln((1 + n) / (1 + df)) + 1`. A document becomes its
+/// terms' counts (or `1 + ln(count)`) times their idf, scaled to unit L2
+/// norm; terms outside the vocabulary are ignored.
+///
+/// ```
+/// use plan_text::TfidfParams;
+/// let docs = ["the cat sat", "the dog sat", "the dog barked"];
+/// let (vectorizer, x) = TfidfParams::default().fit_transform(&docs)?;
+/// assert_eq!(vectorizer.vocabulary(), ["barked", "cat", "dog", "sat", "the"]);
+/// // "the" is in every document: the smallest idf, 1.
+/// assert_eq!(vectorizer.idf()[4], 1.0);
+/// assert_eq!((x.rows(), x.cols(), x.nnz()), (3, 5, 9));
+/// assert_eq!(vectorizer.transform(&["a cat, a dog"])?.row(0).unwrap().0, [1, 2]);
+/// # Ok::<(), plan_text::TextError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TfidfVectorizer {
+    params: TfidfParams,
+    vocabulary: Vec<String>,
+    idf: Vec<f64>,
+}
+
+impl TfidfVectorizer {
+    /// The terms, in column order (sorted).
+    pub fn vocabulary(&self) -> &[String] {
+        &self.vocabulary
+    }
+
+    /// Each term's idf, in column order.
+    pub fn idf(&self) -> &[f64] {
+        &self.idf
+    }
+
+    /// The options it was fitted with.
+    pub fn params(&self) -> &TfidfParams {
+        &self.params
+    }
+
+    /// The TF-IDF matrix of `docs` (documents × vocabulary).
+    pub fn transform<S: AsRef<str> + Sync>(&self, docs: &[S]) -> Result<SparseMatrix, TextError> {
+        let index: FxHashMap<&str, u32> = self
+            .vocabulary
+            .iter()
+            .enumerate()
+            .map(|(j, t)| (t.as_str(), j as u32))
+            .collect();
+        let (lowercase, ngrams) = (self.params.lowercase, self.params.ngram_range);
+        let rows: Vec<Vec<(u32, u32)>> = docs
+            .par_iter()
+            .map(|doc| {
+                let tokens = Tokens::new(doc.as_ref(), lowercase, ngrams);
+                let mut ids: Vec<u32> = tokens
+                    .terms()
+                    .filter_map(|term| index.get(term).copied())
+                    .collect();
+                count_runs(&mut ids)
+            })
+            .collect();
+        self.matrix(rows)
+    }
+
+    /// The matrix of documents given as (column, count) rows in column
+    /// order: counts (or `1 + ln(count)`) times the idf, rows scaled to
+    /// unit L2 norm (a row of no known term stays empty).
+    fn matrix(&self, rows: Vec<Vec<(u32, u32)>>) -> Result<SparseMatrix, TextError> {
+        let n_rows = rows.len();
+        let weighted: Vec<Vec<(u32, f32)>> = rows
+            .into_par_iter()
+            .map(|row| {
+                let row: Vec<(u32, f64)> = row
+                    .into_iter()
+                    .map(|(j, n)| {
+                        let tf = if self.params.sublinear_tf {
+                            f64::from(n).ln() + 1.0
+                        } else {
+                            f64::from(n)
+                        };
+                        (j, tf * self.idf[j as usize])
+                    })
+                    .collect();
+                let norm = row.iter().map(|(_, v)| v * v).sum::<f64>().sqrt();
+                let inv = if norm > 0.0 { 1.0 / norm } else { 0.0 };
+                row.into_iter()
+                    .map(|(j, v)| (j, (v * inv) as f32))
+                    .collect()
+            })
+            .collect();
+        let nnz = weighted.iter().map(Vec::len).sum();
+        let mut indptr = Vec::with_capacity(n_rows + 1);
+        indptr.push(0);
+        let (mut indices, mut values) = (Vec::with_capacity(nnz), Vec::with_capacity(nnz));
+        for row in weighted {
+            for (j, v) in row {
+                indices.push(j);
+                values.push(v);
+            }
+            indptr.push(indices.len());
+        }
+        Ok(SparseMatrix::from_csr(
+            n_rows,
+            self.vocabulary.len(),
+            indptr,
+            indices,
+            values,
+        )?)
+    }
+}
+
+/// Sorts term numbers and returns each distinct one with its count, in
+/// increasing order.
+fn count_runs(ids: &mut [u32]) -> Vec<(u32, u32)> {
+    ids.sort_unstable();
+    let mut out: Vec<(u32, u32)> = Vec::new();
+    for &id in ids.iter() {
+        match out.last_mut() {
+            Some((last, n)) if *last == id => *n += 1,
+            _ => out.push((id, 1)),
+        }
+    }
+    out
+}
