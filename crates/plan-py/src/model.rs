@@ -7,13 +7,14 @@ use std::path::{Path, PathBuf};
 
 use ene_fitness::GenerationRecord;
 use ene_train::{Mode, Silent, train_plan};
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
-use plan_core::{Classes, Classifier, Dataset, InputTransform, PlanModel, StandardScaler};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
+use plan_core::{Classes, Classifier, Dataset, InputTransform, PlanModel};
 use plan_io::{ModelFile, Preprocessing, SavedModel, TrainingMetadata};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 
-use crate::arrays::{to_numpy, view};
+use crate::arrays::{Rows, samples, to_numpy};
 use crate::error::{PlanError, to_py};
 use crate::labels::{encode_ints, labels_of, reindex, to_py_label};
 use crate::train_options::train_params;
@@ -117,7 +118,7 @@ impl Model {
     #[pyo3(signature = (x, targets, labels, options, evolver=None, feature_names=None))]
     fn fit(
         py: Python<'_>,
-        x: PyReadonlyArray2<'_, f32>,
+        x: &Bound<'_, PyAny>,
         targets: PyReadonlyArray1<'_, i64>,
         labels: Option<Vec<Bound<'_, PyAny>>>,
         options: &Bound<'_, PyDict>,
@@ -126,21 +127,35 @@ impl Model {
     ) -> PyResult<Self> {
         let (classes, targets) = classes_of(labels.as_deref(), &targets)?;
         let params = train_params(options, evolver)?;
-        let x = view(&x)?;
+        let samples = samples(x)?;
+        let x = Rows::of(&samples)?;
         let mode = params.mode();
+        if matches!(x, Rows::Sparse(_)) && mode != Mode::Cumulative {
+            return Err(PyTypeError::new_err(format!(
+                "sparse input is supported by the cumulative fit only (mode='cumulative'), \
+                 not mode='{}': ENE's modes score genomes on dense data",
+                mode.name()
+            )));
+        }
         let (model, history) = py
             .detach(|| -> Result<_, String> {
                 if mode == Mode::Cumulative {
                     // The cumulative fit of ene-train's cumulative mode, on the
-                    // caller's buffer: no copy.
-                    let model = PlanModel::params()
+                    // caller's buffer (dense) or the CSR arrays: no dense copy.
+                    let params = PlanModel::params()
                         .potentiation(params.options().potentiation().clone())
                         .standardize(params.standardize())
-                        .build()
-                        .and_then(|p| p.fit_view(x, &targets, classes))
-                        .map_err(|e| e.to_string())?;
+                        .build();
+                    let model = match x {
+                        Rows::Dense(x) => params.and_then(|p| p.fit_view(x, &targets, classes)),
+                        Rows::Sparse(x) => params.and_then(|p| p.fit_sparse(x, &targets, classes)),
+                    }
+                    .map_err(|e| e.to_string())?;
                     return Ok((model, Vec::new()));
                 }
+                let Rows::Dense(x) = x else {
+                    unreachable!("sparse input was refused above outside the cumulative mode")
+                };
                 let data = Dataset::from_indices(x.to_matrix(), targets.into_owned(), classes)
                     .map_err(|e| e.to_string())?;
                 let trained = train_plan(&data, &params, &mut Silent).map_err(|e| e.to_string())?;
@@ -158,7 +173,7 @@ impl Model {
     #[pyo3(signature = (x, labels, activations, standardize, feature_names=None))]
     fn empty(
         py: Python<'_>,
-        x: PyReadonlyArray2<'_, f32>,
+        x: &Bound<'_, PyAny>,
         labels: Vec<Bound<'_, PyAny>>,
         activations: &Bound<'_, PyAny>,
         standardize: bool,
@@ -166,12 +181,11 @@ impl Model {
     ) -> PyResult<Self> {
         let classes = Classes::new(labels_of(&labels)?).map_err(to_py)?;
         let potentiation = crate::train_options::potentiation(activations)?;
-        let x = view(&x)?;
+        let samples = samples(x)?;
+        let x = Rows::of(&samples)?;
         let model = py
             .detach(|| {
-                let scaler = standardize
-                    .then(|| StandardScaler::fit_view(x))
-                    .transpose()?;
+                let scaler = standardize.then(|| x.scaler()).transpose()?;
                 let input = InputTransform::new(potentiation, scaler, false);
                 PlanModel::empty(input, classes, x.cols())
             })
@@ -188,15 +202,16 @@ impl Model {
     fn partial_fit(
         &self,
         py: Python<'_>,
-        x: PyReadonlyArray2<'_, f32>,
+        x: &Bound<'_, PyAny>,
         targets: PyReadonlyArray1<'_, i64>,
         labels: Vec<Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let labels = labels_of(&labels)?;
         let targets = reindex(&labels, targets.as_slice()?, self.plan().classes())?;
-        let x = view(&x)?;
+        let samples = samples(x)?;
+        let x = Rows::of(&samples)?;
         let mut model = self.plan().clone();
-        py.detach(|| model.update_view(x, &targets))
+        py.detach(|| x.update(&mut model, &targets))
             .map_err(to_py)?;
         Ok(self.with_plan(model))
     }
@@ -205,12 +220,11 @@ impl Model {
     fn predict_proba<'py>(
         &self,
         py: Python<'py>,
-        x: PyReadonlyArray2<'py, f32>,
+        x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        let x = view(&x)?;
-        let p = py
-            .detach(|| self.plan().predict_proba_view(x))
-            .map_err(to_py)?;
+        let samples = samples(x)?;
+        let x = Rows::of(&samples)?;
+        let p = py.detach(|| x.proba(self.plan())).map_err(to_py)?;
         to_numpy(py, p)
     }
 
@@ -219,12 +233,13 @@ impl Model {
     fn predict_indices<'py>(
         &self,
         py: Python<'py>,
-        x: PyReadonlyArray2<'py, f32>,
+        x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<i64>>> {
-        let x = view(&x)?;
+        let samples = samples(x)?;
+        let x = Rows::of(&samples)?;
         let indices = py
             .detach(|| {
-                let p = self.plan().predict_proba_view(x)?;
+                let p = x.proba(self.plan())?;
                 Ok(p.iter_rows()
                     .map(|row| plan_activations::argmax(row) as i64)
                     .collect::<Vec<i64>>())
@@ -237,10 +252,11 @@ impl Model {
     fn logits<'py>(
         &self,
         py: Python<'py>,
-        x: PyReadonlyArray2<'py, f32>,
+        x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        let x = view(&x)?;
-        let s = py.detach(|| self.plan().logits_view(x)).map_err(to_py)?;
+        let samples = samples(x)?;
+        let x = Rows::of(&samples)?;
+        let s = py.detach(|| x.logits(self.plan())).map_err(to_py)?;
         to_numpy(py, s)
     }
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numbers
 
 import numpy as np
+import scipy.sparse as sp
 from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.multiclass import check_classification_targets
@@ -68,6 +69,39 @@ def _int_labels(y):
 def _float32(X):
     """X as float32 in C order: read in place by Rust when it already is."""
     return c_array(X, np.float32)
+
+
+def _csr(X):
+    """A validated scipy.sparse CSR matrix as the Rust side reads it: its
+    arrays (row offsets int64, columns int32, values float32) in canonical
+    form (each row's columns sorted, no repeats) and its shape."""
+    if not X.has_canonical_format:
+        X = X.copy()
+        X.sum_duplicates()
+    return (
+        np.ascontiguousarray(X.indptr, dtype=np.int64),
+        np.ascontiguousarray(X.indices, dtype=np.int32),
+        np.ascontiguousarray(X.data, dtype=np.float32),
+        X.shape,
+    )
+
+
+_NO_Y = object()
+
+
+def _samples(estimator, X, y=_NO_Y, reset=True):
+    """X (and y, when given, even as None) validated as scikit-learn does,
+    then as Rust reads them: a float32 C-order array, or a sparse matrix's
+    CSR arrays."""
+    if y is _NO_Y:
+        X = validate_data(estimator, X, accept_sparse="csr", dtype=np.float32, order="C", ensure_all_finite=False, reset=reset)
+    else:
+        X, y = validate_data(
+            estimator, X, y, accept_sparse="csr", dtype=np.float32, order="C", ensure_all_finite=False, reset=reset, y_numeric=False
+        )
+        _check_targets(y)
+    X = _csr(X) if sp.issparse(X) else _float32(X)
+    return X if y is _NO_Y else (X, y)
 
 
 class PLANClassifier(ClassifierMixin, BaseEstimator):
@@ -172,15 +206,21 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
         return self
 
     def fit(self, X, y):
-        """Fits on X (n_samples, n_features) and labels y."""
+        """Fits on X (n_samples, n_features) and labels y. X may be a
+        scipy.sparse matrix in the cumulative mode, which then fits in
+        O(non-zeros) without densifying it (the scaler's centring becomes a
+        per-class bias)."""
+        if sp.issparse(X) and not self._cumulative():
+            raise TypeError(
+                f"sparse input is supported by the cumulative fit only (mode='cumulative'), not mode={self.mode!r}: "
+                "ENE's modes score genomes on dense data; fit cumulatively, or densify X with X.toarray()"
+            )
         if _in_place(X) and _int_labels(y) and len(y) == len(X):
             # What Rust reads as it is: no validation pass in Python.
             self.n_features_in_ = X.shape[1]
             self.__dict__.pop("feature_names_in_", None)
         else:
-            X, y = validate_data(self, X, y, dtype=np.float32, order="C", ensure_all_finite=False, y_numeric=False)
-            _check_targets(y)
-            X = _float32(X)
+            X, y = _samples(self, X, y)
         options, names = self._options(), self._feature_names()
         if _int_labels(y):
             model = _plan_ene.Model.fit(X, c_array(y, np.int64), None, options, self.evolver, names)
@@ -199,9 +239,7 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
         ``standardize=False``, exactly the fit of the union). The first call
         needs ``classes``, every label the model will see."""
         first = not hasattr(self, "model_")
-        X, y = validate_data(self, X, y, dtype=np.float32, order="C", ensure_all_finite=False, reset=first)
-        _check_targets(y)
-        X = _float32(X)
+        X, y = _samples(self, X, y, reset=first)
         if first:
             if classes is None:
                 raise ValueError("the first call of partial_fit needs `classes`, every label the model will see")
@@ -220,8 +258,7 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
         check_is_fitted(self, "model_")
         if _in_place(X) and X.shape[1] == self.n_features_in_ and not hasattr(self, "feature_names_in_"):
             return X
-        X = validate_data(self, X, dtype=np.float32, order="C", ensure_all_finite=False, reset=False)
-        return _float32(X)
+        return _samples(self, X, reset=False)
 
     def predict_proba(self, X):
         """Class probabilities, columns in ``classes_`` order."""
@@ -278,4 +315,5 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
     def __sklearn_tags__(self):
         tags = super().__sklearn_tags__()
         tags.input_tags.allow_nan = False
+        tags.input_tags.sparse = self._cumulative()
         return tags
