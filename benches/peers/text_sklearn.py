@@ -3,6 +3,7 @@
 Usage:
   text_sklearn.py dump CORPORA OUT CONFIGS_JSON
   text_sklearn.py pipeline CORPORA CORPUS MODEL
+  text_sklearn.py cv SENTENCES_JSON FOLDS K
 
 `dump` writes, for each configuration (a corpus, TfidfVectorizer options,
 a k for SelectKBest(chi2)), OUT/<name>/: the vocabulary (one term a line),
@@ -15,6 +16,12 @@ LogisticRegression or LinearSVC) and predicts the test documents; it
 prints the test accuracy, the seconds from files to predictions and the
 process's peak resident memory as JSON. One process per model, so that
 each peak is its own.
+
+`cv` cross-validates the four models on a sentiment JSON file (the npm
+package `sentiment`'s `[{text, class}]`), with the fold of each sentence
+read from FOLDS (one a line), at every TF-IDF feature and at the K of the
+largest chi2 (selected on each training fold); it prints the mean test
+accuracies as JSON.
 """
 
 import json
@@ -26,6 +33,8 @@ import time
 import numpy as np
 from sklearn.feature_extraction.text import TfidfVectorizer
 from sklearn.feature_selection import SelectKBest, chi2
+from sklearn.model_selection import PredefinedSplit, cross_val_score
+from sklearn.pipeline import make_pipeline
 from sklearn.linear_model import LogisticRegression
 from sklearn.naive_bayes import MultinomialNB
 from sklearn.neighbors import NearestCentroid
@@ -98,8 +107,23 @@ def pipeline(corpora, corpus, model):
     print(json.dumps({"accuracy": accuracy, "seconds": seconds, "peak_kib": peak_kib}))
 
 
+def cv(sentences, folds, k):
+    entries = [e for e in json.loads(pathlib.Path(sentences).read_text(encoding="utf-8")) if e["class"] is not None]
+    texts = [e["text"] for e in entries]
+    labels = np.asarray([e["class"] for e in entries])
+    split = PredefinedSplit(np.loadtxt(folds, dtype=np.int64))
+    out = {}
+    for name, make in MODELS.items():
+        for features in ("all", k):
+            steps = [TfidfVectorizer()] + ([] if features == "all" else [SelectKBest(chi2, k=features)]) + [make()]
+            out[f"{name}@{features}"] = float(cross_val_score(make_pipeline(*steps), texts, labels, cv=split).mean())
+    print(json.dumps(out))
+
+
 def main():
-    if sys.argv[1] == "dump":
+    if sys.argv[1] == "cv":
+        cv(sys.argv[2], sys.argv[3], int(sys.argv[4]))
+    elif sys.argv[1] == "dump":
         dump(pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3]), json.loads(sys.argv[4]))
     else:
         pipeline(pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4])

@@ -78,7 +78,7 @@ fn download(python: &str, wheel: &Wheel, into: &Path) -> Result<(), String> {
     }
 }
 
-fn sha256(path: &Path) -> Result<String, String> {
+pub(crate) fn sha256(path: &Path) -> Result<String, String> {
     let bytes = fs::read(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
     Ok(Sha256::digest(&bytes)
         .iter()

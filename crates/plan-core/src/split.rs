@@ -104,3 +104,35 @@ fn indices_by_class(data: &Dataset) -> Vec<Vec<usize>> {
     }
     groups
 }
+
+/// The fold of each sample for `k`-fold cross-validation, stratified and
+/// without randomness: the samples of each class, in order, go to folds
+/// `0, 1, …, k − 1` in turn, the turn running on from one class to the
+/// next, so every fold gets each class's share (±1) and the folds' sizes
+/// differ by one at most. `targets` are class indices.
+///
+/// ```
+/// assert_eq!(plan_core::stratified_folds(&[0, 0, 1, 1, 0, 1], 2)?, [0, 1, 1, 0, 0, 1]);
+/// # Ok::<(), plan_core::CoreError>(())
+/// ```
+pub fn stratified_folds(targets: &[usize], k: usize) -> Result<Vec<usize>, CoreError> {
+    if k < 2 || k > targets.len() {
+        return Err(CoreError::InvalidParameter {
+            name: "folds",
+            reason: format!(
+                "{k} folds of {} samples: need 2 ≤ folds ≤ samples",
+                targets.len()
+            ),
+        });
+    }
+    let n_classes = targets.iter().max().map_or(0, |&m| m + 1);
+    let mut folds = vec![0; targets.len()];
+    let mut turn = 0;
+    for class in 0..n_classes {
+        for (fold, _) in folds.iter_mut().zip(targets).filter(|(_, t)| **t == class) {
+            *fold = turn % k;
+            turn += 1;
+        }
+    }
+    Ok(folds)
+}

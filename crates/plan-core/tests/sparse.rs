@@ -210,3 +210,23 @@ fn selecting_columns_renumbers_them() {
     assert!(x.select_columns(&[2, 0]).is_err());
     assert!(x.select_columns(&[3]).is_err());
 }
+
+#[test]
+fn stratified_folds_share_each_class_and_check_their_count() {
+    let targets = [0, 1, 1, 0, 0, 1, 1, 0, 2, 2];
+    let folds = plan_core::stratified_folds(&targets, 2).unwrap();
+    for class in 0..3 {
+        let of = |f: usize| {
+            targets
+                .iter()
+                .zip(&folds)
+                .filter(|&(&t, &g)| t == class && g == f)
+                .count()
+        };
+        assert!(of(0).abs_diff(of(1)) <= 1, "class {class}");
+    }
+    let sizes = [0, 1].map(|f| folds.iter().filter(|&&g| g == f).count());
+    assert_eq!(sizes, [5, 5]);
+    assert!(plan_core::stratified_folds(&targets, 1).is_err());
+    assert!(plan_core::stratified_folds(&targets, 11).is_err());
+}

@@ -3,7 +3,16 @@
 use std::fs;
 use std::path::Path;
 
+use serde::Deserialize;
+
 use crate::error::TextError;
+
+/// One entry of a sentiment JSON file.
+#[derive(Deserialize)]
+struct Sentence {
+    text: String,
+    class: Option<i64>,
+}
 
 /// Documents with one class label each.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -47,6 +56,34 @@ impl Corpus {
         }
         if corpus.texts.is_empty() {
             return Err(bad("no documents after the header".into()));
+        }
+        Ok(corpus)
+    }
+
+    /// Reads a JSON array of `{"text": …, "class": 0 or 1}` (as the npm
+    /// package `sentiment` ships the UCI Sentiment Labelled Sentences); an
+    /// entry of empty text and no class (the files' last) is skipped.
+    pub fn read_sentiment_json(path: &Path) -> Result<Self, TextError> {
+        let bad = |reason: String| TextError::Corpus {
+            path: path.display().to_string(),
+            reason,
+        };
+        let content = fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
+        let entries: Vec<Sentence> = serde_json::from_str(&content)
+            .map_err(|e| bad(format!("not a sentiment JSON array: {e}")))?;
+        let mut corpus = Corpus::default();
+        for (n, entry) in entries.into_iter().enumerate() {
+            match entry.class {
+                Some(class) => {
+                    corpus.labels.push(class.to_string());
+                    corpus.texts.push(entry.text);
+                }
+                None if entry.text.is_empty() => {}
+                None => return Err(bad(format!("entry {n} has text but no class"))),
+            }
+        }
+        if corpus.texts.is_empty() {
+            return Err(bad("no labelled sentences".into()));
         }
         Ok(corpus)
     }

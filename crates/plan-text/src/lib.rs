@@ -28,12 +28,14 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod classifier;
 mod corpus;
 mod error;
 mod select;
 mod tokenize;
 mod vectorizer;
 
+pub use classifier::TextClassifier;
 pub use corpus::Corpus;
 pub use error::TextError;
 pub use select::{Chi2Selection, chi2};
