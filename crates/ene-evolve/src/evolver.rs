@@ -499,8 +499,26 @@ impl<G: Genome> Search<G> for AskTell<G> {
         AskTell::tell(self, fitness)
     }
 
+    /// The best genome of the last generation told; with weighted
+    /// recombination and perturbed mutants, that genome's activations with
+    /// the mean its children are drawn around (the good half's weighted
+    /// mean), as CMA-ES and ARS answer with their means: a mean of many
+    /// genomes is less flattered by noisy fitness than the luckiest of
+    /// them. Not with redrawn mutants: a redraw jumps, so the good half
+    /// can straddle two basins, and their mean lies in neither.
     fn recommend(&self) -> Option<G> {
-        self.last_best.clone()
+        let mut answer = self.last_best.clone()?;
+        let params = &self.evolver.params;
+        let recombining = matches!(params.recombination, Recombination::Weighted { .. })
+            && matches!(params.weight_mutation, WeightMutation::Perturb { .. })
+            && params.weight_evolve;
+        let mean = &self.evolver.step.mean;
+        if recombining && mean.len() == answer.chromosomes().iter_weights().count() {
+            for (w, &m) in answer.chromosomes_mut().iter_weights_mut().zip(mean) {
+                *w = m as f32;
+            }
+        }
+        Some(answer)
     }
 
     fn generation(&self) -> u64 {

@@ -40,24 +40,33 @@ fn bowl(w: &[f32]) -> f64 {
     -w.iter().map(|&x| f64::from(x).powi(2)).sum::<f64>()
 }
 
-/// With a vanishing step every child (positions 1 to half − 1; 0 keeps the
-/// best) is the good half's mean, weighted by rank, the best first.
-#[test]
-fn children_start_from_the_good_halfs_weighted_mean() {
-    let pop = population(12, 3, 4, 7);
-    let fit = scored(&pop, slope);
+/// The genomes from the fittest down, and the good half's mean weighted
+/// by rank (the fittest first).
+fn ranked_mean(pop: &[Chromosomes], fit: &[f64]) -> (Vec<usize>, Vec<f64>) {
     let mut order: Vec<usize> = (0..pop.len()).collect();
     order.sort_by(|&a, &b| fit[b].total_cmp(&fit[a]));
-    let weights = recombination_weights(6);
-    let mean: Vec<f64> = (0..12)
+    let half = pop.len() / 2;
+    let weights = recombination_weights(half);
+    let n = pop[0].chromosomes().flat_weights().len();
+    let mean = (0..n)
         .map(|k| {
-            order[..6]
+            order[..half]
                 .iter()
                 .zip(&weights)
                 .map(|(&g, w)| w * f64::from(pop[g].chromosomes().flat_weights()[k]))
                 .sum()
         })
         .collect();
+    (order, mean)
+}
+
+/// With a vanishing step every child (positions 1 to half − 1; 0 keeps the
+/// best) is the good half's mean, weighted by rank, the best first.
+#[test]
+fn children_start_from_the_good_halfs_weighted_mean() {
+    let pop = population(12, 3, 4, 7);
+    let fit = scored(&pop, slope);
+    let (order, mean) = ranked_mean(&pop, &fit);
     let next = Evolver::new(weighted(1e-12), 3)
         .next_generation(&pop, &fit)
         .unwrap();
@@ -168,4 +177,40 @@ fn a_recombining_run_resumes_exactly_on_any_thread_count() {
             })
     };
     assert_eq!(run(1), run(2));
+}
+
+/// With weighted recombination and perturbed mutants the search answers
+/// with the mean its next children are drawn around, in the best genome's
+/// activations; with redrawn mutants, or without recombination, with the
+/// best genome of the last generation told.
+#[test]
+fn recommend_is_the_mean_under_weighted_recombination() {
+    use ene_evolve::Search;
+    let pop = population(12, 3, 4, 11);
+    let fit = scored(&pop, slope);
+    let best = pop[plan_activations::argmax(&fit)].clone();
+    let (_, mean) = ranked_mean(&pop, &fit);
+    let perturbed = EvolverParams::builder()
+        .recombination(Recombination::Weighted { sigma: 0.2 })
+        .weight_mutation(WeightMutation::Perturb {
+            sigma: 0.2,
+            adaptive: false,
+        })
+        .build()
+        .unwrap();
+    let mut recombining = AskTell::new(pop.clone(), perturbed, 5).unwrap();
+    recombining.tell(&fit).unwrap();
+    let answer = recombining.recommend().unwrap();
+    assert_eq!(
+        answer.chromosomes().activations(),
+        best.chromosomes().activations()
+    );
+    for (w, m) in answer.chromosomes().flat_weights().iter().zip(&mean) {
+        assert!((f64::from(*w) - m).abs() < 1e-6, "{w} vs {m}");
+    }
+    for params in [weighted(0.2), EvolverParams::default()] {
+        let mut search = AskTell::new(pop.clone(), params, 5).unwrap();
+        search.tell(&fit).unwrap();
+        assert_eq!(search.recommend().unwrap(), best);
+    }
 }
