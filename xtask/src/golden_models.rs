@@ -8,18 +8,83 @@
 //! text column, text labels) three models: an evolved PLAN model
 //! (weights-fit-start: preprocessing, a scaler, an evolved potentiation, a
 //! training history), a plain cumulative fit (which keeps its raw class
-//! sums, two activations, feature names) and an MLP; and it records each
-//! one's probabilities on the same rows, as bits, in `v{N}-expected.json`.
+//! sums, two activations, feature names) and an MLP, and, from version 2,
+//! a text model on `docs.csv` (TF-IDF of words and pairs, a chi-squared
+//! selection); and it records each one's probabilities on the rows or
+//! documents it was fitted on, as bits, in `v{N}-expected.json`.
 
 use std::fmt::Write as _;
 use std::path::Path;
 
 use ene_train::{Mode, Silent, TrainParams, train_mlp, train_plan};
 use plan_activations::Activation;
-use plan_core::Classifier;
+use plan_core::{Classifier, PlanModel};
 use plan_io::{
-    CsvOptions, FORMAT_VERSION, ModelFile, SavedModel, TrainingMetadata, read_csv, read_features,
+    CsvOptions, FORMAT_VERSION, ModelFile, SavedModel, TextInput, TrainingMetadata, read_csv,
+    read_features,
 };
+use plan_text::{Corpus, TextClassifier, TfidfParams};
+
+/// The documents the text model is fitted on and predicts: 45 short
+/// sentences of three topics, with words of every topic in some, as CSV
+/// (`text`, `topic`).
+fn docs_csv() -> String {
+    let words = [
+        ["goal", "match", "striker", "league", "keeper"],
+        ["vote", "senate", "budget", "minister", "law"],
+        ["rain", "wind", "storm", "snow", "cloud"],
+    ];
+    let mut s = String::from("text,topic\n");
+    for i in 0..45usize {
+        let topic = i % 3;
+        let w = &words[topic];
+        let other = &words[(topic + 1 + i % 2) % 3];
+        let _ = writeln!(
+            s,
+            "\"The {} and the {}, {} {}\",{}",
+            w[i % 5],
+            w[(i * 3 + 1) % 5],
+            other[(i * 7) % 5],
+            w[(i * 2 + 3) % 5],
+            ["sport", "politics", "weather"][topic]
+        );
+    }
+    s
+}
+
+/// Fits the text model (TF-IDF of words and pairs, 12 terms selected by
+/// chi², the potentiation tanh+linear) on `docs.csv`, saves it and records
+/// its probabilities on the same documents into `expected["text"]`.
+fn write_text_model(
+    dir: &Path,
+    expected: &mut serde_json::Map<String, serde_json::Value>,
+) -> Result<(), String> {
+    let err = |e: &dyn std::fmt::Display| e.to_string();
+    let csv = dir.join("docs.csv");
+    std::fs::write(&csv, docs_csv()).map_err(|e| err(&e))?;
+    let corpus = Corpus::read_csv(&csv, "text", Some("topic")).map_err(|e| err(&e))?;
+    let tfidf = TfidfParams::default().ngram_range(1, 2);
+    let plan = PlanModel::params()
+        .potentiation("tanh+linear".parse().map_err(|e| err(&e))?)
+        .build()
+        .map_err(|e| err(&e))?;
+    let clf = TextClassifier::fit(&corpus.texts, &corpus.labels, &tfidf, Some(12), &plan)
+        .map_err(|e| err(&e))?;
+    let mut file = ModelFile::new(SavedModel::Plan(clf.model().clone()));
+    file.text = Some(TextInput::of(
+        &clf,
+        Some("text".into()),
+        Some("topic".into()),
+    ));
+    file.metadata = TrainingMetadata::of_run(Mode::Cumulative.name(), 0, &[]);
+    let path = dir.join(format!("v{FORMAT_VERSION}-text.plan"));
+    file.save(&path).map_err(|e| err(&e))?;
+    let proba = clf.predict_proba(&corpus.texts).map_err(|e| err(&e))?;
+    let bits: Vec<u32> = proba.as_slice().iter().map(|p| p.to_bits()).collect();
+    expected.insert("text".into(), serde_json::json!(bits));
+    println!("[golden-model-files] wrote {}", path.display());
+    Ok(())
+}
 
 /// The CSV both models are trained on and predict: 60 rows, three classes.
 fn rows_csv() -> String {
@@ -89,6 +154,7 @@ pub(crate) fn write(dir: &Path) -> Result<(), String> {
     mlp_file.metadata = TrainingMetadata::of_run("mlp", 3, &trained.history);
 
     let mut expected = serde_json::Map::new();
+    write_text_model(dir, &mut expected)?;
     for (name, file) in [
         ("plan", &plan_file),
         ("cumulative", &cumulative_file),

@@ -9,7 +9,8 @@ use plan_activations::Activation;
 
 /// PLAN: a classifier with no hidden layer and no gradient, trained by a
 /// sum of activations (and optionally evolved with ENE). Models read CSV
-/// files with a header row.
+/// files with a header row, or documents (a text column, or a folder of one
+/// sub-folder of files per class).
 #[derive(Parser)]
 #[command(name = "plan", version, propagate_version = true)]
 pub(crate) struct Cli {
@@ -20,7 +21,7 @@ pub(crate) struct Cli {
 #[derive(Subcommand)]
 pub(crate) enum Command {
     /// Train a model on a CSV file and save it.
-    Fit(FitArgs),
+    Fit(Box<FitArgs>),
     /// Predict the class of every row of a CSV file.
     Predict(PredictArgs),
     /// Accuracy, per-class precision/recall/F1 and the confusion matrix on a labelled CSV file.
@@ -55,12 +56,30 @@ fn activation_parser() -> impl TypedValueParser<Value = Activation> {
 
 #[derive(Args)]
 pub(crate) struct FitArgs {
-    /// Training data (CSV with a header row).
-    #[arg(long, value_name = "TRAIN.csv")]
+    /// Training data: a CSV file with a header row, or a folder of documents
+    /// with one sub-folder of files per class (named by it).
+    #[arg(long, value_name = "TRAIN.csv|DIR")]
     pub(crate) data: PathBuf,
-    /// The column holding the class labels.
+    /// The column holding the class labels (of a CSV file).
     #[arg(long, value_name = "COLUMN")]
-    pub(crate) target: String,
+    pub(crate) target: Option<String>,
+    /// Fit on documents: the column holding their text. Each becomes its
+    /// TF-IDF features (scikit-learn's TfidfVectorizer), fitted by PLAN's
+    /// cumulative rule; a --data folder is read as documents without it.
+    #[arg(long, value_name = "COLUMN")]
+    pub(crate) text: Option<String>,
+    /// Documents: keep only the K features of the largest chi-squared statistic.
+    #[arg(long, value_name = "K")]
+    pub(crate) select: Option<usize>,
+    /// Documents: drop terms found in fewer than N documents (default 1).
+    #[arg(long, value_name = "N")]
+    pub(crate) min_df: Option<usize>,
+    /// Documents: count runs of up to N words as terms (default 1: words only).
+    #[arg(long, value_name = "N")]
+    pub(crate) ngrams: Option<usize>,
+    /// Documents: use 1 + ln(count) instead of each term's count.
+    #[arg(long)]
+    pub(crate) sublinear_tf: bool,
     /// Where to write the model.
     #[arg(long, value_name = "MODEL.plan")]
     pub(crate) out: PathBuf,
@@ -110,8 +129,8 @@ pub(crate) struct FitArgs {
     /// Hold out this fraction of the training data to score fitness on (guards against overfitting).
     #[arg(long, value_name = "FRACTION")]
     pub(crate) validation: Option<f64>,
-    /// Test data to report metrics on after training.
-    #[arg(long, value_name = "TEST.csv", conflicts_with = "test_fraction")]
+    /// Test data to report metrics on after training (a CSV, or a folder for documents).
+    #[arg(long, value_name = "TEST.csv|DIR", conflicts_with = "test_fraction")]
     pub(crate) test: Option<PathBuf>,
     /// Hold out this stratified fraction of --data as test data.
     #[arg(long, value_name = "F")]
@@ -129,8 +148,9 @@ pub(crate) struct PredictArgs {
     /// The model.
     #[arg(long, value_name = "MODEL.plan")]
     pub(crate) model: PathBuf,
-    /// Rows to predict (CSV with a header; a target column is ignored).
-    #[arg(long, value_name = "X.csv")]
+    /// Rows to predict (CSV with a header; a target column is ignored);
+    /// for a text model, a CSV with its text column or a folder of files.
+    #[arg(long, value_name = "X.csv|DIR")]
     pub(crate) data: PathBuf,
     /// Write predictions here instead of stdout.
     #[arg(long, value_name = "PRED.csv")]
@@ -142,8 +162,9 @@ pub(crate) struct EvaluateArgs {
     /// The model.
     #[arg(long, value_name = "MODEL.plan")]
     pub(crate) model: PathBuf,
-    /// Labelled test data (CSV with a header).
-    #[arg(long, value_name = "TEST.csv")]
+    /// Labelled test data (CSV with a header; for a text model, a folder
+    /// of one sub-folder of files per class also).
+    #[arg(long, value_name = "TEST.csv|DIR")]
     pub(crate) data: PathBuf,
     /// The column holding the class labels (default: the one the model was trained with).
     #[arg(long, value_name = "COLUMN")]

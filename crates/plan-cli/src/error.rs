@@ -30,7 +30,8 @@ from_error!(
     ene_fitness::FitnessError,
     plan_activations::ActivationError,
     serde_json::Error,
-    plan_plot::PlotError
+    plan_plot::PlotError,
+    plan_text::TextError
 );
 
 /// What a write to a closed pipe becomes (`plan inspect m.plan | head -1`):

@@ -78,4 +78,4 @@ pub use plan::{PlanModel, PlanParams, PlanParamsBuilder};
 pub use plan_activations;
 pub use scaler::StandardScaler;
 pub use sparse::SparseMatrix;
-pub use split::{balance, split_indices, stratified_folds, train_test_split};
+pub use split::{balance, split_indices, split_targets, stratified_folds, train_test_split};

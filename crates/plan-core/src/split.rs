@@ -42,13 +42,24 @@ pub fn split_indices(
     seed: u64,
     stratify: bool,
 ) -> Result<(Vec<usize>, Vec<usize>), CoreError> {
+    split_targets(data.targets(), test_fraction, seed, stratify)
+}
+
+/// [`split_indices`] of samples known by their class indices only (say
+/// documents, before they have features).
+pub fn split_targets(
+    targets: &[usize],
+    test_fraction: f64,
+    seed: u64,
+    stratify: bool,
+) -> Result<(Vec<usize>, Vec<usize>), CoreError> {
     if !(test_fraction > 0.0 && test_fraction < 1.0) {
         return Err(CoreError::InvalidParameter {
             name: "test_fraction",
             reason: format!("must be in (0, 1), found {test_fraction}"),
         });
     }
-    if data.n_samples() < 2 {
+    if targets.len() < 2 {
         return Err(CoreError::InvalidParameter {
             name: "test_fraction",
             reason: "a split needs at least two samples".into(),
@@ -56,9 +67,9 @@ pub fn split_indices(
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let groups: Vec<Vec<usize>> = if stratify {
-        indices_by_class(data)
+        indices_by_class(targets)
     } else {
-        vec![(0..data.n_samples()).collect()]
+        vec![(0..targets.len()).collect()]
     };
     let (mut train, mut test) = (Vec::new(), Vec::new());
     for mut group in groups {
@@ -82,7 +93,7 @@ pub fn split_indices(
 /// (the reference's `auto_balancer`, used by the paper's heart script).
 pub fn balance(data: &Dataset, seed: u64) -> Result<Dataset, CoreError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let groups: Vec<Vec<usize>> = indices_by_class(data)
+    let groups: Vec<Vec<usize>> = indices_by_class(data.targets())
         .into_iter()
         .filter(|g| !g.is_empty())
         .collect();
@@ -97,9 +108,10 @@ pub fn balance(data: &Dataset, seed: u64) -> Result<Dataset, CoreError> {
 }
 
 /// Sample indices of each class, in sample order.
-fn indices_by_class(data: &Dataset) -> Vec<Vec<usize>> {
-    let mut groups = vec![Vec::new(); data.n_classes()];
-    for (i, &t) in data.targets().iter().enumerate() {
+fn indices_by_class(targets: &[usize]) -> Vec<Vec<usize>> {
+    let n_classes = targets.iter().max().map_or(0, |&m| m + 1);
+    let mut groups = vec![Vec::new(); n_classes];
+    for (i, &t) in targets.iter().enumerate() {
         groups[t].push(i);
     }
     groups

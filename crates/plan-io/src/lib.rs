@@ -5,10 +5,12 @@
 //!
 //! - [`ModelFile`]: a PLAN or MLP model with everything needed to predict on
 //!   raw data (weights and raw sums, potentiation, scaler, labels as given,
-//!   feature names, the CSV [`Preprocessing`]) and its [`TrainingMetadata`].
+//!   feature names, the CSV [`Preprocessing`] or, for a model of documents,
+//!   the [`TextInput`]: TF-IDF vocabulary, idf and selection) and its
+//!   [`TrainingMetadata`].
 //!   The file is magic bytes, a format version, the model kind, a length
 //!   and a CRC-32 over header and body, then the body in the schema of its
-//!   version (`format/v1.rs`, its own types, converted through the models'
+//!   version (`format/v1.rs`, `format/v2.rs`, their own types, converted through the models'
 //!   checking constructors; bincode 2, kept behind one module). Every
 //!   version ever written loads (golden files in `fixtures/model-files/`).
 //!   [`ModelFile::save`] is atomic (temporary file and rename, also for
@@ -65,6 +67,7 @@ pub mod frame;
 mod model_file;
 mod npy;
 mod summary;
+mod text_input;
 
 pub use atomic::{AtomicFile, AtomicPath, write as write_atomic};
 pub use chunked::fit_csv_chunked;
@@ -77,3 +80,4 @@ pub use error::{CsvError, ModelFileError};
 pub use model_file::{FORMAT_VERSION, MAGIC, ModelFile, SavedModel, TrainingMetadata};
 pub use npy::{export_npy, import_npy, npy_bytes, npy_from_bytes, read_npy};
 pub use summary::{FeatureWeight, Summary, summary, summary_json};
+pub use text_input::TextInput;

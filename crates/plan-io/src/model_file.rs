@@ -1,6 +1,6 @@
 //! The model file: the project's frame (`frame.rs`: magic `PLANMODL`,
 //! version, kind 0 PLAN or 1 MLP, length, CRC-32) around a body, the
-//! ModelFile in the schema of its version (`format/v1.rs`).
+//! ModelFile in the schema of its version (`format/v1.rs`, `format/v2.rs`).
 
 use std::path::{Path, PathBuf};
 
@@ -12,11 +12,12 @@ use crate::columns::Preprocessing;
 use crate::error::ModelFileError;
 use crate::format::{self, FormatError};
 use crate::frame::{FrameError, frame, unframe};
+use crate::text_input::TextInput;
 
 /// The first bytes of every model file.
 pub const MAGIC: [u8; 8] = *b"PLANMODL";
 /// The format version this library writes and the newest it reads.
-pub const FORMAT_VERSION: u16 = 1;
+pub const FORMAT_VERSION: u16 = 2;
 
 /// A trained model of either kind.
 #[derive(Debug, Clone, PartialEq)]
@@ -103,6 +104,9 @@ pub struct ModelFile {
     pub model: SavedModel,
     /// Column encodings and imputation values, for predicting on raw CSV.
     pub preprocessing: Option<Preprocessing>,
+    /// The TF-IDF vocabulary and selection of a model fitted on documents,
+    /// for predicting on raw text (never with `preprocessing`).
+    pub text: Option<TextInput>,
     /// Training metadata.
     pub metadata: TrainingMetadata,
 }
@@ -113,6 +117,7 @@ impl ModelFile {
         Self {
             model,
             preprocessing: None,
+            text: None,
             metadata: TrainingMetadata::default(),
         }
     }

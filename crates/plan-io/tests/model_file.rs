@@ -167,10 +167,10 @@ fn foreign_newer_and_empty_files_say_which() {
         matches!(
             err,
             ModelFileError::NewerVersion {
-                found: 2,
-                supported: 1,
+                found,
+                supported: FORMAT_VERSION,
                 ..
-            }
+            } if found == FORMAT_VERSION + 1
         ),
         "{err}"
     );

@@ -15,7 +15,9 @@
 //! - [`line_panels`]: any grid of line charts, e.g. control returns
 //!   against wall-clock seconds;
 //! - [`ratio_bars`]: ratios as bars on a log scale, each against its goal
-//!   (`cargo xtask bench-peers`: how many times faster than the reference).
+//!   (`cargo xtask bench-peers`: how many times faster than the reference);
+//! - [`word_bars`]: each class's strongest words, a panel per class (what
+//!   a text model learned; `plan explain` on a model of documents).
 //!
 //! The `plan explain` command and `cargo xtask reproduce-paper` share them.
 //!
@@ -38,6 +40,7 @@ mod boundaries;
 mod history;
 mod lines;
 mod weights;
+mod words;
 
 use std::path::Path;
 use std::sync::Once;
@@ -50,6 +53,7 @@ pub use boundaries::{Panel, decision_boundaries};
 pub use history::history;
 pub use lines::{Band, LinePanel, Series, line_panels};
 pub use weights::{Cells, class_images, heatmap};
+pub use words::{WordPanel, word_bars};
 
 /// A picture that could not be drawn or written.
 #[derive(Debug, Error)]

@@ -1,7 +1,7 @@
 //! Documents to classes in one object: TF-IDF, an optional chi-squared
 //! selection, and a PLAN model fitted on the sparse features.
 
-use plan_core::{Classes, Classifier, Label, PlanModel, PlanParams, SparseMatrix};
+use plan_core::{Classes, Classifier, Label, Matrix, PlanModel, PlanParams, SparseMatrix};
 
 use crate::error::TextError;
 use crate::select::Chi2Selection;
@@ -71,6 +71,47 @@ impl TextClassifier {
         })
     }
 
+    /// A classifier from its parts (a saved one), checked: the selection
+    /// picks from the vocabulary, the model reads the features they make,
+    /// and its feature names, if it has them, are their terms (it gets
+    /// them if not).
+    pub fn from_parts(
+        vectorizer: TfidfVectorizer,
+        selection: Option<Chi2Selection>,
+        model: PlanModel,
+    ) -> Result<Self, TextError> {
+        if let Some(s) = &selection
+            && s.n_features() != vectorizer.vocabulary().len()
+        {
+            return Err(TextError::FeatureCount {
+                expected: vectorizer.vocabulary().len(),
+                found: s.n_features(),
+            });
+        }
+        let names = feature_names(&vectorizer, selection.as_ref());
+        if model.n_features() != names.len() {
+            return Err(TextError::FeatureCount {
+                expected: names.len(),
+                found: model.n_features(),
+            });
+        }
+        let model = match model.feature_names() {
+            Some(given) if given != names.as_slice() => {
+                return Err(TextError::InvalidOption {
+                    name: "feature names",
+                    reason: "the model's feature names are not the vectoriser's terms".into(),
+                });
+            }
+            Some(_) => model,
+            None => model.with_feature_names(names)?,
+        };
+        Ok(Self {
+            vectorizer,
+            selection,
+            model,
+        })
+    }
+
     /// The features of `docs`, as the model reads them.
     pub fn features<S: AsRef<str> + Sync>(&self, docs: &[S]) -> Result<SparseMatrix, TextError> {
         let x = self.vectorizer.transform(docs)?;
@@ -78,6 +119,12 @@ impl TextClassifier {
             Some(s) => s.transform(&x),
             None => Ok(x),
         }
+    }
+
+    /// Each document's class probabilities (documents × classes, in the
+    /// order of [`TextClassifier::classes`]).
+    pub fn predict_proba<S: AsRef<str> + Sync>(&self, docs: &[S]) -> Result<Matrix, TextError> {
+        Ok(self.model.predict_proba_sparse(&self.features(docs)?)?)
     }
 
     /// Each document's class index (into [`TextClassifier::classes`]).

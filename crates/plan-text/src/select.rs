@@ -119,6 +119,32 @@ impl Chi2Selection {
         })
     }
 
+    /// A selection from its parts (a saved one), checked: at least one
+    /// kept column, strictly increasing and below `n_features`.
+    pub fn from_parts(n_features: usize, kept: Vec<usize>) -> Result<Self, TextError> {
+        let bad = |reason: String| TextError::InvalidOption {
+            name: "kept",
+            reason,
+        };
+        if kept.is_empty() {
+            return Err(bad("no features are kept".into()));
+        }
+        if kept.windows(2).any(|w| w[0] >= w[1]) {
+            return Err(bad("the kept columns are not strictly increasing".into()));
+        }
+        if let Some(&last) = kept.last()
+            && last >= n_features
+        {
+            return Err(bad(format!("column {last} of {n_features} features")));
+        }
+        Ok(Self { n_features, kept })
+    }
+
+    /// The number of features it selects from.
+    pub fn n_features(&self) -> usize {
+        self.n_features
+    }
+
     /// The kept features' columns, increasing.
     pub fn kept(&self) -> &[usize] {
         &self.kept

@@ -103,6 +103,36 @@ impl TfidfParams {
         self
     }
 
+    /// Whether documents are lower-cased.
+    pub fn is_lowercase(&self) -> bool {
+        self.lowercase
+    }
+
+    /// The n-grams counted, `(min_n, max_n)`.
+    pub fn ngrams(&self) -> (usize, usize) {
+        self.ngram_range
+    }
+
+    /// The lower document-frequency bound.
+    pub fn min_df_bound(&self) -> DocFrequency {
+        self.min_df
+    }
+
+    /// The upper document-frequency bound.
+    pub fn max_df_bound(&self) -> DocFrequency {
+        self.max_df
+    }
+
+    /// The most terms kept, if limited.
+    pub fn feature_limit(&self) -> Option<usize> {
+        self.max_features
+    }
+
+    /// Whether counts are replaced by `1 + ln(count)`.
+    pub fn is_sublinear(&self) -> bool {
+        self.sublinear_tf
+    }
+
     fn check(&self) -> Result<(), TextError> {
         let (lo, hi) = self.ngram_range;
         if lo == 0 || lo > hi {
@@ -263,6 +293,47 @@ pub struct TfidfVectorizer {
 }
 
 impl TfidfVectorizer {
+    /// A fitted vectoriser from its parts (a saved one), checked: valid
+    /// options, a non-empty vocabulary of distinct terms in sorted order,
+    /// and one finite idf of at least 1 (as smoothing makes it) per term.
+    pub fn from_parts(
+        params: TfidfParams,
+        vocabulary: Vec<String>,
+        idf: Vec<f64>,
+    ) -> Result<Self, TextError> {
+        params.check()?;
+        let bad = |reason: String| TextError::InvalidOption {
+            name: "vocabulary",
+            reason,
+        };
+        if vocabulary.is_empty() {
+            return Err(bad("it is empty".into()));
+        }
+        if idf.len() != vocabulary.len() {
+            return Err(bad(format!(
+                "{} terms but {} idf values",
+                vocabulary.len(),
+                idf.len()
+            )));
+        }
+        if let Some(w) = vocabulary.windows(2).find(|w| w[0] >= w[1]) {
+            return Err(bad(format!(
+                "terms are not distinct and sorted: {:?} before {:?}",
+                w[0], w[1]
+            )));
+        }
+        if let Some(v) = idf.iter().find(|v| !(v.is_finite() && **v >= 1.0)) {
+            return Err(bad(format!(
+                "an idf of {v}; smoothed idf is finite and at least 1"
+            )));
+        }
+        Ok(Self {
+            params,
+            vocabulary,
+            idf,
+        })
+    }
+
     /// The terms, in column order (sorted).
     pub fn vocabulary(&self) -> &[String] {
         &self.vocabulary

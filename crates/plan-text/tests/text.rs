@@ -241,7 +241,9 @@ fn sentiment_json_files_are_read_and_checked() {
     assert_eq!(corpus.labels, ["1", "0"]);
     assert_eq!(corpus.texts, ["A fine film.", "Dull."]);
     let unlabelled = write("unlabelled.json", r#"[{"text":"no class","class":null}]"#);
-    let err = Corpus::read_sentiment_json(&unlabelled).unwrap_err().to_string();
+    let err = Corpus::read_sentiment_json(&unlabelled)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("entry 0 has text but no class"), "{err}");
     assert!(Corpus::read_sentiment_json(&write("object.json", r#"{"text":"x"}"#)).is_err());
     assert!(Corpus::read_sentiment_json(&write("empty.json", "[]")).is_err());
@@ -252,18 +254,29 @@ fn sentiment_json_files_are_read_and_checked() {
 fn a_text_classifier_selects_names_and_checks() {
     use plan_core::{Label, PlanModel};
     use plan_text::TextClassifier;
-    let docs = ["goal goal match", "late goal", "budget vote", "vote of the senate"];
+    let docs = [
+        "goal goal match",
+        "late goal",
+        "budget vote",
+        "vote of the senate",
+    ];
     let labels = ["sport", "sport", "politics", "politics"];
     let plan = PlanModel::params().build().unwrap();
-    let model = TextClassifier::fit(&docs, &labels, &TfidfParams::default(), Some(2), &plan).unwrap();
+    let model =
+        TextClassifier::fit(&docs, &labels, &TfidfParams::default(), Some(2), &plan).unwrap();
     // The two terms of the largest chi² are the model's only features, named.
     assert_eq!(model.model().n_features(), 2);
     assert_eq!(model.model().feature_names().unwrap(), ["goal", "vote"]);
-    assert_eq!(model.predict(&["a goal", "the vote"]).unwrap(), [Label::from("sport"), Label::from("politics")]);
+    assert_eq!(
+        model.predict(&["a goal", "the vote"]).unwrap(),
+        [Label::from("sport"), Label::from("politics")]
+    );
     let strongest = model.strongest_terms(&Label::from("sport"), 5).unwrap();
     assert_eq!(strongest.len(), 2);
     assert_eq!(strongest[0].0, "goal");
     assert!(model.strongest_terms(&Label::from("weather"), 1).is_err());
-    assert!(TextClassifier::fit(&docs, &labels[..3], &TfidfParams::default(), None, &plan).is_err());
+    assert!(
+        TextClassifier::fit(&docs, &labels[..3], &TfidfParams::default(), None, &plan).is_err()
+    );
     assert!(TextClassifier::fit(&docs, &labels, &TfidfParams::default(), Some(99), &plan).is_err());
 }

@@ -8,18 +8,31 @@ use crate::cli::EvaluateArgs;
 use crate::error::{CliError, out, outln};
 
 pub(super) fn run(a: &EvaluateArgs) -> Result<(), CliError> {
-    let (file, mut prep) = super::load_with_preprocessing(&a.model)?;
-    if let Some(t) = &a.target {
-        prep = prep.with_target(t);
-    }
-    let (x, labels) = read_labelled(&a.data, &prep)?;
+    let file = plan_io::ModelFile::load(&a.model)?;
+    let (targets, proba) = match (super::text::classifier(&file)?, &file.text) {
+        (Some(clf), Some(text)) => {
+            let target = a.target.as_deref().or(text.target.as_deref());
+            let corpus = super::text::read_labelled(&a.data, text.column.as_deref(), target)?;
+            (
+                super::text::targets(&clf, &corpus.labels, &a.data)?,
+                clf.predict_proba(&corpus.texts)?,
+            )
+        }
+        _ => {
+            let mut prep = super::preprocessing(&file, &a.model)?;
+            if let Some(t) = &a.target {
+                prep = prep.with_target(t);
+            }
+            let (x, labels) = read_labelled(&a.data, &prep)?;
+            let targets = labels
+                .iter()
+                .map(|l| file.model.classes().index_of(l))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| CliError(format!("{}: {e}", a.data.display())))?;
+            (targets, file.model.predict_proba(&x)?)
+        }
+    };
     let classes = file.model.classes();
-    let targets = labels
-        .iter()
-        .map(|l| classes.index_of(l))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| CliError(format!("{}: {e}", a.data.display())))?;
-    let proba = file.model.predict_proba(&x)?;
     let scored = Scored::new(&targets, proba.as_slice(), classes.len())?;
     let (acc, loss) = (accuracy(&scored), categorical_crossentropy(&scored));
     let cm = ConfusionMatrix::from_scores(&scored);

@@ -10,6 +10,9 @@ pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
         crate::paths::refuse_overwrite("--png", png, &[("--model", a.model.as_path())])?;
     }
     let file = plan_io::ModelFile::load(&a.model)?;
+    if let Some(clf) = super::text::classifier(&file)? {
+        return explain_text(a, &clf);
+    }
     let model = super::plan_model(&file, &a.model)?;
     let s = summary(model, a.top);
     outln!(
@@ -46,6 +49,41 @@ pub(super) fn run(a: &ExplainArgs) -> Result<(), CliError> {
                 plan_plot::heatmap(model, &s.labels, &s.features, cells, png)?
             }
         }
+        outln!("\nwrote {}", png.display())?;
+    }
+    Ok(())
+}
+
+/// Each class's strongest words: the terms of the largest weights in its
+/// row, the ones whose presence speaks most for it.
+fn explain_text(a: &ExplainArgs, clf: &plan_text::TextClassifier) -> Result<(), CliError> {
+    if a.image.is_some() || a.annotate {
+        return Err(CliError(
+            "--image and --annotate draw features; a text model's picture is its words (--png alone)"
+                .into(),
+        ));
+    }
+    let model = clf.model();
+    outln!(
+        "PLAN on text: potentiation {}  ({} classes × {} terms)",
+        model.potentiation(),
+        model.n_classes(),
+        model.n_features()
+    )?;
+    let mut panels = Vec::new();
+    for label in clf.classes().labels() {
+        let words = clf.strongest_terms(label, a.top)?;
+        outln!("\nclass {label}: strongest words")?;
+        for (word, weight) in &words {
+            outln!("  {weight:>+8.4}  {word}")?;
+        }
+        panels.push(plan_plot::WordPanel {
+            class: label.to_string(),
+            words: words.iter().map(|(w, v)| ((*w).to_owned(), *v)).collect(),
+        });
+    }
+    if let Some(png) = &a.png {
+        plan_plot::word_bars("the strongest words of each class", &panels, png)?;
         outln!("\nwrote {}", png.display())?;
     }
     Ok(())

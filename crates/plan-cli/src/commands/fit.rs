@@ -10,7 +10,6 @@ use crate::error::{CliError, outln};
 use crate::progress::Progress;
 
 pub(super) fn run(a: &FitArgs) -> Result<(), CliError> {
-    check_options(a)?;
     let mut inputs = vec![("--data", a.data.as_path())];
     if let Some(t) = &a.test {
         inputs.push(("--test", t.as_path()));
@@ -22,7 +21,18 @@ pub(super) fn run(a: &FitArgs) -> Result<(), CliError> {
             .build_global()
             .map_err(|e| CliError(format!("--threads {n}: {e}")))?;
     }
-    let (data, prep) = read_csv(&a.data, &CsvOptions::target_name(&a.target))?;
+    if super::text::is_text(a) {
+        return super::text::fit(a);
+    }
+    super::text::refuse_text_options(a)?;
+    check_options(a)?;
+    let target = a.target.as_deref().ok_or_else(|| {
+        CliError(format!(
+            "{}: the labels' column is needed (--target COLUMN)",
+            a.data.display()
+        ))
+    })?;
+    let (data, prep) = read_csv(&a.data, &CsvOptions::target_name(target))?;
     let (mut train, test) = match (a.test_fraction, &a.test) {
         (Some(f), _) => {
             let (tr, te) = train_test_split(&data, f, a.seed, true)
@@ -127,21 +137,29 @@ fn invalid(e: ene_train::TrainError) -> CliError {
     CliError(format!("invalid option: {e}"))
 }
 
+/// The potentiation of `--activations` (default linear).
+pub(super) fn potentiation(a: &FitArgs) -> Result<plan_activations::Potentiation, CliError> {
+    a.activations
+        .as_deref()
+        .unwrap_or("linear")
+        .parse()
+        .map_err(|e| CliError(format!("--activations: {e}")))
+}
+
 fn train_plan_model(
     a: &FitArgs,
     train: &Dataset,
     observer: &mut dyn Observer,
 ) -> Result<(SavedModel, TrainingMetadata), CliError> {
     let mode = a.mode.unwrap_or_default();
-    let potentiation = a
-        .activations
-        .as_deref()
-        .unwrap_or("linear")
-        .parse()
-        .map_err(|e| CliError(format!("--activations: {e}")))?;
-    let params = shared(a, TrainParams::plan().mode(mode).potentiation(potentiation))
-        .build()
-        .map_err(invalid)?;
+    let params = shared(
+        a,
+        TrainParams::plan()
+            .mode(mode)
+            .potentiation(potentiation(a)?),
+    )
+    .build()
+    .map_err(invalid)?;
     let trained = train_plan(train, &params, observer)?;
     let meta = TrainingMetadata::of_run(mode.name(), a.seed, &trained.history);
     Ok((SavedModel::Plan(trained.model), meta))

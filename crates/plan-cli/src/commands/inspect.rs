@@ -30,10 +30,11 @@ pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
         .map(ToString::to_string)
         .collect();
     let meta = &file.metadata;
+    let text = file.text.as_ref().map(describe_text);
     if a.json {
         let out = serde_json::json!({
             "kind": kind, "shape": shape, "activations": activations, "labels": labels,
-            "features": features, "metadata": {
+            "features": features, "text": text, "metadata": {
                 "mode": meta.mode, "generations": meta.generations, "seed": meta.seed,
                 "final": meta.final_record, "crate_version": meta.crate_version,
             },
@@ -52,8 +53,22 @@ pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
     )?;
     outln!("activations:  {activations}")?;
     outln!("labels:       {}", labels.join(", "))?;
-    if let Some(f) = features {
-        outln!("features:     {}", f.join(", "))?;
+    match (&text, features) {
+        (Some(t), Some(f)) => {
+            let shown = f.len().min(SHOWN_TERMS);
+            let more = if f.len() > shown { ", …" } else { "" };
+            outln!(
+                "text:         {}",
+                t["summary"].as_str().unwrap_or_default()
+            )?;
+            outln!(
+                "features:     {} terms: {}{more}",
+                f.len(),
+                f[..shown].join(", ")
+            )?;
+        }
+        (None, Some(f)) => outln!("features:     {}", f.join(", "))?,
+        (_, None) => {}
     }
     outln!(
         "trained:      mode {}, {} generations, seed {}",
@@ -71,4 +86,39 @@ pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
     }
     outln!("written by:   plan-io {}", meta.crate_version)?;
     Ok(())
+}
+
+/// The terms `inspect` lists of a text model (`--json` has them all).
+const SHOWN_TERMS: usize = 20;
+
+/// A text input as JSON: where the documents came from, the vectoriser's
+/// options, and a one-line summary.
+fn describe_text(t: &plan_io::TextInput) -> serde_json::Value {
+    let p = t.vectorizer.params();
+    let (lo, hi) = p.ngrams();
+    let source = match (&t.column, &t.target) {
+        (Some(c), Some(l)) => format!("column {c:?}, labels {l:?}"),
+        _ => "a folder of one sub-folder per class".to_owned(),
+    };
+    let selected = t
+        .selection
+        .as_ref()
+        .map(|s| format!(", {} selected by chi²", s.kept().len()))
+        .unwrap_or_default();
+    let grams = if hi == 1 {
+        "words".to_owned()
+    } else {
+        format!("runs of {lo} to {hi} words")
+    };
+    serde_json::json!({
+        "summary": format!(
+            "TF-IDF of {source}: {} terms ({grams}{}{}){selected}",
+            t.vectorizer.vocabulary().len(),
+            if p.is_lowercase() { ", lower-cased" } else { "" },
+            if p.is_sublinear() { ", 1 + ln(count)" } else { "" },
+        ),
+        "column": t.column, "target": t.target, "terms": t.vectorizer.vocabulary().len(),
+        "ngram_range": [lo, hi], "lowercase": p.is_lowercase(), "sublinear_tf": p.is_sublinear(),
+        "selected": t.selection.as_ref().map(|s| s.kept().len()),
+    })
 }

@@ -6,6 +6,7 @@ mod fit;
 mod inspect;
 mod predict;
 mod reverse;
+mod text;
 
 use std::path::Path;
 
@@ -27,17 +28,15 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
     }
 }
 
-/// Loads a model file that was trained from a CSV (so it knows how to read
-/// raw columns).
-fn load_with_preprocessing(path: &Path) -> Result<(ModelFile, Preprocessing), CliError> {
-    let file = ModelFile::load(path)?;
-    let prep = file.preprocessing.clone().ok_or_else(|| {
+/// How a model file trained from a CSV reads raw columns (an error for
+/// other files).
+fn preprocessing(file: &ModelFile, path: &Path) -> Result<Preprocessing, CliError> {
+    file.preprocessing.clone().ok_or_else(|| {
         CliError(format!(
             "{}: this model has no CSV column encoding (it was not trained by `plan fit`)",
             path.display()
         ))
-    })?;
-    Ok((file, prep))
+    })
 }
 
 /// The PLAN model of a file, or an error for other kinds.

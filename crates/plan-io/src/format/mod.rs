@@ -2,13 +2,14 @@
 //! separate from the in-memory types and converted with checks both ways.
 //!
 //! Writing always uses the newest version, [`FORMAT_VERSION`]; reading
-//! takes every version from 1 up to it, each through its own schema (and,
-//! once there is more than one, its migration to the newest). The header
+//! takes every version from 1 up to it, each through its own schema (version 1
+//! is version 2 without a text input). The header
 //! around the body is `model_file.rs`'s.
 //!
 //! [`FORMAT_VERSION`]: crate::FORMAT_VERSION
 
 pub(crate) mod v1;
+pub(crate) mod v2;
 
 use plan_core::CoreError;
 
@@ -34,7 +35,7 @@ impl From<CoreError> for FormatError {
 
 /// The body of `file` in the newest version.
 pub(crate) fn encode(file: &ModelFile) -> Result<Vec<u8>, String> {
-    codec::encode(&v1::File::from(file))
+    codec::encode(&v2::File::from(file))
 }
 
 /// The model of a body of format `version` (1 up to the newest; the
@@ -43,6 +44,10 @@ pub(crate) fn decode(version: u16, body: &[u8]) -> Result<ModelFile, FormatError
     match version {
         1 => {
             let file: v1::File = codec::decode(body).map_err(FormatError::Decode)?;
+            ModelFile::try_from(file)
+        }
+        2 => {
+            let file: v2::File = codec::decode(body).map_err(FormatError::Decode)?;
             ModelFile::try_from(file)
         }
         other => Err(FormatError::Decode(format!(

@@ -1,4 +1,5 @@
-//! Format version 1: the body of every model file written so far.
+//! Format version 1: the body of the model files written before text
+//! models (version 2 is these parts and a text input).
 //!
 //! These types are the bytes' schema, field by field in the order bincode
 //! writes them (docs/MODEL_FILES.md spells it out); they are not the
@@ -26,19 +27,19 @@ use crate::model_file::{ModelFile, SavedModel, TrainingMetadata};
 /// The whole body.
 #[derive(Debug, Serialize, Deserialize)]
 pub(crate) struct File {
-    model: Model,
-    preprocessing: Option<Columns>,
-    metadata: Metadata,
+    pub(crate) model: Model,
+    pub(crate) preprocessing: Option<Columns>,
+    pub(crate) metadata: Metadata,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
-enum Model {
+pub(crate) enum Model {
     Plan(Plan),
     Mlp(Mlp),
 }
 
 #[derive(Debug, Serialize, Deserialize)]
-struct Plan {
+pub(crate) struct Plan {
     input: Input,
     weights: Matrix,
     raw: Option<Matrix>,
@@ -79,7 +80,7 @@ enum LabelV1 {
 }
 
 #[derive(Debug, Serialize, Deserialize)]
-struct Mlp {
+pub(crate) struct Mlp {
     layers: Vec<Matrix>,
     activations: Vec<String>,
     scaler: Option<Scaler>,
@@ -87,7 +88,7 @@ struct Mlp {
 }
 
 #[derive(Debug, Serialize, Deserialize)]
-struct Columns {
+pub(crate) struct Columns {
     columns: Vec<Column>,
     target: String,
     missing: Vec<String>,
@@ -106,7 +107,7 @@ enum Column {
 }
 
 #[derive(Debug, Serialize, Deserialize)]
-struct Metadata {
+pub(crate) struct Metadata {
     mode: Option<String>,
     generations: usize,
     seed: Option<u64>,
@@ -251,6 +252,7 @@ impl TryFrom<File> for ModelFile {
         Ok(ModelFile {
             model,
             preprocessing,
+            text: None,
             metadata: TrainingMetadata {
                 mode: m.mode,
                 generations: m.generations,

@@ -1,0 +1,206 @@
+//! Documents: `plan fit` on a CSV column of text or on a folder of one
+//! sub-folder of files per class, and the text models' reading of raw
+//! documents for `predict` and `evaluate`.
+
+use std::path::Path;
+
+use plan_core::{PlanModel, split_targets};
+use plan_io::{ModelFile, SavedModel, TextInput, TrainingMetadata};
+use plan_text::{Corpus, DocFrequency, TextClassifier, TfidfParams};
+
+use crate::cli::{FitArgs, GenomeArg};
+use crate::error::{CliError, outln};
+
+/// Whether `plan fit` fits on documents: a text column is named, or the
+/// data is a folder.
+pub(super) fn is_text(a: &FitArgs) -> bool {
+    a.text.is_some() || a.data.is_dir()
+}
+
+/// Labelled documents: a folder's files by sub-folder, or a CSV's
+/// `column` and `target`.
+pub(super) fn read_labelled(
+    path: &Path,
+    column: Option<&str>,
+    target: Option<&str>,
+) -> Result<Corpus, CliError> {
+    if path.is_dir() {
+        return Ok(Corpus::read_folder(path)?);
+    }
+    let column = column.ok_or_else(|| {
+        CliError(format!(
+            "{}: a CSV of documents needs its text column (--text COLUMN)",
+            path.display()
+        ))
+    })?;
+    let target = target.ok_or_else(|| {
+        CliError(format!(
+            "{}: the labels' column is needed (--target COLUMN)",
+            path.display()
+        ))
+    })?;
+    Ok(Corpus::read_csv(path, column, Some(target))?)
+}
+
+/// The classifier of a model file fitted on documents, if it is one.
+pub(super) fn classifier(file: &ModelFile) -> Result<Option<TextClassifier>, CliError> {
+    let (Some(text), SavedModel::Plan(model)) = (&file.text, &file.model) else {
+        return Ok(None);
+    };
+    Ok(Some(TextClassifier::from_parts(
+        text.vectorizer.clone(),
+        text.selection.clone(),
+        model.clone(),
+    )?))
+}
+
+/// The documents' class indices into `clf`'s classes; an unknown label
+/// is an error naming it.
+pub(super) fn targets(
+    clf: &TextClassifier,
+    labels: &[String],
+    path: &Path,
+) -> Result<Vec<usize>, CliError> {
+    labels
+        .iter()
+        .map(|l| clf.classes().index_of(&l.as_str().into()))
+        .collect::<Result<_, _>>()
+        .map_err(|e| CliError(format!("{}: {e}", path.display())))
+}
+
+/// `plan fit` on documents: TF-IDF (and a chi-squared selection, if
+/// asked), then PLAN's cumulative fit on the sparse features.
+pub(super) fn fit(a: &FitArgs) -> Result<(), CliError> {
+    check_options(a)?;
+    let corpus = read_labelled(&a.data, a.text.as_deref(), a.target.as_deref())?;
+    let (train, test) = match (a.test_fraction, &a.test) {
+        (Some(f), _) => {
+            let (_, targets) = plan_core::Classes::encode(
+                corpus
+                    .labels
+                    .iter()
+                    .map(|l| plan_core::Label::from(l.as_str())),
+            );
+            let (tr, te) = split_targets(&targets, f, a.seed, true)
+                .map_err(|e| CliError(format!("--test-fraction: {e}")))?;
+            (pick(&corpus, &tr), Some(pick(&corpus, &te)))
+        }
+        (None, Some(path)) => (
+            corpus,
+            Some(read_labelled(path, a.text.as_deref(), a.target.as_deref())?),
+        ),
+        (None, None) => (corpus, None),
+    };
+    let plan = PlanModel::params()
+        .potentiation(super::fit::potentiation(a)?)
+        .build()?;
+    let clf = TextClassifier::fit(
+        &train.texts,
+        &train.labels,
+        &tfidf_params(a),
+        a.select,
+        &plan,
+    )?;
+    let mut file = ModelFile::new(SavedModel::Plan(clf.model().clone()));
+    let from_csv = !a.data.is_dir();
+    file.text = Some(TextInput::of(
+        &clf,
+        a.text.clone().filter(|_| from_csv),
+        a.target.clone().filter(|_| from_csv),
+    ));
+    file.metadata = TrainingMetadata::of_run("cumulative", a.seed, &[]);
+    file.save(&a.out)?;
+    if a.quiet {
+        return Ok(());
+    }
+    let terms = clf.vectorizer().vocabulary().len();
+    let kept = match clf.selection() {
+        Some(s) => format!(", {} selected by chi²", s.kept().len()),
+        None => String::new(),
+    };
+    outln!(
+        "model: {} (PLAN on text, {} classes × {terms} terms{kept}, potentiation {})",
+        a.out.display(),
+        clf.classes().len(),
+        clf.model().potentiation()
+    )?;
+    for (name, part) in [("train", Some(&train)), ("test ", test.as_ref())] {
+        if let Some(part) = part {
+            outln!(
+                "{name} accuracy: {:.4} ({} documents)",
+                accuracy(&clf, part, &a.data)?,
+                part.texts.len()
+            )?;
+        }
+    }
+    Ok(())
+}
+
+/// The documents of `corpus` at `rows`.
+fn pick(corpus: &Corpus, rows: &[usize]) -> Corpus {
+    Corpus {
+        texts: rows.iter().map(|&i| corpus.texts[i].clone()).collect(),
+        labels: rows.iter().map(|&i| corpus.labels[i].clone()).collect(),
+    }
+}
+
+fn accuracy(clf: &TextClassifier, corpus: &Corpus, path: &Path) -> Result<f64, CliError> {
+    let want = targets(clf, &corpus.labels, path)?;
+    let got = clf.predict_indices(&corpus.texts)?;
+    let right = want.iter().zip(&got).filter(|(w, g)| w == g).count();
+    Ok(right as f64 / want.len().max(1) as f64)
+}
+
+fn tfidf_params(a: &FitArgs) -> TfidfParams {
+    TfidfParams::default()
+        .min_df(DocFrequency::Count(a.min_df.unwrap_or(1)))
+        .ngram_range(1, a.ngrams.unwrap_or(1))
+        .sublinear_tf(a.sublinear_tf)
+}
+
+/// Refuses what a fit on documents does not do: none is silently ignored.
+fn check_options(a: &FitArgs) -> Result<(), CliError> {
+    let mode_other = a.mode.is_some_and(|m| m != ene_train::Mode::Cumulative);
+    let wrong: Vec<&str> = [
+        (a.genome == GenomeArg::Mlp, "--genome mlp"),
+        (mode_other, "--mode other than cumulative"),
+        (!a.hidden.is_empty(), "--hidden"),
+        (a.hidden_activation.is_some(), "--hidden-activation"),
+        (a.balance, "--balance"),
+        (a.validation.is_some(), "--validation"),
+        (
+            a.batch_fraction.is_some() || a.batch_size.is_some(),
+            "--batch-fraction",
+        ),
+    ]
+    .into_iter()
+    .filter_map(|(given, flag)| given.then_some(flag))
+    .collect();
+    if wrong.is_empty() {
+        return Ok(());
+    }
+    Err(CliError(format!(
+        "{} do not apply to documents: a text model is PLAN's cumulative fit on TF-IDF features",
+        wrong.join(", ")
+    )))
+}
+
+/// Refuses the text options on a fit that is not on documents.
+pub(super) fn refuse_text_options(a: &FitArgs) -> Result<(), CliError> {
+    let given: Vec<&str> = [
+        (a.select.is_some(), "--select"),
+        (a.min_df.is_some(), "--min-df"),
+        (a.ngrams.is_some(), "--ngrams"),
+        (a.sublinear_tf, "--sublinear-tf"),
+    ]
+    .into_iter()
+    .filter_map(|(given, flag)| given.then_some(flag))
+    .collect();
+    if given.is_empty() {
+        return Ok(());
+    }
+    Err(CliError(format!(
+        "{} only apply to documents (--text COLUMN, or a --data folder)",
+        given.join(", ")
+    )))
+}
