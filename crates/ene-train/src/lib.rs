@@ -55,6 +55,7 @@ mod plan_genome;
 mod plan_scoring;
 mod prepared;
 mod run;
+mod sparse;
 mod transforms;
 
 pub use ene_fitness::GenerationRecord;
@@ -68,6 +69,7 @@ pub use params::{
 };
 pub use plan::train_plan;
 pub use plan_genome::PlanGenome;
+pub use sparse::train_plan_sparse;
 
 /// The training guide's example, compiled and run as a doctest.
 #[cfg(doctest)]

@@ -95,16 +95,7 @@ fn initial_population(
             .map(|_| PlanGenome::random(c, f, &mut rng))
             .collect();
     }
-    let pool = Activation::ALL.len();
-    let activations: Vec<Activation> = (0..params.population)
-        .map(|i| {
-            if i < pool {
-                Activation::ALL[i]
-            } else {
-                ene_evolve::random_activation(&mut rng)
-            }
-        })
-        .collect();
+    let activations = fit_start_activations(params.population, &mut rng);
     scorer.ensure_sums(&[true; Activation::ALL.len()])?;
     activations
         .into_iter()
@@ -115,6 +106,21 @@ fn initial_population(
                 Matrix::new(c, f, w)?,
                 &Potentiation::single(a),
             ))
+        })
+        .collect()
+}
+
+/// The single activations of a fit start's `population` genomes: every
+/// pool activation once, in pool order, then random ones.
+pub(crate) fn fit_start_activations(population: usize, rng: &mut ChaCha8Rng) -> Vec<Activation> {
+    let pool = Activation::ALL.len();
+    (0..population)
+        .map(|i| {
+            if i < pool {
+                Activation::ALL[i]
+            } else {
+                ene_evolve::random_activation(rng)
+            }
         })
         .collect()
 }

@@ -152,6 +152,24 @@ fn a_text_column_fits_evaluates_predicts_and_explains() {
         ],
     ));
     assert!(out.contains("4 selected by chi²"), "{out}");
+    // ENE searches the activations of the sparse fit.
+    let out = stdout(&fit(
+        &dir,
+        "train.csv",
+        "e.plan",
+        &[
+            "--text",
+            "text",
+            "--mode",
+            "activations",
+            "--generations",
+            "3",
+            "--quiet",
+        ],
+    ));
+    assert!(out.is_empty(), "{out}");
+    let out = stdout(&plan(&["inspect", "e.plan"], &dir));
+    assert!(out.contains("mode activations, 3 generations"), "{out}");
     let out = stdout(&plan(&["inspect", "k.plan"], &dir));
     assert!(
         out.contains("(runs of 1 to 2 words, lower-cased, 1 + ln(count)), 4 selected by chi²"),
@@ -216,7 +234,7 @@ fn bad_text_input_is_one_clear_error() {
         "{e}"
     );
     let e = error(&fit_train(&["--text", "text", "--mode", "weights"]));
-    assert!(e.contains("--mode other than cumulative"), "{e}");
+    assert!(e.contains("--mode weights and weights-fit-start"), "{e}");
     let e = error(&fit_train(&["--select", "3"]));
     assert!(e.contains("--select only apply to documents"), "{e}");
     let e = error(&fit_train(&["--text", "text", "--select", "0"]));

@@ -45,12 +45,33 @@ impl TextClassifier {
         S: AsRef<str> + Sync,
         L: Clone + Into<Label>,
     {
+        Self::fit_with(docs, labels, tfidf, select, |x, targets, classes| {
+            Ok(plan.fit_sparse(x, targets, classes)?)
+        })
+    }
+
+    /// [`TextClassifier::fit`] with the model made by `fit` from the
+    /// features, each document's class index and the classes (say ENE's
+    /// activation search, `ene_train::train_plan_sparse`).
+    pub fn fit_with<S, L, E>(
+        docs: &[S],
+        labels: &[L],
+        tfidf: &TfidfParams,
+        select: Option<usize>,
+        fit: impl FnOnce(&SparseMatrix, &[usize], Classes) -> Result<PlanModel, E>,
+    ) -> Result<Self, E>
+    where
+        S: AsRef<str> + Sync,
+        L: Clone + Into<Label>,
+        E: From<TextError>,
+    {
         if docs.len() != labels.len() {
             return Err(TextError::Core(plan_core::CoreError::ShapeMismatch {
                 what: "labels per document",
                 expected: docs.len(),
                 found: labels.len(),
-            }));
+            })
+            .into());
         }
         let (classes, targets) = Classes::encode(labels.iter().cloned().map(Into::into));
         let (vectorizer, x) = tfidf.fit_transform(docs)?;
@@ -62,13 +83,8 @@ impl TextClassifier {
             }
             None => (None, x),
         };
-        let mut model = plan.fit_sparse(&x, &targets, classes)?;
-        model = model.with_feature_names(feature_names(&vectorizer, selection.as_ref()))?;
-        Ok(Self {
-            vectorizer,
-            selection,
-            model,
-        })
+        let model = fit(&x, &targets, classes)?;
+        Ok(Self::from_parts(vectorizer, selection, model)?)
     }
 
     /// A classifier from its parts (a saved one), checked: the selection

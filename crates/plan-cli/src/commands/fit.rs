@@ -115,7 +115,7 @@ fn check_options(a: &FitArgs) -> Result<(), CliError> {
 }
 
 /// The shared options, whatever is trained.
-fn shared<K>(a: &FitArgs, builder: TrainParamsBuilder<K>) -> TrainParamsBuilder<K> {
+pub(super) fn shared<K>(a: &FitArgs, builder: TrainParamsBuilder<K>) -> TrainParamsBuilder<K> {
     let mut builder = builder
         .population(a.population)
         .generations(a.generations)
@@ -133,7 +133,7 @@ fn shared<K>(a: &FitArgs, builder: TrainParamsBuilder<K>) -> TrainParamsBuilder<
     builder
 }
 
-fn invalid(e: ene_train::TrainError) -> CliError {
+pub(super) fn invalid(e: ene_train::TrainError) -> CliError {
     CliError(format!("invalid option: {e}"))
 }
 

@@ -4,12 +4,14 @@
 
 use std::path::Path;
 
+use ene_train::{Mode, TrainParams, train_plan_sparse};
 use plan_core::{PlanModel, split_targets};
 use plan_io::{ModelFile, SavedModel, TextInput, TrainingMetadata};
 use plan_text::{Corpus, DocFrequency, TextClassifier, TfidfParams};
 
 use crate::cli::{FitArgs, GenomeArg};
 use crate::error::{CliError, outln};
+use crate::progress::Progress;
 
 /// Whether `plan fit` fits on documents: a text column is named, or the
 /// data is a folder.
@@ -69,7 +71,8 @@ pub(super) fn targets(
 }
 
 /// `plan fit` on documents: TF-IDF (and a chi-squared selection, if
-/// asked), then PLAN's cumulative fit on the sparse features.
+/// asked), then PLAN's cumulative fit on the sparse features, or, with
+/// `--mode activations`, ENE's search of its activations.
 pub(super) fn fit(a: &FitArgs) -> Result<(), CliError> {
     check_options(a)?;
     let corpus = read_labelled(&a.data, a.text.as_deref(), a.target.as_deref())?;
@@ -91,16 +94,34 @@ pub(super) fn fit(a: &FitArgs) -> Result<(), CliError> {
         ),
         (None, None) => (corpus, None),
     };
-    let plan = PlanModel::params()
-        .potentiation(super::fit::potentiation(a)?)
-        .build()?;
-    let clf = TextClassifier::fit(
-        &train.texts,
-        &train.labels,
-        &tfidf_params(a),
-        a.select,
-        &plan,
-    )?;
+    let mode = a.mode.unwrap_or(Mode::Cumulative);
+    let tfidf = tfidf_params(a);
+    let (clf, history) = if mode == Mode::Cumulative {
+        let plan = PlanModel::params()
+            .potentiation(super::fit::potentiation(a)?)
+            .build()?;
+        let clf = TextClassifier::fit(&train.texts, &train.labels, &tfidf, a.select, &plan)?;
+        (clf, Vec::new())
+    } else {
+        let params = super::fit::shared(a, TrainParams::plan().mode(mode))
+            .build()
+            .map_err(super::fit::invalid)?;
+        let mut progress = Progress::new(a.generations, a.quiet);
+        let mut history = Vec::new();
+        let clf = TextClassifier::fit_with(
+            &train.texts,
+            &train.labels,
+            &tfidf,
+            a.select,
+            |x, targets, classes| -> Result<_, CliError> {
+                let trained = train_plan_sparse(x, targets, classes, &params, &mut progress)?;
+                history = trained.history;
+                Ok(trained.model)
+            },
+        )?;
+        progress.finish();
+        (clf, history)
+    };
     let mut file = ModelFile::new(SavedModel::Plan(clf.model().clone()));
     let from_csv = !a.data.is_dir();
     file.text = Some(TextInput::of(
@@ -108,7 +129,7 @@ pub(super) fn fit(a: &FitArgs) -> Result<(), CliError> {
         a.text.clone().filter(|_| from_csv),
         a.target.clone().filter(|_| from_csv),
     ));
-    file.metadata = TrainingMetadata::of_run("cumulative", a.seed, &[]);
+    file.metadata = TrainingMetadata::of_run(mode.name(), a.seed, &history);
     file.save(&a.out)?;
     if a.quiet {
         return Ok(());
@@ -160,17 +181,28 @@ fn tfidf_params(a: &FitArgs) -> TfidfParams {
 
 /// Refuses what a fit on documents does not do: none is silently ignored.
 fn check_options(a: &FitArgs) -> Result<(), CliError> {
-    let mode_other = a.mode.is_some_and(|m| m != ene_train::Mode::Cumulative);
+    let mode = a.mode.unwrap_or(Mode::Cumulative);
+    let cumulative = mode == Mode::Cumulative;
     let wrong: Vec<&str> = [
         (a.genome == GenomeArg::Mlp, "--genome mlp"),
-        (mode_other, "--mode other than cumulative"),
+        (
+            !matches!(mode, Mode::Cumulative | Mode::Activations),
+            "--mode weights and weights-fit-start",
+        ),
         (!a.hidden.is_empty(), "--hidden"),
         (a.hidden_activation.is_some(), "--hidden-activation"),
         (a.balance, "--balance"),
-        (a.validation.is_some(), "--validation"),
         (
-            a.batch_fraction.is_some() || a.batch_size.is_some(),
-            "--batch-fraction",
+            cumulative && a.validation.is_some(),
+            "--validation without --mode activations",
+        ),
+        (
+            cumulative && (a.batch_fraction.is_some() || a.batch_size.is_some()),
+            "--batch-fraction without --mode activations",
+        ),
+        (
+            !cumulative && a.activations.is_some(),
+            "--activations with --mode activations",
         ),
     ]
     .into_iter()
@@ -180,7 +212,7 @@ fn check_options(a: &FitArgs) -> Result<(), CliError> {
         return Ok(());
     }
     Err(CliError(format!(
-        "{} do not apply to documents: a text model is PLAN's cumulative fit on TF-IDF features",
+        "{} do not apply to documents: a text model is PLAN's cumulative fit on TF-IDF features, its activations searched by ENE with --mode activations",
         wrong.join(", ")
     )))
 }

@@ -1,0 +1,109 @@
+//! ENE's activation search on sparse samples: digits (64 pixels, about
+//! half of them 0) as a sparse matrix.
+
+// Test helpers may unwrap: a failure is the test failing.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use ene_train::{Mode, Silent, TrainError, TrainParams, train_plan_sparse};
+use plan_core::{PlanModel, SparseMatrix};
+
+fn digits() -> (SparseMatrix, Vec<usize>, plan_core::Classes) {
+    let data = plan_fixtures::Fixture::Digits.load().unwrap();
+    let x = SparseMatrix::from_dense(data.x()).unwrap();
+    (x, data.targets().to_vec(), data.classes().clone())
+}
+
+fn accuracy(model: &PlanModel, x: &SparseMatrix, targets: &[usize]) -> f64 {
+    let predicted = model.predict_indices_sparse(x).unwrap();
+    let hits = predicted
+        .iter()
+        .zip(targets)
+        .filter(|(p, t)| p == t)
+        .count();
+    hits as f64 / targets.len() as f64
+}
+
+/// The model returned is the best genome's fit: its accuracy on the
+/// scoring samples (here the training samples) is the best record's, and
+/// the search never ends below the plain fit of its best first genome.
+#[test]
+fn the_search_returns_the_fit_of_its_best_genome() {
+    let (x, targets, classes) = digits();
+    let params = TrainParams::plan()
+        .mode(Mode::Activations)
+        .population(26)
+        .generations(6)
+        .seed(3)
+        .build()
+        .unwrap();
+    let trained = train_plan_sparse(&x, &targets, classes, &params, &mut Silent).unwrap();
+    assert_eq!(trained.history.len(), 6);
+    let best = trained
+        .history
+        .iter()
+        .max_by(|a, b| a.best_fitness.total_cmp(&b.best_fitness))
+        .unwrap();
+    let ours = accuracy(&trained.model, &x, &targets);
+    assert!(
+        (ours - best.accuracy).abs() < 1e-12,
+        "{ours} vs {}",
+        best.accuracy
+    );
+    assert_eq!(trained.model.potentiation().len(), best.potentiation_len);
+    let first = trained.history[0].best_fitness;
+    assert!(best.best_fitness >= first);
+}
+
+/// With a validation fraction, genomes are fitted on the rest and scored
+/// on it; on any thread count the run is the same.
+#[test]
+fn a_validated_search_is_the_same_on_any_thread_count() {
+    let (x, targets, classes) = digits();
+    let params = TrainParams::plan()
+        .mode(Mode::Activations)
+        .population(26)
+        .generations(4)
+        .validation_fraction(0.25)
+        .batch_fraction(0.5)
+        .seed(5)
+        .build()
+        .unwrap();
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent).unwrap()
+        })
+    };
+    let (one, two) = (run(1), run(2));
+    assert_eq!(one.model, two.model);
+    assert_eq!(one.history.len(), two.history.len());
+    for (a, b) in one.history.iter().zip(&two.history) {
+        assert_eq!((a.best_fitness, a.accuracy), (b.best_fitness, b.accuracy));
+    }
+}
+
+/// The cumulative mode is plan-core's sparse fit; the weight modes are
+/// refused with the reason.
+#[test]
+fn cumulative_is_the_plain_fit_and_weight_modes_are_refused() {
+    let (x, targets, classes) = digits();
+    let params = TrainParams::plan().mode(Mode::Cumulative).build().unwrap();
+    let trained = train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent).unwrap();
+    let plain = PlanModel::params()
+        .fit_sparse(&x, &targets, classes.clone())
+        .unwrap();
+    assert_eq!(trained.model, plain);
+    let acc = accuracy(&plain, &x, &targets);
+    assert!((trained.history[0].accuracy - acc).abs() < 1e-12);
+    for mode in [Mode::Weights, Mode::WeightsFitStart] {
+        let params = TrainParams::plan().mode(mode).build().unwrap();
+        let err = train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent);
+        assert!(
+            matches!(&err, Err(TrainError::InvalidParameter { name: "mode", reason }) if reason.contains("activations only")),
+            "{err:?}"
+        );
+    }
+}
