@@ -21,7 +21,8 @@ each peak is its own.
 package `sentiment`'s `[{text, class}]`), with the fold of each sentence
 read from FOLDS (one a line), at every TF-IDF feature and at the K of the
 largest chi2 (selected on each training fold); it prints the mean test
-accuracies as JSON.
+accuracies (`MODEL@all`, `MODEL@K`) and the seconds of each whole
+cross-validation (`MODEL@all@seconds`, …) as JSON.
 """
 
 import json
@@ -116,7 +117,9 @@ def cv(sentences, folds, k):
     for name, make in MODELS.items():
         for features in ("all", k):
             steps = [TfidfVectorizer()] + ([] if features == "all" else [SelectKBest(chi2, k=features)]) + [make()]
+            start = time.perf_counter()
             out[f"{name}@{features}"] = float(cross_val_score(make_pipeline(*steps), texts, labels, cv=split).mean())
+            out[f"{name}@{features}@seconds"] = time.perf_counter() - start
     print(json.dumps(out))
 
 

@@ -13,7 +13,9 @@ use plan_fixtures::{Fixture, HeartSplit};
 
 use crate::control::ControlEntry;
 use crate::report::{self, AccuracySummary, Entry};
-use crate::{ReproduceArgs, Section, baselines, box2d, control, figures, mujoco, toy_data};
+use crate::{
+    ReproduceArgs, Section, baselines, box2d, control, figures, mujoco, text_rows, toy_data,
+};
 
 /// A training method of the comparison.
 #[derive(Debug, Clone, Copy)]
@@ -119,11 +121,14 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let runs = |s: Section| args.only.is_empty() || args.only.contains(&s);
-    let entries = if runs(Section::Classification) {
+    let mut entries = if runs(Section::Classification) {
         classification(args, seeds)?
     } else {
         Vec::new()
     };
+    if runs(Section::Text) {
+        entries.extend(text_rows::experiments(seeds, args.quick, &args.python)?);
+    }
     // The control section runs 5 seeds (3 with --quick) unless told.
     let control_seeds = args.seeds.unwrap_or(if args.quick { 3 } else { 5 });
     let mut control = if runs(Section::Control) {

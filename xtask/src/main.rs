@@ -53,6 +53,7 @@ mod peers_steps;
 mod python;
 mod report;
 mod text;
+mod text_rows;
 mod toy_data;
 mod units;
 mod venv;
@@ -254,6 +255,9 @@ pub(crate) enum Section {
     Mujoco,
     /// LunarLanderContinuous (Box2D).
     Lunarlander,
+    /// PLAN on text beside scikit-learn (20 Newsgroups, Reuters R8, the
+    /// IMDB sentences).
+    Text,
 }
 
 /// The folder holding heart-splits/: the flag, else `PLAN_DATA_DIR` (an
