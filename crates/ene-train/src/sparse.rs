@@ -1,13 +1,17 @@
-//! ENE on sparse samples (TF-IDF features): the activation search. Each
-//! genome's weights are the cumulative fit of its potentiation, made in
-//! O(non-zeros) by plan-core's sparse PLAN, so nothing of size samples ×
-//! features is built; the weights themselves are never evolved (there are
-//! classes × vocabulary of them).
+//! ENE on sparse samples (TF-IDF features), in every mode: the plain fit,
+//! the activation search (each genome's weights the cumulative fit of its
+//! potentiation) and the weight modes (weights evolved, from random or
+//! from each pool activation's fit). Fits and scores run in O(non-zeros)
+//! through plan-core's sparse PLAN; nothing of size samples × features is
+//! built (the genomes of the weight modes hold classes × features each).
 
 use ene_evolve::Genome;
 use ene_fitness::GenerationRecord;
 use plan_activations::Potentiation;
-use plan_core::{Classes, Matrix, PlanModel, PlanParams, SparseMatrix, split_targets};
+use plan_core::{
+    Classes, InputTransform, Matrix, PlanModel, PlanParams, SparseMatrix, StandardScaler,
+    split_targets,
+};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -20,15 +24,16 @@ use crate::plan_genome::PlanGenome;
 use crate::run::{self, PopulationScorer, Score};
 
 /// Trains a PLAN model on sparse samples `x`, each sample's class index in
-/// `targets` into `classes`: the cumulative fit (`Mode::Cumulative`), or
-/// ENE's search of the activations (`Mode::Activations`), each genome
-/// scored by its cumulative fit on the training samples (on all but the
-/// validation fraction, when there is one) evaluated on the scoring
-/// samples (that fraction, else the training samples). The weight modes
-/// are refused: they would evolve classes × features weights.
+/// `targets` into `classes`, in the mode of `params` as [`train_plan`]
+/// does on dense data: fitted on all but the validation fraction (when
+/// there is one) and scored on it (else on the training samples). The
+/// scaler, when on, is fitted once on the training part and kept in the
+/// model as a per-column background, never densified.
 ///
 /// A genome holding `sglu` (which mixes a sample's features, so sparse
-/// PLAN refuses it) or whose fit overflows scores as the worst genome.
+/// PLAN refuses it) or whose scores overflow scores as the worst genome.
+///
+/// [`train_plan`]: crate::train_plan
 ///
 /// ```
 /// use ene_train::{Mode, Silent, TrainParams, train_plan_sparse};
@@ -55,26 +60,13 @@ pub fn train_plan_sparse(
     observer: &mut dyn Observer,
 ) -> Result<Trained<PlanModel>, TrainError> {
     let mode = params.kind.mode;
-    if !matches!(mode, Mode::Cumulative | Mode::Activations) {
-        return Err(TrainError::InvalidParameter {
-            name: "mode",
-            reason: format!(
-                "{} on sparse samples: ENE searches their activations only (modes cumulative \
-                 and activations); the weight modes would evolve classes × features weights",
-                mode.name()
-            ),
-        });
-    }
     let start = std::time::Instant::now();
-    let fit_with = |potentiation, x: &SparseMatrix, t: &[usize]| {
-        PlanParams::builder()
-            .potentiation(potentiation)
-            .standardize(params.standardize)
-            .fit_sparse(x, t, classes.clone())
-    };
     if mode == Mode::Cumulative {
-        let model = fit_with(params.kind.potentiation.clone(), x, targets)?;
-        let scorer = SparseScorer::new((x, targets), (x, targets), &classes, params);
+        let model = PlanParams::builder()
+            .potentiation(params.kind.potentiation.clone())
+            .standardize(params.standardize)
+            .fit_sparse(x, targets, classes.clone())?;
+        let scorer = SparseScorer::new((x, targets), (x, targets), &classes, None, params);
         let score = scorer.score_model(&model, None);
         let record = GenerationRecord {
             generation: 0,
@@ -99,22 +91,21 @@ pub fn train_plan_sparse(
     let pick = |rows: &[usize]| rows.iter().map(|&i| targets[i]).collect::<Vec<_>>();
     let (fit_x, fit_t) = (x.select_rows(&fit)?, pick(&fit));
     let (score_x, score_t) = (x.select_rows(&score)?, pick(&score));
-    let mut scorer = SparseScorer::new((&fit_x, &fit_t), (&score_x, &score_t), &classes, params);
-    // Generation 0 as in the dense search: each pool activation once, then
-    // random ones. Weights are refitted, never read: one column of zeros
-    // stands in for them.
-    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
-    let population = fit_start_activations(params.population, &mut rng)
-        .into_iter()
-        .map(|a| {
-            Ok(PlanGenome::new(
-                Matrix::zeros(classes.len(), 1)?,
-                &Potentiation::single(a),
-            ))
-        })
-        .collect::<Result<Vec<_>, TrainError>>()?;
+    // The weight modes score each genome's own weights behind one scaler;
+    // the activation search refits them, scaler and all, per genome.
+    let scaler = (mode != Mode::Activations && params.standardize)
+        .then(|| StandardScaler::fit_sparse(&fit_x))
+        .transpose()?;
+    let mut scorer = SparseScorer::new(
+        (&fit_x, &fit_t),
+        (&score_x, &score_t),
+        &classes,
+        scaler.as_ref(),
+        params,
+    );
+    let population = first_generation(&scorer, params)?;
     let result = run::run(population, &score_t, params, &mut scorer, observer)?;
-    let model = fit_with(result.best.potentiation(), &fit_x, &fit_t)?;
+    let model = scorer.model(&result.best)?;
     Ok(Trained {
         model,
         history: result.history,
@@ -122,12 +113,50 @@ pub fn train_plan_sparse(
     })
 }
 
-/// Scores genomes by the cumulative fit of their potentiation on the
-/// training samples, evaluated on the scoring samples.
+/// Generation 0, as in the dense search: random genomes (`weights`), or
+/// each pool activation once and then random ones, weighted by their
+/// cumulative fit (`weights-fit-start`; zeros where the fit is refused)
+/// or not at all (`activations`: the weights are refitted, never read, and
+/// one column of zeros stands in for them).
+fn first_generation(
+    scorer: &SparseScorer<'_>,
+    params: &TrainParams<PlanOptions>,
+) -> Result<Vec<PlanGenome>, TrainError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
+    let (c, f) = (scorer.classes.len(), scorer.fit.0.cols());
+    let mode = params.kind.mode;
+    if mode == Mode::Weights {
+        return (0..params.population)
+            .map(|_| PlanGenome::random(c, f, &mut rng))
+            .collect();
+    }
+    fit_start_activations(params.population, &mut rng)
+        .into_iter()
+        .map(|a| {
+            let potentiation = Potentiation::single(a);
+            let weights = match mode {
+                Mode::Activations => Matrix::zeros(c, 1)?,
+                _ => match scorer.fit(&potentiation) {
+                    Ok(model) => model.weights().clone(),
+                    Err(_) => Matrix::zeros(c, f)?,
+                },
+            };
+            Ok(PlanGenome::new(weights, &potentiation))
+        })
+        .collect()
+}
+
+/// Scores genomes on the scoring samples: by the cumulative fit of their
+/// potentiation on the training samples (the activation search), or by
+/// their own weights behind the shared scaler (the weight modes).
 struct SparseScorer<'a> {
     fit: (&'a SparseMatrix, &'a [usize]),
     score: (&'a SparseMatrix, &'a [usize]),
     classes: &'a Classes,
+    /// The weight modes' scaler (`None` for the activation search, whose
+    /// fits carry their own, or with standardisation off).
+    scaler: Option<&'a StandardScaler>,
+    refit: bool,
     standardize: bool,
     wals: ene_fitness::WalsWeights,
     length_penalty: f64,
@@ -138,16 +167,40 @@ impl<'a> SparseScorer<'a> {
         fit: (&'a SparseMatrix, &'a [usize]),
         score: (&'a SparseMatrix, &'a [usize]),
         classes: &'a Classes,
+        scaler: Option<&'a StandardScaler>,
         params: &TrainParams<PlanOptions>,
     ) -> Self {
         Self {
             fit,
             score,
             classes,
+            scaler,
+            refit: params.kind.mode == Mode::Activations,
             standardize: params.standardize,
             wals: params.wals,
             length_penalty: params.kind.length_penalty,
         }
+    }
+
+    /// The cumulative fit of `potentiation` on the training samples.
+    fn fit(&self, potentiation: &Potentiation) -> Result<PlanModel, TrainError> {
+        Ok(PlanParams::builder()
+            .potentiation(potentiation.clone())
+            .standardize(self.standardize)
+            .fit_sparse(self.fit.0, self.fit.1, self.classes.clone())?)
+    }
+
+    /// The model a genome stands for.
+    fn model(&self, genome: &PlanGenome) -> Result<PlanModel, TrainError> {
+        if self.refit {
+            return self.fit(&genome.potentiation());
+        }
+        let input = InputTransform::new(genome.potentiation(), self.scaler.cloned(), false);
+        Ok(PlanModel::from_weights(
+            genome.weights().clone(),
+            input,
+            self.classes.clone(),
+        )?)
     }
 
     /// The score of `model` on the scoring samples, or on `batch`.
@@ -186,12 +239,8 @@ impl PopulationScorer<PlanGenome> for SparseScorer<'_> {
         Ok(population
             .par_iter()
             .map(|g| {
-                let fitted = PlanParams::builder()
-                    .potentiation(g.potentiation())
-                    .standardize(this.standardize)
-                    .fit_sparse(this.fit.0, this.fit.1, this.classes.clone());
                 let batch = batch.as_ref().map(|(x, t)| (x, t.as_slice()));
-                match fitted {
+                match this.model(g) {
                     Ok(model) => this.score_model(&model, batch),
                     Err(_) => Score::from_totals(
                         None,

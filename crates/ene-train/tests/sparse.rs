@@ -4,7 +4,7 @@
 // Test helpers may unwrap: a failure is the test failing.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use ene_train::{Mode, Silent, TrainError, TrainParams, train_plan_sparse};
+use ene_train::{Mode, Silent, TrainParams, train_plan_sparse};
 use plan_core::{PlanModel, SparseMatrix};
 
 fn digits() -> (SparseMatrix, Vec<usize>, plan_core::Classes) {
@@ -23,35 +23,55 @@ fn accuracy(model: &PlanModel, x: &SparseMatrix, targets: &[usize]) -> f64 {
     hits as f64 / targets.len() as f64
 }
 
-/// The model returned is the best genome's fit: its accuracy on the
-/// scoring samples (here the training samples) is the best record's, and
-/// the search never ends below the plain fit of its best first genome.
+/// In every search mode the model returned is the best genome's: its
+/// accuracy on the scoring samples (here the training samples) is the
+/// best record's, and the search never ends below its first generation.
 #[test]
-fn the_search_returns_the_fit_of_its_best_genome() {
+fn every_search_returns_its_best_genome() {
+    let (x, targets, classes) = digits();
+    for mode in [Mode::Activations, Mode::Weights, Mode::WeightsFitStart] {
+        let params = TrainParams::plan()
+            .mode(mode)
+            .population(26)
+            .generations(6)
+            .seed(3)
+            .build()
+            .unwrap();
+        let trained =
+            train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent).unwrap();
+        assert_eq!(trained.history.len(), 6);
+        let best = trained
+            .history
+            .iter()
+            .max_by(|a, b| a.best_fitness.total_cmp(&b.best_fitness))
+            .unwrap();
+        let ours = accuracy(&trained.model, &x, &targets);
+        assert!(
+            (ours - best.accuracy).abs() < 1e-12,
+            "{}: {ours} vs {}",
+            mode.name(),
+            best.accuracy
+        );
+        assert_eq!(trained.model.potentiation().len(), best.potentiation_len);
+        assert!(best.best_fitness >= trained.history[0].best_fitness);
+    }
+}
+
+/// A fit start begins from each pool activation's cumulative fit: its
+/// first generation is at least as good as the plain linear fit.
+#[test]
+fn a_fit_start_begins_at_the_plain_fits() {
     let (x, targets, classes) = digits();
     let params = TrainParams::plan()
-        .mode(Mode::Activations)
-        .population(26)
-        .generations(6)
-        .seed(3)
+        .mode(Mode::WeightsFitStart)
+        .generations(1)
         .build()
         .unwrap();
-    let trained = train_plan_sparse(&x, &targets, classes, &params, &mut Silent).unwrap();
-    assert_eq!(trained.history.len(), 6);
-    let best = trained
-        .history
-        .iter()
-        .max_by(|a, b| a.best_fitness.total_cmp(&b.best_fitness))
+    let trained = train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent).unwrap();
+    let plain = PlanModel::params()
+        .fit_sparse(&x, &targets, classes)
         .unwrap();
-    let ours = accuracy(&trained.model, &x, &targets);
-    assert!(
-        (ours - best.accuracy).abs() < 1e-12,
-        "{ours} vs {}",
-        best.accuracy
-    );
-    assert_eq!(trained.model.potentiation().len(), best.potentiation_len);
-    let first = trained.history[0].best_fitness;
-    assert!(best.best_fitness >= first);
+    assert!(trained.history[0].accuracy >= accuracy(&plain, &x, &targets) - 1e-12);
 }
 
 /// With a validation fraction, genomes are fitted on the rest and scored
@@ -59,51 +79,44 @@ fn the_search_returns_the_fit_of_its_best_genome() {
 #[test]
 fn a_validated_search_is_the_same_on_any_thread_count() {
     let (x, targets, classes) = digits();
-    let params = TrainParams::plan()
-        .mode(Mode::Activations)
-        .population(26)
-        .generations(4)
-        .validation_fraction(0.25)
-        .batch_fraction(0.5)
-        .seed(5)
-        .build()
-        .unwrap();
-    let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
+    for mode in [Mode::Activations, Mode::WeightsFitStart] {
+        let params = TrainParams::plan()
+            .mode(mode)
+            .population(26)
+            .generations(4)
+            .validation_fraction(0.25)
+            .batch_fraction(0.5)
+            .seed(5)
             .build()
             .unwrap();
-        pool.install(|| {
-            train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent).unwrap()
-        })
-    };
-    let (one, two) = (run(1), run(2));
-    assert_eq!(one.model, two.model);
-    assert_eq!(one.history.len(), two.history.len());
-    for (a, b) in one.history.iter().zip(&two.history) {
-        assert_eq!((a.best_fitness, a.accuracy), (b.best_fitness, b.accuracy));
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent).unwrap()
+            })
+        };
+        let (one, two) = (run(1), run(2));
+        assert_eq!(one.model, two.model, "{}", mode.name());
+        assert_eq!(one.history.len(), two.history.len());
+        for (a, b) in one.history.iter().zip(&two.history) {
+            assert_eq!((a.best_fitness, a.accuracy), (b.best_fitness, b.accuracy));
+        }
     }
 }
 
-/// The cumulative mode is plan-core's sparse fit; the weight modes are
-/// refused with the reason.
+/// The cumulative mode is plan-core's sparse fit.
 #[test]
-fn cumulative_is_the_plain_fit_and_weight_modes_are_refused() {
+fn cumulative_is_the_plain_fit() {
     let (x, targets, classes) = digits();
     let params = TrainParams::plan().mode(Mode::Cumulative).build().unwrap();
     let trained = train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent).unwrap();
     let plain = PlanModel::params()
-        .fit_sparse(&x, &targets, classes.clone())
+        .fit_sparse(&x, &targets, classes)
         .unwrap();
     assert_eq!(trained.model, plain);
     let acc = accuracy(&plain, &x, &targets);
     assert!((trained.history[0].accuracy - acc).abs() < 1e-12);
-    for mode in [Mode::Weights, Mode::WeightsFitStart] {
-        let params = TrainParams::plan().mode(mode).build().unwrap();
-        let err = train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent);
-        assert!(
-            matches!(&err, Err(TrainError::InvalidParameter { name: "mode", reason }) if reason.contains("activations only")),
-            "{err:?}"
-        );
-    }
 }

@@ -91,7 +91,7 @@ pub(crate) struct FitArgs {
     /// evolves the activations, weights are each genome's cumulative fit),
     /// weights (ENE evolves weights and activations from a random start),
     /// weights-fit-start (the same from the cumulative fit of every activation).
-    /// Default weights-fit-start.
+    /// Default weights-fit-start; on documents, cumulative.
     #[arg(long, value_parser = mode_parser())]
     pub(crate) mode: Option<Mode>,
     /// With --genome mlp: units of each hidden layer, e.g. `--hidden 16` or `--hidden 32,16`.

@@ -233,8 +233,10 @@ fn bad_text_input_is_one_clear_error() {
         e.contains("no column \"body\"") && e.contains("\"text\""),
         "{e}"
     );
-    let e = error(&fit_train(&["--text", "text", "--mode", "weights"]));
-    assert!(e.contains("--mode weights and weights-fit-start"), "{e}");
+    let e = error(&fit_train(&["--text", "text", "--genome", "mlp"]));
+    assert!(e.contains("--genome mlp do not apply to documents"), "{e}");
+    let e = error(&fit_train(&["--text", "text", "--validation", "0.2"]));
+    assert!(e.contains("--validation without a search --mode"), "{e}");
     let e = error(&fit_train(&["--select", "3"]));
     assert!(e.contains("--select only apply to documents"), "{e}");
     let e = error(&fit_train(&["--text", "text", "--select", "0"]));

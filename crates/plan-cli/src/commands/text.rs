@@ -71,8 +71,8 @@ pub(super) fn targets(
 }
 
 /// `plan fit` on documents: TF-IDF (and a chi-squared selection, if
-/// asked), then PLAN's cumulative fit on the sparse features, or, with
-/// `--mode activations`, ENE's search of its activations.
+/// asked), then PLAN's cumulative fit on the sparse features, or ENE's
+/// search in the `--mode` given.
 pub(super) fn fit(a: &FitArgs) -> Result<(), CliError> {
     check_options(a)?;
     let corpus = read_labelled(&a.data, a.text.as_deref(), a.target.as_deref())?;
@@ -185,24 +185,20 @@ fn check_options(a: &FitArgs) -> Result<(), CliError> {
     let cumulative = mode == Mode::Cumulative;
     let wrong: Vec<&str> = [
         (a.genome == GenomeArg::Mlp, "--genome mlp"),
-        (
-            !matches!(mode, Mode::Cumulative | Mode::Activations),
-            "--mode weights and weights-fit-start",
-        ),
         (!a.hidden.is_empty(), "--hidden"),
         (a.hidden_activation.is_some(), "--hidden-activation"),
         (a.balance, "--balance"),
         (
             cumulative && a.validation.is_some(),
-            "--validation without --mode activations",
+            "--validation without a search --mode",
         ),
         (
             cumulative && (a.batch_fraction.is_some() || a.batch_size.is_some()),
-            "--batch-fraction without --mode activations",
+            "--batch-fraction without a search --mode",
         ),
         (
             !cumulative && a.activations.is_some(),
-            "--activations with --mode activations",
+            "--activations with a search --mode",
         ),
     ]
     .into_iter()
@@ -212,7 +208,7 @@ fn check_options(a: &FitArgs) -> Result<(), CliError> {
         return Ok(());
     }
     Err(CliError(format!(
-        "{} do not apply to documents: a text model is PLAN's cumulative fit on TF-IDF features, its activations searched by ENE with --mode activations",
+        "{} do not apply to documents: a text model is PLAN on TF-IDF features, its cumulative fit by default or ENE's search with --mode",
         wrong.join(", ")
     )))
 }
