@@ -120,3 +120,36 @@ fn cumulative_is_the_plain_fit() {
     let acc = accuracy(&plain, &x, &targets);
     assert!((trained.history[0].accuracy - acc).abs() < 1e-12);
 }
+
+/// Generation 0 of every search is the dense search's, to rounding (the
+/// same genomes, scored by a sparse product instead of a dense one); the
+/// activation search, whose weights are refitted each time, stays the same
+/// run: the same potentiation and fitness generation by generation. (The
+/// weight modes part once rounding flips a choice.)
+#[test]
+fn a_sparse_search_is_the_dense_search_of_the_same_values() {
+    let (x, targets, classes) = digits();
+    let data = plan_fixtures::Fixture::Digits.load().unwrap();
+    for mode in [Mode::Activations, Mode::Weights, Mode::WeightsFitStart] {
+        let params = TrainParams::plan()
+            .mode(mode)
+            .generations(4)
+            .seed(2)
+            .build()
+            .unwrap();
+        let sparse =
+            train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent).unwrap();
+        let dense = ene_train::train_plan(&data, &params, &mut Silent).unwrap();
+        let compared = if mode == Mode::Activations { 4 } else { 1 };
+        for (a, b) in sparse.history.iter().zip(&dense.history).take(compared) {
+            assert!(
+                (a.best_fitness - b.best_fitness).abs() < 1e-6,
+                "{}: {a:?} vs {b:?}",
+                mode.name()
+            );
+        }
+        if mode == Mode::Activations {
+            assert_eq!(sparse.model.potentiation(), dense.model.potentiation());
+        }
+    }
+}

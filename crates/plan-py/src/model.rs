@@ -6,11 +6,10 @@ use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 
 use ene_fitness::GenerationRecord;
-use ene_train::{Mode, Silent, train_plan};
+use ene_train::{Mode, Silent, train_plan, train_plan_sparse};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
 use plan_core::{Classes, Classifier, Dataset, InputTransform, PlanModel};
 use plan_io::{ModelFile, Preprocessing, SavedModel, TrainingMetadata};
-use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 
@@ -130,13 +129,6 @@ impl Model {
         let samples = samples(x)?;
         let x = Rows::of(&samples)?;
         let mode = params.mode();
-        if matches!(x, Rows::Sparse(_)) && mode != Mode::Cumulative {
-            return Err(PyTypeError::new_err(format!(
-                "sparse input is supported by the cumulative fit only (mode='cumulative'), \
-                 not mode='{}': ENE's modes score genomes on dense data",
-                mode.name()
-            )));
-        }
         let (model, history) = py
             .detach(|| -> Result<_, String> {
                 if mode == Mode::Cumulative {
@@ -153,12 +145,19 @@ impl Model {
                     .map_err(|e| e.to_string())?;
                     return Ok((model, Vec::new()));
                 }
-                let Rows::Dense(x) = x else {
-                    unreachable!("sparse input was refused above outside the cumulative mode")
-                };
-                let data = Dataset::from_indices(x.to_matrix(), targets.into_owned(), classes)
-                    .map_err(|e| e.to_string())?;
-                let trained = train_plan(&data, &params, &mut Silent).map_err(|e| e.to_string())?;
+                let trained = match x {
+                    Rows::Dense(x) => {
+                        let data =
+                            Dataset::from_indices(x.to_matrix(), targets.into_owned(), classes)
+                                .map_err(|e| e.to_string())?;
+                        train_plan(&data, &params, &mut Silent)
+                    }
+                    // ENE on the CSR arrays, in O(non-zeros) a genome.
+                    Rows::Sparse(x) => {
+                        train_plan_sparse(x, &targets, classes, &params, &mut Silent)
+                    }
+                }
+                .map_err(|e| e.to_string())?;
                 Ok((trained.model, trained.history))
             })
             .map_err(PlanError::new_err)?;

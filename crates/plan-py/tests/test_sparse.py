@@ -1,5 +1,6 @@
 """scipy.sparse input: the cumulative fit in O(non-zeros), equal to the
-dense fit of the same values, and scikit-learn's text pipeline."""
+dense fit of the same values; ENE's modes on it; and scikit-learn's text
+pipeline."""
 
 import numpy as np
 import pytest
@@ -64,12 +65,27 @@ def test_tfidf_pipeline():
     np.testing.assert_allclose(pipe[-1].model_.weights, dense.model_.weights, rtol=1e-4, atol=1e-6)
 
 
-def test_sparse_input_outside_the_cumulative_mode_is_refused(mostly_zeros):
+@pytest.mark.parametrize("mode", ["activations", "weights", "weights-fit-start"])
+def test_ene_fits_sparse_input_as_it_fits_the_same_values_dense(mostly_zeros, mode):
     X, y = mostly_zeros
-    with pytest.raises(TypeError, match="sparse input is supported by the cumulative fit only"):
-        PLANClassifier(mode="activations", generations=2).fit(sp.csr_matrix(X), y)
-    assert not PLANClassifier().__sklearn_tags__().input_tags.sparse
-    assert PLANClassifier(mode="cumulative").__sklearn_tags__().input_tags.sparse
+    options = dict(mode=mode, generations=3, random_state=1)
+    clf = PLANClassifier(**options).fit(sp.csr_matrix(X), y)
+    dense = PLANClassifier(**options).fit(X, y)
+    fitness = lambda m: [h["best_fitness"] for h in m.model_.history]
+    # Generation 0 is the same genomes, scored by a sparse product instead
+    # of a dense one; the activation search, which refits its weights,
+    # stays the same run to rounding (the weight modes may part once
+    # rounding flips a choice).
+    np.testing.assert_allclose(fitness(clf)[0], fitness(dense)[0], rtol=1e-7)
+    if mode == "activations":
+        np.testing.assert_allclose(fitness(clf), fitness(dense), rtol=1e-7)
+        np.testing.assert_allclose(clf.model_.weights, dense.model_.weights, rtol=1e-4, atol=1e-6)
+    # CSC is the same matrix: the same run; the model predicts dense and
+    # sparse rows alike.
+    again = PLANClassifier(**options).fit(sp.csc_matrix(X), y)
+    np.testing.assert_array_equal(again.model_.weights, clf.model_.weights)
+    np.testing.assert_allclose(clf.predict_proba(X), clf.predict_proba(sp.csr_matrix(X)), rtol=1e-4, atol=1e-6)
+    assert PLANClassifier(mode=mode).__sklearn_tags__().input_tags.sparse
 
 
 def test_a_model_from_a_sparse_fit_saves_and_loads(tmp_path, mostly_zeros):
@@ -80,8 +96,9 @@ def test_a_model_from_a_sparse_fit_saves_and_loads(tmp_path, mostly_zeros):
     np.testing.assert_array_equal(back.predict_proba(sp.csr_matrix(X)), clf.predict_proba(sp.csr_matrix(X)))
 
 
-def test_scikit_learn_s_sparse_checks_run_in_the_cumulative_mode():
-    results = check_estimator(PLANClassifier(mode="cumulative"), on_fail=None)
+@pytest.mark.parametrize("mode", ["cumulative", "activations"])
+def test_scikit_learn_s_sparse_checks_run_and_pass(mode):
+    results = check_estimator(PLANClassifier(mode=mode, generations=2), on_fail=None)
     by_name = {}
     for r in results:
         by_name.setdefault(r["check_name"], []).append(r["status"])

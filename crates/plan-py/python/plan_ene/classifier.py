@@ -207,14 +207,9 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
 
     def fit(self, X, y):
         """Fits on X (n_samples, n_features) and labels y. X may be a
-        scipy.sparse matrix in the cumulative mode, which then fits in
-        O(non-zeros) without densifying it (the scaler's centring becomes a
-        per-class bias)."""
-        if sp.issparse(X) and not self._cumulative():
-            raise TypeError(
-                f"sparse input is supported by the cumulative fit only (mode='cumulative'), not mode={self.mode!r}: "
-                "ENE's modes score genomes on dense data; fit cumulatively, or densify X with X.toarray()"
-            )
+        scipy.sparse matrix, in any mode: it is fitted in O(non-zeros)
+        without densifying it (the scaler's centring becomes a per-class
+        bias), and ENE scores each genome by a sparse product."""
         if _in_place(X) and _int_labels(y) and len(y) == len(X):
             # What Rust reads as it is: no validation pass in Python.
             self.n_features_in_ = X.shape[1]
@@ -315,5 +310,5 @@ class PLANClassifier(ClassifierMixin, BaseEstimator):
     def __sklearn_tags__(self):
         tags = super().__sklearn_tags__()
         tags.input_tags.allow_nan = False
-        tags.input_tags.sparse = self._cumulative()
+        tags.input_tags.sparse = True
         return tags
