@@ -164,27 +164,44 @@ impl TfidfParams {
         docs: &[S],
     ) -> Result<(TfidfVectorizer, SparseMatrix), TextError> {
         self.check()?;
-        // Documents are tokenised in parallel; their terms are then numbered
-        // in one pass, in the order of first appearance, and each document
-        // becomes its distinct terms' numbers and counts.
+        // Documents are tokenised in parallel, and each chunk of them numbers
+        // its own terms (in the order they first appear) and counts them per
+        // document; one serial pass over each chunk's distinct terms, chunk
+        // by chunk, then numbers every term in the order of its first
+        // appearance in the corpus, and the documents are renumbered.
         let tokenized: Vec<Tokens> = docs
             .par_iter()
             .map(|doc| Tokens::new(doc.as_ref(), self.lowercase, self.ngram_range))
             .collect();
+        let chunks: Vec<Numbered> = tokenized.par_chunks(CHUNK_DOCS).map(number_terms).collect();
         let mut number: FxHashMap<&str, u32> = FxHashMap::default();
         let mut terms: Vec<&str> = Vec::new();
-        let mut counted: Vec<Vec<(u32, u32)>> = Vec::with_capacity(docs.len());
-        let mut ids = Vec::new();
-        for doc in &tokenized {
-            ids.clear();
-            ids.extend(doc.terms().map(|term| {
-                *number.entry(term).or_insert_with(|| {
-                    terms.push(term);
-                    (terms.len() - 1) as u32
+        let global: Vec<Vec<u32>> = chunks
+            .iter()
+            .map(|chunk| {
+                chunk
+                    .terms
+                    .iter()
+                    .map(|&term| {
+                        *number.entry(term).or_insert_with(|| {
+                            terms.push(term);
+                            (terms.len() - 1) as u32
+                        })
+                    })
+                    .collect()
+            })
+            .collect();
+        let counted: Vec<Vec<(u32, u32)>> = chunks
+            .into_par_iter()
+            .zip(global.par_iter())
+            .flat_map_iter(|(chunk, global)| {
+                chunk.docs.into_iter().map(move |doc| {
+                    doc.into_iter()
+                        .map(|(j, n)| (global[j as usize], n))
+                        .collect()
                 })
-            }));
-            counted.push(count_runs(&mut ids));
-        }
+            })
+            .collect();
         if terms.is_empty() {
             return Err(TextError::EmptyVocabulary(
                 "empty vocabulary: the documents hold no words of two or more letters or digits",
@@ -417,6 +434,35 @@ impl TfidfVectorizer {
             values,
         )?)
     }
+}
+
+/// Documents a chunk of [`TfidfParams::fit_transform`]'s numbers at once.
+const CHUNK_DOCS: usize = 256;
+
+/// A chunk of documents with its terms numbered locally.
+struct Numbered<'a> {
+    /// The chunk's distinct terms, in the order they first appear.
+    terms: Vec<&'a str>,
+    /// Each document's (local term number, count), by increasing number.
+    docs: Vec<Vec<(u32, u32)>>,
+}
+
+fn number_terms<'a>(chunk: &'a [Tokens<'_>]) -> Numbered<'a> {
+    let mut number: FxHashMap<&str, u32> = FxHashMap::default();
+    let mut terms: Vec<&str> = Vec::new();
+    let mut docs = Vec::with_capacity(chunk.len());
+    let mut ids = Vec::new();
+    for doc in chunk {
+        ids.clear();
+        ids.extend(doc.terms().map(|term| {
+            *number.entry(term).or_insert_with(|| {
+                terms.push(term);
+                (terms.len() - 1) as u32
+            })
+        }));
+        docs.push(count_runs(&mut ids));
+    }
+    Numbered { terms, docs }
 }
 
 /// Sorts term numbers and returns each distinct one with its count, in
