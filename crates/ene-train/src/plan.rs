@@ -163,6 +163,22 @@ fn cumulative(
         ene_fitness::accuracy(&scored),
         ene_fitness::categorical_crossentropy(&scored),
     );
+    Ok(plain_fit_run(
+        model, accuracy, loss, params, start, observer,
+    ))
+}
+
+/// The plain fit `model`, started at `start`, as a run of one generation
+/// whose record (told to `observer`) has the model's `accuracy` and
+/// `loss` on the training data and their WALS as its fitness.
+pub(crate) fn plain_fit_run(
+    model: PlanModel,
+    accuracy: f64,
+    loss: f64,
+    params: &TrainParams<PlanOptions>,
+    start: std::time::Instant,
+    observer: &mut dyn Observer,
+) -> Trained<PlanModel> {
     let fitness = ene_fitness::wals(accuracy, loss, params.wals);
     let record = GenerationRecord {
         generation: 0,
@@ -174,9 +190,9 @@ fn cumulative(
         elapsed_seconds: start.elapsed().as_secs_f64(),
     };
     observer.on_generation(&record);
-    Ok(Trained {
+    Trained {
         model,
         history: vec![record],
         stop: StopReason::CumulativeFit,
-    })
+    }
 }

@@ -6,10 +6,9 @@
 //! built (the genomes of the weight modes hold classes × features each).
 
 use ene_evolve::Genome;
-use ene_fitness::GenerationRecord;
 use plan_activations::Potentiation;
 use plan_core::{
-    Classes, InputTransform, Matrix, PlanModel, PlanParams, SparseMatrix, StandardScaler,
+    Classes, InputTransform, Matrix, PlanModel, PlanParams, SparseMatrix, StandardScaler, gemm,
     split_targets,
 };
 use rand::SeedableRng;
@@ -17,9 +16,9 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
 use crate::error::TrainError;
-use crate::history::{Observer, StopReason, Trained};
+use crate::history::{Observer, Trained};
 use crate::params::{Mode, PlanOptions, TrainParams};
-use crate::plan::fit_start_activations;
+use crate::plan::{fit_start_activations, plain_fit_run};
 use crate::plan_genome::PlanGenome;
 use crate::run::{self, PopulationScorer, Score};
 
@@ -68,21 +67,14 @@ pub fn train_plan_sparse(
             .fit_sparse(x, targets, classes.clone())?;
         let scorer = SparseScorer::new((x, targets), (x, targets), &classes, None, params);
         let score = scorer.score_model(&model, None);
-        let record = GenerationRecord {
-            generation: 0,
-            best_fitness: score.fitness,
-            mean_fitness: score.fitness,
-            accuracy: score.accuracy,
-            loss: score.loss,
-            potentiation_len: params.kind.potentiation.len(),
-            elapsed_seconds: start.elapsed().as_secs_f64(),
-        };
-        observer.on_generation(&record);
-        return Ok(Trained {
+        return Ok(plain_fit_run(
             model,
-            history: vec![record],
-            stop: StopReason::CumulativeFit,
-        });
+            score.accuracy,
+            score.loss,
+            params,
+            start,
+            observer,
+        ));
     }
     let (fit, score) = match params.validation_fraction {
         Some(v) => split_targets(targets, v, params.seed, true)?,
@@ -212,12 +204,16 @@ impl<'a> SparseScorer<'a> {
             return Score::from_totals(None, t.len(), self.wals, self.length_penalty, len);
         };
         // Class-major, as the loss reads them.
-        let n = logits.rows();
-        let mut class_major = vec![0.0f32; c * n];
-        for (i, row) in logits.iter_rows().enumerate() {
-            for (k, &v) in row.iter().enumerate() {
-                class_major[k * n + i] = v;
-            }
+        let mut class_major = vec![0.0f32; logits.len()];
+        if gemm::transpose(
+            &mut class_major,
+            logits.as_slice(),
+            logits.rows(),
+            logits.cols(),
+        )
+        .is_err()
+        {
+            return Score::from_totals(None, t.len(), self.wals, self.length_penalty, len);
         }
         Score::from_logits(t, &class_major, c, self.wals, self.length_penalty, len)
     }
