@@ -81,6 +81,22 @@ pub(crate) fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
     }
 }
 
+/// Runs `cmd` and reads what it prints as JSON; an error naming `what`
+/// (with the command's stderr) unless it succeeds and prints a `T`.
+pub(crate) fn json_output<T: serde::de::DeserializeOwned>(
+    cmd: &mut Command,
+    what: &str,
+) -> Result<T, String> {
+    let output = cmd.output().map_err(|e| format!("running {what}: {e}"))?;
+    if !output.status.success() {
+        return Err(format!(
+            "{what} failed: {}",
+            String::from_utf8_lossy(&output.stderr)
+        ));
+    }
+    serde_json::from_slice(&output.stdout).map_err(|e| format!("{what}'s output: {e}"))
+}
+
 impl NativeCrate {
     /// `cargo` with what the crate's build needs in its environment.
     pub(crate) fn cargo_command(&self) -> Command {

@@ -79,18 +79,10 @@ pub(crate) fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>,
         "[bench-peers] scikit-learn's baselines on {} splits",
         splits.len()
     );
-    let out = Command::new(&python)
-        .args(["benches/peers/sklearn_baselines.py", CASES])
-        .output()
-        .map_err(|e| format!("running scikit-learn: {e}"))?;
-    if !out.status.success() {
-        return Err(format!(
-            "scikit-learn's baselines failed: {}",
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
-    let theirs: Vec<serde_json::Value> =
-        serde_json::from_slice(&out.stdout).map_err(|e| format!("scikit-learn's output: {e}"))?;
+    let theirs: Vec<serde_json::Value> = crate::native::json_output(
+        Command::new(&python).args(["benches/peers/sklearn_baselines.py", CASES]),
+        "scikit-learn's baselines",
+    )?;
     let mut result = Vec::new();
     for ((name, train, test), t) in splits.iter().zip(&theirs) {
         let lr_ours = baselines::logistic_regression(train, test)?;

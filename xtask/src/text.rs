@@ -398,21 +398,14 @@ pub(crate) fn sklearn_pipeline(
     corpus: &str,
     model: &str,
 ) -> Result<PipelineRun, String> {
-    let output = Command::new(venv)
-        .arg(SCRIPT)
-        .args(["pipeline"])
-        .arg(corpora)
-        .args([corpus, model])
-        .output()
-        .map_err(|e| format!("running {SCRIPT}: {e}"))?;
-    if !output.status.success() {
-        return Err(format!(
-            "{SCRIPT} pipeline {corpus} {model}: {}",
-            String::from_utf8_lossy(&output.stderr)
-        ));
-    }
-    serde_json::from_slice(&output.stdout)
-        .map_err(|e| format!("{SCRIPT} pipeline {corpus} {model}: {e}"))
+    crate::native::json_output(
+        Command::new(venv)
+            .arg(SCRIPT)
+            .arg("pipeline")
+            .arg(corpora)
+            .args([corpus, model]),
+        &format!("{SCRIPT} pipeline {corpus} {model}"),
+    )
 }
 
 fn push_run(report: &mut String, corpus: &str, model: &str, run: &PipelineRun) {
@@ -597,24 +590,17 @@ pub(crate) fn pipeline_process(
     standardize: bool,
 ) -> Result<PipelineRun, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let output = Command::new(exe)
-        .args(["cross-check-text", "--child-corpus", corpus])
-        .arg("--child-corpora")
-        .arg(corpora)
-        .args([
-            "--child-standardize",
-            if standardize { "true" } else { "false" },
-        ])
-        .output()
-        .map_err(|e| format!("running the pipeline process: {e}"))?;
-    if !output.status.success() {
-        return Err(format!(
-            "the pipeline process of {corpus}: {}",
-            String::from_utf8_lossy(&output.stderr)
-        ));
-    }
-    serde_json::from_slice(&output.stdout)
-        .map_err(|e| format!("the pipeline process of {corpus}: {e}"))
+    crate::native::json_output(
+        Command::new(exe)
+            .args(["cross-check-text", "--child-corpus", corpus])
+            .arg("--child-corpora")
+            .arg(corpora)
+            .args([
+                "--child-standardize",
+                if standardize { "true" } else { "false" },
+            ]),
+        &format!("the pipeline process of {corpus}"),
+    )
 }
 
 /// The child's side: files to predictions with plan-text and PLAN
@@ -717,21 +703,15 @@ impl ImdbFolds {
         let folds_file = Path::new(DIR).join("imdb-folds.txt");
         let listed: String = self.folds.iter().map(|f| format!("{f}\n")).collect();
         plan_io::write_atomic(&folds_file, listed.as_bytes()).map_err(|e| e.to_string())?;
-        let output = Command::new(venv)
-            .arg(SCRIPT)
-            .arg("cv")
-            .arg(&self.path)
-            .arg(&folds_file)
-            .arg(SELECTED.to_string())
-            .output()
-            .map_err(|e| format!("running {SCRIPT}: {e}"))?;
-        if !output.status.success() {
-            return Err(format!(
-                "{SCRIPT} cv: {}",
-                String::from_utf8_lossy(&output.stderr)
-            ));
-        }
-        serde_json::from_slice(&output.stdout).map_err(|e| format!("{SCRIPT} cv: {e}"))
+        crate::native::json_output(
+            Command::new(venv)
+                .arg(SCRIPT)
+                .arg("cv")
+                .arg(&self.path)
+                .arg(&folds_file)
+                .arg(SELECTED.to_string()),
+            &format!("{SCRIPT} cv"),
+        )
     }
 }
 

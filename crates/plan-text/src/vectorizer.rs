@@ -174,23 +174,12 @@ impl TfidfParams {
             .map(|doc| Tokens::new(doc.as_ref(), self.lowercase, self.ngram_range))
             .collect();
         let chunks: Vec<Numbered> = tokenized.par_chunks(CHUNK_DOCS).map(number_terms).collect();
-        let mut number: FxHashMap<&str, u32> = FxHashMap::default();
-        let mut terms: Vec<&str> = Vec::new();
+        let mut numbers = TermNumbers::default();
         let global: Vec<Vec<u32>> = chunks
             .iter()
-            .map(|chunk| {
-                chunk
-                    .terms
-                    .iter()
-                    .map(|&term| {
-                        *number.entry(term).or_insert_with(|| {
-                            terms.push(term);
-                            (terms.len() - 1) as u32
-                        })
-                    })
-                    .collect()
-            })
+            .map(|chunk| chunk.terms.iter().map(|&term| numbers.of(term)).collect())
             .collect();
+        let terms = numbers.terms;
         let counted: Vec<Vec<(u32, u32)>> = chunks
             .into_par_iter()
             .zip(global.par_iter())
@@ -439,6 +428,24 @@ impl TfidfVectorizer {
 /// Documents a chunk of [`TfidfParams::fit_transform`]'s numbers at once.
 const CHUNK_DOCS: usize = 256;
 
+/// Terms numbered in the order they are first seen.
+#[derive(Default)]
+struct TermNumbers<'a> {
+    number: FxHashMap<&'a str, u32>,
+    /// The terms, by number.
+    terms: Vec<&'a str>,
+}
+
+impl<'a> TermNumbers<'a> {
+    /// `term`'s number, the next one if it is new.
+    fn of(&mut self, term: &'a str) -> u32 {
+        *self.number.entry(term).or_insert_with(|| {
+            self.terms.push(term);
+            (self.terms.len() - 1) as u32
+        })
+    }
+}
+
 /// A chunk of documents with its terms numbered locally.
 struct Numbered<'a> {
     /// The chunk's distinct terms, in the order they first appear.
@@ -448,21 +455,18 @@ struct Numbered<'a> {
 }
 
 fn number_terms<'a>(chunk: &'a [Tokens<'_>]) -> Numbered<'a> {
-    let mut number: FxHashMap<&str, u32> = FxHashMap::default();
-    let mut terms: Vec<&str> = Vec::new();
+    let mut numbers = TermNumbers::default();
     let mut docs = Vec::with_capacity(chunk.len());
     let mut ids = Vec::new();
     for doc in chunk {
         ids.clear();
-        ids.extend(doc.terms().map(|term| {
-            *number.entry(term).or_insert_with(|| {
-                terms.push(term);
-                (terms.len() - 1) as u32
-            })
-        }));
+        ids.extend(doc.terms().map(|term| numbers.of(term)));
         docs.push(count_runs(&mut ids));
     }
-    Numbered { terms, docs }
+    Numbered {
+        terms: numbers.terms,
+        docs,
+    }
 }
 
 /// Sorts term numbers and returns each distinct one with its count, in
