@@ -104,7 +104,7 @@ fn check_options(a: &FitArgs) -> Result<(), CliError> {
             "a PLAN model (--genome plan)",
         ),
     };
-    let wrong: Vec<&str> = options.iter().filter(|o| o.0).map(|o| o.1).collect();
+    let wrong = super::given(&options);
     if wrong.is_empty() {
         return Ok(());
     }

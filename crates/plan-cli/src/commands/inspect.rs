@@ -30,11 +30,11 @@ pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
         .map(ToString::to_string)
         .collect();
     let meta = &file.metadata;
-    let text = file.text.as_ref().map(describe_text);
+    let text = file.text.as_ref();
     if a.json {
         let out = serde_json::json!({
             "kind": kind, "shape": shape, "activations": activations, "labels": labels,
-            "features": features, "text": text, "metadata": {
+            "features": features, "text": text.map(text_json), "metadata": {
                 "mode": meta.mode, "generations": meta.generations, "seed": meta.seed,
                 "final": meta.final_record, "crate_version": meta.crate_version,
             },
@@ -57,10 +57,7 @@ pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
         (Some(t), Some(f)) => {
             let shown = f.len().min(SHOWN_TERMS);
             let more = if f.len() > shown { ", …" } else { "" };
-            outln!(
-                "text:         {}",
-                t["summary"].as_str().unwrap_or_default()
-            )?;
+            outln!("text:         {}", text_summary(t))?;
             outln!(
                 "features:     {} terms: {}{more}",
                 f.len(),
@@ -91,9 +88,9 @@ pub(super) fn run(a: &InspectArgs) -> Result<(), CliError> {
 /// The terms `inspect` lists of a text model (`--json` has them all).
 const SHOWN_TERMS: usize = 20;
 
-/// A text input as JSON: where the documents came from, the vectoriser's
-/// options, and a one-line summary.
-fn describe_text(t: &plan_io::TextInput) -> serde_json::Value {
+/// A text input in one line: where the documents came from and the
+/// vectoriser's options.
+fn text_summary(t: &plan_io::TextInput) -> String {
     let p = t.vectorizer.params();
     let (lo, hi) = p.ngrams();
     let source = match (&t.column, &t.target) {
@@ -110,13 +107,28 @@ fn describe_text(t: &plan_io::TextInput) -> serde_json::Value {
     } else {
         format!("runs of {lo} to {hi} words")
     };
+    format!(
+        "TF-IDF of {source}: {} terms ({grams}{}{}){selected}",
+        t.vectorizer.vocabulary().len(),
+        if p.is_lowercase() {
+            ", lower-cased"
+        } else {
+            ""
+        },
+        if p.is_sublinear() {
+            ", 1 + ln(count)"
+        } else {
+            ""
+        },
+    )
+}
+
+/// A text input as JSON: its summary and its parts.
+fn text_json(t: &plan_io::TextInput) -> serde_json::Value {
+    let p = t.vectorizer.params();
+    let (lo, hi) = p.ngrams();
     serde_json::json!({
-        "summary": format!(
-            "TF-IDF of {source}: {} terms ({grams}{}{}){selected}",
-            t.vectorizer.vocabulary().len(),
-            if p.is_lowercase() { ", lower-cased" } else { "" },
-            if p.is_sublinear() { ", 1 + ln(count)" } else { "" },
-        ),
+        "summary": text_summary(t),
         "column": t.column, "target": t.target, "terms": t.vectorizer.vocabulary().len(),
         "ngram_range": [lo, hi], "lowercase": p.is_lowercase(), "sublinear_tf": p.is_sublinear(),
         "selected": t.selection.as_ref().map(|s| s.kept().len()),

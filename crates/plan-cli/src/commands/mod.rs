@@ -39,6 +39,12 @@ fn preprocessing(file: &ModelFile, path: &Path) -> Result<Preprocessing, CliErro
     })
 }
 
+/// The flags of `options` that were given (each a flag and whether it
+/// was), in order: what a command refuses in one line.
+fn given(options: &[(bool, &'static str)]) -> Vec<&'static str> {
+    options.iter().filter(|o| o.0).map(|o| o.1).collect()
+}
+
 /// The PLAN model of a file, or an error for other kinds.
 fn plan_model<'a>(file: &'a ModelFile, path: &Path) -> Result<&'a PlanModel, CliError> {
     match &file.model {

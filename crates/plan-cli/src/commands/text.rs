@@ -183,7 +183,7 @@ fn tfidf_params(a: &FitArgs) -> TfidfParams {
 fn check_options(a: &FitArgs) -> Result<(), CliError> {
     let mode = a.mode.unwrap_or(Mode::Cumulative);
     let cumulative = mode == Mode::Cumulative;
-    let wrong: Vec<&str> = [
+    let wrong = super::given(&[
         (a.genome == GenomeArg::Mlp, "--genome mlp"),
         (!a.hidden.is_empty(), "--hidden"),
         (a.hidden_activation.is_some(), "--hidden-activation"),
@@ -200,10 +200,7 @@ fn check_options(a: &FitArgs) -> Result<(), CliError> {
             !cumulative && a.activations.is_some(),
             "--activations with a search --mode",
         ),
-    ]
-    .into_iter()
-    .filter_map(|(given, flag)| given.then_some(flag))
-    .collect();
+    ]);
     if wrong.is_empty() {
         return Ok(());
     }
@@ -215,15 +212,12 @@ fn check_options(a: &FitArgs) -> Result<(), CliError> {
 
 /// Refuses the text options on a fit that is not on documents.
 pub(super) fn refuse_text_options(a: &FitArgs) -> Result<(), CliError> {
-    let given: Vec<&str> = [
+    let given = super::given(&[
         (a.select.is_some(), "--select"),
         (a.min_df.is_some(), "--min-df"),
         (a.ngrams.is_some(), "--ngrams"),
         (a.sublinear_tf, "--sublinear-tf"),
-    ]
-    .into_iter()
-    .filter_map(|(given, flag)| given.then_some(flag))
-    .collect();
+    ]);
     if given.is_empty() {
         return Ok(());
     }
