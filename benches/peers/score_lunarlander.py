@@ -1,5 +1,5 @@
-"""Scores a LunarLander policy exported by ene-box2d's `train_lunarlander` example
-(`--export FILE`) in gymnasium 1.4.0's LunarLander-v3 (continuous), on the
+"""Scores a LunarLander policy exported by `ene train --env LunarLanderContinuous-v3
+--export FILE` in gymnasium 1.4.0's LunarLander-v3 (continuous), on the
 held-out seeds it lists, and prints {"returns": [...]} as JSON.
 
     python benches/peers/score_lunarlander.py target/lunarlander-cross-check/policy.json

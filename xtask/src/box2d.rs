@@ -1,20 +1,22 @@
 //! LunarLanderContinuous-v3 in `reproduce-paper` and its cross-check
-//! against gymnasium. The runs go through ene-box2d's `train_lunarlander` example,
-//! built with Box2D once cmake is set up (`setup-box2d`); without Python
-//! or pip the rows say they were skipped, why and how to fix it.
+//! against gymnasium. The runs go through `ene train`, built with
+//! Box2D once cmake is set up (`setup-box2d`); without Python or pip the
+//! rows say they were skipped, why and how to fix it.
 
 use std::path::Path;
 use std::process::Command;
 
 use serde::Deserialize;
 
-use crate::control::ControlEntry;
-use crate::native::{self, Experiment, Stop};
+use ene_cli::ControllerExport;
+
+use crate::ene_binary::{EneBinary, Engine};
+use crate::native::{Experiment, Stop};
 
 /// The paper's two setups, judged as its test is: on 100 held-out
 /// episodes, against gymnasium's "solved" 200 (the paper's 300 in the
 /// note).
-const EXPERIMENTS: [Experiment; 2] = [
+pub(crate) const EXPERIMENTS: [Experiment; 2] = [
     Experiment {
         id: "control-lunarlander-plan",
         task: "lunarlander",
@@ -67,28 +69,6 @@ const EXPERIMENTS: [Experiment; 2] = [
     },
 ];
 
-/// The LunarLander rows: up to 5 seeds of the PLAN setup (each at most
-/// 150 generations of 900 episodes) and one of the expert MLP (30
-/// generations of 3000 episodes), or one run each on the quick budgets if `quick`.
-pub(crate) fn experiments(
-    seeds: u64,
-    quick: bool,
-    python: Option<&str>,
-    out: &Path,
-) -> Result<Vec<ControlEntry>, String> {
-    let examples = native::setup(python, |python| {
-        crate::box2d_setup::ensure(python)
-            .and_then(|cmake| crate::box2d_setup::build_examples(&cmake))
-    });
-    native::run_or_skip(
-        &EXPERIMENTS,
-        examples,
-        "train_lunarlander",
-        (seeds, quick),
-        out,
-    )
-}
-
 /// The gymnasium side of the cross-check: a venv with gymnasium 1.4.0 and
 /// its Box2D (the golden episodes' versions).
 const VENV: &str = "target/lunarlander-venv";
@@ -107,8 +87,8 @@ struct Scored {
 /// held-out seeds, and fails unless gymnasium's mean is within 2 % of
 /// ours or within the 95 % confidence interval of their difference.
 pub(crate) fn cross_check(python: &str) -> Result<(), String> {
-    let cmake = crate::box2d_setup::ensure(python)?;
-    let binary = crate::box2d_setup::build_examples(&cmake)?.join("train_lunarlander");
+    let ene = EneBinary::build(python);
+    let binary = ene.with(Engine::Box2d)?;
     let gym = crate::venv::pinned_venv(
         python,
         VENV,
@@ -117,7 +97,8 @@ pub(crate) fn cross_check(python: &str) -> Result<(), String> {
     std::fs::create_dir_all(DIR).map_err(|e| format!("{DIR}: {e}"))?;
     let policy = Path::new(DIR).join("policy.json");
     eprintln!("[cross-check] training an MLP policy natively");
-    let status = Command::new(&binary)
+    let status = Command::new(binary)
+        .args(["train", "--env", "lunarlander"])
         .args(["--policy", "mlp", "--hidden", "16", "--population", "100"])
         .args([
             "--episodes",
@@ -141,7 +122,7 @@ pub(crate) fn cross_check(python: &str) -> Result<(), String> {
     if !status.success() {
         return Err(format!("training the policy failed ({status})"));
     }
-    let ours: Exported = serde_json::from_str(
+    let ours: ControllerExport = serde_json::from_str(
         &std::fs::read_to_string(&policy).map_err(|e| format!("{}: {e}", policy.display()))?,
     )
     .map_err(|e| format!("{}: {e}", policy.display()))?;
@@ -170,10 +151,6 @@ pub(crate) fn cross_check(python: &str) -> Result<(), String> {
 }
 
 #[derive(Deserialize)]
-struct Exported {
-    held_out_returns: Vec<f64>,
-}
-
 struct Verdict {
     agree: bool,
     line: String,

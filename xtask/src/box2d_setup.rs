@@ -17,19 +17,13 @@ pub(crate) fn ensure(python: &str) -> Result<PathBuf, String> {
 }
 
 /// ene-box2d with Box2D, built by `cmake`.
-fn native(cmake: &Path) -> NativeCrate {
+pub(crate) fn native(cmake: &Path) -> NativeCrate {
     NativeCrate {
         package: "ene-box2d",
         feature: "box2d",
         env: vec![("CMAKE", cmake.to_path_buf())],
         hint: "; Box2D's build needs a C++ compiler and make (apt-get install g++ make)",
     }
-}
-
-/// Builds ene-box2d's examples (`train_lunarlander`,
-/// `throughput_lunarlander`) with Box2D; returns the folder they are in.
-pub(crate) fn build_examples(cmake: &Path) -> Result<PathBuf, String> {
-    native(cmake).build_examples()
 }
 
 /// `test-box2d`: cmake, then ene-box2d's tests with Box2D, told that

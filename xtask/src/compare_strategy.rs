@@ -2,7 +2,7 @@
 //! [`Search`] so that every task drives them through one loop.
 
 use clap::ValueEnum;
-use ene_control::cli::SearchKind;
+use ene_cli::SearchKind;
 use ene_evolve::{
     AskTell, BlockScale, Deviations, EvolverParams, FitnessShaping, Genome, Recombination, Search,
     WeightMutation,
@@ -133,7 +133,7 @@ impl Strategy {
         }
     }
 
-    /// The `--search` of the native `train` examples that runs it (the
+    /// The `--strategy` of `ene train` that runs it (the
     /// ablations and the relative scale run on the classic tasks only).
     pub(crate) fn search_kind(self) -> Option<SearchKind> {
         match self {
@@ -149,12 +149,12 @@ impl Strategy {
         }
     }
 
-    /// The flags of the native `train` examples that run it (`None` for
+    /// The flags of `ene train` that run it (`None` for
     /// the ablations, which run on the in-process tasks only).
     pub(crate) fn train_flags(self) -> Option<Vec<String>> {
         if matches!(self, Strategy::EnePerturb | Strategy::EneRecombine) {
             // evolver_params' settings, as the flags say them.
-            let mut flags: Vec<String> = ["--search", "ene", "--ranks", "--sigma"]
+            let mut flags: Vec<String> = ["--strategy", "ene", "--ranks", "--sigma"]
                 .map(str::to_owned)
                 .into();
             flags.push(self.perturb_sigma().to_string());
@@ -169,7 +169,7 @@ impl Strategy {
             .search_kind()
             .and_then(|k| k.to_possible_value())
             .map(|v| v.get_name().to_owned())?;
-        Some(vec!["--search".to_owned(), name])
+        Some(vec!["--strategy".to_owned(), name])
     }
 
     /// The mutants' Gaussian step of `ene-perturb` and `ene-recombine`.
@@ -238,7 +238,7 @@ impl Strategy {
         start: G,
         seed: u64,
     ) -> Result<Box<dyn Search<G>>, String> {
-        // CMA-ES and ARS as the native examples make them.
+        // CMA-ES and ARS as `ene train` makes them.
         if let Some(kind) = self.search_kind()
             && let Some(search) = kind.weight_search(start, seed).map_err(|e| e.to_string())?
         {

@@ -3,7 +3,7 @@
 //! at an equal budget of genome evaluations, each judged on data it never
 //! trained on (held-out episodes; the test split).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
@@ -22,6 +22,7 @@ use serde::Serialize;
 
 use crate::compare_strategy::Strategy;
 use crate::control::{HELD_OUT, on_env};
+use crate::ene_binary::{EneBinary, Engine};
 
 /// What a policy genome is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -59,67 +60,43 @@ pub(crate) enum Kind {
         /// Genome evaluations, every strategy.
         evaluations: u64,
     },
-    /// A task whose physics links a native library: run through its
-    /// crate's `train` example (built by the xtask after its setup).
+    /// A task whose physics links a native library: run through `ene
+    /// train` (built by the xtask after its setup).
     Native {
         engine: Engine,
-        /// The example's `--task`.
+        /// `ene train`'s `--env`.
         task: &'static str,
         threshold: Option<f64>,
         population: usize,
         episodes: usize,
         steps: u64,
-        /// Further arguments of the example.
+        /// Further arguments of `ene train`.
         extra: &'static [&'static str],
         /// At most this many seeds (a run takes minutes).
         max_seeds: u64,
     },
 }
 
-/// The native library of a [`Kind::Native`] task.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Engine {
-    Mujoco,
-    Box2d,
-}
-
-impl Engine {
-    /// The crate's `train` example.
-    fn binary(self) -> &'static str {
-        match self {
-            Engine::Mujoco => "train",
-            Engine::Box2d => "train_lunarlander",
-        }
-    }
-}
-
-/// The native crates' example folders, built on first use.
+/// `ene` with the native engines, built on first use.
 pub(crate) struct Natives {
     python: String,
-    built: Vec<(Engine, Result<PathBuf, String>)>,
+    built: Option<EneBinary>,
 }
 
 impl Natives {
     pub(crate) fn new(python: &str) -> Self {
         Self {
             python: python.into(),
-            built: Vec::new(),
+            built: None,
         }
     }
 
-    /// The folder of `engine`'s examples, or why there is none.
-    fn examples(&mut self, engine: Engine) -> Result<PathBuf, String> {
-        if let Some((_, r)) = self.built.iter().find(|(e, _)| *e == engine) {
-            return r.clone();
-        }
-        let r = match engine {
-            Engine::Mujoco => crate::mujoco_setup::ensure(&self.python)
-                .and_then(|dir| crate::mujoco_setup::build_examples(&dir)),
-            Engine::Box2d => crate::box2d_setup::ensure(&self.python)
-                .and_then(|cmake| crate::box2d_setup::build_examples(&cmake)),
-        };
-        self.built.push((engine, r.clone()));
-        r
+    /// A command running `ene` with `engine`, or why there is none.
+    fn command(&mut self, engine: Engine) -> Result<Command, String> {
+        let python = &self.python;
+        self.built
+            .get_or_insert_with(|| EneBinary::build(python))
+            .command(engine)
     }
 }
 
@@ -415,19 +392,18 @@ pub(crate) fn runs(
         max_seeds,
     } = task.kind
     {
-        let dir = match natives.examples(engine) {
-            Ok(dir) => dir,
+        let mut cmd = match natives.command(engine) {
+            Ok(cmd) => cmd,
             Err(why) => return Ok(Err(why)),
         };
         let Some(flags) = strategy.train_flags() else {
             return Ok(Err(format!(
-                "{} is not a flag of the train examples",
+                "{} is not a flag of `ene train`",
                 strategy.id()
             )));
         };
         let json = out.join(format!("{}-{}.json", task.id, strategy.id()));
-        let mut cmd = Command::new(dir.join(engine.binary()));
-        cmd.args(["--task", name, "--policy", "plan"])
+        cmd.args(["train", "--env", name, "--policy", "plan"])
             .args(&flags)
             .args(["--seeds", &seeds.min(max_seeds).to_string()])
             .args(["--population", &population.to_string()])

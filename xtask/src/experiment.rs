@@ -11,10 +11,10 @@ use plan_activations::Activation;
 use plan_core::{Classifier, Dataset, split_indices, train_test_split};
 use plan_fixtures::{Fixture, HeartSplit};
 
-use crate::control::ControlEntry;
+use crate::ene_binary::{EneBinary, Engine};
 use crate::report::{self, AccuracySummary, Entry};
 use crate::{
-    ReproduceArgs, Section, baselines, box2d, control, figures, mujoco, text_rows, toy_data,
+    ReproduceArgs, Section, baselines, box2d, control, figures, mujoco, native, text_rows, toy_data,
 };
 
 /// A training method of the comparison.
@@ -136,15 +136,17 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     } else {
         Vec::new()
     };
-    let python = (!args.no_native).then_some(args.python.as_str());
-    type Native = fn(u64, bool, Option<&str>, &Path) -> Result<Vec<ControlEntry>, String>;
-    let natives: [(Section, Native); 2] = [
-        (Section::Mujoco, mujoco::experiments),
-        (Section::Lunarlander, box2d::experiments),
+    let natives = [
+        (Section::Mujoco, &mujoco::EXPERIMENTS[..], Engine::Mujoco),
+        (Section::Lunarlander, &box2d::EXPERIMENTS[..], Engine::Box2d),
     ];
-    for (section, experiments) in natives {
+    let any_native = natives.iter().any(|(s, ..)| runs(*s));
+    let ene = (any_native && !args.no_native).then(|| EneBinary::build(&args.python));
+    for (section, experiments, engine) in natives {
         if runs(section) {
-            control.extend(experiments(control_seeds, args.quick, python, &args.out)?);
+            let budget = (control_seeds, args.quick);
+            let rows = native::run_or_skip(experiments, ene.as_ref(), engine, budget, &args.out)?;
+            control.extend(rows);
         }
     }
     print!("{}", report::markdown(&entries));

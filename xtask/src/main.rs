@@ -16,6 +16,8 @@
 //! - `golden-model-files`: the model files of the current format version
 //!   that every later build must load (`fixtures/model-files/`);
 //! - `fuzz`: the readers' fuzz harness with many cases;
+//! - `install-ene`: the `ene` command with MuJoCo and Box2D, into cargo's
+//!   bin folder;
 //! - `setup-mujoco`, `test-mujoco`: MuJoCo's library and gymnasium's model
 //!   files into target/mujoco/, and ene-mujoco's tests with them;
 //! - `setup-box2d`, `test-box2d`, `cargo-box2d`: cmake for Box2D's build
@@ -36,6 +38,7 @@ mod compare;
 mod compare_strategy;
 mod compare_task;
 mod control;
+mod ene_binary;
 mod experiment;
 mod figures;
 mod fuzz;
@@ -119,6 +122,14 @@ enum Task {
         child_out: Option<PathBuf>,
     },
     /// Fetch MuJoCo 3.17.0's library and gymnasium 1.4.0's MuJoCo model files into target/mujoco/ (once).
+    /// Install the `ene` command with MuJoCo and Box2D: their setups (pip
+    /// fetches MuJoCo and cmake), then `cargo install` (Box2D needs a C++
+    /// compiler; without one, `ene` is installed without it and says so).
+    InstallEne {
+        /// The Python whose pip fetches the engines' wheels.
+        #[arg(long, default_value = "python3")]
+        python: String,
+    },
     SetupMujoco {
         /// The Python whose pip downloads the wheels.
         #[arg(long, default_value = "python3")]
@@ -279,6 +290,7 @@ fn main() -> ExitCode {
     let result = match cli.task {
         Task::ReproducePaper(args) => experiment::reproduce_paper(&args),
         Task::CheckReport { report, ids, ran } => report::check(&report, &ids, &ran),
+        Task::InstallEne { python } => ene_binary::install(&python),
         Task::SetupMujoco { python } => mujoco_setup::ensure(&python).map(|_| ()),
         Task::TestMujoco { python } => mujoco_setup::test(&python),
         Task::SetupBox2d { python } => box2d_setup::ensure(&python).map(|_| ()),

@@ -1,16 +1,13 @@
 //! The MuJoCo rows of `reproduce-paper`: ENE on HalfCheetah-v5 (and the
 //! paper's variant of it), Pusher-v5 and Humanoid-v5, natively. The setup
-//! (`setup-mujoco`) runs first; the runs go through ene-mujoco's `train`
-//! example, built here with MuJoCo linked (the xtask itself cannot link
-//! it: it must build where the library is absent). Without Python or pip,
-//! every row says it was skipped, why and how to fix it.
+//! (`setup-mujoco`) runs first; the runs go through `ene train`, built
+//! here with MuJoCo linked (the xtask itself cannot link it: it must build
+//! where the library is absent). Without Python or pip, every row says it
+//! was skipped, why and how to fix it.
 
-use std::path::Path;
+use crate::native::{Experiment, Stop};
 
-use crate::control::ControlEntry;
-use crate::native::{self, Experiment, Stop};
-
-const EXPERIMENTS: [Experiment; 6] = [
+pub(crate) const EXPERIMENTS: [Experiment; 6] = [
     Experiment {
         id: "control-halfcheetah-plan",
         task: "halfcheetah",
@@ -123,18 +120,3 @@ const EXPERIMENTS: [Experiment; 6] = [
         note: None,
     },
 ];
-
-/// The MuJoCo rows: `seeds` runs each, capped at 3 (these runs take
-/// minutes), or one run on the quick budgets if `quick`.
-pub(crate) fn experiments(
-    seeds: u64,
-    quick: bool,
-    python: Option<&str>,
-    out: &Path,
-) -> Result<Vec<ControlEntry>, String> {
-    let examples = native::setup(python, |python| {
-        crate::mujoco_setup::ensure(python)
-            .and_then(|dir| crate::mujoco_setup::build_examples(&dir))
-    });
-    native::run_or_skip(&EXPERIMENTS, examples, "train", (seeds, quick), out)
-}

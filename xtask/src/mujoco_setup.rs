@@ -74,7 +74,7 @@ fn absolute(dir: &Path) -> PathBuf {
 
 /// ene-mujoco with MuJoCo linked against the setup in `dir` (its library
 /// to link, its model files to load).
-fn native(dir: &Path) -> NativeCrate {
+pub(crate) fn native(dir: &Path) -> NativeCrate {
     NativeCrate {
         package: "ene-mujoco",
         feature: "mujoco",
@@ -84,12 +84,6 @@ fn native(dir: &Path) -> NativeCrate {
         ],
         hint: "",
     }
-}
-
-/// Builds ene-mujoco's examples (`train`, `throughput`) with MuJoCo
-/// linked against the setup in `dir`; returns the folder they are in.
-pub(crate) fn build_examples(dir: &Path) -> Result<PathBuf, String> {
-    native(dir).build_examples()
 }
 
 /// `test-mujoco`: the setup, then ene-mujoco's tests with MuJoCo linked,

@@ -1,7 +1,7 @@
 //! The rows of `reproduce-paper` whose tasks link a native library (MuJoCo,
-//! Box2D): each runs through its crate's `train` example, built with the
-//! library by the xtask (which itself must build without it), and its
-//! JSON (`ene_control::TrainLog`) becomes a report row and a figure.
+//! Box2D): each runs through `ene train`, built with the library by the
+//! xtask (which itself must build without it), and its JSON
+//! (`ene_control::TrainLog`) becomes a report row and a figure.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -10,11 +10,12 @@ use ene_control::{RunLog, TrainLog};
 use plan_plot::{LinePanel, Series, line_panels};
 
 use crate::control::{ControlEntry, ControlRun, Point};
+use crate::ene_binary::{EneBinary, Engine};
 
 /// One experiment and its budget.
 pub(crate) struct Experiment {
     pub(crate) id: &'static str,
-    /// The example's `--task`.
+    /// `ene train`'s `--env`.
     pub(crate) task: &'static str,
     pub(crate) policy: &'static str,
     pub(crate) describe: &'static str,
@@ -31,14 +32,14 @@ pub(crate) struct Experiment {
     pub(crate) threshold: Option<f64>,
     /// When a run stops early.
     pub(crate) stop: Stop,
-    /// Further arguments of the example.
+    /// Further arguments of `ene train`.
     pub(crate) extra: &'static [&'static str],
     /// The figure it is drawn in.
     pub(crate) figure: &'static str,
     pub(crate) note: Option<&'static str>,
 }
 
-/// When a run stops before its budget (the example's `--target`).
+/// When a run stops before its budget (`ene train --target`).
 pub(crate) enum Stop {
     /// When its held-out return reaches the threshold.
     AtThreshold,
@@ -113,27 +114,6 @@ impl NativeCrate {
         cmd
     }
 
-    /// Builds the crate's examples; returns the folder they are in.
-    pub(crate) fn build_examples(&self) -> Result<PathBuf, String> {
-        eprintln!(
-            "[xtask] building {}'s examples with its `{}` feature",
-            self.package, self.feature
-        );
-        let status = self
-            .cargo("build")
-            .args(["--quiet", "--examples"])
-            .status()
-            .map_err(|e| e.to_string())?;
-        if status.success() {
-            Ok(PathBuf::from("target/release/examples"))
-        } else {
-            Err(format!(
-                "building {} with `{}` failed ({status}){}",
-                self.package, self.feature, self.hint
-            ))
-        }
-    }
-
     /// Runs the crate's tests with `required` set, which makes a test
     /// that would skip fail instead.
     pub(crate) fn test(&self) -> Result<(), String> {
@@ -148,33 +128,21 @@ impl NativeCrate {
     }
 }
 
-/// The examples folder `build` makes with `python` (which fetches the
-/// library's wheels), or, without a Python (`--no-native`), the reason
-/// the rows are skipped.
-pub(crate) fn setup(
-    python: Option<&str>,
-    build: impl FnOnce(&str) -> Result<PathBuf, String>,
-) -> Result<PathBuf, String> {
-    match python {
-        Some(p) => build(p),
-        None => Err("--no-native was given".into()),
-    }
-}
-
-/// `experiments` run through the `train` example `binary` in the folder
-/// that `examples` names, or all reported as skipped with the reason the
-/// folder could not be had.
+/// `experiments` of `engine` run through `ene` (`None` with
+/// `--no-native`), or all reported as skipped with the reason `ene` does
+/// not have the engine.
 pub(crate) fn run_or_skip(
     experiments: &[Experiment],
-    examples: Result<PathBuf, String>,
-    binary: &str,
+    ene: Option<&EneBinary>,
+    engine: Engine,
     (seeds, quick): (u64, bool),
     out: &Path,
 ) -> Result<Vec<ControlEntry>, String> {
-    match examples {
-        Ok(dir) => run(experiments, &dir.join(binary), seeds, quick, out),
+    let binary = ene.ok_or_else(|| "--no-native was given".to_owned());
+    match binary.and_then(|b| b.with(engine)) {
+        Ok(binary) => run(experiments, binary, seeds, quick, out),
         Err(reason) => {
-            eprintln!("[reproduce-paper] {binary} rows skipped: {reason}");
+            eprintln!("[reproduce-paper] {engine:?} rows skipped: {reason}");
             Ok(skipped(experiments, &reason, quick))
         }
     }
@@ -196,8 +164,8 @@ fn skipped(experiments: &[Experiment], reason: &str, quick: bool) -> Vec<Control
         .collect()
 }
 
-/// Runs `experiments` through the `train` example at `binary`: `seeds`
-/// runs each (capped per experiment), or one run on the quick budgets.
+/// Runs `experiments` through `ene train` at `binary`: `seeds` runs each
+/// (capped per experiment), or one run on the quick budgets.
 fn run(
     experiments: &[Experiment],
     binary: &Path,
@@ -211,7 +179,7 @@ fn run(
         eprintln!("[reproduce-paper] {}: {seeds} seeds", e.id);
         let json = out.join(format!("{}.json", e.id));
         let mut cmd = Command::new(binary);
-        cmd.args(["--task", e.task, "--policy", e.policy])
+        cmd.args(["train", "--env", e.task, "--policy", e.policy])
             .args(["--seeds", &seeds.to_string()])
             .args(["--population", &e.population.to_string()])
             .args(["--episodes", &e.episodes.to_string()])
@@ -282,7 +250,7 @@ fn run(
     Ok(entries)
 }
 
-/// The JSON a `train` example wrote to `path`.
+/// The JSON `ene train --json` wrote to `path`.
 pub(crate) fn read_train_log(path: &Path) -> Result<TrainLog, String> {
     let text = std::fs::read_to_string(path).map_err(|err| format!("{}: {err}", path.display()))?;
     serde_json::from_str(&text).map_err(|err| format!("{}: {err}", path.display()))

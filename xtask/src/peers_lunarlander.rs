@@ -2,7 +2,7 @@
 //! thread and two; the lander in flight, and landing under a fixed
 //! controller) against gymnasium's `env.step`, and one ENE generation
 //! against the reference's `ene.evolver` driving gymnasium. Our side runs
-//! ene-box2d's `throughput_lunarlander` example (Box2D is not linked into the xtask);
+//! `ene bench`, built with Box2D (which is not linked into the xtask);
 //! the reference's side runs in a virtual environment of its own
 //! (benches/peers/lunarlander-requirements.txt).
 
@@ -11,6 +11,7 @@ use std::process::Command;
 
 use serde::Serialize;
 
+use crate::ene_binary::{EneBinary, Engine};
 use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
 use plan_experiments::stats::median;
 
@@ -33,14 +34,14 @@ pub(crate) struct LunarLanderRows {
 
 /// Runs the cases, alternating the two sides `rounds` times.
 pub(crate) fn compare(python: &str, rounds: usize) -> Result<LunarLanderRows, String> {
-    let cmake = crate::box2d_setup::ensure(python)?;
-    let ours = crate::box2d_setup::build_examples(&cmake)?.join("throughput_lunarlander");
+    let ene = EneBinary::build(python);
+    let ours = ene.with(Engine::Box2d)?;
     let reference = venv(python)?;
     let seconds = STEP_SECONDS.to_string();
     let mut steps = Vec::new();
-    for (workload, command) in [
-        ("in flight, action (0.3, 0.3)", "steps"),
-        ("landing, linear controller", "landing"),
+    for (workload, command, policy) in [
+        ("in flight, action (0.3, 0.3)", "steps", "fixed"),
+        ("landing, linear controller", "landing", "landing"),
     ] {
         eprintln!("[bench-peers] lunarlander: steps per second, {workload}");
         steps.push(steps_row(
@@ -52,8 +53,10 @@ pub(crate) fn compare(python: &str, rounds: usize) -> Result<LunarLanderRows, St
                 cmd
             },
             |threads| {
-                let mut cmd = Command::new(&ours);
-                cmd.args([command, &seconds, &threads.to_string()]);
+                let mut cmd = Command::new(ours);
+                cmd.args(["--threads", &threads.to_string(), "bench", "steps"])
+                    .args(["--env", "lunarlander", "--seconds", &seconds])
+                    .args(["--policy", policy]);
                 cmd
             },
         )?);
@@ -66,9 +69,20 @@ pub(crate) fn compare(python: &str, rounds: usize) -> Result<LunarLanderRows, St
             "generation",
             GENERATIONS,
         ]))?);
-        mine.push(number(
-            Command::new(&ours).args(["generation", GENERATIONS]),
-        )?);
+        mine.push(number(Command::new(ours).args([
+            "bench",
+            "generation",
+            "--env",
+            "lunarlander",
+            "--generations",
+            GENERATIONS,
+            "--population",
+            "300",
+            "--normalize",
+            "false",
+            "--action-map",
+            "max-abs",
+        ]))?);
     }
     let (generation_reference_s, generation_ours_s) = (
         median(theirs).unwrap_or(f64::NAN),

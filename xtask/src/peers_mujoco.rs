@@ -12,6 +12,7 @@ use std::process::Command;
 use serde::Serialize;
 
 use crate::control::{ControlRun, RunSummary};
+use crate::ene_binary::{EneBinary, Engine};
 use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
 use plan_experiments::stats::median;
 
@@ -46,8 +47,8 @@ pub(crate) struct MujocoRows {
 /// Runs the MuJoCo cases, alternating the two sides, `seeds` Pusher runs
 /// each.
 pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoRows, String> {
-    let dir = crate::mujoco_setup::ensure(python)?;
-    let ours = crate::mujoco_setup::build_examples(&dir)?;
+    let ene = EneBinary::build(python);
+    let ours = ene.with(Engine::Mujoco)?;
     let reference = venv(python)?;
     let seconds = STEP_SECONDS.to_string();
     let mut steps = Vec::new();
@@ -62,8 +63,9 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
                 cmd
             },
             |threads| {
-                let mut cmd = Command::new(ours.join("throughput"));
-                cmd.args(["steps", env, &seconds, &threads.to_string()]);
+                let mut cmd = Command::new(ours);
+                cmd.args(["--threads", &threads.to_string(), "bench", "steps"])
+                    .args(["--env", env, "--seconds", &seconds]);
                 cmd
             },
         )?);
@@ -76,9 +78,14 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
             "generation",
             "3",
         ]))?);
-        mine.push(number(
-            Command::new(ours.join("throughput")).args(["generation", "3"]),
-        )?);
+        mine.push(number(Command::new(ours).args([
+            "bench",
+            "generation",
+            "--env",
+            "HalfCheetah-v5",
+            "--generations",
+            "3",
+        ]))?);
     }
     let (generation_reference_s, generation_ours_s) = (
         median(theirs).unwrap_or(f64::NAN),
@@ -86,8 +93,8 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
     );
     eprintln!("[bench-peers] mujoco: Pusher-v5, {seeds} seeds a side");
     let states_file = Path::new("target/pusher-held-out-states.json");
-    let status = Command::new(ours.join("train"))
-        .args(["--task", "pusher", "--held-out-states"])
+    let status = Command::new(ours)
+        .args(["start-states", "--env", "pusher", "--out"])
         .arg(states_file)
         .status()
         .map_err(|e| e.to_string())?;
@@ -103,8 +110,8 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
     // so the default scale shrinks every block (docs/PERFORMANCE.md).
     let ours_run = |seed: u64, extra: &[&str]| -> Result<ControlRun, String> {
         let json = Path::new("target/pusher-ours.json");
-        let status = Command::new(ours.join("train"))
-            .args(["--task", "pusher", "--seeds", "1", "--first-seed"])
+        let status = Command::new(ours)
+            .args(["train", "--env", "pusher", "--seeds", "1", "--seed"])
             .arg(seed.to_string())
             .args([
                 "--population",

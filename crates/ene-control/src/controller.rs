@@ -57,6 +57,37 @@ impl<G: PolicyGenome> Controller<G> {
     ) -> Result<f64, ControlError> {
         Ok(mean_return(env, &mut self.actor(env), seeds, None)?.0)
     }
+
+    /// Each episode of (a copy of) `env` started from `seeds`: its return
+    /// and its length; an error when the controller does not fit `env`.
+    pub fn episodes<E: Environment + Clone>(
+        &self,
+        env: &E,
+        seeds: &[u64],
+    ) -> Result<Vec<Episode>, ControlError> {
+        let mut actor = self.actor(env);
+        let mut env = env.clone();
+        let mut obs = vec![0.0f32; env.observation_dim()];
+        seeds
+            .iter()
+            .map(|&s| {
+                let (total_return, steps) = episode(&mut env, &mut actor, s, &mut obs, None)?;
+                Ok(Episode {
+                    total_return,
+                    steps,
+                })
+            })
+            .collect()
+    }
+}
+
+/// What one episode gave.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Episode {
+    /// The sum of its rewards.
+    pub total_return: f64,
+    /// Its steps (at most the task's limit).
+    pub steps: u64,
 }
 
 /// The mean return of `actor` over episodes of (a copy of) `env` started

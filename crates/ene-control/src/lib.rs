@@ -50,8 +50,6 @@
 //! threshold) but not there.
 
 mod action_map;
-#[cfg(feature = "cli")]
-pub mod cli;
 mod controller;
 mod error;
 mod features;
@@ -64,7 +62,7 @@ mod run_log;
 mod trainer;
 
 pub use action_map::ActionMap;
-pub use controller::{Controller, episode_return};
+pub use controller::{Controller, Episode, episode_return};
 pub use error::ControlError;
 pub use features::ObsFeatures;
 pub use mlp_policy::MlpPolicy;

@@ -21,7 +21,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::action_map::ActionMap;
-use crate::controller::Controller;
+use crate::controller::{Controller, Episode};
 use crate::error::ControlError;
 use crate::features::ObsFeatures;
 use crate::normalize::ObsNormalizer;
@@ -73,7 +73,7 @@ impl SavedPolicy {
 }
 
 /// How a policy was trained.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct PolicyTraining {
     /// The strategy (`ene`, `ene-reference`, `cmaes`, `ars`, …).
     pub strategy: String,
@@ -242,6 +242,20 @@ impl PolicyFile {
         match &self.policy {
             SavedPolicy::Plan(c) => c.evaluate(env, seeds),
             SavedPolicy::Mlp(c) => c.evaluate(env, seeds),
+        }
+    }
+
+    /// Each episode of `env` from `seeds` (its return and length), after
+    /// [`PolicyFile::check_task`].
+    pub fn episodes<E: Environment + Clone>(
+        &self,
+        env: &E,
+        seeds: &[u64],
+    ) -> Result<Vec<Episode>, ControlError> {
+        self.check_task(env)?;
+        match &self.policy {
+            SavedPolicy::Plan(c) => c.episodes(env, seeds),
+            SavedPolicy::Mlp(c) => c.episodes(env, seeds),
         }
     }
 

@@ -1,6 +1,5 @@
-//! The record of training runs as the native-task `train` examples write
-//! it and `cargo xtask reproduce-paper` reads it: one schema, defined
-//! once.
+//! The record of training runs as `ene train --json` writes it and `cargo
+//! xtask reproduce-paper` reads it: one schema, defined once.
 
 use serde::{Deserialize, Serialize};
 

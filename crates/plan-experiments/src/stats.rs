@@ -102,6 +102,43 @@ impl MedianCi {
     }
 }
 
+/// A sample's mean, spread and the mean's normal 95 % interval.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MeanCi {
+    /// The mean.
+    pub mean: f64,
+    /// The sample standard deviation (divisor n − 1; 0 for one value).
+    pub std: f64,
+    /// Half the width of the mean's normal 95 % interval (1.96 standard
+    /// errors).
+    pub half_width: f64,
+    /// Values.
+    pub n: usize,
+}
+
+impl MeanCi {
+    /// The mean and interval of `values`; `None` for none.
+    ///
+    /// ```
+    /// use plan_experiments::stats::MeanCi;
+    /// let m = MeanCi::of(&[1.0, 2.0, 3.0]).unwrap();
+    /// assert_eq!((m.mean, m.std), (2.0, 1.0));
+    /// assert!((m.half_width - 1.96 / 3f64.sqrt()).abs() < 1e-12);
+    /// assert!(MeanCi::of(&[]).is_none());
+    /// ```
+    pub fn of(values: &[f64]) -> Option<Self> {
+        let m = mean(values)?;
+        let n = values.len();
+        let var = values.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (n as f64 - 1.0).max(1.0);
+        Some(Self {
+            mean: m,
+            std: var.sqrt(),
+            half_width: 1.96 * (var / n as f64).sqrt(),
+            n,
+        })
+    }
+}
+
 /// Two sides measured on the same episodes (or seeds), pair by pair.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Paired {
@@ -133,16 +170,13 @@ impl Paired {
             return None;
         }
         let diffs: Vec<f64> = a.iter().zip(b).map(|(x, y)| y - x).collect();
-        let difference = mean(&diffs)?;
-        let n = diffs.len();
-        let var =
-            diffs.iter().map(|d| (d - difference).powi(2)).sum::<f64>() / (n as f64 - 1.0).max(1.0);
+        let d = MeanCi::of(&diffs)?;
         Some(Self {
             mean_a: mean(a)?,
             mean_b: mean(b)?,
-            difference,
-            half_width: 1.96 * (var / n as f64).sqrt(),
-            n,
+            difference: d.mean,
+            half_width: d.half_width,
+            n: d.n,
         })
     }
 }

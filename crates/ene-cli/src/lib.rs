@@ -1,0 +1,69 @@
+//! # ene-cli
+//!
+//! The `ene` command, and the library it is a thin layer over:
+//! reinforcement learning with ENE (or CMA-ES, ARS) on gymnasium's tasks,
+//! natively, from one command.
+//!
+//! - [`TaskId`]: every task by its gymnasium id, the [`Engine`] it runs on
+//!   (classic control always; MuJoCo and Box2D with this crate's `mujoco`
+//!   and `box2d` features), and [`TaskId::with_env`], which hands a fresh
+//!   environment of the task to any [`WithEnv`] work.
+//! - [`TrainArgs`]: the flags of `ene train` (policy, budget, strategy,
+//!   evolver), turned into `ene_control::ControlParams`; [`Trained`] runs
+//!   with progress on stderr ([`Verbosity`]).
+//! - [`commands`]: each subcommand's work (`train`, `evaluate`, `envs`,
+//!   `inspect`, `bench`, `start-states`) as a function that returns what
+//!   the command prints.
+//! - [`RunDir`]: what `ene train --out DIR` keeps: the best policy as an
+//!   `ene_control::PolicyFile`, every generation (`log.jsonl`), the runs
+//!   (`train.json`) and their curve (`curve.png`).
+//! - [`ControllerExport`]: a controller as plain JSON, for scripts that
+//!   act as it does in another simulator.
+//!
+//! ```
+//! use clap::Parser;
+//! use ene_cli::cli::{Cli, Command};
+//! use ene_cli::commands;
+//!
+//! let dir = std::env::temp_dir().join(format!("ene-doc-{}", std::process::id()));
+//! let out = dir.to_str().unwrap();
+//! let cli = Cli::parse_from([
+//!     "ene", "train", "--env", "CartPole-v1", "--population", "20",
+//!     "--generations", "30", "--held-out", "5", "--target", "475",
+//!     "--out", out, "--quiet",
+//! ]);
+//! let Command::Train(train) = &cli.command else { unreachable!() };
+//! let outcome = commands::train(train)?;
+//! assert!(outcome.best_held_out >= 475.0);
+//!
+//! // The run directory's policy plays fresh episodes.
+//! let cli = Cli::parse_from(["ene", "evaluate", &format!("{out}/policy.ene"), "--episodes", "20"]);
+//! let Command::Evaluate(evaluate) = &cli.command else { unreachable!() };
+//! let evaluation = commands::evaluate(evaluate)?;
+//! assert_eq!(evaluation.episodes, 20);
+//! assert!(evaluation.returns.mean > 400.0);
+//! # std::fs::remove_dir_all(&dir).ok();
+//! # Ok::<(), ene_cli::CliError>(())
+//! ```
+
+pub mod cli;
+pub mod commands;
+mod error;
+mod export;
+mod progress;
+mod run_dir;
+mod task;
+mod throughput;
+mod train;
+mod train_args;
+
+pub use error::CliError;
+pub use export::{ControllerExport, Layer, Normalizer};
+pub use run_dir::{LogLine, RunDir};
+pub use task::{Engine, TaskDefaults, TaskId, WithEnv};
+pub use throughput::{BenchPolicy, seconds_per_generation, steps_per_second};
+pub use train::{Trained, Verbosity, best_run};
+pub use train_args::{
+    HELD_OUT_START, MapKind, PolicyKind, SearchKind, Selection, TEST_START, TrainArgs,
+    held_out_range,
+};

@@ -1,0 +1,323 @@
+//! The flags of `ene train`: the budget, the policy, the search and the
+//! evolver's settings, turned into [`ControlParams`].
+
+use std::ops::Range;
+use std::path::PathBuf;
+use std::time::Duration;
+
+use clap::ValueEnum;
+use ene_baselines::{Ars, ArsParams, BaselineError, CmaEs, CmaEsParams};
+use ene_control::{ControlError, ControlParams};
+use ene_evolve::{
+    BlockScale, Deviations, EvolveError, EvolverParams, FitnessShaping, Genome, Recombination,
+    Search, Strategy, WeightMutation,
+};
+
+use crate::task::TaskDefaults;
+
+/// Held-out seeds start here, far from the training seeds.
+pub const HELD_OUT_START: u64 = 1_000_000;
+
+/// Test seeds start here, far from the training and held-out seeds.
+pub const TEST_START: u64 = 2_000_000;
+
+/// The seeds of `n` held-out episodes.
+pub fn held_out_range(n: u64) -> Range<u64> {
+    HELD_OUT_START..HELD_OUT_START + n
+}
+
+/// The policy a run evolves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PolicyKind {
+    /// PLAN: no hidden layer.
+    Plan,
+    /// An MLP with `--hidden` tanh units per hidden layer.
+    Mlp,
+}
+
+/// How outputs become actions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MapKind {
+    /// `tanh`, scaled to the bounds.
+    Tanh,
+    /// The reference's division by the largest magnitude.
+    MaxAbs,
+}
+
+/// The evolver's selection preset.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Selection {
+    /// `normal_selective`.
+    #[value(name = "normal-selective")]
+    Normal,
+    /// `less_selective`.
+    #[value(name = "less-selective")]
+    Less,
+    /// `more_selective`.
+    #[value(name = "more-selective")]
+    More,
+}
+
+/// The search strategy of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SearchKind {
+    /// ENE, our operators.
+    Ene,
+    /// ENE with the reference's operator semantics (docs/DEVIATIONS.md
+    /// #7, #8, #10, #11 and #15 off).
+    EneReference,
+    /// CMA-ES from zero weights (σ₀ 0.5, Hansen's default λ); PLAN's
+    /// potentiation fixed at linear.
+    Cmaes,
+    /// ARS V1-t (V2-t with normalised observations) from zero weights:
+    /// 8 directions, the best 4, α 0.02, ν 0.03; PLAN's potentiation fixed
+    /// at linear.
+    Ars,
+}
+
+impl SearchKind {
+    /// The weight-vector search of this kind from `start` (its weights; its
+    /// activations stay), with the settings the comparisons use: CMA-ES at
+    /// its defaults, ARS with the best 4 of 8 directions. `None` for the
+    /// ENE kinds, which evolve a population instead.
+    pub fn weight_search<G: Genome + 'static>(
+        self,
+        start: G,
+        seed: u64,
+    ) -> Result<Option<Box<dyn Search<G>>>, BaselineError> {
+        Ok(match self {
+            SearchKind::Ene | SearchKind::EneReference => None,
+            SearchKind::Cmaes => Some(Box::new(CmaEs::new(
+                start,
+                CmaEsParams::builder().seed(seed).build()?,
+            )?)),
+            SearchKind::Ars => Some(Box::new(Ars::new(
+                start,
+                ArsParams::builder().top(4).seed(seed).build()?,
+            )?)),
+        })
+    }
+}
+
+/// The flags of `ene train`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct TrainArgs {
+    /// The policy.
+    #[arg(long, value_enum, default_value = "plan")]
+    pub policy: PolicyKind,
+    /// Hidden units per layer of the MLP policy.
+    #[arg(long, value_delimiter = ',', default_value = "16")]
+    pub hidden: Vec<usize>,
+    /// Runs, with seeds `--seed`, `--seed` + 1, …
+    #[arg(long, default_value_t = 1)]
+    pub seeds: u64,
+    /// The (first) run's seed.
+    #[arg(long = "seed", alias = "first-seed", default_value_t = 0)]
+    pub first_seed: u64,
+    /// Genomes per generation.
+    #[arg(long, default_value_t = 50)]
+    pub population: usize,
+    /// The generation budget.
+    #[arg(long, default_value_t = 100)]
+    pub generations: usize,
+    /// Episodes per genome per generation (the same seeds for all).
+    #[arg(long, default_value_t = 1)]
+    pub episodes: usize,
+    /// Held-out episodes on which each generation's best is judged.
+    #[arg(long, default_value_t = 10)]
+    pub held_out: u64,
+    /// Fresh episodes on which each run's best controller is tested at
+    /// the end. The held-out episodes chose it, so its held-out return
+    /// is somewhat optimistic; the test is not (0: no test).
+    #[arg(long, default_value_t = 0)]
+    pub test: u64,
+    /// Stop a run when its held-out return reaches this.
+    #[arg(long)]
+    pub target: Option<f64>,
+    /// Stop a run after the generation that ends past this many seconds
+    /// (wall-clock: a busier machine gets fewer generations; `--steps` and
+    /// `--generations` give the same run anywhere).
+    #[arg(long)]
+    pub seconds: Option<f64>,
+    /// `--seconds`, in minutes.
+    #[arg(long, conflicts_with = "seconds")]
+    pub minutes: Option<f64>,
+    /// Stop a run after the generation whose rollouts bring its
+    /// environment steps to this many (an equal budget for comparisons).
+    #[arg(long)]
+    pub steps: Option<u64>,
+    /// The search strategy (the evolver's flags apply to ENE only).
+    #[arg(long = "strategy", value_enum, default_value = "ene")]
+    pub search: SearchKind,
+    /// How outputs become actions (default: the task's).
+    #[arg(long, value_enum)]
+    pub action_map: Option<MapKind>,
+    /// Normalise observations with running statistics (default: the
+    /// task's).
+    #[arg(long)]
+    pub normalize: Option<bool>,
+    /// The evolver's selection preset.
+    #[arg(long, value_enum, default_value = "more-selective")]
+    pub selection: Selection,
+    /// Switches these of our deviations off (docs/DEVIATIONS.md numbers,
+    /// comma-separated: 7, 8, 10, 11, 15), for ablations; `--strategy
+    /// ene-reference` switches them all off.
+    #[arg(long, value_delimiter = ',')]
+    pub without: Vec<u32>,
+    /// Switches these of our deviations on, after `--without`: with
+    /// `--strategy ene-reference`, the reference's semantics plus these.
+    #[arg(long, value_delimiter = ',')]
+    pub with: Vec<u32>,
+    /// Scale crossover blocks by a parent's fitness relative to the
+    /// generation's best (`BlockScale::RelativeToBest`) instead of by its
+    /// normalised fitness, which is below 0.5 for every genome when every
+    /// return is negative.
+    #[arg(long)]
+    pub relative_blocks: bool,
+    /// The evolver's weight mutations: threshold / normalised fitness
+    /// elements per mutant (16 is the reference's; a few suit a matrix of
+    /// few weights, such as LunarLander's 2×8).
+    #[arg(long, default_value_t = 16.0)]
+    pub weight_mutate_threshold: f64,
+    /// Mutate weights by Gaussian perturbation of this step (σ at the
+    /// middle normalised fitness; `WeightMutation::Perturb`) instead of
+    /// the paper's uniform redraws.
+    #[arg(long)]
+    pub sigma: Option<f64>,
+    /// The probability that a mutant is a copy of a bad genome (default:
+    /// the selection preset's).
+    #[arg(long)]
+    pub bad_mutation_prob: Option<f64>,
+    /// With `--sigma`: a fixed step instead of the success rule's.
+    #[arg(long)]
+    pub fixed_sigma: bool,
+    /// Make every child the good half's mean weighted by rank, moved by a
+    /// Gaussian step starting at this σ and adapted over the run
+    /// (`Recombination::Weighted`), instead of the paper's crossover of
+    /// two parents; with `--sigma`, mutants' steps are scaled alike
+    /// (give `--fixed-sigma`).
+    #[arg(long)]
+    pub recombine: Option<f64>,
+    /// Normalise fitness by rank (`FitnessShaping::Ranks`) instead of the
+    /// paper's `(f + M) / 2M`.
+    #[arg(long)]
+    pub ranks: bool,
+    /// The evolver's probability of mutating activations.
+    #[arg(long, default_value_t = 0.5)]
+    pub activation_mutate_prob: f64,
+    /// The evolver's probabilities of appending an activation, in
+    /// mutation and in crossover (default: the task's).
+    #[arg(long)]
+    pub activation_add_prob: Option<f64>,
+    /// Where the runs' curves go, as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+impl TrainArgs {
+    /// The seeds of the runs.
+    pub fn run_seeds(&self) -> Range<u64> {
+        self.first_seed..self.first_seed + self.seeds
+    }
+
+    /// The held-out episode seeds.
+    pub fn held_out_seeds(&self) -> Range<u64> {
+        held_out_range(self.held_out)
+    }
+
+    /// The strategy's name, as `--strategy` spells it.
+    pub fn strategy_name(&self) -> String {
+        self.search
+            .to_possible_value()
+            .map_or_else(String::new, |v| v.get_name().to_owned())
+    }
+
+    /// The test episode seeds.
+    pub fn test_seeds(&self) -> Range<u64> {
+        TEST_START..TEST_START + self.test
+    }
+
+    /// The evolver's deviations: the search's, less those of `--without`,
+    /// plus those of `--with`.
+    fn deviations(&self) -> Result<Deviations, EvolveError> {
+        let base = if self.search == SearchKind::EneReference {
+            Deviations::REFERENCE
+        } else {
+            Deviations::OURS
+        };
+        let switches = self.without.iter().map(|&n| (n, false));
+        let mut switches = switches.chain(self.with.iter().map(|&n| (n, true)));
+        switches.try_fold(base, |d, (n, on)| d.switched(n, on))
+    }
+
+    /// The parameters of the run of `seed`, the task's `defaults` where
+    /// the flags are silent.
+    pub fn params(&self, seed: u64, defaults: TaskDefaults) -> Result<ControlParams, ControlError> {
+        let mut builder = ControlParams::builder()
+            .population(self.population)
+            .generations(self.generations)
+            .episodes(self.episodes)
+            .seed(seed)
+            .held_out(self.held_out_seeds());
+        if let Some(t) = self.target {
+            builder = builder.target_return(t);
+        }
+        if let Some(s) = self.seconds.or(self.minutes.map(|m| m * 60.0)) {
+            let limit =
+                Duration::try_from_secs_f64(s).map_err(|e| ControlError::InvalidParameter {
+                    name: "seconds",
+                    reason: format!("{s}: {e}"),
+                })?;
+            builder = builder.time_limit(limit);
+        }
+        if let Some(n) = self.steps {
+            builder = builder.env_step_budget(n);
+        }
+        let map = self.action_map.map_or(defaults.action_map, MapKind::map);
+        let strategy = match self.selection {
+            Selection::Normal => Strategy::NormalSelective,
+            Selection::Less => Strategy::LessSelective,
+            Selection::More => Strategy::MoreSelective,
+        };
+        let add = self
+            .activation_add_prob
+            .unwrap_or(defaults.activation_add_prob);
+        let mut evolver = EvolverParams::builder().strategy(strategy);
+        if let Some(p) = self.bad_mutation_prob {
+            evolver = evolver.bad_mutation_prob(p);
+        }
+        let evolver = evolver
+            .weight_mutate_threshold(self.weight_mutate_threshold)
+            .activation_mutate_prob(self.activation_mutate_prob)
+            .activation_add_prob(add)
+            .activation_selection_add_prob(add)
+            .deviations(self.deviations()?)
+            .block_scale(if self.relative_blocks {
+                BlockScale::RelativeToBest
+            } else {
+                BlockScale::Fitness
+            })
+            .weight_mutation(match self.sigma {
+                Some(sigma) => WeightMutation::Perturb {
+                    sigma,
+                    adaptive: !self.fixed_sigma,
+                },
+                None => WeightMutation::Redraw,
+            })
+            .fitness_shaping(if self.ranks {
+                FitnessShaping::Ranks
+            } else {
+                FitnessShaping::MaxAbs
+            })
+            .recombination(match self.recombine {
+                Some(sigma) => Recombination::Weighted { sigma },
+                None => Recombination::Pairs,
+            })
+            .build()?;
+        builder
+            .action_map(map)
+            .normalize_observations(self.normalize.unwrap_or(defaults.normalize))
+            .evolver(evolver)
+            .build()
+    }
+}

@@ -1,0 +1,96 @@
+//! `ene train`'s flags: what they make of a run.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use clap::Parser;
+use ene_classic::CartPole;
+use ene_cli::{TEST_START, TrainArgs, Verbosity};
+use ene_control::{ControlError, RunLog};
+use ene_env::Environment;
+use ene_evolve::Deviations;
+
+#[derive(Parser)]
+struct Flags {
+    #[command(flatten)]
+    train: TrainArgs,
+}
+
+fn args(extra: &[&str]) -> TrainArgs {
+    let base = "train --population 10 --generations 3 --held-out 3".split(' ');
+    Flags::parse_from(base.chain(extra.iter().copied())).train
+}
+
+#[test]
+fn the_test_return_is_the_best_controllers_mean_on_fresh_seeds() {
+    let env = CartPole::new();
+    let args = args(&["--test", "4"]);
+    let trained = args
+        .train_all(&env, Default::default(), Verbosity::Quiet)
+        .unwrap();
+    let seeds: Vec<u64> = args.test_seeds().collect();
+    assert_eq!(seeds, (TEST_START..TEST_START + 4).collect::<Vec<_>>());
+    assert!(seeds.iter().all(|s| !args.held_out_seeds().contains(s)));
+    let ene_control::SavedPolicy::Plan(best) = &trained[0].policy else {
+        panic!("a PLAN run")
+    };
+    let each: f64 = seeds
+        .iter()
+        .map(|&s| best.evaluate(&env, &[s]).unwrap())
+        .sum();
+    assert_eq!(trained[0].log.test_return, Some(each / 4.0));
+    let log = args.log("CartPole-v1", env.name(), vec![trained[0].log.clone()]);
+    assert_eq!(log.test, 4);
+}
+
+#[test]
+fn without_a_test_the_log_has_no_test_return_and_reads_as_before() {
+    let env = CartPole::new();
+    let trained = args(&[])
+        .train_all(&env, Default::default(), Verbosity::Quiet)
+        .unwrap();
+    let log = &trained[0].log;
+    assert_eq!(log.test_return, None);
+    let json = serde_json::to_string(log).unwrap();
+    assert!(!json.contains("test_return"), "{json}");
+    // A log written before the field existed still reads.
+    let read: RunLog = serde_json::from_str(&json).unwrap();
+    assert_eq!(&read, log);
+}
+
+#[test]
+fn without_switches_off_the_numbered_deviations_of_the_strategy() {
+    let deviations = |extra: &[&str]| {
+        let p = args(extra).params(0, Default::default())?;
+        Ok::<_, ControlError>(p.evolver().deviations())
+    };
+    assert_eq!(deviations(&[]).unwrap(), Deviations::OURS);
+    let ablated = Deviations {
+        scaled_blocks: false,
+        full_range_cuts: false,
+        ..Deviations::OURS
+    };
+    assert_eq!(deviations(&["--without", "7,15"]).unwrap(), ablated);
+    let reference = deviations(&["--strategy", "ene-reference"]).unwrap();
+    assert_eq!(reference, Deviations::REFERENCE);
+    let plus_10 = deviations(&["--strategy", "ene-reference", "--with", "10"]).unwrap();
+    let expected = Deviations {
+        mutate_copies: true,
+        ..Deviations::REFERENCE
+    };
+    assert_eq!(plus_10, expected);
+    let err = deviations(&["--without", "9"]).unwrap_err().to_string();
+    assert!(err.contains("#9 is not a switchable deviation"), "{err}");
+}
+
+#[test]
+fn minutes_are_sixty_seconds_and_a_negative_budget_is_an_error() {
+    let p = args(&["--minutes", "0.5"])
+        .params(0, Default::default())
+        .unwrap();
+    assert_eq!(p.time_limit(), Some(std::time::Duration::from_secs(30)));
+    let err = args(&["--seconds=-1"])
+        .params(0, Default::default())
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("invalid parameter seconds"), "{err}");
+}
