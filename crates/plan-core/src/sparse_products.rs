@@ -13,6 +13,11 @@
 //!
 //! The scaler's centring, which would densify a TF-IDF matrix, becomes the
 //! background, and nothing of size samples × features is ever built.
+//!
+//! Both sums are taken in f64, `δ` too: where `A(x_j)` is far smaller than
+//! `c_j` (a saturating activation, a tiny value in a column of larger
+//! background), `c + δ` in f32 would keep little of it, and per-sample
+//! normalisation by its `1/m_i` would magnify what was lost.
 
 use rayon::prelude::*;
 
@@ -87,19 +92,25 @@ impl<'a> SparseInput<'a> {
     }
 
     /// Whether every background value is 0 (no scaler and `A(0) = 0`).
+    /// `δ_j` of a stored value whose transform is `a`, in f64.
+    fn delta(&self, j: u32, a: f32) -> f64 {
+        f64::from(a) - f64::from(self.background[j as usize])
+    }
+
     fn background_is_zero(&self) -> bool {
         self.background.iter().all(|&c| c == 0.0)
     }
 
-    /// Writes one sample's `δ` at its stored columns `idx` (values `vals`)
-    /// into `delta` and returns its scale: `1 / max|c + δ|` with per-sample
-    /// normalisation (1 when that is 0), else 1. `scaled` is scratch.
+    /// Writes one sample's transformed values `c_j + δ_j` at its stored
+    /// columns `idx` (values `vals`) into `values` and returns its scale:
+    /// `1 / max|c + δ|` with per-sample normalisation (1 when that is 0),
+    /// else 1. `scaled` is scratch.
     fn row(
         &self,
         idx: &[u32],
         vals: &[f32],
         scaled: &mut Vec<f32>,
-        delta: &mut Vec<f32>,
+        values: &mut Vec<f32>,
     ) -> Result<f32, CoreError> {
         scaled.clear();
         match self.transform.scaler() {
@@ -113,11 +124,11 @@ impl<'a> SparseInput<'a> {
             }
             None => scaled.extend_from_slice(vals),
         }
-        delta.resize(scaled.len(), 0.0);
-        self.transform.potentiation().transform(scaled, 1, delta)?;
+        values.resize(scaled.len(), 0.0);
+        self.transform.potentiation().transform(scaled, 1, values)?;
         let mut scale = 1.0;
         if self.transform.auto_normalize() {
-            let stored = delta.iter().fold(0.0f32, |m, v| m.max(v.abs()));
+            let stored = values.iter().fold(0.0f32, |m, v| m.max(v.abs()));
             // The largest background among the columns this sample does not
             // store: the first of `by_magnitude` not among its (sorted) columns.
             let unstored = self
@@ -129,9 +140,6 @@ impl<'a> SparseInput<'a> {
             if m > 0.0 {
                 scale = 1.0 / m;
             }
-        }
-        for (d, &j) in delta.iter_mut().zip(idx) {
-            *d -= self.background[j as usize];
         }
         Ok(scale)
     }
@@ -151,21 +159,25 @@ pub(crate) fn add_class_sums(
     let input = SparseInput::new(transform, x.cols())?;
     let f = x.cols();
     let mut class_weight = vec![0.0f64; n_classes];
-    let (mut scaled, mut delta) = (Vec::new(), Vec::new());
+    let mut acc = vec![0.0f64; sums.len()];
+    let (mut scaled, mut values) = (Vec::new(), Vec::new());
     for ((idx, vals), &k) in x.iter_rows().zip(targets) {
-        let r = input.row(idx, vals, &mut scaled, &mut delta)?;
-        class_weight[k] += f64::from(r);
-        let dst = &mut sums[k * f..(k + 1) * f];
-        for (&j, &d) in idx.iter().zip(&delta) {
-            dst[j as usize] += r * d;
+        let r = f64::from(input.row(idx, vals, &mut scaled, &mut values)?);
+        class_weight[k] += r;
+        let dst = &mut acc[k * f..(k + 1) * f];
+        for (&j, &a) in idx.iter().zip(&values) {
+            dst[j as usize] += r * input.delta(j, a);
         }
     }
     if !input.background_is_zero() {
-        for (row, &w) in sums.chunks_exact_mut(f).zip(&class_weight) {
+        for (row, &w) in acc.chunks_exact_mut(f).zip(&class_weight) {
             for (s, &c) in row.iter_mut().zip(&input.background) {
-                *s += (f64::from(c) * w) as f32;
+                *s += f64::from(c) * w;
             }
         }
+    }
+    for (s, a) in sums.iter_mut().zip(acc) {
+        *s += a as f32;
     }
     Ok(())
 }
@@ -191,13 +203,13 @@ pub(crate) fn scores(
             by_feature[j * c + k] = w[k * f + j];
         }
     }
-    let bias: Vec<f32> = w
+    let bias: Vec<f64> = w
         .chunks_exact(f)
         .map(|row| {
             row.iter()
                 .zip(&input.background)
                 .map(|(&wk, &b)| f64::from(wk) * f64::from(b))
-                .sum::<f64>() as f32
+                .sum::<f64>()
         })
         .collect();
     let mut out = Matrix::zeros(x.rows(), c)?;
@@ -205,19 +217,22 @@ pub(crate) fn scores(
         .par_chunks_mut(BLOCK_ROWS * c.max(1))
         .enumerate()
         .try_for_each_init(
-            || (Vec::new(), Vec::new()),
-            |(scaled, delta), (b, block)| {
+            || (Vec::new(), Vec::new(), Vec::new()),
+            |(scaled, values, sum), (b, block)| {
                 for (r, o) in block.chunks_exact_mut(c).enumerate() {
                     let (idx, vals) = x.row_unchecked(b * BLOCK_ROWS + r);
-                    let scale = input.row(idx, vals, scaled, delta)?;
-                    o.copy_from_slice(&bias);
-                    for (&j, &d) in idx.iter().zip(delta.iter()) {
+                    let scale = f64::from(input.row(idx, vals, scaled, values)?);
+                    sum.clone_from(&bias);
+                    for (&j, &a) in idx.iter().zip(values.iter()) {
+                        let d = input.delta(j, a);
                         let wj = &by_feature[j as usize * c..(j as usize + 1) * c];
-                        for (ok, &wk) in o.iter_mut().zip(wj) {
-                            *ok += d * wk;
+                        for (sk, &wk) in sum.iter_mut().zip(wj) {
+                            *sk += d * f64::from(wk);
                         }
                     }
-                    o.iter_mut().for_each(|v| *v *= scale);
+                    for (ok, &sk) in o.iter_mut().zip(sum.iter()) {
+                        *ok = (sk * scale) as f32;
+                    }
                 }
                 if output == Output::Probabilities {
                     plan_activations::softmax_rows(block, c);
