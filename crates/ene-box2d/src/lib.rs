@@ -46,6 +46,8 @@ mod numpy_random;
 pub mod terrain;
 
 #[cfg(feature = "box2d")]
+mod drawing;
+#[cfg(feature = "box2d")]
 mod lunar_lander;
 #[cfg(feature = "box2d")]
 mod world;

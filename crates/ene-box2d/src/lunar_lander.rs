@@ -287,6 +287,12 @@ impl Environment for LunarLander {
         Ok(())
     }
 
+    fn scene(&self) -> Option<ene_env::Scene> {
+        let e = self.shared();
+        let last = e.actions.last().copied().unwrap_or([0.0, 0.0]);
+        Some(crate::drawing::scene(&e.world, &e.terrain, last))
+    }
+
     /// The episode's start: the terrain's 12 draws, then the push's two
     /// components.
     fn state(&self) -> Vec<f64> {

@@ -112,6 +112,9 @@ impl Environment for Acrobot {
         self.observe(obs);
         Ok(())
     }
+    fn scene(&self) -> Option<ene_env::Scene> {
+        Some(crate::scenes::acrobot(&self.state))
+    }
     fn state(&self) -> Vec<f64> {
         self.state.to_vec()
     }

@@ -67,6 +67,9 @@ impl Environment for CartPole {
         self.observe(obs);
         Ok(())
     }
+    fn scene(&self) -> Option<ene_env::Scene> {
+        Some(crate::scenes::cartpole(&self.state))
+    }
     fn state(&self) -> Vec<f64> {
         self.state.to_vec()
     }

@@ -36,6 +36,7 @@ mod acrobot;
 mod cartpole;
 mod mountain_car;
 mod pendulum;
+mod scenes;
 
 pub use acrobot::Acrobot;
 pub use cartpole::CartPole;

@@ -66,6 +66,9 @@ impl Environment for MountainCarContinuous {
         self.observe(obs);
         Ok(())
     }
+    fn scene(&self) -> Option<ene_env::Scene> {
+        Some(crate::scenes::mountain_car(f64::from(self.position)))
+    }
     fn state(&self) -> Vec<f64> {
         vec![f64::from(self.position), f64::from(self.velocity)]
     }

@@ -74,6 +74,9 @@ impl Environment for Pendulum {
         self.observe(obs);
         Ok(())
     }
+    fn scene(&self) -> Option<ene_env::Scene> {
+        Some(crate::scenes::pendulum(self.th))
+    }
     fn state(&self) -> Vec<f64> {
         vec![self.th, self.thdot]
     }

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
+use serde::{Deserialize, Serialize};
 
 use crate::task::TaskId;
 use crate::throughput::BenchPolicy;
@@ -25,8 +26,14 @@ pub struct Cli {
 pub enum Command {
     /// Train a policy (`--out DIR` keeps it, with its log and curve).
     Train(Box<TrainCommand>),
+    /// Continue a run directory's training where it stopped (killed,
+    /// crashed, or out of time), as if it had never stopped.
+    Resume(ResumeCommand),
     /// A saved policy's returns on fresh episodes.
     Evaluate(EvaluateCommand),
+    /// Play one episode of a saved policy and draw it: an animated GIF
+    /// and/or a filmstrip PNG.
+    Play(PlayCommand),
     /// Every task, its spaces, and whether this build has its engine.
     Envs(EnvsCommand),
     /// What a policy file holds.
@@ -41,7 +48,7 @@ pub enum Command {
 }
 
 /// `ene train`.
-#[derive(Debug, Args)]
+#[derive(Debug, Clone, Args, Serialize, Deserialize)]
 pub struct TrainCommand {
     /// The task (gymnasium's id, e.g. CartPole-v1, HalfCheetah-v5).
     #[arg(long, value_enum, ignore_case = true)]
@@ -49,7 +56,7 @@ pub struct TrainCommand {
     /// The run's flags.
     #[command(flatten)]
     pub train: TrainArgs,
-    /// The run directory: the best policy (policy.ene), every
+    /// The run directory: the best policy (policy.enepolicy), every
     /// generation (log.jsonl), the runs (train.json) and their curve
     /// (curve.png).
     #[arg(long)]
@@ -58,6 +65,22 @@ pub struct TrainCommand {
     /// script that acts as it does in another simulator).
     #[arg(long)]
     pub export: Option<PathBuf>,
+    /// With `--out`: a checkpoint every this many generations…
+    #[arg(long, default_value_t = 10)]
+    pub checkpoint_every: usize,
+    /// …or after this many seconds, whichever comes first.
+    #[arg(long, default_value_t = 60.0)]
+    pub checkpoint_seconds: f64,
+    /// No progress on stderr.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// `ene resume`.
+#[derive(Debug, Args)]
+pub struct ResumeCommand {
+    /// The run directory (`ene train --out DIR`).
+    pub dir: PathBuf,
     /// No progress on stderr.
     #[arg(long, short)]
     pub quiet: bool,
@@ -78,6 +101,33 @@ pub struct EvaluateCommand {
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `ene play`.
+#[derive(Debug, Args)]
+pub struct PlayCommand {
+    /// The policy file.
+    pub policy: PathBuf,
+    /// The animated GIF to write.
+    #[arg(long)]
+    pub gif: Option<PathBuf>,
+    /// The filmstrip to write: eight frames of the episode in one PNG.
+    #[arg(long)]
+    pub png: Option<PathBuf>,
+    /// The episode's seed; by default the first test seed, which no
+    /// training run plays or judges on.
+    #[arg(long, default_value_t = TEST_START)]
+    pub seed: u64,
+    /// Draw every this many steps (default: about 150 frames for an
+    /// episode of the task's full length).
+    #[arg(long)]
+    pub every: Option<usize>,
+    /// Milliseconds per GIF frame.
+    #[arg(long, default_value_t = 40)]
+    pub frame_ms: u32,
+    /// Pixels per frame, across.
+    #[arg(long, default_value_t = 480)]
+    pub width: u32,
 }
 
 /// `ene envs`.

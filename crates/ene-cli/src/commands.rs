@@ -3,22 +3,23 @@
 
 use std::path::Path;
 
-use ene_control::{ControlParams, PolicyFile, PolicyTraining, TrainLog};
+use ene_control::{ControlParams, PolicyFile, PolicyTraining, SavedPolicy, TrainLog};
 use ene_env::{ActionSpace, Environment};
 use plan_experiments::stats::MeanCi;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::cli::{BenchCommand, EvaluateCommand, StartStatesCommand, TrainCommand};
+use crate::checkpoint::Checkpoint;
+use crate::cli::{BenchCommand, EvaluateCommand, PlayCommand, StartStatesCommand, TrainCommand};
 use crate::error::CliError;
 use crate::export::{ControllerExport, PolicyParts};
 use crate::run_dir::{RunDir, write};
 use crate::task::{TaskId, WithEnv};
 use crate::throughput::{seconds_per_generation, steps_per_second};
-use crate::train::{Verbosity, best_run};
+use crate::train::{Keeping, Verbosity, best_run};
 use crate::train_args::{MapKind, held_out_range};
 
-/// What `ene train` did.
+/// What `ene train` (or `ene resume`) did.
 #[derive(Debug, Clone)]
 pub struct TrainOutcome {
     /// Every run: setup and curves.
@@ -29,9 +30,75 @@ pub struct TrainOutcome {
     pub best_held_out: f64,
 }
 
-/// `ene train`: every run, then the run directory, the JSON log and the
-/// export, as the command asks.
+/// The version of `command.json` this build writes and reads.
+const COMMAND_VERSION: u32 = 1;
+
+/// `command.json`: the flags of the command a run directory holds.
+#[derive(Debug, Serialize, serde::Deserialize)]
+struct SavedCommand {
+    version: u32,
+    command: TrainCommand,
+}
+
+/// `ene train`: every run, then the run directory (kept as the runs go),
+/// the JSON log and the export, as the command asks.
 pub fn train(cmd: &TrainCommand) -> Result<TrainOutcome, CliError> {
+    check(cmd)?;
+    let dir = match &cmd.out {
+        Some(out) => {
+            let dir = RunDir::create(out)?;
+            // The checkpoint first: a directory with command.json can
+            // always be resumed, one without can be trained into again.
+            Checkpoint::default().save(&dir.checkpoint())?;
+            let saved = SavedCommand {
+                version: COMMAND_VERSION,
+                command: cmd.clone(),
+            };
+            write(&dir.command(), &pretty(&saved)?)?;
+            Some(dir)
+        }
+        None => None,
+    };
+    cmd.env.with_env(TrainWork {
+        cmd,
+        dir: dir.as_ref(),
+        checkpoint: Checkpoint::default(),
+    })?
+}
+
+/// `ene resume DIR`: the run directory's command, continued from its
+/// checkpoint; the runs it had finished are read back, not run again.
+pub fn resume(dir: &Path, quiet: bool) -> Result<TrainOutcome, CliError> {
+    let run = RunDir::open(dir)?;
+    let bytes = std::fs::read(run.command()).map_err(CliError::io(run.command()))?;
+    let saved: SavedCommand = serde_json::from_slice(&bytes).map_err(|e| CliError::Invalid {
+        name: "run directory",
+        reason: format!("{}: {e}", run.command().display()),
+    })?;
+    if saved.version != COMMAND_VERSION {
+        return Err(CliError::Invalid {
+            name: "run directory",
+            reason: format!(
+                "{} is of version {}; this `ene` reads version {COMMAND_VERSION}",
+                run.command().display(),
+                saved.version
+            ),
+        });
+    }
+    let mut cmd = saved.command;
+    cmd.out = Some(dir.to_owned());
+    cmd.quiet = quiet;
+    check(&cmd)?;
+    let checkpoint = Checkpoint::load(&run.checkpoint())?;
+    cmd.env.with_env(TrainWork {
+        cmd: &cmd,
+        dir: Some(&run),
+        checkpoint,
+    })?
+}
+
+/// What a training command refuses before it starts.
+fn check(cmd: &TrainCommand) -> Result<(), CliError> {
     if cmd.out.is_some() && cmd.train.held_out == 0 {
         return Err(CliError::Invalid {
             name: "--held-out",
@@ -39,11 +106,31 @@ pub fn train(cmd: &TrainCommand) -> Result<TrainOutcome, CliError> {
                 .into(),
         });
     }
-    cmd.env.with_env(TrainWork { cmd })?
+    if cmd.train.seeds == 0 {
+        return Err(CliError::Invalid {
+            name: "--seeds",
+            reason: "give at least 1".into(),
+        });
+    }
+    if cmd.checkpoint_every == 0 {
+        return Err(CliError::Invalid {
+            name: "--checkpoint-every",
+            reason: "give at least 1 generation".into(),
+        });
+    }
+    if cmd.checkpoint_seconds.is_nan() || cmd.checkpoint_seconds < 0.0 {
+        return Err(CliError::Invalid {
+            name: "--checkpoint-seconds",
+            reason: format!("{} is not a number of seconds", cmd.checkpoint_seconds),
+        });
+    }
+    Ok(())
 }
 
 struct TrainWork<'a> {
     cmd: &'a TrainCommand,
+    dir: Option<&'a RunDir>,
+    checkpoint: Checkpoint,
 }
 
 impl WithEnv for TrainWork<'_> {
@@ -56,9 +143,21 @@ impl WithEnv for TrainWork<'_> {
         } else {
             Verbosity::Progress
         };
-        let runs = cmd.train.train_all(&env, cmd.env.defaults(), verbosity)?;
+        let mut keeping = self.dir.map(|dir| {
+            Keeping::new(
+                dir,
+                self.checkpoint,
+                cmd.checkpoint_every,
+                cmd.checkpoint_seconds,
+            )
+        });
+        let task = cmd.env.name();
+        let defaults = cmd.env.defaults();
+        let runs = cmd
+            .train
+            .train_kept(&env, defaults, verbosity, task, keeping.as_mut())?;
         let log = cmd.train.log(
-            cmd.env.name(),
+            task,
             env.name(),
             runs.iter().map(|t| t.log.clone()).collect(),
         );
@@ -66,10 +165,6 @@ impl WithEnv for TrainWork<'_> {
             name: "--seeds",
             reason: "give at least 1".into(),
         })?;
-        if let Some(dir) = &cmd.out {
-            let strategy = cmd.train.strategy_name();
-            RunDir::create(dir)?.write(&env, &strategy, best, &runs, &log)?;
-        }
         if let Some(path) = &cmd.train.json {
             write(path, &pretty(&log)?)?;
         }
@@ -147,6 +242,139 @@ impl WithEnv for EvaluateWork<'_> {
             mean_length: steps as f64 / each.len() as f64,
             each,
         })
+    }
+}
+
+/// What `ene play` drew.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Played {
+    /// The task.
+    pub env: String,
+    /// The episode's seed.
+    pub seed: u64,
+    /// Its return.
+    pub total_return: f64,
+    /// Its steps.
+    pub steps: usize,
+    /// Frames drawn.
+    pub frames: usize,
+}
+
+/// `ene play`: one episode of the policy, drawn as the command asks.
+pub fn play(cmd: &PlayCommand) -> Result<Played, CliError> {
+    if cmd.gif.is_none() && cmd.png.is_none() {
+        return Err(CliError::Invalid {
+            name: "ene play",
+            reason: "say what to draw: --gif FILE, --png FILE or both".into(),
+        });
+    }
+    if cmd.every == Some(0) {
+        return Err(CliError::Invalid {
+            name: "--every",
+            reason: "give at least 1 step".into(),
+        });
+    }
+    let file = PolicyFile::load(&cmd.policy)?;
+    let task = task_of(&file, &cmd.policy)?;
+    task.with_env(PlayWork { file: &file, cmd })?
+}
+
+struct PlayWork<'a> {
+    file: &'a PolicyFile,
+    cmd: &'a PlayCommand,
+}
+
+impl WithEnv for PlayWork<'_> {
+    type Output = Result<Played, CliError>;
+
+    fn run<E: Environment + Clone + Sync + 'static>(self, mut env: E) -> Self::Output {
+        self.file.check_task(&env)?;
+        let cmd = self.cmd;
+        let every = cmd.every.unwrap_or(env.max_steps().div_ceil(150).max(1));
+        let mut obs = vec![0.0f32; env.observation_dim()];
+        env.reset(cmd.seed, &mut obs)?;
+        let scene = |env: &E| {
+            env.scene().ok_or(CliError::Invalid {
+                name: "ene play",
+                reason: format!("{} cannot draw itself yet", env.name()),
+            })
+        };
+        let mut frames = vec![(0, scene(&env)?)];
+        let (mut total_return, mut steps) = (0.0, 0);
+        let mut act = Acting::new(&self.file.policy, &env);
+        while steps < env.max_steps() {
+            let step = act.step(&mut env, &mut obs)?;
+            total_return += step.reward;
+            steps += 1;
+            let done = step.terminated || step.truncated;
+            if steps % every == 0 || done {
+                frames.push((steps, scene(&env)?));
+            }
+            if done {
+                break;
+            }
+        }
+        if let Some(path) = &cmd.gif {
+            let scenes: Vec<_> = frames.iter().map(|(_, s)| s.clone()).collect();
+            plan_plot::scene_gif(&scenes, path, cmd.width, cmd.frame_ms).map_err(plot)?;
+        }
+        if let Some(path) = &cmd.png {
+            // Eight frames evenly from the first to the last.
+            let (n, k) = (frames.len(), frames.len().min(8));
+            let picked: Vec<(String, ene_env::Scene)> = (0..k)
+                .map(|i| if k > 1 { i * (n - 1) / (k - 1) } else { 0 })
+                .map(|i| (format!("step {}", frames[i].0), frames[i].1.clone()))
+                .collect();
+            plan_plot::scene_strip(&picked, path, 4, cmd.width / 2).map_err(plot)?;
+        }
+        Ok(Played {
+            env: env.name().into(),
+            seed: cmd.seed,
+            total_return,
+            steps,
+            frames: frames.len(),
+        })
+    }
+}
+
+fn plot(e: plan_plot::PlotError) -> CliError {
+    CliError::Invalid {
+        name: "picture",
+        reason: e.to_string(),
+    }
+}
+
+/// A saved policy acting, whatever its kind.
+enum Acting {
+    Plan(ene_control::Actor<ene_control::PlanPolicy>),
+    Mlp(ene_control::Actor<ene_control::MlpPolicy>),
+}
+
+impl Acting {
+    fn new<E: Environment>(policy: &SavedPolicy, env: &E) -> Self {
+        match policy {
+            SavedPolicy::Plan(c) => Acting::Plan(c.actor(env)),
+            SavedPolicy::Mlp(c) => Acting::Mlp(c.actor(env)),
+        }
+    }
+
+    /// One step of `env` with the action for `obs`.
+    fn step<E: Environment>(
+        &mut self,
+        env: &mut E,
+        obs: &mut [f32],
+    ) -> Result<ene_env::Step, CliError> {
+        let step = match self {
+            Acting::Plan(a) => {
+                let action = a.act(obs)?;
+                env.step(action, obs)
+            }
+            Acting::Mlp(a) => {
+                let action = a.act(obs)?;
+                env.step(action, obs)
+            }
+        };
+        Ok(step?)
     }
 }
 

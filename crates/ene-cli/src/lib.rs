@@ -14,9 +14,13 @@
 //! - [`commands`]: each subcommand's work (`train`, `evaluate`, `envs`,
 //!   `inspect`, `bench`, `start-states`) as a function that returns what
 //!   the command prints.
-//! - [`RunDir`]: what `ene train --out DIR` keeps: the best policy as an
-//!   `ene_control::PolicyFile`, every generation (`log.jsonl`), the runs
-//!   (`train.json`) and their curve (`curve.png`).
+//! - [`RunDir`]: what `ene train --out DIR` keeps as the runs go: the best
+//!   policy as an `ene_control::PolicyFile`, every generation
+//!   (`log.jsonl`), the runs (`train.json`), their curve (`curve.png`), and
+//!   a [`Checkpoint`] from which `ene resume` continues exactly
+//!   ([`Keeping`], over `ene_control::ControlRun`).
+//! - `ene play`: one episode of a policy drawn from its task's
+//!   `ene_env::Scene`s, as a GIF or a filmstrip (plan-plot).
 //! - [`ControllerExport`]: a controller as plain JSON, for scripts that
 //!   act as it does in another simulator.
 //!
@@ -37,7 +41,7 @@
 //! assert!(outcome.best_held_out >= 475.0);
 //!
 //! // The run directory's policy plays fresh episodes.
-//! let cli = Cli::parse_from(["ene", "evaluate", &format!("{out}/policy.ene"), "--episodes", "20"]);
+//! let cli = Cli::parse_from(["ene", "evaluate", &format!("{out}/policy.enepolicy"), "--episodes", "20"]);
 //! let Command::Evaluate(evaluate) = &cli.command else { unreachable!() };
 //! let evaluation = commands::evaluate(evaluate)?;
 //! assert_eq!(evaluation.episodes, 20);
@@ -46,6 +50,7 @@
 //! # Ok::<(), ene_cli::CliError>(())
 //! ```
 
+mod checkpoint;
 pub mod cli;
 pub mod commands;
 mod error;
@@ -57,12 +62,13 @@ mod throughput;
 mod train;
 mod train_args;
 
+pub use checkpoint::{CHECKPOINT_MAGIC, CHECKPOINT_VERSION, Checkpoint, Kept, SavedRun};
 pub use error::CliError;
 pub use export::{ControllerExport, Layer, Normalizer};
-pub use run_dir::{LogLine, RunDir};
+pub use run_dir::{LogLine, RunDir, TimeLine};
 pub use task::{Engine, TaskDefaults, TaskId, WithEnv};
 pub use throughput::{BenchPolicy, seconds_per_generation, steps_per_second};
-pub use train::{Trained, Verbosity, best_run};
+pub use train::{Keeping, Trained, Verbosity, best_run};
 pub use train_args::{
     HELD_OUT_START, MapKind, PolicyKind, SearchKind, Selection, TEST_START, TrainArgs,
     held_out_range,

@@ -38,7 +38,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 let kept = cmd
                     .out
                     .as_ref()
-                    .map(|d| format!(", kept in {}", d.join("policy.ene").display()));
+                    .map(|d| format!(", kept in {}", d.join("policy.enepolicy").display()));
                 eprintln!(
                     "best: seed {}, held-out return {:.1}{}",
                     outcome.best_seed,
@@ -46,6 +46,24 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     kept.unwrap_or_default()
                 );
             }
+        }
+        Command::Resume(cmd) => {
+            let outcome = commands::resume(&cmd.dir, cmd.quiet)?;
+            if !cmd.quiet {
+                eprintln!(
+                    "best: seed {}, held-out return {:.1}, kept in {}",
+                    outcome.best_seed,
+                    outcome.best_held_out,
+                    cmd.dir.join("policy.enepolicy").display()
+                );
+            }
+        }
+        Command::Play(cmd) => {
+            let p = commands::play(cmd)?;
+            eprintln!(
+                "{} from seed {}: return {:.1} in {} steps, {} frames drawn",
+                p.env, p.seed, p.total_return, p.steps, p.frames
+            );
         }
         Command::Evaluate(cmd) => {
             let e = commands::evaluate(cmd)?;

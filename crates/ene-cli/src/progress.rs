@@ -41,6 +41,17 @@ impl Progress {
         }
     }
 
+    /// Says the run continues after `generation` generations.
+    pub(crate) fn resuming(&self, generation: usize) {
+        match &self.bar {
+            Some(b) => b.set_position(generation as u64),
+            None if self.verbosity == Verbosity::Progress => {
+                eprintln!("seed {}: resuming after generation {generation}", self.seed);
+            }
+            None => {}
+        }
+    }
+
     /// Clears the bar and prints the run's summary.
     pub(crate) fn finish(&self, log: &RunLog, test_episodes: u64) {
         if let Some(b) = &self.bar {

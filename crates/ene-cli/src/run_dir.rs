@@ -1,12 +1,19 @@
 //! A run directory: what `ene train --out DIR` leaves for a user.
 //!
-//! - `policy.ene`: the best controller of the runs (by held-out return),
-//!   a [`PolicyFile`] with the task and how it was trained;
-//! - `log.jsonl`: one JSON object a generation of every run ([`LogLine`]);
+//! - `policy.enepolicy`: the best controller of the runs so far (by held-out
+//!   return), a [`PolicyFile`] with the task and how it was trained;
+//! - `log.jsonl`: one JSON object a generation of every run ([`LogLine`]),
+//!   the same bytes on any machine and after any resume;
+//! - `times.jsonl`: the wall-clock seconds of each of those generations;
 //! - `train.json`: the runs' [`TrainLog`] (the setup and every curve);
-//! - `curve.png`: each run's held-out return against environment steps.
+//! - `curve.png`: each run's held-out return against environment steps;
+//! - `command.json`: the command's flags, and `checkpoint.ene`: every run
+//!   so far ([`crate::checkpoint::Checkpoint`]), which `ene resume`
+//!   continues from.
 //!
-//! Every file is written atomically.
+//! Every file is written atomically, and all but `command.json` are
+//! rewritten at each checkpoint, so a run killed at any moment leaves a
+//! directory that is whole.
 
 use std::path::{Path, PathBuf};
 
@@ -16,7 +23,7 @@ use plan_plot::{LinePanel, Series, line_panels};
 use serde::{Deserialize, Serialize};
 
 use crate::error::CliError;
-use crate::train::Trained;
+use crate::train::{Trained, best_run};
 
 /// One generation of one run, as `log.jsonl` holds it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -27,12 +34,21 @@ pub struct LogLine {
     pub generation: usize,
     /// Environment steps of the scoring rollouts so far.
     pub env_steps: u64,
-    /// Seconds since the run started.
-    pub seconds: f64,
     /// The generation's best training return.
     pub best_training: f64,
     /// The held-out return of the generation's answer.
     pub held_out: f64,
+}
+
+/// When a generation of `log.jsonl` ended, as `times.jsonl` holds it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TimeLine {
+    /// The run's seed.
+    pub seed: u64,
+    /// 0-based generation.
+    pub generation: usize,
+    /// Seconds since the run started (across resumes).
+    pub seconds: f64,
 }
 
 /// The files of a run directory.
@@ -42,15 +58,62 @@ pub struct RunDir {
 }
 
 impl RunDir {
-    /// The run directory `dir`, created if missing.
+    /// A new run directory `dir` (created if missing): an error, with
+    /// nothing changed, if it holds a run already.
     pub fn create(dir: &Path) -> Result<Self, CliError> {
+        let run = Self { dir: dir.into() };
+        if run.command().exists() {
+            return Err(CliError::Invalid {
+                name: "--out",
+                reason: format!(
+                    "{} holds a run already: `ene resume {}` continues it",
+                    dir.display(),
+                    dir.display()
+                ),
+            });
+        }
         std::fs::create_dir_all(dir).map_err(CliError::io(dir))?;
-        Ok(Self { dir: dir.into() })
+        Ok(run)
+    }
+
+    /// The run directory `dir`, which must hold a run.
+    pub fn open(dir: &Path) -> Result<Self, CliError> {
+        let run = Self { dir: dir.into() };
+        if !run.command().is_file() || !run.checkpoint().is_file() {
+            return Err(CliError::Invalid {
+                name: "run directory",
+                reason: format!(
+                    "{} is not one (no command.json and checkpoint.ene in it)",
+                    dir.display()
+                ),
+            });
+        }
+        Ok(run)
+    }
+
+    /// Its folder.
+    pub fn path(&self) -> &Path {
+        &self.dir
+    }
+
+    /// Its command's flags.
+    pub fn command(&self) -> PathBuf {
+        self.dir.join("command.json")
+    }
+
+    /// Its checkpoint.
+    pub fn checkpoint(&self) -> PathBuf {
+        self.dir.join("checkpoint.ene")
+    }
+
+    /// Its generations' wall-clock times.
+    pub fn times(&self) -> PathBuf {
+        self.dir.join("times.jsonl")
     }
 
     /// Its best policy's file.
     pub fn policy(&self) -> PathBuf {
-        self.dir.join("policy.ene")
+        self.dir.join("policy.enepolicy")
     }
 
     /// Its generation log.
@@ -68,16 +131,21 @@ impl RunDir {
         self.dir.join("curve.png")
     }
 
-    /// Writes every file of `runs` on `env` (trained with `strategy`,
-    /// logged as `log`), `best` the policy kept.
+    /// Writes the files of `runs` on `env` (trained with `strategy`,
+    /// logged as `log`), the best of them the policy kept; the curve too
+    /// if `draw`.
     pub fn write<E: Environment>(
         &self,
         env: &E,
         strategy: &str,
-        best: &Trained,
         runs: &[Trained],
         log: &TrainLog,
+        draw: bool,
     ) -> Result<(), CliError> {
+        let best = best_run(runs).ok_or(CliError::Invalid {
+            name: "--seeds",
+            reason: "no run to write".into(),
+        })?;
         let training = PolicyTraining {
             strategy: strategy.into(),
             seed: best.log.seed,
@@ -87,28 +155,39 @@ impl RunDir {
             held_out_return: (log.held_out > 0).then_some(best.log.best_held_out),
         };
         PolicyFile::new(best.policy.clone(), env, training)?.save(&self.policy())?;
-        let mut lines = String::new();
+        let (mut lines, mut times) = (String::new(), String::new());
         for run in runs {
             for (generation, p) in run.log.curve.iter().enumerate() {
+                let seed = run.log.seed;
                 let line = LogLine {
-                    seed: run.log.seed,
+                    seed,
                     generation,
                     env_steps: p.env_steps,
-                    seconds: p.seconds,
                     best_training: p.best_training,
                     held_out: p.held_out,
                 };
                 lines += &json(&line)?;
                 lines.push('\n');
+                let time = TimeLine {
+                    seed,
+                    generation,
+                    seconds: p.seconds,
+                };
+                times += &json(&time)?;
+                times.push('\n');
             }
         }
         write(&self.log(), lines.as_bytes())?;
+        write(&self.times(), times.as_bytes())?;
         let pretty = serde_json::to_vec_pretty(log).map_err(|e| CliError::Invalid {
             name: "log",
             reason: e.to_string(),
         })?;
         write(&self.train_log(), &pretty)?;
-        self.draw(env.name(), log)
+        if draw {
+            self.draw(env.name(), log)?;
+        }
+        Ok(())
     }
 
     /// Draws each run's held-out curve.

@@ -4,12 +4,13 @@ use clap::ValueEnum;
 use ene_classic::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
 use ene_control::ActionMap;
 use ene_env::Environment;
+use serde::{Deserialize, Serialize};
 
 use crate::error::CliError;
 
 /// A task: its gymnasium id is its name on the command line (any case;
 /// the short lower-case names are aliases).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
 pub enum TaskId {
     /// CartPole-v1 (discrete).
     #[value(name = "CartPole-v1", alias = "cartpole")]

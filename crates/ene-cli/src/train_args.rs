@@ -12,6 +12,7 @@ use ene_evolve::{
     BlockScale, Deviations, EvolveError, EvolverParams, FitnessShaping, Genome, Recombination,
     Search, Strategy, WeightMutation,
 };
+use serde::{Deserialize, Serialize};
 
 use crate::task::TaskDefaults;
 
@@ -27,7 +28,7 @@ pub fn held_out_range(n: u64) -> Range<u64> {
 }
 
 /// The policy a run evolves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
 pub enum PolicyKind {
     /// PLAN: no hidden layer.
     Plan,
@@ -36,7 +37,7 @@ pub enum PolicyKind {
 }
 
 /// How outputs become actions.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
 pub enum MapKind {
     /// `tanh`, scaled to the bounds.
     Tanh,
@@ -45,7 +46,7 @@ pub enum MapKind {
 }
 
 /// The evolver's selection preset.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
 pub enum Selection {
     /// `normal_selective`.
     #[value(name = "normal-selective")]
@@ -59,7 +60,7 @@ pub enum Selection {
 }
 
 /// The search strategy of a run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
 pub enum SearchKind {
     /// ENE, our operators.
     Ene,
@@ -100,7 +101,7 @@ impl SearchKind {
 }
 
 /// The flags of `ene train`.
-#[derive(Debug, Clone, clap::Args)]
+#[derive(Debug, Clone, clap::Args, Serialize, Deserialize)]
 pub struct TrainArgs {
     /// The policy.
     #[arg(long, value_enum, default_value = "plan")]
@@ -120,8 +121,10 @@ pub struct TrainArgs {
     /// The generation budget.
     #[arg(long, default_value_t = 100)]
     pub generations: usize,
-    /// Episodes per genome per generation (the same seeds for all).
-    #[arg(long, default_value_t = 1)]
+    /// Episodes per genome per generation (the same seeds for all): more
+    /// make each return less a matter of luck (the paper's HalfCheetah
+    /// runs take 1).
+    #[arg(long, default_value_t = 3)]
     pub episodes: usize,
     /// Held-out episodes on which each generation's best is judged.
     #[arg(long, default_value_t = 10)]

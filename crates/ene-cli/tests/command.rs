@@ -73,12 +73,12 @@ fn a_run_directory_keeps_a_policy_that_replays_to_its_logged_return() {
         .iter()
         .map(|r| r.best_held_out)
         .fold(f64::NEG_INFINITY, f64::max);
-    let file = PolicyFile::load(&dir.join("policy.ene")).unwrap();
+    let file = PolicyFile::load(&dir.join("policy.enepolicy")).unwrap();
     let seeds: Vec<u64> = (HELD_OUT_START..HELD_OUT_START + 4).collect();
     assert_eq!(file.evaluate(&CartPole::new(), &seeds).unwrap(), best);
     assert_eq!(file.training.held_out_return, Some(best));
     // `ene evaluate` plays the same episodes when told their seeds.
-    let policy = dir.join("policy.ene");
+    let policy = dir.join("policy.enepolicy");
     let out = ene(&[
         "evaluate",
         policy.to_str().unwrap(),
@@ -108,7 +108,7 @@ fn the_same_run_on_one_thread_and_two_keeps_the_same_policy_and_curves() {
     let (one, two) = (temp("one"), temp("two"));
     train(&one, "1");
     train(&two, "2");
-    let policy = |d: &Path| std::fs::read(d.join("policy.ene")).unwrap();
+    let policy = |d: &Path| std::fs::read(d.join("policy.enepolicy")).unwrap();
     assert_eq!(policy(&one), policy(&two));
     // Every logged number but the seconds.
     let curves = |d: &Path| {
@@ -136,13 +136,13 @@ fn the_same_run_on_one_thread_and_two_keeps_the_same_policy_and_curves() {
 fn bad_input_is_one_error_line() {
     let dir = temp("bad");
     std::fs::create_dir_all(&dir).unwrap();
-    let not_a_policy = dir.join("policy.ene");
+    let not_a_policy = dir.join("policy.enepolicy");
     std::fs::write(&not_a_policy, b"ENEPOLCY but not a policy").unwrap();
     let missing = dir.join("missing.ene");
     for (args, says) in [
         (
             vec!["evaluate", not_a_policy.to_str().unwrap()],
-            "policy.ene",
+            "policy.enepolicy",
         ),
         (vec!["inspect", missing.to_str().unwrap()], "missing.ene"),
         (
@@ -167,12 +167,11 @@ fn bad_input_is_one_error_line() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Only in a build without MuJoCo, where the error is (CI also tests the
+/// build with both engines, where `ene envs` has every task).
+#[cfg(not(feature = "mujoco"))]
 #[test]
 fn a_task_whose_engine_is_not_built_in_says_how_to_get_it() {
-    if cfg!(feature = "mujoco") {
-        eprintln!("SKIPPED: this `ene` has MuJoCo; the error is for builds without it");
-        return;
-    }
     let out = ene(&["train", "--env", "HalfCheetah-v5", "--generations", "1"]);
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
@@ -186,4 +185,15 @@ fn a_task_whose_engine_is_not_built_in_says_how_to_get_it() {
     assert_eq!(cheetah["id"], "HalfCheetah-v5");
     assert_eq!(cheetah["built_in"], false);
     assert_eq!(envs[0]["observation_dim"], 4);
+}
+
+#[cfg(all(feature = "mujoco", feature = "box2d"))]
+#[test]
+fn with_both_engines_every_task_is_here() {
+    let out = ene(&["envs", "--json"]);
+    let envs: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for e in envs.as_array().unwrap() {
+        assert_eq!(e["built_in"], true, "{e}");
+        assert!(e["observation_dim"].as_u64().is_some(), "{e}");
+    }
 }

@@ -80,6 +80,7 @@ pub use run_log::{CurvePoint, RunLog, TrainLog};
 struct ControlGuideExample;
 
 pub use trainer::{
-    ControlParams, ControlParamsBuilder, ControlResult, episode_seeds, rollout, train_control,
-    train_control_mlp, train_population, train_search,
+    ControlParams, ControlParamsBuilder, ControlResult, ControlRun, RunState, episode_seeds,
+    mlp_population, plan_population, rollout, train_control, train_control_mlp, train_population,
+    train_search,
 };

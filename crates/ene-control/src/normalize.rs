@@ -10,7 +10,7 @@
 //! into its own [`ObsStats`], and the trainer merges those in genome order
 //! after the generation, which keeps a run the same on any thread count.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::error::ControlError;
 
@@ -20,7 +20,7 @@ const CLIP: f32 = 5.0;
 
 /// Running mean and variance of observations (Chan et al.'s parallel
 /// update, in f64).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ObsStats {
     count: f64,
     mean: Vec<f64>,
@@ -40,6 +40,12 @@ impl ObsStats {
     /// Observations counted.
     pub fn count(&self) -> f64 {
         self.count
+    }
+
+    /// Values per observation (`None` for statistics whose parts disagree,
+    /// as a damaged checkpoint could hold).
+    pub fn dim(&self) -> Option<usize> {
+        (self.mean.len() == self.m2.len()).then_some(self.mean.len())
     }
 
     /// Counts one observation (Welford's update).

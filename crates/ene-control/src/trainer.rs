@@ -14,7 +14,7 @@ use crate::action_map::ActionMap;
 use crate::controller::{Controller, mean_return};
 use crate::error::ControlError;
 use crate::features::ObsFeatures;
-use crate::normalize::{ObsNormalizer, ObsStats};
+use crate::normalize::ObsStats;
 use crate::policy::{Actor, PolicyGenome};
 use ene_env::Environment;
 
@@ -388,17 +388,157 @@ where
     G: PolicyGenome,
     S: Search<G> + ?Sized,
 {
-    check_shapes(env, params.features, search.ask())?;
-    let start = Instant::now();
-    let dim = env.observation_dim();
-    let mut stats = ObsStats::new(dim);
-    let mut normalizer: Option<ObsNormalizer> = None;
-    let mut best: Option<(Controller<G>, f64, f64)> = None;
-    let (mut history, mut held_out_returns, mut solved_at) = (Vec::new(), Vec::new(), None);
-    let (mut env_steps, mut steps_so_far) = (Vec::new(), 0u64);
-    for generation in 0..params.generations {
+    let mut run = ControlRun::new(env, params, search)?;
+    while run.step(observer)? {}
+    run.finish()
+}
+
+/// Everything a control run has done so far: with its parameters and a
+/// fresh search made as the first was, enough to continue it exactly
+/// ([`ControlRun::resume`]). A caller that checkpoints saves this.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunState<G> {
+    /// Generations run.
+    pub generation: usize,
+    /// What the scoring rollouts observed (the normaliser's statistics).
+    pub stats: ObsStats,
+    /// The best controller so far, the training return of its generation
+    /// and the return it was judged by (held-out, or training without
+    /// held-out seeds).
+    pub best: Option<(Controller<G>, f64, f64)>,
+    /// One record per generation.
+    pub history: Vec<GenerationRecord>,
+    /// Per generation, the held-out return of its answer.
+    pub held_out_returns: Vec<f64>,
+    /// Per generation, the environment steps spent so far.
+    pub env_steps: Vec<u64>,
+    /// The generation that reached the target return.
+    pub solved_at: Option<usize>,
+    /// The fitness told each generation, in order: told again to a fresh
+    /// search, they rebuild its state without a rollout.
+    pub told: Vec<Vec<f64>>,
+    /// Whether a stop was met.
+    pub finished: bool,
+    /// Seconds spent before the current process took the run over.
+    pub seconds_before: f64,
+}
+
+/// A control run one generation at a time: [`train_search`] is
+/// `while run.step(observer)? {}`; a caller that checkpoints owns that
+/// loop, saves [`ControlRun::state`] between steps and continues from it
+/// with [`ControlRun::resume`], which gives the run that was never
+/// interrupted.
+pub struct ControlRun<'a, E, G, S: ?Sized> {
+    env: &'a E,
+    params: &'a ControlParams,
+    search: &'a mut S,
+    state: RunState<G>,
+    start: Instant,
+}
+
+impl<'a, E, G, S> ControlRun<'a, E, G, S>
+where
+    E: Environment + Clone + Sync,
+    G: PolicyGenome,
+    S: Search<G> + ?Sized,
+{
+    /// A run of `search` on `env` from its first generation: an error when
+    /// the search's genomes do not fit the task.
+    pub fn new(
+        env: &'a E,
+        params: &'a ControlParams,
+        search: &'a mut S,
+    ) -> Result<Self, ControlError> {
+        let state = RunState {
+            generation: 0,
+            stats: ObsStats::new(env.observation_dim()),
+            best: None,
+            history: Vec::new(),
+            held_out_returns: Vec::new(),
+            env_steps: Vec::new(),
+            solved_at: None,
+            told: Vec::new(),
+            finished: false,
+            seconds_before: 0.0,
+        };
+        Self::resume(env, params, search, state)
+    }
+
+    /// The run continued from `state`: `search` must be a fresh search made
+    /// as the run's was (the same strategy, settings and seed); the fitness
+    /// `state` told is told to it again. An error when the state does not
+    /// fit the task or the search.
+    pub fn resume(
+        env: &'a E,
+        params: &'a ControlParams,
+        search: &'a mut S,
+        state: RunState<G>,
+    ) -> Result<Self, ControlError> {
+        check_shapes(env, params.features, search.ask())?;
+        let invalid = |reason: String| ControlError::InvalidParameter {
+            name: "run state",
+            reason,
+        };
+        if search.generation() != 0 {
+            return Err(invalid(
+                "the search has run already: resume with a fresh one".into(),
+            ));
+        }
+        if !(state.seconds_before.is_finite() && state.seconds_before >= 0.0) {
+            return Err(invalid(format!("{} seconds before", state.seconds_before)));
+        }
+        if state.stats.dim() != Some(env.observation_dim()) {
+            return Err(invalid(format!(
+                "its statistics are not of {}'s {} observation values",
+                env.name(),
+                env.observation_dim()
+            )));
+        }
+        let n = state.generation;
+        let lengths = [state.told.len(), state.history.len(), state.env_steps.len()];
+        let judged = params.held_out.is_empty() || state.held_out_returns.len() == n;
+        if lengths.iter().any(|&l| l != n) || !judged {
+            return Err(invalid(format!(
+                "its records do not all have {n} generations"
+            )));
+        }
+        for fitness in &state.told {
+            search.tell(fitness)?;
+        }
+        Ok(Self {
+            env,
+            params,
+            search,
+            state,
+            start: Instant::now(),
+        })
+    }
+
+    /// What the run has done so far.
+    pub fn state(&self) -> &RunState<G> {
+        &self.state
+    }
+
+    /// Seconds since the run started, across processes.
+    pub fn seconds(&self) -> f64 {
+        self.state.seconds_before + self.start.elapsed().as_secs_f64()
+    }
+
+    /// Runs one generation, told to `observer`; `false` once a stop
+    /// (generations, target, time, steps) has been met.
+    pub fn step(&mut self, observer: &mut dyn Observer) -> Result<bool, ControlError> {
+        if self.state.finished || self.state.generation >= self.params.generations {
+            self.state.finished = true;
+            return Ok(false);
+        }
+        let (env, params) = (self.env, self.params);
+        let generation = self.state.generation;
+        let dim = env.observation_dim();
+        let normalizer = (params.normalize_observations && generation > 0)
+            .then(|| self.state.stats.normalizer());
         let s = episode_seeds(params.seed, generation as u64, params.episodes);
-        let scored = search
+        let scored = self
+            .search
             .ask()
             .par_iter()
             .map(|g| {
@@ -414,14 +554,17 @@ where
             })
             .collect::<Result<Vec<((f64, u64), Option<ObsStats>)>, ControlError>>()?;
         let returns: Vec<f64> = scored.iter().map(|((r, _), _)| *r).collect();
-        steps_so_far += scored.iter().map(|((_, n), _)| n).sum::<u64>();
-        env_steps.push(steps_so_far);
+        let steps_so_far = self.state.env_steps.last().copied().unwrap_or(0)
+            + scored.iter().map(|((_, n), _)| n).sum::<u64>();
         let best_i = plan_activations::argmax(&returns);
-        search.tell(&returns)?;
-        let genome = search.recommend().ok_or(EvolveError::EmptyPopulation)?;
+        self.search.tell(&returns)?;
+        let genome = self
+            .search
+            .recommend()
+            .ok_or(EvolveError::EmptyPopulation)?;
         let candidate = Controller {
             genome,
-            normalizer: normalizer.clone(),
+            normalizer,
             features: params.features,
             action_map: params.action_map,
         };
@@ -435,42 +578,60 @@ where
             accuracy: 0.0,
             loss: 0.0,
             potentiation_len: candidate.genome.chromosomes().activations().len(),
-            elapsed_seconds: start.elapsed().as_secs_f64(),
+            elapsed_seconds: self.seconds(),
         };
         observer.on_generation(&record);
-        history.push(record);
+        let state = &mut self.state;
+        state.history.push(record);
+        state.env_steps.push(steps_so_far);
+        state.generation += 1;
         let judged = held_out.unwrap_or(returns[best_i]);
-        held_out_returns.extend(held_out);
-        if best.as_ref().is_none_or(|(_, _, b)| judged > *b) {
-            best = Some((candidate, returns[best_i], judged));
+        state.held_out_returns.extend(held_out);
+        if state.best.as_ref().is_none_or(|(_, _, b)| judged > *b) {
+            state.best = Some((candidate, returns[best_i], judged));
         }
+        state.told.push(returns);
         if params.target_return.is_some_and(|t| judged >= t) {
-            solved_at = Some(generation);
-            break;
-        }
-        if params.time_limit.is_some_and(|t| start.elapsed() >= t)
-            || params.env_step_budget.is_some_and(|b| steps_so_far >= b)
+            state.solved_at = Some(generation);
+            state.finished = true;
+        } else if params.time_limit.is_some_and(|t| {
+            self.start.elapsed() + Duration::from_secs_f64(state.seconds_before) >= t
+        }) || params.env_step_budget.is_some_and(|b| steps_so_far >= b)
         {
-            break;
+            state.finished = true;
+        } else {
+            if params.normalize_observations {
+                // In genome order, whatever thread ran each rollout.
+                scored
+                    .iter()
+                    .filter_map(|(_, s)| s.as_ref())
+                    .for_each(|s| state.stats.merge(s));
+            }
+            state.finished = state.generation >= params.generations;
         }
-        if params.normalize_observations {
-            // In genome order, whatever thread ran each rollout.
-            scored
-                .iter()
-                .filter_map(|(_, s)| s.as_ref())
-                .for_each(|s| stats.merge(s));
-            normalizer = Some(stats.normalizer());
-        }
+        Ok(!state.finished)
     }
-    let (best, best_return, _) = best.ok_or(EvolveError::EmptyPopulation)?;
-    Ok(ControlResult {
-        best,
-        best_return,
-        history,
-        held_out_returns,
-        solved_at,
-        env_steps,
-    })
+
+    /// The run's result: its best controller and its records.
+    pub fn finish(self) -> Result<ControlResult<G>, ControlError> {
+        self.state.into_result()
+    }
+}
+
+impl<G> RunState<G> {
+    /// The result of the run so far: its best controller and its records;
+    /// an error before its first generation.
+    pub fn into_result(self) -> Result<ControlResult<G>, ControlError> {
+        let (best, best_return, _) = self.best.ok_or(EvolveError::EmptyPopulation)?;
+        Ok(ControlResult {
+            best,
+            best_return,
+            history: self.history,
+            held_out_returns: self.held_out_returns,
+            solved_at: self.solved_at,
+            env_steps: self.env_steps,
+        })
+    }
 }
 
 /// Evolves PLAN policies (one weight row per action output, one column per
@@ -481,13 +642,22 @@ pub fn train_control<E: Environment + Clone + Sync>(
     params: &ControlParams,
     observer: &mut dyn Observer,
 ) -> Result<ControlResult<PlanGenome>, ControlError> {
+    train_population(env, params, plan_population(env, params)?, observer)
+}
+
+/// [`train_control`]'s first population: random PLAN genomes for `env`,
+/// drawn from the run's seed.
+pub fn plan_population<E: Environment>(
+    env: &E,
+    params: &ControlParams,
+) -> Result<Vec<PlanGenome>, ControlError> {
     let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
     let outputs = env.action_space().outputs();
     let inputs = params.features.dim(env.observation_dim());
     let population = (0..params.population)
         .map(|_| PlanGenome::random(outputs, inputs, &mut rng))
         .collect::<Result<Vec<_>, _>>()?;
-    train_population(env, params, population, observer)
+    Ok(population)
 }
 
 /// Evolves MLP policies with `hidden` units per hidden layer for `env`,
@@ -501,6 +671,18 @@ pub fn train_control_mlp<E: Environment + Clone + Sync>(
     params: &ControlParams,
     observer: &mut dyn Observer,
 ) -> Result<ControlResult<MlpGenome>, ControlError> {
+    let population = mlp_population(env, hidden, activation, params)?;
+    train_population(env, params, population, observer)
+}
+
+/// [`train_control_mlp`]'s first population: random MLP genomes for
+/// `env`, drawn from the run's seed.
+pub fn mlp_population<E: Environment>(
+    env: &E,
+    hidden: &[usize],
+    activation: Option<Activation>,
+    params: &ControlParams,
+) -> Result<Vec<MlpGenome>, ControlError> {
     let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
     let mut sizes = vec![params.features.dim(env.observation_dim())];
     sizes.extend(hidden);
@@ -509,5 +691,5 @@ pub fn train_control_mlp<E: Environment + Clone + Sync>(
     let population = (0..params.population)
         .map(|_| MlpGenome::random(&sizes, activations.as_deref(), &mut rng))
         .collect::<Result<Vec<_>, _>>()?;
-    train_population(env, params, population, observer)
+    Ok(population)
 }

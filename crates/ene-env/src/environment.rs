@@ -2,6 +2,7 @@
 
 use crate::action::{Action, ActionSpace};
 use crate::error::EnvError;
+use crate::scene::Scene;
 
 /// The outcome of one step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,4 +40,9 @@ pub trait Environment: Send {
     fn state(&self) -> Vec<f64>;
     /// Applies `action`, writes the next observation.
     fn step(&mut self, action: Action<'_>, obs: &mut [f32]) -> Result<Step, EnvError>;
+    /// What the task looks like now, for pictures of an episode; `None`
+    /// for a task that cannot draw itself.
+    fn scene(&self) -> Option<Scene> {
+        None
+    }
 }

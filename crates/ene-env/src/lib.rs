@@ -62,8 +62,10 @@ mod action;
 mod check;
 mod environment;
 mod error;
+mod scene;
 
 pub use action::{Action, ActionSpace};
 pub use check::{check_observation, check_state};
 pub use environment::{Environment, Step};
 pub use error::EnvError;
+pub use scene::{Rgb, Scene, Shape};

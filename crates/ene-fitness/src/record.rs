@@ -1,13 +1,13 @@
 //! What one generation of a training run scored: the record every trainer
 //! writes, the history plots draw and model files keep.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// One generation of a training run. Accuracy and loss are those of the
 /// generation's best genome on the scoring data (the batch, or the
 /// validation part when one is held out); a control run, which has
 /// neither, records 0 for both.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct GenerationRecord {
     /// 0-based generation.
     pub generation: usize,

@@ -79,6 +79,17 @@ impl Task for HalfCheetah {
         }
     }
 
+    /// A side view that follows the torso, 5 m wide.
+    fn scene(&self) -> ene_env::Scene {
+        let x = self.core.sim.data.qpos()[0];
+        crate::drawing::scene(
+            &self.core.sim,
+            crate::drawing::View::Side,
+            (x - 2.5, x + 2.5),
+            (-0.4, 1.6),
+        )
+    }
+
     fn core(&self) -> &Core {
         &self.core
     }

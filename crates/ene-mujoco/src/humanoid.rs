@@ -82,6 +82,17 @@ impl Task for Humanoid {
     const NAME: &'static str = "Humanoid-v5";
     const MAX_STEPS: usize = 1000;
 
+    /// A side view that follows the torso, 3 m wide.
+    fn scene(&self) -> ene_env::Scene {
+        let x = self.core.sim.data.qpos()[0];
+        crate::drawing::scene(
+            &self.core.sim,
+            crate::drawing::View::Side,
+            (x - 1.5, x + 1.5),
+            (-0.3, 2.2),
+        )
+    }
+
     fn core(&self) -> &Core {
         &self.core
     }

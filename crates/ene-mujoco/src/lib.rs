@@ -51,6 +51,8 @@ mod error;
 pub mod numpy;
 
 #[cfg(feature = "mujoco")]
+mod drawing;
+#[cfg(feature = "mujoco")]
 mod half_cheetah;
 #[cfg(feature = "mujoco")]
 mod humanoid;

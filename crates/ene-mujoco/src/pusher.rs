@@ -65,6 +65,16 @@ impl Task for Pusher {
     const NAME: &'static str = "Pusher-v5";
     const MAX_STEPS: usize = 100;
 
+    /// The table from above: the arm, the object and the goal.
+    fn scene(&self) -> ene_env::Scene {
+        crate::drawing::scene(
+            &self.core.sim,
+            crate::drawing::View::Top,
+            (-1.0, 1.2),
+            (-1.2, 1.0),
+        )
+    }
+
     fn core(&self) -> &Core {
         &self.core
     }

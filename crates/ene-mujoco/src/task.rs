@@ -38,6 +38,8 @@ pub(crate) trait Task {
     /// Applies `action` (steps the simulation) and returns the reward and
     /// whether the episode terminated.
     fn advance(&mut self, action: &[f32]) -> (f64, bool);
+    /// What the task looks like now.
+    fn scene(&self) -> ene_env::Scene;
 
     /// The name, with the variant for tasks that have one.
     fn name(&self) -> &'static str {
@@ -119,6 +121,9 @@ macro_rules! environment {
             }
             fn state(&self) -> Vec<f64> {
                 crate::task::Task::core(self).sim.state()
+            }
+            fn scene(&self) -> Option<ene_env::Scene> {
+                Some(crate::task::Task::scene(self))
             }
             fn step(
                 &mut self,

@@ -39,6 +39,7 @@ mod bars;
 mod boundaries;
 mod history;
 mod lines;
+mod scenes;
 mod weights;
 mod words;
 
@@ -52,6 +53,7 @@ pub use bars::{Bar, ratio_bars};
 pub use boundaries::{Panel, decision_boundaries};
 pub use history::history;
 pub use lines::{Band, LinePanel, Series, line_panels};
+pub use scenes::{scene_gif, scene_strip};
 pub use weights::{Cells, class_images, heatmap};
 pub use words::{WordPanel, word_bars};
 
@@ -84,8 +86,14 @@ struct Output {
 
 impl Output {
     fn new(path: &Path) -> Result<Self, PlotError> {
+        Self::with_suffix(path, ".png")
+    }
+
+    /// A picture whose temporary file ends in `suffix` (`.gif`: plotters
+    /// picks the format by it).
+    fn with_suffix(path: &Path, suffix: &str) -> Result<Self, PlotError> {
         Ok(Self {
-            target: plan_io::AtomicPath::new(path, ".png").map_err(|e| plot_err(path, e))?,
+            target: plan_io::AtomicPath::new(path, suffix).map_err(|e| plot_err(path, e))?,
             path: path.to_owned(),
         })
     }

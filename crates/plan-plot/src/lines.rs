@@ -72,6 +72,30 @@ pub fn line_panels(
     out.commit()
 }
 
+/// An axis label that reads at a glance: `2M`, `1.5M`, `250k`, `500`
+/// (whole numbers without `.0`), `0.85`.
+fn tick(v: f64) -> String {
+    let trim = |s: String| {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            s
+        }
+    };
+    let a = v.abs();
+    if v == 0.0 {
+        "0".into()
+    } else if a >= 1e6 {
+        format!("{}M", trim(format!("{:.2}", v / 1e6)))
+    } else if a >= 1e4 {
+        format!("{}k", trim(format!("{:.1}", v / 1e3)))
+    } else if v == v.round() {
+        format!("{v:.0}")
+    } else {
+        trim(format!("{v:.3}"))
+    }
+}
+
 fn draw_panel<DB: DrawingBackend>(
     panel: &LinePanel,
     area: &DrawingArea<DB, plotters::coord::Shift>,
@@ -121,6 +145,8 @@ where
     chart
         .configure_mesh()
         .x_desc(panel.x_label.as_str())
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
         .label_style(("sans-serif", 12))
         .draw()
         .map_err(|e| plot_err(path, e))?;
@@ -169,4 +195,26 @@ where
         .position(SeriesLabelPosition::LowerRight)
         .draw()
         .map_err(|e| plot_err(path, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick;
+
+    #[test]
+    fn ticks_read_as_millions_thousands_and_whole_numbers() {
+        let cases = [
+            (5_000_000.0, "5M"),
+            (1_500_000.0, "1.5M"),
+            (250_000.0, "250k"),
+            (12_500.0, "12.5k"),
+            (500.0, "500"),
+            (-200.0, "-200"),
+            (0.85, "0.85"),
+            (-0.0, "0"),
+        ];
+        for (v, want) in cases {
+            assert_eq!(tick(v), want, "{v}");
+        }
+    }
 }

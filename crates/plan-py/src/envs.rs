@@ -54,6 +54,15 @@ macro_rules! with_env {
     };
 }
 
+/// `file`'s return on each episode of its task from `seeds`, natively:
+/// what a Python loop acting with it should get.
+pub(crate) fn policy_returns(file: &ene_control::PolicyFile, seeds: &[u64]) -> PyResult<Vec<f64>> {
+    with_env!(file.task.name.as_str(), env => {
+        let episodes = file.episodes(&env, seeds).map_err(to_py)?;
+        Ok(episodes.iter().map(|e| e.total_return).collect())
+    })
+}
+
 /// One native environment, stepped from Python.
 #[pyclass(module = "plan_ene._plan_ene")]
 pub(crate) struct Env {

@@ -35,6 +35,7 @@ mod evolver;
 mod evolver_options;
 mod labels;
 mod model;
+mod policy;
 mod population;
 mod scoring;
 mod train_options;
@@ -49,6 +50,7 @@ fn _plan_ene(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<evolver::Evolver>()?;
     m.add_class::<population::Population>()?;
     m.add_class::<envs::Env>()?;
+    m.add_class::<policy::Policy>()?;
     m.add_class::<bench::RustApiBench>()?;
     m.add_function(wrap_pyfunction!(train_options::train_defaults, m)?)?;
     m.add_function(wrap_pyfunction!(envs::rollout_returns, m)?)?;

@@ -5,16 +5,18 @@
   exact ``partial_fit`` and the CLI's model files.
 - :class:`Evolver`: ENE's ask/tell over numpy, for PLAN, MLP and flat
   genomes; :func:`rollout` plays a population's episodes in Rust threads.
+- :class:`Policy`: a policy file of the ``ene`` command
+  (``Policy.load(path).act(obs)``), to act in any loop, gymnasium's too.
 - :mod:`plan_ene.envs`: the native CartPole, Acrobot, MountainCarContinuous
   and Pendulum with gymnasium's API, registered as ``plan_ene/<id>``
   (needs gymnasium).
 """
 
-from plan_ene._plan_ene import PlanError, Population
+from plan_ene._plan_ene import PlanError, Policy, Population
 from plan_ene.classifier import PLANClassifier
 from plan_ene.evolver import Evolver, rollout
 
-__all__ = ["PLANClassifier", "Evolver", "Population", "PlanError", "rollout"]
+__all__ = ["PLANClassifier", "Evolver", "Policy", "Population", "PlanError", "rollout"]
 
 try:  # Registers plan_ene/<id> with gymnasium, when it is installed.
     import gymnasium as _gymnasium  # noqa: F401

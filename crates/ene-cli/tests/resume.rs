@@ -1,0 +1,157 @@
+//! `ene resume` after SIGKILL: a run killed at twenty moments, resumed
+//! each time, ends with the same policy file and the same log, byte for
+//! byte, as the run that was never interrupted; and what a run directory
+//! refuses.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use rand::{Rng, SeedableRng};
+
+/// Generations in all: two seeds of 25.
+const GENERATIONS: usize = 50;
+
+const TRAIN: [&str; 14] = [
+    "--env",
+    "CartPole-v1",
+    "--population",
+    "16",
+    "--generations",
+    "25",
+    "--held-out",
+    "2",
+    "--seeds",
+    "2",
+    "--checkpoint-every",
+    "1",
+    "--episodes",
+    "1",
+];
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("ene-resume-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+/// `ene [--threads T] ARGS…`, quiet.
+fn spawn(threads: &str, args: &[&str]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_ene"))
+        .args(["--threads", threads])
+        .args(args)
+        .arg("--quiet")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("ene starts")
+}
+
+fn train_args(dir: &Path) -> Vec<&str> {
+    let mut args = vec!["train"];
+    args.extend(TRAIN);
+    args.extend(["--out", dir.to_str().unwrap()]);
+    args
+}
+
+fn read(dir: &Path, file: &str) -> Vec<u8> {
+    std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{}: {e}", dir.join(file).display()))
+}
+
+#[test]
+fn a_run_killed_at_twenty_moments_and_resumed_is_the_run_never_killed() {
+    let whole = temp("whole");
+    let start = Instant::now();
+    assert!(spawn("2", &train_args(&whole)).wait().unwrap().success());
+    let length = start.elapsed();
+
+    let killed = temp("killed");
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(20);
+    let (mut kills, mut finished) = (0, false);
+    while !finished {
+        // The first start trains; every later one resumes, on one thread
+        // or two in turn.
+        let threads = if kills % 2 == 0 { "2" } else { "1" };
+        let dir = killed.to_str().unwrap();
+        let mut child = if killed.join("command.json").exists() {
+            spawn(threads, &["resume", dir])
+        } else {
+            spawn(threads, &train_args(&killed))
+        };
+        if kills < 20 {
+            // A random share of what is left (by generations logged; the
+            // later generations are the slower ones, so this lands early).
+            let logged =
+                std::fs::read_to_string(killed.join("log.jsonl")).map_or(0, |l| l.lines().count());
+            let left = 1.0 - logged as f64 / GENERATIONS as f64;
+            let at = length.mul_f64(left * rng.random_range(0.02..0.25));
+            let deadline = Instant::now() + at;
+            while Instant::now() < deadline && child.try_wait().unwrap().is_none() {
+                std::thread::sleep(Duration::from_millis(5));
+            }
+            if child.try_wait().unwrap().is_none() {
+                child.kill().unwrap(); // SIGKILL
+                child.wait().unwrap();
+                kills += 1;
+                continue;
+            }
+        }
+        let status = child.wait().unwrap();
+        assert!(status.success(), "after {kills} kills: {status}");
+        finished = true;
+    }
+    assert_eq!(kills, 20, "the run of {length:?} ended first");
+    for file in ["policy.enepolicy", "log.jsonl"] {
+        assert_eq!(
+            read(&killed, file),
+            read(&whole, file),
+            "{file} after {kills} kills"
+        );
+    }
+    std::fs::remove_dir_all(&whole).unwrap();
+    std::fs::remove_dir_all(&killed).unwrap();
+}
+
+#[test]
+fn a_run_directory_refuses_what_is_not_its_own() {
+    let dir = temp("refuses");
+    assert!(spawn("2", &train_args(&dir)).wait().unwrap().success());
+    let policy = read(&dir, "policy.enepolicy");
+    let out = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_ene"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    // Training into it again is refused, and nothing changes.
+    let o = out(&train_args(&dir));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        err.contains("holds a run already") && err.contains("ene resume"),
+        "{err}"
+    );
+    assert_eq!(read(&dir, "policy.enepolicy"), policy);
+    // A folder that is not a run directory.
+    let empty = temp("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let o = out(&["resume", empty.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(err.contains("is not one"), "{err}");
+    assert_eq!(std::fs::read_dir(&empty).unwrap().count(), 0);
+    // A damaged checkpoint is an error, not a fresh start.
+    let mut bytes = read(&dir, "checkpoint.ene");
+    let mid = bytes.len() / 2;
+    bytes[mid] ^= 1;
+    std::fs::write(dir.join("checkpoint.ene"), &bytes).unwrap();
+    let o = out(&["resume", dir.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(err.contains("checkpoint"), "{err}");
+    assert_eq!(read(&dir, "policy.enepolicy"), policy);
+    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::remove_dir_all(&empty).unwrap();
+}
