@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use crate::action_map::ActionMap;
-use ene_env::Environment;
+use ene_env::{ActionSpace, Environment};
 
 use crate::error::ControlError;
 use crate::features::ObsFeatures;
@@ -38,9 +38,14 @@ impl<G: PolicyGenome> Controller<G> {
 
     /// The controller acting in `env`'s action space.
     pub fn actor<E: Environment>(&self, env: &E) -> Actor<G::Policy> {
+        self.actor_in(env.action_space())
+    }
+
+    /// The controller acting in the action space `space`.
+    pub fn actor_in(&self, space: ActionSpace) -> Actor<G::Policy> {
         Actor::new(
             self.genome.policy(),
-            env.action_space(),
+            space,
             self.normalizer.clone(),
             self.features,
         )

@@ -59,6 +59,7 @@ mod plan_policy;
 mod policy;
 mod policy_file;
 mod run_log;
+mod saved_actor;
 mod trainer;
 
 pub use action_map::ActionMap;
@@ -74,6 +75,7 @@ pub use policy_file::{
     TaskMismatch, TaskSpec,
 };
 pub use run_log::{CurvePoint, RunLog, TrainLog};
+pub use saved_actor::SavedActor;
 /// The control guide's example, compiled as a doctest.
 #[cfg(doctest)]
 #[doc = include_str!("../../../docs/CONTROL.md")]

@@ -1,28 +1,20 @@
 //! A policy file in Python: load what `ene train` kept and act with it in
 //! any loop, gymnasium's included, as the Rust side acts.
 
-use ene_control::{
-    Actor, Controller, MlpPolicy, PlanPolicy, Policy as Acts, PolicyFile, PolicyGenome, SavedPolicy,
-};
-use ene_env::{Action, ActionSpace};
+use ene_control::{PolicyFile, SavedActor};
+use ene_env::Action;
 use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::IntoPyObjectExt;
 use pyo3::prelude::*;
 
 use crate::error::to_py;
 
-/// A saved policy acting, whatever its kind.
-enum Acting {
-    Plan(Actor<PlanPolicy>),
-    Mlp(Actor<MlpPolicy>),
-}
-
 /// A trained controller from a policy file (`Policy.load(path)`): its
 /// observation normaliser, features and action map as trained.
 #[pyclass(module = "plan_ene._plan_ene")]
 pub(crate) struct Policy {
     file: PolicyFile,
-    actor: Acting,
+    actor: SavedActor,
 }
 
 #[pymethods]
@@ -32,11 +24,7 @@ impl Policy {
     #[staticmethod]
     fn load(path: std::path::PathBuf) -> PyResult<Self> {
         let file = PolicyFile::load(&path).map_err(to_py)?;
-        let space = file.task.action_space.clone();
-        let actor = match &file.policy {
-            SavedPolicy::Plan(c) => Acting::Plan(actor(c.genome.policy(), c, space)),
-            SavedPolicy::Mlp(c) => Acting::Mlp(actor(c.genome.policy(), c, space)),
-        };
+        let actor = SavedActor::new(&file.policy, file.task.action_space.clone());
         Ok(Self { file, actor })
     }
 
@@ -73,15 +61,8 @@ impl Policy {
         obs: PyReadonlyArray1<'py, f32>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let obs = obs.as_slice()?;
-        match &mut self.actor {
-            Acting::Plan(a) => to_python(py, a.act(obs).map_err(to_py)?),
-            Acting::Mlp(a) => to_python(py, a.act(obs).map_err(to_py)?),
-        }
+        to_python(py, self.actor.act(obs).map_err(to_py)?)
     }
-}
-
-fn actor<P: Acts, G>(policy: P, c: &Controller<G>, space: ActionSpace) -> Actor<P> {
-    Actor::new(policy, space, c.normalizer.clone(), c.features).with_action_map(c.action_map)
 }
 
 fn to_python<'py>(py: Python<'py>, action: Action<'_>) -> PyResult<Bound<'py, PyAny>> {
