@@ -178,8 +178,14 @@ fn run(
         let seeds = if quick { 1 } else { seeds.min(e.max_seeds) };
         eprintln!("[reproduce-paper] {}: {seeds} seeds", e.id);
         let json = out.join(format!("{}.json", e.id));
+        // The run directory keeps the best policy, which the row's
+        // filmstrip plays.
+        let run_dir = out.join("runs").join(e.id);
+        let _ = std::fs::remove_dir_all(&run_dir);
         let mut cmd = Command::new(binary);
         cmd.args(["train", "--env", e.task, "--policy", e.policy])
+            .arg("--out")
+            .arg(&run_dir)
             .args(["--seeds", &seeds.to_string()])
             .args(["--population", &e.population.to_string()])
             .args(["--episodes", &e.episodes.to_string()])
@@ -207,6 +213,15 @@ fn run(
         }
         let log = read_train_log(&json)?;
         let _ = std::fs::remove_file(&json);
+        let strip = out.join(play_figure(e));
+        succeed(
+            Command::new(binary)
+                .arg("play")
+                .arg(run_dir.join("policy.enepolicy"))
+                .arg("--png")
+                .arg(&strip),
+            &format!("{}: drawing its best policy's episode", e.id),
+        )?;
         let note = [
             e.note.map(str::to_owned),
             Some(format!(
@@ -304,11 +319,17 @@ fn entry(
         figures: if runs.is_empty() {
             Vec::new()
         } else {
-            vec![e.figure.into()]
+            vec![e.figure.into(), play_figure(e)]
         },
         runs,
         note,
     }
+}
+
+/// The filmstrip of an experiment's best policy: one test episode, eight
+/// frames (`ene play --png`); it sorts next to the task's curve.
+fn play_figure(e: &Experiment) -> String {
+    format!("{}-play.png", e.id)
 }
 
 /// One figure per task: held-out return of each generation's best against
