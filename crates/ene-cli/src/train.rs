@@ -110,6 +110,26 @@ impl<'a> Keeping<'a> {
             None => self.checkpoint.runs.push(run),
         }
         self.checkpoint.save(&self.dir.checkpoint())?;
+        let ended = self.checkpoint.runs.last().is_some_and(|r| r.finished);
+        let stale = self
+            .drawn
+            .is_none_or(|d| d.elapsed().as_secs_f64() >= REDRAW_SECONDS);
+        self.redraw(args, task, env, ended || stale)?;
+        self.last = Instant::now();
+        Ok(())
+    }
+
+    /// Rewrites the directory's files from the checkpoint (the curve too
+    /// if `draw`): after every checkpoint, and once more when a command
+    /// ends, so that a kill between a checkpoint and its files leaves
+    /// nothing stale once the run is resumed.
+    fn redraw<E: Environment>(
+        &mut self,
+        args: &TrainArgs,
+        task: &str,
+        env: &E,
+        draw: bool,
+    ) -> Result<(), CliError> {
         let runs = self
             .checkpoint
             .runs
@@ -121,16 +141,11 @@ impl<'a> Keeping<'a> {
             env.name(),
             runs.iter().map(|t| t.log.clone()).collect(),
         );
-        let ended = self.checkpoint.runs.last().is_some_and(|r| r.finished);
-        let stale = self
-            .drawn
-            .is_none_or(|d| d.elapsed().as_secs_f64() >= REDRAW_SECONDS);
         self.dir
-            .write(env, &args.strategy_name(), &runs, &log, ended || stale)?;
-        if ended || stale {
+            .write(env, &args.strategy_name(), &runs, &log, draw)?;
+        if draw {
             self.drawn = Some(Instant::now());
         }
-        self.last = Instant::now();
         Ok(())
     }
 }
@@ -201,6 +216,9 @@ impl TrainArgs {
                 }
             };
             runs.push(trained);
+        }
+        if let Some(k) = keeping {
+            k.redraw(self, task, env, true)?;
         }
         Ok(runs)
     }

@@ -11,10 +11,8 @@ use std::time::{Duration, Instant};
 
 use rand::{Rng, SeedableRng};
 
-/// Generations in all: two seeds of 25.
-const GENERATIONS: usize = 50;
-
-const TRAIN: [&str; 14] = [
+/// CartPole, two seeds of 25 generations, a checkpoint every generation.
+const CARTPOLE: [&str; 14] = [
     "--env",
     "CartPole-v1",
     "--population",
@@ -49,11 +47,20 @@ fn spawn(threads: &str, args: &[&str]) -> Child {
         .expect("ene starts")
 }
 
-fn train_args(dir: &Path) -> Vec<&str> {
+fn train_args<'a>(flags: &[&'a str], dir: &'a Path) -> Vec<&'a str> {
     let mut args = vec!["train"];
-    args.extend(TRAIN);
+    args.extend(flags);
     args.extend(["--out", dir.to_str().unwrap()]);
     args
+}
+
+/// The generations `flags` run in all (`--generations` × `--seeds`).
+fn generations(flags: &[&str]) -> usize {
+    let value = |name: &str| -> usize {
+        let i = flags.iter().position(|f| *f == name).unwrap();
+        flags[i + 1].parse().unwrap()
+    };
+    value("--generations") * value("--seeds")
 }
 
 fn read(dir: &Path, file: &str) -> Vec<u8> {
@@ -62,12 +69,46 @@ fn read(dir: &Path, file: &str) -> Vec<u8> {
 
 #[test]
 fn a_run_killed_at_twenty_moments_and_resumed_is_the_run_never_killed() {
-    let whole = temp("whole");
+    killed_and_resumed("cartpole", &CARTPOLE, 20);
+}
+
+#[cfg(feature = "mujoco")]
+#[test]
+fn a_halfcheetah_run_killed_and_resumed_is_the_run_never_killed() {
+    let flags = [
+        "--env",
+        "HalfCheetah-v5",
+        "--population",
+        "8",
+        "--generations",
+        "12",
+        "--held-out",
+        "1",
+        "--seeds",
+        "1",
+        "--checkpoint-every",
+        "1",
+        "--episodes",
+        "1",
+    ];
+    killed_and_resumed("halfcheetah", &flags, 8);
+}
+
+/// Runs `flags` once whole, and once killed at `times` random moments
+/// and resumed each time; the two must end the same.
+fn killed_and_resumed(name: &str, flags: &[&str], times: usize) {
+    let whole = temp(&format!("{name}-whole"));
     let start = Instant::now();
-    assert!(spawn("2", &train_args(&whole)).wait().unwrap().success());
+    assert!(
+        spawn("2", &train_args(flags, &whole))
+            .wait()
+            .unwrap()
+            .success()
+    );
     let length = start.elapsed();
 
-    let killed = temp("killed");
+    let killed = temp(&format!("{name}-killed"));
+    let total = generations(flags);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(20);
     let (mut kills, mut finished) = (0, false);
     while !finished {
@@ -78,19 +119,20 @@ fn a_run_killed_at_twenty_moments_and_resumed_is_the_run_never_killed() {
         let mut child = if killed.join("command.json").exists() {
             spawn(threads, &["resume", dir])
         } else {
-            spawn(threads, &train_args(&killed))
+            spawn(threads, &train_args(flags, &killed))
         };
-        if kills < 20 {
-            // A random share of what is left (by generations logged; the
-            // later generations are the slower ones, so this lands early).
-            let logged =
-                std::fs::read_to_string(killed.join("log.jsonl")).map_or(0, |l| l.lines().count());
-            let left = 1.0 - logged as f64 / GENERATIONS as f64;
-            let at = length.mul_f64(left * rng.random_range(0.02..0.25));
-            let deadline = Instant::now() + at;
-            while Instant::now() < deadline && child.try_wait().unwrap().is_none() {
-                std::thread::sleep(Duration::from_millis(5));
+        if kills < times {
+            // Once the run has logged a generation more than it had (each
+            // checkpoint rewrites the log), a random moment later: in the
+            // middle of a generation, or of a checkpoint's writes.
+            let logged = || {
+                std::fs::read_to_string(killed.join("log.jsonl")).map_or(0, |l| l.lines().count())
+            };
+            let before = logged();
+            while logged() <= before && before < total && child.try_wait().unwrap().is_none() {
+                std::thread::sleep(Duration::from_millis(1));
             }
+            std::thread::sleep(length.mul_f64(rng.random_range(0.0..0.02)));
             if child.try_wait().unwrap().is_none() {
                 child.kill().unwrap(); // SIGKILL
                 child.wait().unwrap();
@@ -102,7 +144,7 @@ fn a_run_killed_at_twenty_moments_and_resumed_is_the_run_never_killed() {
         assert!(status.success(), "after {kills} kills: {status}");
         finished = true;
     }
-    assert_eq!(kills, 20, "the run of {length:?} ended first");
+    assert_eq!(kills, times, "the run of {length:?} ended first");
     for file in ["policy.enepolicy", "log.jsonl"] {
         assert_eq!(
             read(&killed, file),
@@ -117,7 +159,12 @@ fn a_run_killed_at_twenty_moments_and_resumed_is_the_run_never_killed() {
 #[test]
 fn a_run_directory_refuses_what_is_not_its_own() {
     let dir = temp("refuses");
-    assert!(spawn("2", &train_args(&dir)).wait().unwrap().success());
+    assert!(
+        spawn("2", &train_args(&CARTPOLE, &dir))
+            .wait()
+            .unwrap()
+            .success()
+    );
     let policy = read(&dir, "policy.enepolicy");
     let out = |args: &[&str]| {
         Command::new(env!("CARGO_BIN_EXE_ene"))
@@ -126,7 +173,7 @@ fn a_run_directory_refuses_what_is_not_its_own() {
             .unwrap()
     };
     // Training into it again is refused, and nothing changes.
-    let o = out(&train_args(&dir));
+    let o = out(&train_args(&CARTPOLE, &dir));
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1));
     assert!(
