@@ -235,10 +235,10 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
         reference: task.threshold().map(|t| ("threshold".into(), t)),
         ..LinePanel::default()
     };
-    // The main four only: the ablations' curves sit on ENE's.
+    // The main four and the candidate: the ablations' curves sit on ENE's.
     for (colour, (strategy, runs)) in per
         .iter()
-        .filter(|(s, _)| Strategy::MAIN.contains(s))
+        .filter(|(s, _)| Strategy::MAIN.contains(s) || *s == Strategy::EneRecombine)
         .enumerate()
     {
         let (mut line, mut band) = (Vec::new(), Vec::new());
@@ -269,13 +269,13 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
         });
     }
     let name = format!("compare-{}.png", task.id);
-    line_panels(
-        "median over seeds and interquartile band",
-        &[panel],
-        1,
-        &out.join(&name),
-    )
-    .map_err(|e| e.to_string())?;
+    let title = format!(
+        "{}: each strategy's median {} over {} seeds (line) and interquartile band",
+        task.id,
+        task.measure(),
+        per.first().map_or(0, |(_, r)| r.len())
+    );
+    line_panels(&title, &[panel], 1, &out.join(&name)).map_err(|e| e.to_string())?;
     Ok(name)
 }
 

@@ -4,8 +4,8 @@
 use clap::ValueEnum;
 use ene_cli::SearchKind;
 use ene_evolve::{
-    AskTell, BlockScale, Deviations, EvolverParams, FitnessShaping, Genome, Recombination, Search,
-    WeightMutation,
+    AskTell, BlockScale, Deviations, EvolverParams, FitnessShaping, Genome, RECOMBINE_SIGMA,
+    Search, WeightMutation,
 };
 
 /// A strategy of the comparison.
@@ -40,9 +40,6 @@ pub(crate) enum Strategy {
 /// `ene-perturb`'s step (fixed) and probability of mutating a bad genome.
 const PERTURB_SIGMA: f64 = 0.1;
 const PERTURB_BAD_MUTATION: f64 = 0.0;
-/// `ene-recombine`'s first step, of its children and of its mutants
-/// (both then scaled by the adaptation).
-const RECOMBINE_SIGMA: f64 = 0.2;
 
 /// One of our departures from the reference's operators.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -139,30 +136,27 @@ impl Strategy {
         match self {
             Strategy::Ene => Some(SearchKind::Ene),
             Strategy::EneReference => Some(SearchKind::EneReference),
+            Strategy::EneRecombine => Some(SearchKind::EneRecombine),
             Strategy::Cmaes => Some(SearchKind::Cmaes),
             Strategy::Ars => Some(SearchKind::Ars),
             Strategy::EneWithout(_)
             | Strategy::EneRelative
             | Strategy::EneRanks
-            | Strategy::EnePerturb
-            | Strategy::EneRecombine => None,
+            | Strategy::EnePerturb => None,
         }
     }
 
     /// The flags of `ene train` that run it (`None` for
     /// the ablations, which run on the in-process tasks only).
     pub(crate) fn train_flags(self) -> Option<Vec<String>> {
-        if matches!(self, Strategy::EnePerturb | Strategy::EneRecombine) {
+        if self == Strategy::EnePerturb {
             // evolver_params' settings, as the flags say them.
             let mut flags: Vec<String> = ["--strategy", "ene", "--ranks", "--sigma"]
                 .map(str::to_owned)
                 .into();
-            flags.push(self.perturb_sigma().to_string());
+            flags.push(PERTURB_SIGMA.to_string());
             flags.extend(["--fixed-sigma".into(), "--bad-mutation-prob".into()]);
             flags.push(PERTURB_BAD_MUTATION.to_string());
-            if self == Strategy::EneRecombine {
-                flags.extend(["--recombine".into(), RECOMBINE_SIGMA.to_string()]);
-            }
             return Some(flags);
         }
         let name = self
@@ -170,15 +164,6 @@ impl Strategy {
             .and_then(|k| k.to_possible_value())
             .map(|v| v.get_name().to_owned())?;
         Some(vec!["--strategy".to_owned(), name])
-    }
-
-    /// The mutants' Gaussian step of `ene-perturb` and `ene-recombine`.
-    fn perturb_sigma(self) -> f64 {
-        if self == Strategy::EneRecombine {
-            RECOMBINE_SIGMA
-        } else {
-            PERTURB_SIGMA
-        }
     }
 
     /// ENE's parameters (ENE searches activations too, from a random
@@ -196,37 +181,22 @@ impl Strategy {
                 .map_err(|e| e.to_string())?,
             Strategy::Cmaes | Strategy::Ars => return Err(format!("{} is not ENE", self.id())),
         };
-        let scale = if self == Strategy::EneRelative {
-            BlockScale::RelativeToBest
-        } else {
-            BlockScale::Fitness
-        };
-        let perturb = matches!(self, Strategy::EnePerturb | Strategy::EneRecombine);
-        let shaping = if perturb || self == Strategy::EneRanks {
-            FitnessShaping::Ranks
-        } else {
-            FitnessShaping::MaxAbs
-        };
-        let mutation = if perturb {
-            WeightMutation::Perturb {
-                sigma: self.perturb_sigma(),
-                adaptive: false,
+        let mut b = EvolverParams::builder().deviations(deviations);
+        match self {
+            // ene-cli's `--strategy ene-recombine` is the same preset.
+            Strategy::EneRecombine => b = b.recombine(),
+            Strategy::EnePerturb => {
+                b = b
+                    .fitness_shaping(FitnessShaping::Ranks)
+                    .weight_mutation(WeightMutation::Perturb {
+                        sigma: PERTURB_SIGMA,
+                        adaptive: false,
+                    })
+                    .bad_mutation_prob(PERTURB_BAD_MUTATION);
             }
-        } else {
-            WeightMutation::Redraw
-        };
-        let mut b = EvolverParams::builder()
-            .deviations(deviations)
-            .block_scale(scale)
-            .fitness_shaping(shaping)
-            .weight_mutation(mutation);
-        if perturb {
-            b = b.bad_mutation_prob(PERTURB_BAD_MUTATION);
-        }
-        if self == Strategy::EneRecombine {
-            b = b.recombination(Recombination::Weighted {
-                sigma: RECOMBINE_SIGMA,
-            });
+            Strategy::EneRanks => b = b.fitness_shaping(FitnessShaping::Ranks),
+            Strategy::EneRelative => b = b.block_scale(BlockScale::RelativeToBest),
+            _ => {}
         }
         b.build().map_err(|e| e.to_string())
     }

@@ -67,6 +67,11 @@ pub enum SearchKind {
     /// ENE with the reference's operator semantics (docs/DEVIATIONS.md
     /// #7, #8, #10, #11 and #15 off).
     EneReference,
+    /// The candidate ENE (docs/ENE.md): ranks, children of the good
+    /// half's weighted mean, mutants of the good half, Gaussian steps
+    /// adapted over the run (DEVIATIONS.md #16–#18); the evolver's flags
+    /// override its parts.
+    EneRecombine,
     /// CMA-ES from zero weights (σ₀ 0.5, Hansen's default λ); PLAN's
     /// potentiation fixed at linear.
     Cmaes,
@@ -87,7 +92,7 @@ impl SearchKind {
         seed: u64,
     ) -> Result<Option<Box<dyn Search<G>>>, BaselineError> {
         Ok(match self {
-            SearchKind::Ene | SearchKind::EneReference => None,
+            SearchKind::Ene | SearchKind::EneReference | SearchKind::EneRecombine => None,
             SearchKind::Cmaes => Some(Box::new(CmaEs::new(
                 start,
                 CmaEsParams::builder().seed(seed).build()?,
@@ -285,11 +290,17 @@ impl TrainArgs {
         let add = self
             .activation_add_prob
             .unwrap_or(defaults.activation_add_prob);
+        // The candidate's settings where the flags are silent; the paper's
+        // otherwise.
+        let candidate = self.search == SearchKind::EneRecombine;
         let mut evolver = EvolverParams::builder().strategy(strategy);
+        if candidate {
+            evolver = evolver.recombine();
+        }
         if let Some(p) = self.bad_mutation_prob {
             evolver = evolver.bad_mutation_prob(p);
         }
-        let evolver = evolver
+        evolver = evolver
             .weight_mutate_threshold(self.weight_mutate_threshold)
             .activation_mutate_prob(self.activation_mutate_prob)
             .activation_add_prob(add)
@@ -299,24 +310,30 @@ impl TrainArgs {
                 BlockScale::RelativeToBest
             } else {
                 BlockScale::Fitness
-            })
-            .weight_mutation(match self.sigma {
-                Some(sigma) => WeightMutation::Perturb {
+            });
+        match (self.sigma, candidate) {
+            (Some(sigma), _) => {
+                evolver = evolver.weight_mutation(WeightMutation::Perturb {
                     sigma,
                     adaptive: !self.fixed_sigma,
-                },
-                None => WeightMutation::Redraw,
-            })
-            .fitness_shaping(if self.ranks {
-                FitnessShaping::Ranks
-            } else {
-                FitnessShaping::MaxAbs
-            })
-            .recombination(match self.recombine {
-                Some(sigma) => Recombination::Weighted { sigma },
-                None => Recombination::Pairs,
-            })
-            .build()?;
+                });
+            }
+            (None, false) => evolver = evolver.weight_mutation(WeightMutation::Redraw),
+            (None, true) => {}
+        }
+        if self.ranks {
+            evolver = evolver.fitness_shaping(FitnessShaping::Ranks);
+        } else if !candidate {
+            evolver = evolver.fitness_shaping(FitnessShaping::MaxAbs);
+        }
+        match (self.recombine, candidate) {
+            (Some(sigma), _) => {
+                evolver = evolver.recombination(Recombination::Weighted { sigma });
+            }
+            (None, false) => evolver = evolver.recombination(Recombination::Pairs),
+            (None, true) => {}
+        }
+        let evolver = evolver.build()?;
         builder
             .action_map(map)
             .normalize_observations(self.normalize.unwrap_or(defaults.normalize))

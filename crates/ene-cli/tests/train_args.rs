@@ -94,3 +94,33 @@ fn minutes_are_sixty_seconds_and_a_negative_budget_is_an_error() {
         .to_string();
     assert!(err.contains("invalid parameter seconds"), "{err}");
 }
+
+#[test]
+fn ene_recombine_is_the_candidates_flags_and_flags_override_it() {
+    let evolver = |extra: &[&str]| {
+        args(extra)
+            .params(0, Default::default())
+            .unwrap()
+            .evolver()
+            .clone()
+    };
+    let candidate = evolver(&["--strategy", "ene-recombine"]);
+    let spelled = evolver(&[
+        "--ranks",
+        "--sigma",
+        "0.5",
+        "--fixed-sigma",
+        "--bad-mutation-prob",
+        "0",
+        "--recombine",
+        "0.5",
+    ]);
+    assert_eq!(candidate, spelled);
+    assert_ne!(candidate, evolver(&[]), "the paper's ENE is the default");
+    let smaller = evolver(&["--strategy", "ene-recombine", "--recombine", "0.2"]);
+    assert_eq!(
+        smaller.recombination(),
+        ene_evolve::Recombination::Weighted { sigma: 0.2 }
+    );
+    assert_eq!(smaller.fitness_shaping(), candidate.fitness_shaping());
+}

@@ -103,7 +103,7 @@ pub use mutation::{
 pub use normalize::{normalize_fitness, rank_fitness};
 pub use params::{
     BlockScale, Deviations, EvolverParams, EvolverParamsBuilder, FitnessShaping, ParentPolicy,
-    Recombination, Strategy, WeightMutation,
+    RECOMBINE_SIGMA, Recombination, Strategy, WeightMutation,
 };
 pub use random::{activation as random_activation, weight as random_weight};
 pub use recombination::{StepSizeConstants, recombination_weights};

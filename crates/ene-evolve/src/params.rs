@@ -518,6 +518,12 @@ pub struct EvolverParamsBuilder {
     bad_mutation_prob: Option<f64>,
 }
 
+/// The first step of [`EvolverParamsBuilder::recombine`]'s children and
+/// mutants: CMA-ES's σ₀. Chosen over 0.2 on LunarLander at 5 M steps (18
+/// of 20 seeds at 200 against 14) with no in-process task significantly
+/// different (docs/ENE.md).
+pub const RECOMBINE_SIGMA: f64 = 0.5;
+
 impl EvolverParamsBuilder {
     /// Sets both selection probabilities from a preset (default
     /// more-selective); explicit probabilities override it.
@@ -536,6 +542,33 @@ impl EvolverParamsBuilder {
     pub fn bad_mutation_prob(mut self, p: f64) -> Self {
         self.bad_mutation_prob = Some(p);
         self
+    }
+
+    /// The candidate ENE (`ene-recombine`, docs/ENE.md): fitness by rank
+    /// (DEVIATIONS.md #17), every child the good half's rank-weighted mean
+    /// moved by a Gaussian step of first size [`RECOMBINE_SIGMA`], adapted
+    /// over the run (#18), and mutants of the good half moved by Gaussian
+    /// steps scaled alike (#16); the rest of the paper's operators stay.
+    /// Setters called after this one override its parts.
+    ///
+    /// ```
+    /// use ene_evolve::{EvolverParams, FitnessShaping, Recombination, RECOMBINE_SIGMA};
+    /// let p = EvolverParams::builder().recombine().build()?;
+    /// assert_eq!(p.fitness_shaping(), FitnessShaping::Ranks);
+    /// assert_eq!(p.recombination(), Recombination::Weighted { sigma: RECOMBINE_SIGMA });
+    /// assert_eq!(p.bad_mutation_prob(), 0.0);
+    /// # Ok::<(), ene_evolve::EvolveError>(())
+    /// ```
+    pub fn recombine(self) -> Self {
+        self.fitness_shaping(FitnessShaping::Ranks)
+            .weight_mutation(WeightMutation::Perturb {
+                sigma: RECOMBINE_SIGMA,
+                adaptive: false,
+            })
+            .bad_mutation_prob(0.0)
+            .recombination(Recombination::Weighted {
+                sigma: RECOMBINE_SIGMA,
+            })
     }
 
     /// Validates and returns the parameters: every probability in [0, 1],
