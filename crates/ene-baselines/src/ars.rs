@@ -217,6 +217,14 @@ impl<G: Genome> Search<G> for Ars<G> {
         "ars".into()
     }
 
+    /// The length of its weight vector θ (ARS's steps are fixed).
+    fn summary(&self) -> Vec<(&'static str, f64)> {
+        vec![(
+            "theta_norm",
+            self.theta.iter().map(|t| t * t).sum::<f64>().sqrt(),
+        )]
+    }
+
     fn ask(&self) -> &[G] {
         &self.population
     }

@@ -288,6 +288,11 @@ impl<G: Genome> Search<G> for CmaEs<G> {
         "cmaes".into()
     }
 
+    /// Its step size σ.
+    fn summary(&self) -> Vec<(&'static str, f64)> {
+        vec![("sigma", self.sigma)]
+    }
+
     fn ask(&self) -> &[G] {
         &self.population
     }

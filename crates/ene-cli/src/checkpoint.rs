@@ -73,6 +73,7 @@ pub struct SavedRun {
     env_steps: Vec<u64>,
     solved_at: Option<usize>,
     told: Vec<Vec<f64>>,
+    summaries: Vec<Vec<(String, f64)>>,
     /// Whether the run has met a stop.
     pub finished: bool,
     seconds: f64,
@@ -107,6 +108,7 @@ impl SavedRun {
             env_steps: state.env_steps.clone(),
             solved_at: state.solved_at,
             told: state.told.clone(),
+            summaries: state.summaries.clone(),
             finished: state.finished,
             seconds,
             test_return,
@@ -139,6 +141,7 @@ impl SavedRun {
             env_steps: self.env_steps.clone(),
             solved_at: self.solved_at,
             told: self.told.clone(),
+            summaries: self.summaries.clone(),
             finished: self.finished,
             seconds_before: self.seconds,
         })

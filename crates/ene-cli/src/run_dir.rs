@@ -15,6 +15,7 @@
 //! rewritten at each checkpoint, so a run killed at any moment leaves a
 //! directory that is whole.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use ene_control::{PolicyFile, PolicyTraining, TrainLog};
@@ -38,6 +39,11 @@ pub struct LogLine {
     pub best_training: f64,
     /// The held-out return of the generation's answer.
     pub held_out: f64,
+    /// The strategy's state after the generation, by name (ENE's `step`
+    /// factor when it adapts its steps, CMA-ES's `sigma`, ARS's
+    /// `theta_norm`).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub state: BTreeMap<String, f64>,
 }
 
 /// When a generation of `log.jsonl` ended, as `times.jsonl` holds it.
@@ -165,6 +171,7 @@ impl RunDir {
                     env_steps: p.env_steps,
                     best_training: p.best_training,
                     held_out: p.held_out,
+                    state: p.state.iter().cloned().collect(),
                 };
                 lines += &json(&line)?;
                 lines.push('\n');

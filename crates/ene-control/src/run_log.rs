@@ -17,6 +17,9 @@ pub struct CurvePoint {
     pub held_out: f64,
     /// The best training return of the generation.
     pub best_training: f64,
+    /// The search's state after the generation (its step size, …).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub state: Vec<(String, f64)>,
 }
 
 /// One run.
@@ -47,11 +50,18 @@ impl RunLog {
             .iter()
             .zip(&result.held_out_returns)
             .zip(&result.env_steps)
-            .map(|((h, &held_out), &env_steps)| CurvePoint {
+            .zip(
+                result
+                    .summaries
+                    .iter()
+                    .chain(std::iter::repeat(&Vec::new())),
+            )
+            .map(|(((h, &held_out), &env_steps), state)| CurvePoint {
                 seconds: h.elapsed_seconds,
                 env_steps,
                 held_out,
                 best_training: h.best_fitness,
+                state: state.clone(),
             })
             .collect();
         Self {

@@ -279,6 +279,9 @@ pub struct ControlResult<G> {
     /// (the rollouts that scored genomes; the held-out evaluations, which
     /// only judge, are not counted).
     pub env_steps: Vec<u64>,
+    /// Per generation, the search's state in a few named numbers
+    /// ([`Search::summary`]: ENE's step factor, CMA-ES's σ, …).
+    pub summaries: Vec<Vec<(String, f64)>>,
 }
 
 /// Episode seeds of a generation of run `run`, the same for every genome:
@@ -417,6 +420,9 @@ pub struct RunState<G> {
     /// The fitness told each generation, in order: told again to a fresh
     /// search, they rebuild its state without a rollout.
     pub told: Vec<Vec<f64>>,
+    /// Per generation, the search's state after it was told
+    /// ([`Search::summary`]).
+    pub summaries: Vec<Vec<(String, f64)>>,
     /// Whether a stop was met.
     pub finished: bool,
     /// Seconds spent before the current process took the run over.
@@ -458,6 +464,7 @@ where
             env_steps: Vec::new(),
             solved_at: None,
             told: Vec::new(),
+            summaries: Vec::new(),
             finished: false,
             seconds_before: 0.0,
         };
@@ -495,7 +502,12 @@ where
             )));
         }
         let n = state.generation;
-        let lengths = [state.told.len(), state.history.len(), state.env_steps.len()];
+        let lengths = [
+            state.told.len(),
+            state.history.len(),
+            state.env_steps.len(),
+            state.summaries.len(),
+        ];
         let judged = params.held_out.is_empty() || state.held_out_returns.len() == n;
         if lengths.iter().any(|&l| l != n) || !judged {
             return Err(invalid(format!(
@@ -558,6 +570,7 @@ where
             + scored.iter().map(|((_, n), _)| n).sum::<u64>();
         let best_i = plan_activations::argmax(&returns);
         self.search.tell(&returns)?;
+        let summary = self.search.summary();
         let genome = self
             .search
             .recommend()
@@ -591,6 +604,12 @@ where
             state.best = Some((candidate, returns[best_i], judged));
         }
         state.told.push(returns);
+        state.summaries.push(
+            summary
+                .into_iter()
+                .map(|(k, v)| (k.to_owned(), v))
+                .collect(),
+        );
         if params.target_return.is_some_and(|t| judged >= t) {
             state.solved_at = Some(generation);
             state.finished = true;
@@ -630,6 +649,7 @@ impl<G> RunState<G> {
             held_out_returns: self.held_out_returns,
             solved_at: self.solved_at,
             env_steps: self.env_steps,
+            summaries: self.summaries,
         })
     }
 }

@@ -79,6 +79,7 @@ fn records(r: &ControlResult<PlanGenome>) -> impl PartialEq + std::fmt::Debug {
         r.held_out_returns.clone(),
         r.env_steps.clone(),
         r.solved_at,
+        r.summaries.clone(),
     )
 }
 

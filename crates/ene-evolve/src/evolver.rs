@@ -491,6 +491,22 @@ impl<G: Genome> Search<G> for AskTell<G> {
         "ene".into()
     }
 
+    /// The factor on its Gaussian steps (`step`), when it adapts them
+    /// (weighted recombination, or the success rule).
+    fn summary(&self) -> Vec<(&'static str, f64)> {
+        let params = &self.evolver.params;
+        let adapts = matches!(params.recombination, Recombination::Weighted { .. })
+            || matches!(
+                params.weight_mutation,
+                WeightMutation::Perturb { adaptive: true, .. }
+            );
+        if adapts {
+            vec![("step", self.evolver.step.scale)]
+        } else {
+            Vec::new()
+        }
+    }
+
     fn ask(&self) -> &[G] {
         AskTell::ask(self)
     }

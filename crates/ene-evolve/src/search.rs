@@ -65,4 +65,10 @@ pub trait Search<G: Genome>: Send {
 
     /// Genomes evaluated so far (the sizes of the generations told).
     fn evaluations(&self) -> u64;
+
+    /// The strategy's state in a few named numbers (its step size, …),
+    /// for a run's log; none by default.
+    fn summary(&self) -> Vec<(&'static str, f64)> {
+        Vec::new()
+    }
 }
