@@ -7,11 +7,11 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
-use ene_control::{ControlParams, PolicyGenome, train_search};
+use ene_control::{ControlParams, PolicyGenome, mlp_population, plan_population, train_search};
 use ene_env::Environment;
 use ene_evolve::{Genome, Search};
 use ene_fitness::WalsWeights;
-use ene_train::{GenomeScore, MlpGenome, PlanGenome, Silent, score_plan_genome};
+use ene_train::{GenomeScore, PlanGenome, Silent, score_plan_genome};
 use plan_activations::{Activation, Potentiation};
 use plan_core::{Dataset, Matrix, StandardScaler, split_indices};
 use plan_fixtures::{Fixture, HeartSplit};
@@ -484,16 +484,13 @@ fn control_run<E: Environment + Clone + Sync>(
     strategy: Strategy,
     threshold: f64,
 ) -> Result<Run, String> {
-    let mut rng = ChaCha8Rng::seed_from_u64(params.seed());
     let outputs = env.action_space().outputs();
     let inputs = params.features().dim(env.observation_dim());
     let err = |e: &dyn std::fmt::Display| e.to_string();
     match policy {
         Policy::Plan => {
-            let population = (0..params.population())
-                .map(|_| PlanGenome::random(outputs, inputs, &mut rng))
-                .collect::<Result<Vec<_>, _>>()
-                .map_err(|e| err(&e))?;
+            // The population ene-control's trainers start from.
+            let population = plan_population(env, params).map_err(|e| err(&e))?;
             let start = PlanGenome::new(
                 Matrix::zeros(outputs, inputs).map_err(|e| err(&e))?,
                 &Potentiation::linear(),
@@ -501,11 +498,8 @@ fn control_run<E: Environment + Clone + Sync>(
             control_with(env, params, strategy, population, start, threshold)
         }
         Policy::Mlp => {
-            let sizes = [inputs, 16, outputs];
-            let population = (0..params.population())
-                .map(|_| MlpGenome::random(&sizes, Some(&[Activation::Tanh]), &mut rng))
-                .collect::<Result<Vec<_>, _>>()
-                .map_err(|e| err(&e))?;
+            let population =
+                mlp_population(env, &[16], Some(Activation::Tanh), params).map_err(|e| err(&e))?;
             let mut start = population[0].clone();
             start.chromosomes_mut().zero_weights();
             control_with(env, params, strategy, population, start, threshold)

@@ -120,9 +120,9 @@ impl<'a> Keeping<'a> {
     }
 
     /// Rewrites the directory's files from the checkpoint (the curve too
-    /// if `draw`): after every checkpoint, and once more when a command
-    /// ends, so that a kill between a checkpoint and its files leaves
-    /// nothing stale once the run is resumed.
+    /// if `draw`): after every checkpoint, and when a command finds every
+    /// run finished, so that a kill between a checkpoint and its files
+    /// leaves nothing stale once the run is resumed.
     fn redraw<E: Environment>(
         &mut self,
         args: &TrainArgs,
@@ -217,7 +217,9 @@ impl TrainArgs {
             };
             runs.push(trained);
         }
-        if let Some(k) = keeping {
+        // A command that ran a run to its end redrew everything after its
+        // last checkpoint; one that only read finished runs back has not.
+        if let Some(k) = keeping.filter(|k| k.drawn.is_none()) {
             k.redraw(self, task, env, true)?;
         }
         Ok(runs)

@@ -4,25 +4,15 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
+
+use common::{ene, temp};
+
+use std::path::Path;
 
 use ene_classic::CartPole;
 use ene_cli::{HELD_OUT_START, LogLine};
 use ene_control::{PolicyFile, TrainLog};
-
-fn ene(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ene"))
-        .args(args)
-        .output()
-        .expect("ene runs")
-}
-
-fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("ene-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
 
 /// Trains CartPole into `dir` on `threads` threads.
 fn train(dir: &Path, threads: &str) {

@@ -4,21 +4,11 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
-fn ene(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_ene"))
-        .args(args)
-        .output()
-        .expect("ene runs")
-}
+use common::{ene, temp};
 
-fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("ene-play-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
+use std::path::Path;
 
 /// The frames of the GIF at `path`, each checked to be `width` wide.
 fn frames(path: &Path, width: u16) -> usize {

@@ -5,7 +5,11 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{ene, temp};
+
+use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -28,12 +32,6 @@ const CARTPOLE: [&str; 14] = [
     "--episodes",
     "1",
 ];
-
-fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("ene-resume-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
 
 /// `ene [--threads T] ARGS…`, quiet.
 fn spawn(threads: &str, args: &[&str]) -> Child {
@@ -166,14 +164,8 @@ fn a_run_directory_refuses_what_is_not_its_own() {
             .success()
     );
     let policy = read(&dir, "policy.enepolicy");
-    let out = |args: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_ene"))
-            .args(args)
-            .output()
-            .unwrap()
-    };
     // Training into it again is refused, and nothing changes.
-    let o = out(&train_args(&CARTPOLE, &dir));
+    let o = ene(&train_args(&CARTPOLE, &dir));
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1));
     assert!(
@@ -184,7 +176,7 @@ fn a_run_directory_refuses_what_is_not_its_own() {
     // A folder that is not a run directory.
     let empty = temp("empty");
     std::fs::create_dir_all(&empty).unwrap();
-    let o = out(&["resume", empty.to_str().unwrap()]);
+    let o = ene(&["resume", empty.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1));
     assert!(err.contains("is not one"), "{err}");
@@ -194,7 +186,7 @@ fn a_run_directory_refuses_what_is_not_its_own() {
     let mid = bytes.len() / 2;
     bytes[mid] ^= 1;
     std::fs::write(dir.join("checkpoint.ene"), &bytes).unwrap();
-    let o = out(&["resume", dir.to_str().unwrap()]);
+    let o = ene(&["resume", dir.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1));
     assert!(err.contains("checkpoint"), "{err}");

@@ -594,6 +594,7 @@ where
             elapsed_seconds: self.seconds(),
         };
         observer.on_generation(&record);
+        let seconds = self.seconds();
         let state = &mut self.state;
         state.history.push(record);
         state.env_steps.push(steps_so_far);
@@ -613,9 +614,10 @@ where
         if params.target_return.is_some_and(|t| judged >= t) {
             state.solved_at = Some(generation);
             state.finished = true;
-        } else if params.time_limit.is_some_and(|t| {
-            self.start.elapsed() + Duration::from_secs_f64(state.seconds_before) >= t
-        }) || params.env_step_budget.is_some_and(|b| steps_so_far >= b)
+        } else if params
+            .time_limit
+            .is_some_and(|t| seconds >= t.as_secs_f64())
+            || params.env_step_budget.is_some_and(|b| steps_so_far >= b)
         {
             state.finished = true;
         } else {
