@@ -23,8 +23,8 @@
 //! - `setup-box2d`, `test-box2d`, `cargo-box2d`: cmake for Box2D's build
 //!   into target/box2d/, ene-box2d's tests with Box2D, and any cargo
 //!   command with cmake provided;
-//! - `cross-check-lunarlander`: a natively trained LunarLander policy
-//!   scored in gymnasium;
+//! - `cross-check-policy`: natively trained LunarLander and HalfCheetah
+//!   policy files scored in gymnasium through the Python package;
 //! - `setup-text`, `cross-check-text`: 20 Newsgroups and Reuters R8 into
 //!   target/text/, and plan-text against scikit-learn on them (TF-IDF,
 //!   chi-squared, PLAN's accuracy beside scikit-learn's models);
@@ -53,6 +53,7 @@ mod peers_control;
 mod peers_lunarlander;
 mod peers_mujoco;
 mod peers_steps;
+mod policy_check;
 mod python;
 mod report;
 mod text;
@@ -162,8 +163,8 @@ enum Task {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true, required = true)]
         args: Vec<String>,
     },
-    /// Train a LunarLander policy natively, score it in gymnasium (a venv it creates), compare the means.
-    CrossCheckLunarlander {
+    /// Train LunarLander and HalfCheetah policies natively, score their policy files in gymnasium through the plan_ene wheel (a venv it creates), compare.
+    CrossCheckPolicy {
         /// The Python that creates the venv.
         #[arg(long, default_value = "python3")]
         python: String,
@@ -296,7 +297,7 @@ fn main() -> ExitCode {
         Task::SetupBox2d { python } => box2d_setup::ensure(&python).map(|_| ()),
         Task::TestBox2d { python } => box2d_setup::test(&python),
         Task::CargoBox2d { python, args } => box2d_setup::cargo(&python, &args),
-        Task::CrossCheckLunarlander { python } => box2d::cross_check(&python),
+        Task::CrossCheckPolicy { python } => policy_check::run(&python),
         Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
         Task::BenchPeers(args) => peers::bench_peers(&args),
         Task::SetupText { python } => text::ensure(&python).map(|_| ()),

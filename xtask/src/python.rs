@@ -34,8 +34,15 @@ pub(crate) fn wheel_in_test_venv(python: &str) -> Result<(PathBuf, PathBuf), Str
         .filter_map(|e| e.ok().map(|e| e.path()))
         .find(|p| p.extension().is_some_and(|x| x == "whl"))
         .ok_or_else(|| format!("maturin left no wheel in {WHEELS}"))?;
+    install_wheel(&py, &wheel, "the test venv")?;
+    Ok((py, wheel))
+}
+
+/// Installs the wheel (alone: its requirements are the venv's) into the
+/// venv of `py`, replacing any earlier build.
+pub(crate) fn install_wheel(py: &Path, wheel: &Path, venv: &str) -> Result<(), String> {
     succeed(
-        Command::new(&py)
+        Command::new(py)
             .args([
                 "-m",
                 "pip",
@@ -44,10 +51,9 @@ pub(crate) fn wheel_in_test_venv(python: &str) -> Result<(PathBuf, PathBuf), Str
                 "--no-deps",
                 "--force-reinstall",
             ])
-            .arg(&wheel),
-        "pip install the wheel into the test venv",
-    )?;
-    Ok((py, wheel))
+            .arg(wheel),
+        &format!("pip install the wheel into {venv}"),
+    )
 }
 
 /// `cargo xtask test-python`: the wheel, pytest (nothing may skip: the CLI
@@ -98,12 +104,7 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
     let fresh = std::env::current_dir()
         .map_err(|e| e.to_string())?
         .join(pinned_venv(python, FRESH_VENV, &[RUNTIME_REQUIREMENTS])?);
-    succeed(
-        Command::new(&fresh)
-            .args(["-m", "pip", "install", "-q", "--no-deps"])
-            .arg(&wheel),
-        "pip install the wheel into a fresh venv",
-    )?;
+    install_wheel(&fresh, &wheel, "a fresh venv")?;
     succeed(
         Command::new(&fresh).args(["-c", "import plan_ene; print('plan_ene', plan_ene.__all__)"]),
         "import plan_ene in the fresh venv",

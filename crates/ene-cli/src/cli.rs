@@ -61,10 +61,6 @@ pub struct TrainCommand {
     /// (curve.png).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Where the last run's best controller goes, as plain JSON (for a
-    /// script that acts as it does in another simulator).
-    #[arg(long)]
-    pub export: Option<PathBuf>,
     /// With `--out`: a checkpoint every this many generations…
     #[arg(long, default_value_t = 10)]
     pub checkpoint_every: usize,

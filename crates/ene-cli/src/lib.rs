@@ -21,8 +21,6 @@
 //!   ([`Keeping`], over `ene_control::ControlRun`).
 //! - `ene play`: one episode of a policy drawn from its task's
 //!   `ene_env::Scene`s, as a GIF or a filmstrip (plan-plot).
-//! - [`ControllerExport`]: a controller as plain JSON, for scripts that
-//!   act as it does in another simulator.
 //!
 //! ```
 //! use clap::Parser;
@@ -54,7 +52,7 @@ mod checkpoint;
 pub mod cli;
 pub mod commands;
 mod error;
-mod export;
+mod policy_parts;
 mod progress;
 mod run_dir;
 mod task;
@@ -64,12 +62,11 @@ mod train_args;
 
 pub use checkpoint::{CHECKPOINT_MAGIC, CHECKPOINT_VERSION, Checkpoint, Kept, SavedRun};
 pub use error::CliError;
-pub use export::{ControllerExport, Layer, Normalizer};
 pub use run_dir::{LogLine, RunDir, TimeLine};
 pub use task::{Engine, TaskDefaults, TaskId, WithEnv};
 pub use throughput::{BenchPolicy, seconds_per_generation, steps_per_second};
 pub use train::{Keeping, Trained, Verbosity, best_run};
 pub use train_args::{
-    HELD_OUT_START, MapKind, PolicyKind, SearchKind, Selection, TEST_START, TrainArgs,
-    held_out_range,
+    DEFAULT_GENERATIONS, HELD_OUT_START, MapKind, PolicyKind, SearchKind, Selection, TEST_START,
+    TrainArgs, held_out_range,
 };

@@ -1,32 +1,69 @@
-//! A run's progress on stderr: a bar on a terminal (generation against the
-//! budget, best training return, time), one line a generation elsewhere
+//! A run's progress on stderr: a bar on a terminal (the run against its
+//! budget, in steps, seconds or generations, with the best training and
+//! held-out returns and steps per second), one line a generation elsewhere
 //! (a log file keeps every line), nothing with `--quiet`.
 
 use std::io::IsTerminal;
-use std::time::Instant;
 
-use ene_control::RunLog;
-use ene_train::{GenerationRecord, Observer};
+use ene_control::{RunLog, RunState};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::train::Verbosity;
 use crate::train_args::TrainArgs;
 
+/// What the bar measures the run against: the budget that bounds it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Budget {
+    Steps(u64),
+    Seconds(f64),
+    Generations(usize),
+}
+
+impl Budget {
+    fn of(args: &TrainArgs) -> Self {
+        match (args.steps, args.time_budget()) {
+            (Some(n), _) => Budget::Steps(n),
+            (None, Some(s)) => Budget::Seconds(s),
+            (None, None) => Budget::Generations(args.generation_budget()),
+        }
+    }
+
+    /// The bar's length and its position after `generation` generations,
+    /// `steps` steps and `seconds` seconds.
+    fn length(self) -> u64 {
+        match self {
+            Budget::Steps(n) => n,
+            Budget::Seconds(s) => s.ceil() as u64,
+            Budget::Generations(g) => g as u64,
+        }
+    }
+
+    fn position(self, generation: usize, steps: u64, seconds: f64) -> u64 {
+        let at = match self {
+            Budget::Steps(_) => steps,
+            Budget::Seconds(_) => seconds as u64,
+            Budget::Generations(_) => generation as u64,
+        };
+        at.min(self.length())
+    }
+}
+
 /// Reports one run's generations.
 pub(crate) struct Progress {
     seed: u64,
-    start: Instant,
     verbosity: Verbosity,
+    budget: Budget,
     bar: Option<ProgressBar>,
 }
 
 impl Progress {
     pub(crate) fn new(args: &TrainArgs, seed: u64, verbosity: Verbosity) -> Self {
+        let budget = Budget::of(args);
         let bar =
             (verbosity == Verbosity::Progress && std::io::stderr().is_terminal()).then(|| {
-                let bar = ProgressBar::new(args.generations as u64);
+                let bar = ProgressBar::new(budget.length());
                 let style = ProgressStyle::with_template(
-                    "seed {prefix} {bar:30} gen {pos}/{len}  {msg}  {elapsed} (eta {eta})",
+                    "seed {prefix} {bar:30} {percent:>3}%  {msg}  {elapsed} (eta {eta})",
                 )
                 .unwrap_or_else(|_| ProgressStyle::default_bar());
                 bar.set_style(style);
@@ -35,20 +72,56 @@ impl Progress {
             });
         Self {
             seed,
-            start: Instant::now(),
             verbosity,
+            budget,
             bar,
         }
     }
 
     /// Says the run continues after `generation` generations.
-    pub(crate) fn resuming(&self, generation: usize) {
+    pub(crate) fn resuming<G>(&self, state: &RunState<G>) {
         match &self.bar {
-            Some(b) => b.set_position(generation as u64),
+            Some(_) => self.update(state),
             None if self.verbosity == Verbosity::Progress => {
-                eprintln!("seed {}: resuming after generation {generation}", self.seed);
+                eprintln!(
+                    "seed {}: resuming after generation {}",
+                    self.seed, state.generation
+                );
             }
             None => {}
+        }
+    }
+
+    /// Shows the run after its latest generation.
+    pub(crate) fn update<G>(&self, state: &RunState<G>) {
+        let Some(last) = state.history.last() else {
+            return;
+        };
+        let steps = state.env_steps.last().copied().unwrap_or(0);
+        let seconds = last.elapsed_seconds;
+        let held_out = state
+            .held_out_returns
+            .last()
+            .map(|h| format!(", held-out {h:.1}"))
+            .unwrap_or_default();
+        let rate = if seconds > 0.0 {
+            format!(", {:.0} steps/s", steps as f64 / seconds)
+        } else {
+            String::new()
+        };
+        match (&self.bar, self.verbosity) {
+            (Some(b), _) => {
+                b.set_position(self.budget.position(state.generation, steps, seconds));
+                b.set_message(format!(
+                    "gen {}, best training {:.1}{held_out}{rate}",
+                    last.generation, last.best_fitness
+                ));
+            }
+            (None, Verbosity::Progress) => eprintln!(
+                "  generation {:>3}: best training return {:>9.1}{held_out} ({steps} steps, {seconds:.0} s)",
+                last.generation, last.best_fitness
+            ),
+            (None, Verbosity::Quiet) => {}
         }
     }
 
@@ -77,20 +150,16 @@ impl Progress {
     }
 }
 
-impl Observer for Progress {
-    fn on_generation(&mut self, r: &GenerationRecord) {
-        match (&self.bar, self.verbosity) {
-            (Some(b), _) => {
-                b.set_position(r.generation as u64 + 1);
-                b.set_message(format!("best training return {:.1}", r.best_fitness));
-            }
-            (None, Verbosity::Progress) => eprintln!(
-                "  generation {:>3}: best training return {:>9.1} ({:.0} s)",
-                r.generation,
-                r.best_fitness,
-                self.start.elapsed().as_secs_f64()
-            ),
-            (None, Verbosity::Quiet) => {}
-        }
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_bar_measures_the_budget_that_bounds_the_run() {
+        assert_eq!(Budget::Steps(1000).position(3, 400, 9.0), 400);
+        assert_eq!(Budget::Steps(1000).position(3, 4000, 9.0), 1000);
+        assert_eq!(Budget::Seconds(60.0).position(3, 400, 9.5), 9);
+        assert_eq!(Budget::Generations(10).position(3, 400, 9.0), 3);
+        assert_eq!(Budget::Seconds(0.5).length(), 1);
     }
 }

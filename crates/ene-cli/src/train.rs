@@ -10,7 +10,7 @@ use ene_control::{
 };
 use ene_env::Environment;
 use ene_evolve::{AskTell, EvolveError, Genome, Search};
-use ene_train::{MlpGenome, PlanGenome};
+use ene_train::{MlpGenome, PlanGenome, Silent};
 use plan_activations::{Activation, Potentiation};
 use plan_core::Matrix;
 use rand::SeedableRng;
@@ -268,7 +268,7 @@ impl TrainArgs {
             },
             hidden: self.hidden.clone(),
             population: self.population,
-            generations: self.generations,
+            generations: Some(self.generation_budget()).filter(|&g| g != usize::MAX),
             episodes: self.episodes,
             held_out: self.held_out,
             test: self.test,
@@ -364,16 +364,17 @@ impl<E: Environment + Clone + Sync> Run<'_, '_, E> {
         let (args, env, params) = (self.args, self.env, self.params);
         let seed = params.seed();
         let mut search = args.search::<E, G>(env, params)?;
-        let mut progress = Progress::new(args, seed, self.verbosity);
+        let progress = Progress::new(args, seed, self.verbosity);
         let mut run = match (self.saved, self.keeping.as_deref()) {
             (Some(saved), Some(k)) => {
                 let state = saved.state::<G>(&k.dir.checkpoint())?;
-                progress.resuming(state.generation);
+                progress.resuming(&state);
                 ControlRun::resume(env, params, search.as_mut(), state)?
             }
             _ => ControlRun::new(env, params, search.as_mut())?,
         };
-        while run.step(&mut progress)? {
+        while run.step(&mut Silent)? {
+            progress.update(run.state());
             if let Some(k) = self.keeping.as_deref_mut()
                 && k.due(run.state().generation)
             {

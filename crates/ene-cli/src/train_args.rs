@@ -22,6 +22,9 @@ pub const HELD_OUT_START: u64 = 1_000_000;
 /// Test seeds start here, far from the training and held-out seeds.
 pub const TEST_START: u64 = 2_000_000;
 
+/// The generation budget of a run that no other budget bounds.
+pub const DEFAULT_GENERATIONS: usize = 100;
+
 /// The seeds of `n` held-out episodes.
 pub fn held_out_range(n: u64) -> Range<u64> {
     HELD_OUT_START..HELD_OUT_START + n
@@ -123,9 +126,10 @@ pub struct TrainArgs {
     /// Genomes per generation.
     #[arg(long, default_value_t = 50)]
     pub population: usize,
-    /// The generation budget.
-    #[arg(long, default_value_t = 100)]
-    pub generations: usize,
+    /// The generation budget (default: 100, or none when `--steps`,
+    /// `--seconds` or `--minutes` bound the run).
+    #[arg(long)]
+    pub generations: Option<usize>,
     /// Episodes per genome per generation (the same seeds for all): more
     /// make each return less a matter of luck (the paper's HalfCheetah
     /// runs take 1).
@@ -233,6 +237,21 @@ impl TrainArgs {
         held_out_range(self.held_out)
     }
 
+    /// The generations a run may take: `--generations`, else 100 unless
+    /// another budget bounds the run.
+    pub fn generation_budget(&self) -> usize {
+        match self.generations {
+            Some(n) => n,
+            None if self.steps.is_some() || self.time_budget().is_some() => usize::MAX,
+            None => DEFAULT_GENERATIONS,
+        }
+    }
+
+    /// `--seconds` or `--minutes`, in seconds.
+    pub fn time_budget(&self) -> Option<f64> {
+        self.seconds.or(self.minutes.map(|m| m * 60.0))
+    }
+
     /// The strategy's name, as `--strategy` spells it.
     pub fn strategy_name(&self) -> String {
         self.search
@@ -263,14 +282,14 @@ impl TrainArgs {
     pub fn params(&self, seed: u64, defaults: TaskDefaults) -> Result<ControlParams, ControlError> {
         let mut builder = ControlParams::builder()
             .population(self.population)
-            .generations(self.generations)
+            .generations(self.generation_budget())
             .episodes(self.episodes)
             .seed(seed)
             .held_out(self.held_out_seeds());
         if let Some(t) = self.target {
             builder = builder.target_return(t);
         }
-        if let Some(s) = self.seconds.or(self.minutes.map(|m| m * 60.0)) {
+        if let Some(s) = self.time_budget() {
             let limit =
                 Duration::try_from_secs_f64(s).map_err(|e| ControlError::InvalidParameter {
                     name: "seconds",

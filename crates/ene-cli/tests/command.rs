@@ -187,3 +187,23 @@ fn with_both_engines_every_task_is_here() {
         assert!(e["observation_dim"].as_u64().is_some(), "{e}");
     }
 }
+
+/// Loading gymnasium's MuJoCo models prints nothing: MuJoCo's deprecation
+/// of their `settotalmass` is not a user's concern, and no log file is
+/// left in the working folder.
+#[cfg(feature = "mujoco")]
+#[test]
+fn the_mujoco_tasks_load_without_a_warning() {
+    let dir = temp("quiet");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_ene"))
+        .arg("envs")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("HalfCheetah-v5") && stdout.contains("Humanoid-v5"));
+    assert_eq!(String::from_utf8_lossy(&out.stderr), "");
+    assert!(!dir.join("MUJOCO_LOG.TXT").exists());
+}

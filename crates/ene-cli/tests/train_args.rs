@@ -96,6 +96,21 @@ fn minutes_are_sixty_seconds_and_a_negative_budget_is_an_error() {
 }
 
 #[test]
+fn a_time_or_step_budget_lifts_the_default_generation_budget() {
+    let generations = |flags: &str| {
+        let mut argv = vec!["train"];
+        argv.extend(flags.split_whitespace());
+        let args = Flags::parse_from(argv).train;
+        args.params(0, Default::default()).unwrap().generations()
+    };
+    assert_eq!(generations(""), ene_cli::DEFAULT_GENERATIONS);
+    assert_eq!(generations("--target 400"), ene_cli::DEFAULT_GENERATIONS);
+    assert_eq!(generations("--minutes 5"), usize::MAX);
+    assert_eq!(generations("--steps 1000"), usize::MAX);
+    assert_eq!(generations("--seconds 9 --generations 7"), 7);
+}
+
+#[test]
 fn ene_recombine_is_the_candidates_flags_and_flags_override_it() {
     let evolver = |extra: &[&str]| {
         args(extra)

@@ -101,8 +101,9 @@ pub struct TrainLog {
     pub hidden: Vec<usize>,
     /// Genomes per generation.
     pub population: usize,
-    /// The generation budget.
-    pub generations: usize,
+    /// The generation budget; `None` when the run had none (another
+    /// budget bounded it).
+    pub generations: Option<usize>,
     /// Episodes per genome per generation.
     pub episodes: usize,
     /// Held-out episodes each generation's best is judged on.

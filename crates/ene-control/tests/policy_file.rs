@@ -176,8 +176,8 @@ proptest! {
     })]
 
     /// Random bytes, and valid frames around random bodies, decode to an
-    /// error without a panic (a frame's checksum is right, so the body's
-    /// decoding and checks are what is fuzzed).
+    /// error without a panic and never to a policy (a frame's checksum is
+    /// right, so the body's decoding and checks are what is fuzzed).
     #[test]
     fn fuzzed_files_give_no_panic_and_no_policy(
         body in proptest::collection::vec(any::<u8>(), 0..600),
@@ -186,7 +186,32 @@ proptest! {
         let path = Path::new("fuzz.enepolicy");
         prop_assert!(PolicyFile::from_bytes(&body, path).is_err());
         let framed = plan_io::frame::frame(ene_control::POLICY_MAGIC, 1, kind, &body);
-        let _ = PolicyFile::from_bytes(&framed, path);
+        prop_assert!(PolicyFile::from_bytes(&framed, path).is_err());
+    }
+
+    /// A golden file's body with bytes overwritten, framed with a right
+    /// checksum, goes through every check of the decoder: it gives no
+    /// panic, and whatever loads is a policy that saves and loads back to
+    /// itself (a changed weight is still a policy).
+    #[test]
+    fn mutated_bodies_give_no_panic_and_only_whole_policies(
+        which in 0usize..2,
+        edits in proptest::collection::vec((any::<prop::sample::Index>(), any::<u8>()), 1..6),
+    ) {
+        let (_, golden) = &golden_policies()[which];
+        let bytes = golden.to_bytes().unwrap();
+        let frame = plan_io::frame::unframe(&bytes, ene_control::POLICY_MAGIC, POLICY_FORMAT_VERSION).unwrap();
+        let mut body = frame.body.to_vec();
+        for (at, value) in edits {
+            let i = at.index(body.len());
+            body[i] = value;
+        }
+        let framed = plan_io::frame::frame(ene_control::POLICY_MAGIC, frame.version, frame.kind, &body);
+        let path = Path::new("fuzz.enepolicy");
+        if let Ok(policy) = PolicyFile::from_bytes(&framed, path) {
+            let again = PolicyFile::from_bytes(&policy.to_bytes().unwrap(), path).unwrap();
+            prop_assert_eq!(again, policy);
+        }
     }
 }
 

@@ -143,19 +143,58 @@ impl Sim {
     }
 }
 
-/// MuJoCo writes every warning to `MUJOCO_LOG.TXT` in the working
-/// directory (loading gymnasium's models warns that `settotalmass` is
-/// deprecated); warnings go to the console only.
+/// MuJoCo's messages, routed once through [`forward`] instead of its own
+/// handler, which writes every warning to `MUJOCO_LOG.TXT` in the working
+/// directory as well as to the console.
 fn quiet_log_file() {
     static QUIET: Once = Once::new();
     QUIET.call_once(|| {
-        // SAFETY: MuJoCo's log configuration is a global that must not be
+        // SAFETY: MuJoCo's log handler is a global that must not be
         // written while another thread uses MuJoCo. Every use of MuJoCo in
         // this crate starts with a model loaded here, after this `Once`,
         // which holds every other loader until the write is done.
         #[allow(unsafe_code)]
         unsafe {
-            set_log_config(log_config().with_logto_file(false));
+            set_log_handler(forward);
         }
     });
+}
+
+/// Warnings and errors to stderr, except one: gymnasium's HalfCheetah
+/// model sets the compiler's `settotalmass`, which MuJoCo 3.17 calls
+/// deprecated on every load, though the model (not ours to change) is
+/// what the golden trajectories were recorded with.
+fn forward(message: &MjLogMessage) {
+    let level = message.level();
+    if level != MjtLogLevel::mjLOG_WARNING && level != MjtLogLevel::mjLOG_ERROR {
+        return;
+    }
+    let subject = message.subject();
+    if is_settotalmass_deprecation(subject) {
+        return;
+    }
+    match message.body() {
+        Some(body) if !body.is_empty() => eprintln!("MuJoCo: {subject}\n{body}"),
+        _ => eprintln!("MuJoCo: {subject}"),
+    }
+}
+
+/// Whether a message is MuJoCo's deprecation of `settotalmass`.
+fn is_settotalmass_deprecation(subject: &str) -> bool {
+    subject.contains("'settotalmass' is deprecated")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_the_settotalmass_deprecation_is_dropped() {
+        assert!(is_settotalmass_deprecation(
+            "compiler attribute 'settotalmass' is deprecated and will be removed in a future release: scale the masses and densities in the model, or call mj_setTotalmass and mj_setConst on the compiled model"
+        ));
+        assert!(!is_settotalmass_deprecation(
+            "Nan, Inf or huge value in QACC at DOF 0. The simulation is unstable. Time = 0.0100."
+        ));
+    }
 }

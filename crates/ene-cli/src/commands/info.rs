@@ -8,7 +8,7 @@ use ene_env::{ActionSpace, Environment};
 use serde::Serialize;
 
 use crate::error::CliError;
-use crate::export::PolicyParts;
+use crate::policy_parts::PolicyParts;
 use crate::task::{TaskId, WithEnv};
 
 /// One task of `ene envs`.

@@ -11,7 +11,6 @@ use super::pretty;
 use crate::checkpoint::Checkpoint;
 use crate::cli::TrainCommand;
 use crate::error::CliError;
-use crate::export::ControllerExport;
 use crate::run_dir::{RunDir, write};
 use crate::task::WithEnv;
 use crate::train::{Keeping, Verbosity, best_run};
@@ -38,7 +37,7 @@ struct SavedCommand {
 }
 
 /// `ene train`: every run, then the run directory (kept as the runs go),
-/// the JSON log and the export, as the command asks.
+/// the JSON log, as the command asks.
 pub fn train(cmd: &TrainCommand) -> Result<TrainOutcome, CliError> {
     check(cmd)?;
     let dir = match &cmd.out {
@@ -164,11 +163,6 @@ impl WithEnv for TrainWork<'_> {
         })?;
         if let Some(path) = &cmd.train.json {
             write(path, &pretty(&log)?)?;
-        }
-        if let (Some(path), Some(last)) = (&cmd.export, runs.last()) {
-            let seeds = cmd.train.held_out_seeds().collect();
-            let export = ControllerExport::new(&last.policy, &env, seeds)?;
-            write(path, &pretty(&export)?)?;
         }
         Ok(TrainOutcome {
             best_seed: best.log.seed,
