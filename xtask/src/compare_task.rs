@@ -215,6 +215,8 @@ pub(crate) const TASKS: [Task; 14] = [
             max_seeds: 10,
         },
     },
+    // 5 M steps, the budget of ENE's LunarLander bar (200 on 100
+    // held-out episodes within 5 M steps); it was 15 M.
     Task {
         id: "lunarlander-plan",
         kind: Kind::Native {
@@ -223,7 +225,7 @@ pub(crate) const TASKS: [Task; 14] = [
             threshold: Some(200.0),
             population: 300,
             episodes: 3,
-            steps: 15_000_000,
+            steps: 5_000_000,
             extra: &["--normalize", "false"],
             max_seeds: 10,
         },
