@@ -3,16 +3,17 @@
 //! Box2D once cmake is set up (`setup-box2d`); without Python or pip the
 //! rows say they were skipped, why and how to fix it.
 
-use crate::native::{Experiment, Stop};
+use crate::native::{Experiment, OURS, PAPER, Stop};
 
 /// The paper's two setups, judged as its test is: on 100 held-out
 /// episodes, against gymnasium's "solved" 200 (the paper's 300 in the
 /// note).
-pub(crate) const EXPERIMENTS: [Experiment; 2] = [
+pub(crate) const EXPERIMENTS: [Experiment; 3] = [
     Experiment {
         id: "control-lunarlander-plan",
         task: "lunarlander",
         policy: "plan",
+        strategy: PAPER,
         describe: "ENE + PLAN policy (no hidden layer), pop 300, weight-mutation threshold 4",
         population: 300,
         episodes: 3,
@@ -31,10 +32,33 @@ pub(crate) const EXPERIMENTS: [Experiment; 2] = [
             "paper: \"over 300 within minutes\", 324 \"within seconds\" with 300 individuals and no hidden layer, scored on one fixed episode seed (75) as the best training episode",
         ),
     },
+    // The row above with ENE as we ship it: the same setup and budget,
+    // without the per-task mutation threshold.
+    Experiment {
+        id: "control-lunarlander-plan-ours",
+        task: "lunarlander",
+        policy: "plan",
+        strategy: OURS,
+        describe: "our default ENE (ranks, weighted recombination, adapted Gaussian steps) + PLAN policy, pop 300, raw observations",
+        population: 300,
+        episodes: 3,
+        generations: 150,
+        quick_generations: 5,
+        held_out: 100,
+        max_seeds: 5,
+        threshold: Some(200.0),
+        stop: Stop::At(300.0),
+        extra: &["--normalize", "false"],
+        figure: "control-lunarlander.png",
+        note: Some(
+            "not the paper's ENE: the row above, run with `ene train`'s default strategy and no per-task threshold",
+        ),
+    },
     Experiment {
         id: "control-lunarlander-mlp-expert",
         task: "lunarlander",
         policy: "mlp",
+        strategy: PAPER,
         describe: "ENE + MLP 256×256 tanh, the paper's expert setup (pop 300, 10 shared episode seeds a generation, max-abs actions, raw observations)",
         population: 300,
         episodes: 10,

@@ -235,10 +235,10 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
         reference: task.threshold().map(|t| ("threshold".into(), t)),
         ..LinePanel::default()
     };
-    // The main four and the candidate: the ablations' curves sit on ENE's.
+    // The main strategies: the ablations' curves sit on the paper's ENE's.
     for (colour, (strategy, runs)) in per
         .iter()
-        .filter(|(s, _)| Strategy::MAIN.contains(s) || *s == Strategy::EneRecombine)
+        .filter(|(s, _)| Strategy::MAIN.contains(s))
         .enumerate()
     {
         let (mut line, mut band) = (Vec::new(), Vec::new());

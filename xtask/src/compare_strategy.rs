@@ -11,25 +11,28 @@ use ene_evolve::{
 /// A strategy of the comparison.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Strategy {
-    /// ENE as this project ships it.
+    /// ENE as this project ships it (`ene train`'s default): ranks,
+    /// children of the good half's weighted mean moved by an adapted
+    /// Gaussian step, mutants of the good half.
     Ene,
-    /// ENE with the reference's operator semantics (DEVIATIONS #7, #8,
-    /// #10, #11, #15 all off).
+    /// The paper's ENE, with our deviations (DEVIATIONS #7–#15).
+    EnePaper,
+    /// The paper's ENE with the reference's operator semantics
+    /// (DEVIATIONS #7, #8, #10, #11, #15 all off).
     EneReference,
-    /// ENE with one of our deviations off (an ablation).
+    /// The paper's ENE with one of our deviations off (an ablation).
     EneWithout(Deviation),
-    /// ENE with crossover blocks scaled relative to the generation's best
-    /// (`BlockScale::RelativeToBest`), the candidate default.
+    /// The paper's ENE with crossover blocks scaled relative to the
+    /// generation's best (`BlockScale::RelativeToBest`).
     EneRelative,
-    /// ENE with fitness normalised by rank (`FitnessShaping::Ranks`).
+    /// The paper's ENE with fitness normalised by rank
+    /// (`FitnessShaping::Ranks`).
     EneRanks,
-    /// ENE with ranks, weights mutated by Gaussian perturbation
-    /// (`WeightMutation::Perturb`, a fixed σ) and mutants made from the
-    /// good half only.
+    /// The paper's ENE with ranks, weights mutated by Gaussian
+    /// perturbation (`WeightMutation::Perturb`, a fixed σ) and mutants
+    /// made from the good half only: `Ene` without its recombined
+    /// children.
     EnePerturb,
-    /// `EnePerturb` whose children are the good half's weighted mean
-    /// moved by an adapted Gaussian step (`Recombination::Weighted`).
-    EneRecombine,
     /// CMA-ES from zero weights, σ₀ = 0.5, Hansen's default λ.
     Cmaes,
     /// ARS V1-t (V2-t on control, whose observations are normalised), from
@@ -73,9 +76,10 @@ impl Deviation {
 }
 
 impl Strategy {
-    /// The four strategies every task runs.
-    pub(crate) const MAIN: [Strategy; 4] = [
+    /// The strategies every task runs.
+    pub(crate) const MAIN: [Strategy; 5] = [
         Strategy::Ene,
+        Strategy::EnePaper,
         Strategy::EneReference,
         Strategy::Cmaes,
         Strategy::Ars,
@@ -90,7 +94,6 @@ impl Strategy {
                 Strategy::EneRelative,
                 Strategy::EneRanks,
                 Strategy::EnePerturb,
-                Strategy::EneRecombine,
             ]);
         }
         v
@@ -100,12 +103,12 @@ impl Strategy {
     pub(crate) fn id(self) -> String {
         match self {
             Strategy::Ene => "ene".into(),
+            Strategy::EnePaper => "ene-paper".into(),
             Strategy::EneReference => "ene-reference".into(),
             Strategy::EneWithout(d) => format!("ene-without-{}", d.id().0),
             Strategy::EneRelative => "ene-relative".into(),
             Strategy::EneRanks => "ene-ranks".into(),
             Strategy::EnePerturb => "ene-perturb".into(),
-            Strategy::EneRecombine => "ene-recombine".into(),
             Strategy::Cmaes => "cmaes".into(),
             Strategy::Ars => "ars".into(),
         }
@@ -114,16 +117,18 @@ impl Strategy {
     /// What it is, for the report.
     pub(crate) fn describe(self) -> String {
         match self {
-            Strategy::Ene => "ENE (our defaults)".into(),
-            Strategy::EneReference => "ENE, the reference's operator semantics".into(),
-            Strategy::EneWithout(d) => format!("ENE without #{} ({})", d.id().0, d.id().1),
-            Strategy::EneRelative => "ENE, blocks scaled relative to the best".into(),
-            Strategy::EneRanks => "ENE, fitness normalised by rank".into(),
-            Strategy::EnePerturb => format!(
-                "ENE, ranks, Gaussian weight steps (σ {PERTURB_SIGMA}), mutants of the good half"
+            Strategy::Ene => format!(
+                "ENE (our default): ranks, children of the good half's weighted mean and mutants of the good half, Gaussian steps from σ {RECOMBINE_SIGMA}, adapted"
             ),
-            Strategy::EneRecombine => format!(
-                "ENE, ranks, children of the good half's weighted mean and mutants of the good half, Gaussian steps from σ {RECOMBINE_SIGMA}, adapted"
+            Strategy::EnePaper => "the paper's ENE, with our deviations".into(),
+            Strategy::EneReference => "the paper's ENE, the reference's operator semantics".into(),
+            Strategy::EneWithout(d) => {
+                format!("the paper's ENE without #{} ({})", d.id().0, d.id().1)
+            }
+            Strategy::EneRelative => "the paper's ENE, blocks scaled relative to the best".into(),
+            Strategy::EneRanks => "the paper's ENE, fitness normalised by rank".into(),
+            Strategy::EnePerturb => format!(
+                "the paper's ENE, ranks, Gaussian weight steps (σ {PERTURB_SIGMA}), mutants of the good half"
             ),
             Strategy::Cmaes => "CMA-ES (σ₀ 0.5, default λ, from 0)".into(),
             Strategy::Ars => "ARS V1-t (N 8, b 4, α 0.02, ν 0.03, from 0)".into(),
@@ -135,8 +140,8 @@ impl Strategy {
     pub(crate) fn search_kind(self) -> Option<SearchKind> {
         match self {
             Strategy::Ene => Some(SearchKind::Ene),
+            Strategy::EnePaper => Some(SearchKind::EnePaper),
             Strategy::EneReference => Some(SearchKind::EneReference),
-            Strategy::EneRecombine => Some(SearchKind::EneRecombine),
             Strategy::Cmaes => Some(SearchKind::Cmaes),
             Strategy::Ars => Some(SearchKind::Ars),
             Strategy::EneWithout(_)
@@ -151,7 +156,7 @@ impl Strategy {
     pub(crate) fn train_flags(self) -> Option<Vec<String>> {
         if self == Strategy::EnePerturb {
             // evolver_params' settings, as the flags say them.
-            let mut flags: Vec<String> = ["--strategy", "ene", "--ranks", "--sigma"]
+            let mut flags: Vec<String> = ["--strategy", "ene-paper", "--ranks", "--sigma"]
                 .map(str::to_owned)
                 .into();
             flags.push(PERTURB_SIGMA.to_string());
@@ -171,10 +176,10 @@ impl Strategy {
     fn evolver_params(self) -> Result<EvolverParams, String> {
         let deviations = match self {
             Strategy::Ene
+            | Strategy::EnePaper
             | Strategy::EneRelative
             | Strategy::EneRanks
-            | Strategy::EnePerturb
-            | Strategy::EneRecombine => Deviations::OURS,
+            | Strategy::EnePerturb => Deviations::OURS,
             Strategy::EneReference => Deviations::REFERENCE,
             Strategy::EneWithout(d) => Deviations::OURS
                 .without(d.id().0)
@@ -183,8 +188,8 @@ impl Strategy {
         };
         let mut b = EvolverParams::builder().deviations(deviations);
         match self {
-            // ene-cli's `--strategy ene-recombine` is the same preset.
-            Strategy::EneRecombine => b = b.recombine(),
+            // ene-cli's `--strategy ene` is the same preset.
+            Strategy::Ene => b = b.recombine(),
             Strategy::EnePerturb => {
                 b = b
                     .fitness_shaping(FitnessShaping::Ranks)

@@ -5,13 +5,14 @@
 //! where the library is absent). Without Python or pip, every row says it
 //! was skipped, why and how to fix it.
 
-use crate::native::{Experiment, Stop};
+use crate::native::{Experiment, OURS, PAPER, Stop};
 
-pub(crate) const EXPERIMENTS: [Experiment; 6] = [
+pub(crate) const EXPERIMENTS: [Experiment; 7] = [
     Experiment {
         id: "control-halfcheetah-plan",
         task: "halfcheetah",
         policy: "plan",
+        strategy: PAPER,
         describe: "ENE + PLAN policy (no hidden layer), max-abs actions",
         population: 50,
         episodes: 1,
@@ -25,10 +26,30 @@ pub(crate) const EXPERIMENTS: [Experiment; 6] = [
         figure: "control-halfcheetah.png",
         note: None,
     },
+    // The row above with ENE as we ship it: the same setup and budget.
+    Experiment {
+        id: "control-halfcheetah-plan-ours",
+        task: "halfcheetah",
+        policy: "plan",
+        strategy: OURS,
+        describe: "our default ENE (ranks, weighted recombination, adapted Gaussian steps) + PLAN policy, max-abs actions",
+        population: 50,
+        episodes: 1,
+        generations: 70,
+        quick_generations: 5,
+        held_out: 10,
+        max_seeds: 3,
+        stop: Stop::AtThreshold,
+        threshold: Some(3000.0),
+        extra: &["--action-map", "max-abs", "--normalize", "false"],
+        figure: "control-halfcheetah.png",
+        note: Some("not the paper's ENE: the row above, run with `ene train`'s default strategy"),
+    },
     Experiment {
         id: "control-halfcheetah-mlp",
         task: "halfcheetah",
         policy: "mlp",
+        strategy: PAPER,
         describe: "ENE + MLP policy (16 tanh hidden), max-abs actions",
         population: 50,
         episodes: 1,
@@ -53,6 +74,7 @@ pub(crate) const EXPERIMENTS: [Experiment; 6] = [
         id: "control-halfcheetah-paper-plan",
         task: "halfcheetah-paper",
         policy: "plan",
+        strategy: PAPER,
         describe: "ENE + PLAN policy, the paper's setup (timestep 0.003 s, max-abs actions, no activation additions)",
         population: 50,
         episodes: 1,
@@ -72,6 +94,7 @@ pub(crate) const EXPERIMENTS: [Experiment; 6] = [
         id: "control-pusher-plan",
         task: "pusher",
         policy: "plan",
+        strategy: PAPER,
         describe: "ENE + PLAN policy (no hidden layer)",
         population: 50,
         episodes: 3,
@@ -89,6 +112,7 @@ pub(crate) const EXPERIMENTS: [Experiment; 6] = [
         id: "control-pusher-mlp",
         task: "pusher",
         policy: "mlp",
+        strategy: PAPER,
         describe: "ENE + MLP policy (16 tanh hidden)",
         population: 50,
         episodes: 3,
@@ -106,6 +130,7 @@ pub(crate) const EXPERIMENTS: [Experiment; 6] = [
         id: "control-humanoid-plan",
         task: "humanoid",
         policy: "plan",
+        strategy: PAPER,
         describe: "ENE + PLAN policy (no hidden layer)",
         population: 50,
         episodes: 1,

@@ -18,6 +18,8 @@ pub(crate) struct Experiment {
     /// `ene train`'s `--env`.
     pub(crate) task: &'static str,
     pub(crate) policy: &'static str,
+    /// `ene train`'s `--strategy`: [`PAPER`] or [`OURS`].
+    pub(crate) strategy: &'static str,
     pub(crate) describe: &'static str,
     pub(crate) population: usize,
     pub(crate) episodes: usize,
@@ -38,6 +40,11 @@ pub(crate) struct Experiment {
     pub(crate) figure: &'static str,
     pub(crate) note: Option<&'static str>,
 }
+
+/// The paper's ENE (with our deviations), as most rows run it.
+pub(crate) const PAPER: &str = "ene-paper";
+/// ENE as this project ships it, in the rows beside the paper's.
+pub(crate) const OURS: &str = "ene";
 
 /// When a run stops before its budget (`ene train --target`).
 pub(crate) enum Stop {
@@ -184,6 +191,7 @@ fn run(
         let _ = std::fs::remove_dir_all(&run_dir);
         let mut cmd = Command::new(binary);
         cmd.args(["train", "--env", e.task, "--policy", e.policy])
+            .args(["--strategy", e.strategy])
             .arg("--out")
             .arg(&run_dir)
             .args(["--seeds", &seeds.to_string()])

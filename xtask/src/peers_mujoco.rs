@@ -32,16 +32,16 @@ pub(crate) struct MujocoRows {
     generation_ours_s: f64,
     generation_ratio: f64,
     pusher_ours: RunSummary,
-    /// Ours with `--relative-blocks`.
-    pusher_relative: RunSummary,
+    /// Ours with the paper's ENE (`--strategy ene-paper`).
+    pusher_paper: RunSummary,
     pusher_reference: RunSummary,
     pusher_ours_held_out: Vec<f64>,
-    pusher_relative_held_out: Vec<f64>,
+    pusher_paper_held_out: Vec<f64>,
     pusher_reference_held_out: Vec<f64>,
-    /// Two-sided Mann–Whitney p-values of ours (at the defaults, and with
-    /// relative blocks) against the reference's best held-out returns.
+    /// Two-sided Mann–Whitney p-values of ours (at the defaults, and the
+    /// paper's ENE) against the reference's best held-out returns.
     pusher_p_value: Option<f64>,
-    pusher_relative_p_value: Option<f64>,
+    pusher_paper_p_value: Option<f64>,
 }
 
 /// Runs the MuJoCo cases, alternating the two sides, `seeds` Pusher runs
@@ -105,9 +105,8 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
     }
     let states = std::fs::read_to_string(states_file).map_err(|e| e.to_string())?;
     let (pop, episodes, generations) = PUSHER;
-    // Our side at its defaults, and with blocks scaled relative to the
-    // best (BlockScale::RelativeToBest): every Pusher return is negative,
-    // so the default scale shrinks every block (docs/PERFORMANCE.md).
+    // Our side at its defaults, and with the paper's ENE, the reference's
+    // algorithm (docs/ENE.md).
     let ours_run = |seed: u64, extra: &[&str]| -> Result<ControlRun, String> {
         let json = Path::new("target/pusher-ours.json");
         let status = Command::new(ours)
@@ -132,11 +131,10 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
         let run = log.runs.first().ok_or("our Pusher run logged no run")?;
         Ok(crate::native::control_run(run, None))
     };
-    let (mut ours_runs, mut relative_runs, mut reference_runs) =
-        (Vec::new(), Vec::new(), Vec::new());
+    let (mut ours_runs, mut paper_runs, mut reference_runs) = (Vec::new(), Vec::new(), Vec::new());
     for seed in 0..seeds {
         ours_runs.push(ours_run(seed, &[])?);
-        relative_runs.push(ours_run(seed, &["--relative-blocks"])?);
+        paper_runs.push(ours_run(seed, &["--strategy", "ene-paper"])?);
         let out = Command::new(&reference)
             .args(["benches/peers/reference_mujoco.py", "train", "Pusher-v5"])
             .args([pop, episodes, generations].map(|v| v.to_string()))
@@ -155,9 +153,9 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
         );
     }
     let held_out = |runs: &[ControlRun]| runs.iter().map(|r| r.best_held_out).collect::<Vec<_>>();
-    let (ours_held_out, relative_held_out, reference_held_out) = (
+    let (ours_held_out, paper_held_out, reference_held_out) = (
         held_out(&ours_runs),
-        held_out(&relative_runs),
+        held_out(&paper_runs),
         held_out(&reference_runs),
     );
     Ok(MujocoRows {
@@ -166,18 +164,18 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
             &ours_held_out,
             &reference_held_out,
         ),
-        pusher_relative_p_value: plan_experiments::stats::mann_whitney_p(
-            &relative_held_out,
+        pusher_paper_p_value: plan_experiments::stats::mann_whitney_p(
+            &paper_held_out,
             &reference_held_out,
         ),
         generation_ratio: generation_reference_s / generation_ours_s,
         generation_reference_s,
         generation_ours_s,
         pusher_ours_held_out: ours_held_out,
-        pusher_relative_held_out: relative_held_out,
+        pusher_paper_held_out: paper_held_out,
         pusher_reference_held_out: reference_held_out,
         pusher_ours: RunSummary::of(&ours_runs),
-        pusher_relative: RunSummary::of(&relative_runs),
+        pusher_paper: RunSummary::of(&paper_runs),
         pusher_reference: RunSummary::of(&reference_runs),
     })
 }
@@ -202,9 +200,9 @@ pub(crate) fn print(rows: &MujocoRows) {
     };
     side("ours", &rows.pusher_ours_held_out, rows.pusher_p_value);
     side(
-        "ours, --relative-blocks",
-        &rows.pusher_relative_held_out,
-        rows.pusher_relative_p_value,
+        "ours, the paper's ENE",
+        &rows.pusher_paper_held_out,
+        rows.pusher_paper_p_value,
     );
     side("reference", &rows.pusher_reference_held_out, None);
 }

@@ -79,8 +79,6 @@ const CHECKS: [Check; 2] = [
         train: &[
             "--env",
             "HalfCheetah-v5",
-            "--strategy",
-            "ene-recombine",
             "--episodes",
             "1",
             "--generations",

@@ -63,24 +63,40 @@ pub enum Selection {
 }
 
 /// The search strategy of a run.
+///
+/// A run directory's `command.json` names it; the names of earlier
+/// builds (`Ene` for the paper's operators, `EneRecombine` for today's
+/// default) still read as what they meant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
 pub enum SearchKind {
-    /// ENE, our operators.
+    /// ENE as this project ships it (docs/ENE.md): fitness by rank,
+    /// children of the good half's weighted mean, mutants of the good
+    /// half, Gaussian steps adapted over the run (DEVIATIONS.md #16–#18;
+    /// `EvolverParams::builder().recombine()`); the evolver's flags
+    /// override its parts. `ene-recombine` is its name from before it
+    /// became the default.
+    #[value(name = "ene", alias = "ene-recombine")]
+    #[serde(rename = "ene", alias = "EneRecombine")]
     Ene,
-    /// ENE with the reference's operator semantics (docs/DEVIATIONS.md
-    /// #7, #8, #10, #11 and #15 off).
+    /// The paper's ENE: crossover of two parents, uniform redraws,
+    /// fitness normalised by `(f + M) / 2M`, with our deviations
+    /// (DEVIATIONS.md #7–#15).
+    #[value(name = "ene-paper")]
+    #[serde(rename = "ene-paper", alias = "Ene")]
+    EnePaper,
+    /// The paper's ENE with the reference's operator semantics
+    /// (DEVIATIONS.md #7, #8, #10, #11 and #15 off).
+    #[value(name = "ene-reference")]
+    #[serde(rename = "ene-reference", alias = "EneReference")]
     EneReference,
-    /// The candidate ENE (docs/ENE.md): ranks, children of the good
-    /// half's weighted mean, mutants of the good half, Gaussian steps
-    /// adapted over the run (DEVIATIONS.md #16–#18); the evolver's flags
-    /// override its parts.
-    EneRecombine,
     /// CMA-ES from zero weights (σ₀ 0.5, Hansen's default λ); PLAN's
     /// potentiation fixed at linear.
+    #[serde(rename = "cmaes", alias = "Cmaes")]
     Cmaes,
     /// ARS V1-t (V2-t with normalised observations) from zero weights:
     /// 8 directions, the best 4, α 0.02, ν 0.03; PLAN's potentiation fixed
     /// at linear.
+    #[serde(rename = "ars", alias = "Ars")]
     Ars,
 }
 
@@ -95,7 +111,7 @@ impl SearchKind {
         seed: u64,
     ) -> Result<Option<Box<dyn Search<G>>>, BaselineError> {
         Ok(match self {
-            SearchKind::Ene | SearchKind::EneReference | SearchKind::EneRecombine => None,
+            SearchKind::Ene | SearchKind::EnePaper | SearchKind::EneReference => None,
             SearchKind::Cmaes => Some(Box::new(CmaEs::new(
                 start,
                 CmaEsParams::builder().seed(seed).build()?,
@@ -158,7 +174,8 @@ pub struct TrainArgs {
     /// environment steps to this many (an equal budget for comparisons).
     #[arg(long)]
     pub steps: Option<u64>,
-    /// The search strategy (the evolver's flags apply to ENE only).
+    /// The search strategy (the evolver's flags apply to the ENE kinds
+    /// only).
     #[arg(long = "strategy", value_enum, default_value = "ene")]
     pub search: SearchKind,
     /// How outputs become actions (default: the task's).
@@ -309,9 +326,9 @@ impl TrainArgs {
         let add = self
             .activation_add_prob
             .unwrap_or(defaults.activation_add_prob);
-        // The candidate's settings where the flags are silent; the paper's
+        // Our default's settings where the flags are silent; the paper's
         // otherwise.
-        let candidate = self.search == SearchKind::EneRecombine;
+        let candidate = self.search == SearchKind::Ene;
         let mut evolver = EvolverParams::builder().strategy(strategy);
         if candidate {
             evolver = evolver.recombine();

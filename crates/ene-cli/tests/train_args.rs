@@ -4,7 +4,7 @@
 
 use clap::Parser;
 use ene_classic::CartPole;
-use ene_cli::{TEST_START, TrainArgs, Verbosity};
+use ene_cli::{SearchKind, TEST_START, TrainArgs, Verbosity};
 use ene_control::{ControlError, RunLog};
 use ene_env::Environment;
 use ene_evolve::Deviations;
@@ -111,7 +111,7 @@ fn a_time_or_step_budget_lifts_the_default_generation_budget() {
 }
 
 #[test]
-fn ene_recombine_is_the_candidates_flags_and_flags_override_it() {
+fn enes_default_is_the_recombine_preset_and_flags_override_it() {
     let evolver = |extra: &[&str]| {
         args(extra)
             .params(0, Default::default())
@@ -119,8 +119,10 @@ fn ene_recombine_is_the_candidates_flags_and_flags_override_it() {
             .evolver()
             .clone()
     };
-    let candidate = evolver(&["--strategy", "ene-recombine"]);
+    let ours = evolver(&[]);
     let spelled = evolver(&[
+        "--strategy",
+        "ene-paper",
         "--ranks",
         "--sigma",
         "0.5",
@@ -130,12 +132,31 @@ fn ene_recombine_is_the_candidates_flags_and_flags_override_it() {
         "--recombine",
         "0.5",
     ]);
-    assert_eq!(candidate, spelled);
-    assert_ne!(candidate, evolver(&[]), "the paper's ENE is the default");
-    let smaller = evolver(&["--strategy", "ene-recombine", "--recombine", "0.2"]);
+    assert_eq!(ours, spelled);
+    // Its name from before it was the default still runs it.
+    assert_eq!(evolver(&["--strategy", "ene-recombine"]), ours);
+    // The paper's ENE is one switch away.
+    let paper = evolver(&["--strategy", "ene-paper"]);
+    assert_ne!(paper, ours);
+    assert_eq!(paper.recombination(), ene_evolve::Recombination::Pairs);
+    assert_eq!(paper.weight_mutation(), ene_evolve::WeightMutation::Redraw);
+    let smaller = evolver(&["--recombine", "0.2"]);
     assert_eq!(
         smaller.recombination(),
         ene_evolve::Recombination::Weighted { sigma: 0.2 }
     );
-    assert_eq!(smaller.fitness_shaping(), candidate.fitness_shaping());
+    assert_eq!(smaller.fitness_shaping(), ours.fitness_shaping());
+}
+
+#[test]
+fn a_run_directory_of_an_earlier_build_names_its_strategy_as_it_meant_it() {
+    let kind = |name: &str| serde_json::from_str::<SearchKind>(&format!("\"{name}\"")).unwrap();
+    assert_eq!(kind("Ene"), SearchKind::EnePaper);
+    assert_eq!(kind("EneRecombine"), SearchKind::Ene);
+    assert_eq!(kind("EneReference"), SearchKind::EneReference);
+    assert_eq!(kind("ene"), SearchKind::Ene);
+    assert_eq!(
+        serde_json::to_string(&SearchKind::EnePaper).unwrap(),
+        "\"ene-paper\""
+    );
 }
