@@ -189,7 +189,6 @@ macro_rules! on_env {
         }
     };
 }
-pub(crate) use on_env;
 
 /// Trains `policy` for `task` from `seed` with observation normalisation,
 /// judging "solved" on the held-out seeds each generation.

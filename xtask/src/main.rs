@@ -35,8 +35,6 @@ mod baselines;
 mod box2d;
 mod box2d_setup;
 mod compare;
-mod compare_strategy;
-mod compare_task;
 mod control;
 mod ene_binary;
 mod experiment;

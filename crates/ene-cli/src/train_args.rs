@@ -101,6 +101,12 @@ pub enum SearchKind {
 }
 
 impl SearchKind {
+    /// Its name, as `--strategy` spells it.
+    pub fn name(self) -> String {
+        self.to_possible_value()
+            .map_or_else(String::new, |v| v.get_name().to_owned())
+    }
+
     /// The weight-vector search of this kind from `start` (its weights; its
     /// activations stay), with the settings the comparisons use: CMA-ES at
     /// its defaults, ARS with the best 4 of 8 directions. `None` for the
@@ -271,9 +277,7 @@ impl TrainArgs {
 
     /// The strategy's name, as `--strategy` spells it.
     pub fn strategy_name(&self) -> String {
-        self.search
-            .to_possible_value()
-            .map_or_else(String::new, |v| v.get_name().to_owned())
+        self.search.name()
     }
 
     /// The test episode seeds.

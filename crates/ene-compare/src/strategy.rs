@@ -1,16 +1,17 @@
-//! The strategies `compare-strategies` runs, each made as a boxed
-//! [`Search`] so that every task drives them through one loop.
+//! The strategies a comparison runs, each made as a boxed [`Search`] so
+//! that every task drives them through one loop.
 
-use clap::ValueEnum;
 use ene_cli::SearchKind;
 use ene_evolve::{
     AskTell, BlockScale, Deviations, EvolverParams, FitnessShaping, Genome, RECOMBINE_SIGMA,
     Search, WeightMutation,
 };
 
+use crate::error::CompareError;
+
 /// A strategy of the comparison.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Strategy {
+pub enum Strategy {
     /// ENE as this project ships it (`ene train`'s default): ranks,
     /// children of the good half's weighted mean moved by an adapted
     /// Gaussian step, mutants of the good half.
@@ -46,16 +47,22 @@ const PERTURB_BAD_MUTATION: f64 = 0.0;
 
 /// One of our departures from the reference's operators.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Deviation {
+pub enum Deviation {
+    /// #7: crossover blocks scaled by the parent's fitness.
     ScaledBlocks,
+    /// #8: the block-size test of the paper.
     BoundedBlocks,
+    /// #10: mutation of copies, not in place.
     MutateCopies,
+    /// #11: every index can be drawn.
     UniformIndices,
+    /// #15: cut points over the whole range.
     FullRangeCuts,
 }
 
 impl Deviation {
-    pub(crate) const ALL: [Deviation; 5] = [
+    /// Every deviation, in DEVIATIONS.md's order.
+    pub const ALL: [Deviation; 5] = [
         Deviation::ScaledBlocks,
         Deviation::BoundedBlocks,
         Deviation::MutateCopies,
@@ -77,7 +84,7 @@ impl Deviation {
 
 impl Strategy {
     /// The strategies every task runs.
-    pub(crate) const MAIN: [Strategy; 5] = [
+    pub const MAIN: [Strategy; 5] = [
         Strategy::Ene,
         Strategy::EnePaper,
         Strategy::EneReference,
@@ -86,7 +93,7 @@ impl Strategy {
     ];
 
     /// The main strategies and, unless `quick`, the ablations.
-    pub(crate) fn all(quick: bool) -> Vec<Strategy> {
+    pub fn all(quick: bool) -> Vec<Strategy> {
         let mut v = Strategy::MAIN.to_vec();
         if !quick {
             v.extend(Deviation::ALL.map(Strategy::EneWithout));
@@ -100,7 +107,7 @@ impl Strategy {
     }
 
     /// The id in report.json.
-    pub(crate) fn id(self) -> String {
+    pub fn id(self) -> String {
         match self {
             Strategy::Ene => "ene".into(),
             Strategy::EnePaper => "ene-paper".into(),
@@ -115,7 +122,7 @@ impl Strategy {
     }
 
     /// What it is, for the report.
-    pub(crate) fn describe(self) -> String {
+    pub fn describe(self) -> String {
         match self {
             Strategy::Ene => format!(
                 "ENE (our default): ranks, children of the good half's weighted mean and mutants of the good half, Gaussian steps from σ {RECOMBINE_SIGMA}, adapted"
@@ -137,7 +144,7 @@ impl Strategy {
 
     /// The `--strategy` of `ene train` that runs it (the
     /// ablations and the relative scale run on the classic tasks only).
-    pub(crate) fn search_kind(self) -> Option<SearchKind> {
+    pub fn search_kind(self) -> Option<SearchKind> {
         match self {
             Strategy::Ene => Some(SearchKind::Ene),
             Strategy::EnePaper => Some(SearchKind::EnePaper),
@@ -153,7 +160,7 @@ impl Strategy {
 
     /// The flags of `ene train` that run it (`None` for
     /// the ablations, which run on the in-process tasks only).
-    pub(crate) fn train_flags(self) -> Option<Vec<String>> {
+    pub fn train_flags(self) -> Option<Vec<String>> {
         if self == Strategy::EnePerturb {
             // evolver_params' settings, as the flags say them.
             let mut flags: Vec<String> = ["--strategy", "ene-paper", "--ranks", "--sigma"]
@@ -164,16 +171,14 @@ impl Strategy {
             flags.push(PERTURB_BAD_MUTATION.to_string());
             return Some(flags);
         }
-        let name = self
-            .search_kind()
-            .and_then(|k| k.to_possible_value())
-            .map(|v| v.get_name().to_owned())?;
+        let name = self.search_kind()?.name();
         Some(vec!["--strategy".to_owned(), name])
     }
 
     /// ENE's parameters (ENE searches activations too, from a random
     /// population); an error for a weight-vector strategy.
-    fn evolver_params(self) -> Result<EvolverParams, String> {
+    fn evolver_params(self) -> Result<EvolverParams, CompareError> {
+        let err = |e: &dyn std::fmt::Display| CompareError::run(self.id(), e);
         let deviations = match self {
             Strategy::Ene
             | Strategy::EnePaper
@@ -181,10 +186,8 @@ impl Strategy {
             | Strategy::EneRanks
             | Strategy::EnePerturb => Deviations::OURS,
             Strategy::EneReference => Deviations::REFERENCE,
-            Strategy::EneWithout(d) => Deviations::OURS
-                .without(d.id().0)
-                .map_err(|e| e.to_string())?,
-            Strategy::Cmaes | Strategy::Ars => return Err(format!("{} is not ENE", self.id())),
+            Strategy::EneWithout(d) => Deviations::OURS.without(d.id().0).map_err(|e| err(&e))?,
+            Strategy::Cmaes | Strategy::Ars => return Err(err(&"not ENE")),
         };
         let mut b = EvolverParams::builder().deviations(deviations);
         match self {
@@ -203,25 +206,26 @@ impl Strategy {
             Strategy::EneRelative => b = b.block_scale(BlockScale::RelativeToBest),
             _ => {}
         }
-        b.build().map_err(|e| e.to_string())
+        b.build().map_err(|e| err(&e))
     }
 
     /// The search: ENE over `population`, or CMA-ES / ARS from `start`.
-    pub(crate) fn search<G: Genome + 'static>(
+    pub fn search<G: Genome + 'static>(
         self,
         population: Vec<G>,
         start: G,
         seed: u64,
-    ) -> Result<Box<dyn Search<G>>, String> {
+    ) -> Result<Box<dyn Search<G>>, CompareError> {
+        let err = |e: &dyn std::fmt::Display| CompareError::run(self.id(), e);
         // CMA-ES and ARS as `ene train` makes them.
         if let Some(kind) = self.search_kind()
-            && let Some(search) = kind.weight_search(start, seed).map_err(|e| e.to_string())?
+            && let Some(search) = kind.weight_search(start, seed).map_err(|e| err(&e))?
         {
             return Ok(search);
         }
         let params = self.evolver_params()?;
         Ok(Box::new(
-            AskTell::new(population, params, seed).map_err(|e| e.to_string())?,
+            AskTell::new(population, params, seed).map_err(|e| err(&e))?,
         ))
     }
 }

@@ -1,0 +1,114 @@
+//! The native tasks (MuJoCo, Box2D): their runs go through `ene train`,
+//! built with the task's engine by whoever can set the engine up (the
+//! xtask), behind [`NativeTrainer`].
+
+use ene_cli::Engine;
+use ene_control::TrainLog;
+
+use crate::error::CompareError;
+use crate::run::{HELD_OUT, Point, Run};
+use crate::strategy::Strategy;
+use crate::task::{Kind, Task};
+
+/// Runs `ene train` with a native engine.
+pub trait NativeTrainer {
+    /// Runs `ene train` with `args` on a build with `engine` and returns
+    /// its log (`--json`); `Ok(Err(why))` when that engine cannot be had
+    /// here, which skips the task.
+    fn train(
+        &mut self,
+        engine: Engine,
+        args: &[String],
+    ) -> Result<Result<TrainLog, String>, CompareError>;
+}
+
+/// No native engine: every native task is skipped, saying so.
+pub struct NoNatives;
+
+impl NativeTrainer for NoNatives {
+    fn train(
+        &mut self,
+        engine: Engine,
+        _: &[String],
+    ) -> Result<Result<TrainLog, String>, CompareError> {
+        Ok(Err(format!("{engine:?} is not set up for this comparison")))
+    }
+}
+
+/// `ene train`'s arguments for `strategy`'s runs on a native `task`,
+/// seeds `0..seeds` (without `--json`); `None` for an in-process task or
+/// a strategy `ene train` cannot run.
+pub fn train_args(task: &Task, strategy: Strategy, seeds: u64) -> Option<(Engine, Vec<String>)> {
+    let Kind::Native {
+        task: id,
+        population,
+        episodes,
+        steps,
+        extra,
+        ..
+    } = task.kind
+    else {
+        return None;
+    };
+    let mut args: Vec<String> = ["train", "--env", id.name(), "--policy", "plan"]
+        .map(str::to_owned)
+        .into();
+    args.extend(strategy.train_flags()?);
+    let pairs = [
+        ("--seeds", task.seeds(seeds).to_string()),
+        ("--population", population.to_string()),
+        ("--episodes", episodes.to_string()),
+        ("--held-out", HELD_OUT.to_string()),
+        ("--steps", steps.to_string()),
+    ];
+    for (flag, value) in pairs {
+        args.push(flag.into());
+        args.push(value);
+    }
+    args.extend(extra.iter().map(|s| (*s).to_owned()));
+    Some((id.engine(), args))
+}
+
+/// The runs of a native task's log: each generation's held-out return
+/// against the steps spent.
+pub fn runs_of(log: &TrainLog, threshold: Option<f64>) -> Vec<Run> {
+    log.runs
+        .iter()
+        .map(|r| {
+            let curve = r
+                .curve
+                .iter()
+                .map(|p| Point {
+                    evaluations: 0,
+                    env_steps: Some(p.env_steps),
+                    score: p.held_out,
+                })
+                .collect();
+            Run::of(r.seed, curve, threshold, r.seconds)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::task::TASKS;
+
+    #[test]
+    fn a_native_task_runs_its_strategy_at_its_budget_and_an_in_process_one_does_not() {
+        let pusher = TASKS.iter().find(|t| t.id == "pusher").unwrap();
+        let (engine, args) = train_args(pusher, Strategy::Cmaes, 20).unwrap();
+        assert_eq!(engine, Engine::Mujoco);
+        let joined = args.join(" ");
+        assert!(joined.starts_with("train --env Pusher-v5 --policy plan --strategy cmaes"));
+        assert!(joined.contains("--seeds 10 "), "{joined}");
+        assert!(joined.contains("--steps 750000"), "{joined}");
+        let cartpole = TASKS.iter().find(|t| t.id == "cartpole").unwrap();
+        assert!(train_args(cartpole, Strategy::Cmaes, 3).is_none());
+        let ablation = Strategy::all(false)
+            .into_iter()
+            .find(|s| s.train_flags().is_none())
+            .unwrap();
+        assert!(train_args(pusher, ablation, 3).is_none());
+    }
+}
