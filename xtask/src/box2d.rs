@@ -8,51 +8,42 @@ use crate::native::{Experiment, OURS, PAPER, Stop};
 /// The paper's two setups, judged as its test is: on 100 held-out
 /// episodes, against gymnasium's "solved" 200 (the paper's 300 in the
 /// note).
+/// LunarLander with a PLAN policy, the paper's ENE.
+const LUNARLANDER_PLAN: Experiment = Experiment {
+    id: "control-lunarlander-plan",
+    task: "lunarlander",
+    policy: "plan",
+    strategy: PAPER,
+    describe: "ENE + PLAN policy (no hidden layer), pop 300, weight-mutation threshold 4",
+    population: 300,
+    episodes: 3,
+    generations: 150,
+    quick_generations: 5,
+    held_out: 100,
+    max_seeds: 5,
+    threshold: Some(200.0),
+    stop: Stop::At(300.0),
+    // The reference's threshold 16 makes a mutant of this 2×8 matrix
+    // draw 16 or more of its 16 weights anew (about ten distinct);
+    // 4 draws about five for a good genome (docs/CONTROL.md).
+    extra: &["--normalize", "false", "--weight-mutate-threshold", "4"],
+    figure: "control-lunarlander.png",
+    note: Some(
+        "paper: \"over 300 within minutes\", 324 \"within seconds\" with 300 individuals and no hidden layer, scored on one fixed episode seed (75) as the best training episode",
+    ),
+};
+
 pub(crate) const EXPERIMENTS: [Experiment; 3] = [
-    Experiment {
-        id: "control-lunarlander-plan",
-        task: "lunarlander",
-        policy: "plan",
-        strategy: PAPER,
-        describe: "ENE + PLAN policy (no hidden layer), pop 300, weight-mutation threshold 4",
-        population: 300,
-        episodes: 3,
-        generations: 150,
-        quick_generations: 5,
-        held_out: 100,
-        max_seeds: 5,
-        threshold: Some(200.0),
-        stop: Stop::At(300.0),
-        // The reference's threshold 16 makes a mutant of this 2×8 matrix
-        // draw 16 or more of its 16 weights anew (about ten distinct);
-        // 4 draws about five for a good genome (docs/CONTROL.md).
-        extra: &["--normalize", "false", "--weight-mutate-threshold", "4"],
-        figure: "control-lunarlander.png",
-        note: Some(
-            "paper: \"over 300 within minutes\", 324 \"within seconds\" with 300 individuals and no hidden layer, scored on one fixed episode seed (75) as the best training episode",
-        ),
-    },
+    LUNARLANDER_PLAN,
     // The row above with ENE as we ship it: the same setup and budget,
     // without the per-task mutation threshold.
     Experiment {
         id: "control-lunarlander-plan-ours",
-        task: "lunarlander",
-        policy: "plan",
         strategy: OURS,
         describe: "our default ENE (ranks, weighted recombination, adapted Gaussian steps) + PLAN policy, pop 300, raw observations",
-        population: 300,
-        episodes: 3,
-        generations: 150,
-        quick_generations: 5,
-        held_out: 100,
-        max_seeds: 5,
-        threshold: Some(200.0),
-        stop: Stop::At(300.0),
         extra: &["--normalize", "false"],
-        figure: "control-lunarlander.png",
-        note: Some(
-            "not the paper's ENE: the row above, run with `ene train`'s default strategy and no per-task threshold",
-        ),
+        note: Some("not the paper's ENE: the row above, run with `ene train`'s default strategy and no per-task threshold"),
+        ..LUNARLANDER_PLAN
     },
     Experiment {
         id: "control-lunarlander-mlp-expert",

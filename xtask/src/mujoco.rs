@@ -7,43 +7,35 @@
 
 use crate::native::{Experiment, OURS, PAPER, Stop};
 
+/// HalfCheetah-v5 with a PLAN policy, the paper's ENE.
+const HALFCHEETAH_PLAN: Experiment = Experiment {
+    id: "control-halfcheetah-plan",
+    task: "halfcheetah",
+    policy: "plan",
+    strategy: PAPER,
+    describe: "ENE + PLAN policy (no hidden layer), max-abs actions",
+    population: 50,
+    episodes: 1,
+    generations: 70,
+    quick_generations: 5,
+    held_out: 10,
+    max_seeds: 3,
+    stop: Stop::AtThreshold,
+    threshold: Some(3000.0),
+    extra: &["--action-map", "max-abs", "--normalize", "false"],
+    figure: "control-halfcheetah.png",
+    note: None,
+};
+
 pub(crate) const EXPERIMENTS: [Experiment; 7] = [
-    Experiment {
-        id: "control-halfcheetah-plan",
-        task: "halfcheetah",
-        policy: "plan",
-        strategy: PAPER,
-        describe: "ENE + PLAN policy (no hidden layer), max-abs actions",
-        population: 50,
-        episodes: 1,
-        generations: 70,
-        quick_generations: 5,
-        held_out: 10,
-        max_seeds: 3,
-        stop: Stop::AtThreshold,
-        threshold: Some(3000.0),
-        extra: &["--action-map", "max-abs", "--normalize", "false"],
-        figure: "control-halfcheetah.png",
-        note: None,
-    },
+    HALFCHEETAH_PLAN,
     // The row above with ENE as we ship it: the same setup and budget.
     Experiment {
         id: "control-halfcheetah-plan-ours",
-        task: "halfcheetah",
-        policy: "plan",
         strategy: OURS,
         describe: "our default ENE (ranks, weighted recombination, adapted Gaussian steps) + PLAN policy, max-abs actions",
-        population: 50,
-        episodes: 1,
-        generations: 70,
-        quick_generations: 5,
-        held_out: 10,
-        max_seeds: 3,
-        stop: Stop::AtThreshold,
-        threshold: Some(3000.0),
-        extra: &["--action-map", "max-abs", "--normalize", "false"],
-        figure: "control-halfcheetah.png",
         note: Some("not the paper's ENE: the row above, run with `ene train`'s default strategy"),
+        ..HALFCHEETAH_PLAN
     },
     Experiment {
         id: "control-halfcheetah-mlp",
