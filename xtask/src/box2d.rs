@@ -42,7 +42,9 @@ pub(crate) const EXPERIMENTS: [Experiment; 3] = [
         strategy: OURS,
         describe: "our default ENE (ranks, weighted recombination, adapted Gaussian steps) + PLAN policy, pop 300, raw observations",
         extra: &["--normalize", "false"],
-        note: Some("not the paper's ENE: the row above, run with `ene train`'s default strategy and no per-task threshold"),
+        note: Some(
+            "not the paper's ENE: the row above, run with `ene train`'s default strategy and no per-task threshold",
+        ),
         ..LUNARLANDER_PLAN
     },
     Experiment {

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::native::NativeCrate;
+use crate::native_crate::NativeCrate;
 
 const VENV: &str = "target/box2d/venv";
 const REQUIREMENTS: &str = "xtask/box2d-requirements.txt";
@@ -37,7 +37,7 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
 /// clippy -p ene-box2d --features box2d`).
 pub(crate) fn cargo(python: &str, args: &[String]) -> Result<(), String> {
     let cmake = ensure(python)?;
-    crate::native::succeed(
+    crate::process::succeed(
         native(&cmake).cargo_command().args(args),
         &format!("cargo {}", args.join(" ")),
     )

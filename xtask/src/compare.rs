@@ -98,7 +98,7 @@ impl NativeTrainer for Natives {
             Err(why) => return Ok(Err(why)),
         };
         cmd.args(args).arg("--json").arg(&self.json);
-        if let Err(why) = crate::native::succeed(&mut cmd, &args.join(" ")) {
+        if let Err(why) = crate::process::succeed(&mut cmd, &args.join(" ")) {
             return Ok(Err(why));
         }
         let log =

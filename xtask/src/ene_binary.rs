@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::native::NativeCrate;
+use crate::native_crate::NativeCrate;
 
 /// A native engine.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -118,7 +118,7 @@ fn build_with(crates: &[&NativeCrate]) -> Result<PathBuf, String> {
     if !features.is_empty() {
         cmd.args(["--features", &features.join(",")]);
     }
-    crate::native::succeed(&mut cmd, "building `ene`")?;
+    crate::process::succeed(&mut cmd, "building `ene`")?;
     Ok(PathBuf::from("target/release/ene"))
 }
 
@@ -141,5 +141,5 @@ pub(crate) fn install(python: &str) -> Result<(), String> {
     if !features.is_empty() {
         cmd.args(["--features", &features.join(",")]);
     }
-    crate::native::succeed(&mut cmd, "cargo install of `ene`")
+    crate::process::succeed(&mut cmd, "cargo install of `ene`")
 }

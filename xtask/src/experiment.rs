@@ -3,7 +3,7 @@
 //! heart-disease splits (the reference's exact split, when the data
 //! directory has it).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use ene_train::{Mode, Silent, TrainParams, train_mlp, train_plan};
@@ -13,9 +13,53 @@ use plan_fixtures::{Fixture, HeartSplit};
 
 use crate::ene_binary::{EneBinary, Engine};
 use crate::report::{self, AccuracySummary, Entry};
-use crate::{
-    ReproduceArgs, Section, baselines, box2d, control, figures, mujoco, native, text_rows, toy_data,
-};
+use crate::{baselines, box2d, control, figures, mujoco, native, text_rows, toy_data};
+
+/// Options of `reproduce-paper`.
+#[derive(clap::Args)]
+pub(crate) struct ReproduceArgs {
+    /// Fewer seeds, for CI (3 instead of the default).
+    #[arg(long)]
+    pub(crate) quick: bool,
+    /// Where report.md and report.json go.
+    #[arg(long, default_value = "target/reproduce-paper")]
+    pub(crate) out: PathBuf,
+    /// Seeds per experiment (default 10, or 3 with --quick).
+    #[arg(long)]
+    pub(crate) seeds: Option<u64>,
+    /// Directory holding heart-splits/ (default: $PLAN_DATA_DIR, else the
+    /// shipped fixtures/datasets/).
+    #[arg(long)]
+    pub(crate) data_dir: Option<PathBuf>,
+    /// The Python whose pip fetches MuJoCo for the MuJoCo rows (without
+    /// it they are reported as skipped).
+    #[arg(long, default_value = "python3")]
+    pub(crate) python: String,
+    /// Skip the MuJoCo and LunarLander rows (most of a full run's time:
+    /// about 47 of its 50 minutes here); they are reported as skipped.
+    #[arg(long)]
+    pub(crate) no_native: bool,
+    /// Run only these sections (default: all), to reproduce one claim:
+    /// `--only lunarlander` is its two rows and figures.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub(crate) only: Vec<Section>,
+}
+
+/// A section of `reproduce-paper`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum Section {
+    /// Heart disease, the fixtures, the 2-D sets and their figures.
+    Classification,
+    /// The classic control tasks.
+    Control,
+    /// HalfCheetah, Pusher and Humanoid (MuJoCo).
+    Mujoco,
+    /// LunarLanderContinuous (Box2D).
+    Lunarlander,
+    /// PLAN on text beside scikit-learn (20 Newsgroups, Reuters R8, the
+    /// IMDB sentences).
+    Text,
+}
 
 /// A training method of the comparison.
 #[derive(Debug, Clone, Copy)]
@@ -161,7 +205,7 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
 
 /// The classification experiments and their figures, `seeds` runs each.
 fn classification(args: &ReproduceArgs, seeds: u64) -> Result<Vec<Entry>, String> {
-    let data_dir = crate::data_dir(args.data_dir.as_deref());
+    let data_dir = crate::data_dir::data_dir(args.data_dir.as_deref());
     let mut entries = heart_disease(&data_dir, seeds, &args.out)?;
     for fixture in Fixture::ALL {
         entries.extend(fixture_experiments(fixture, seeds)?);

@@ -36,6 +36,7 @@ mod box2d;
 mod box2d_setup;
 mod compare;
 mod control;
+mod data_dir;
 mod ene_binary;
 mod experiment;
 mod figures;
@@ -45,6 +46,7 @@ mod load_held;
 mod mujoco;
 mod mujoco_setup;
 mod native;
+mod native_crate;
 mod peers;
 mod peers_baselines;
 mod peers_control;
@@ -52,6 +54,7 @@ mod peers_lunarlander;
 mod peers_mujoco;
 mod peers_steps;
 mod policy_check;
+mod process;
 mod python;
 mod report;
 mod text;
@@ -66,11 +69,6 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-/// Set in the environment of the tests this xtask runs: a test that
-/// cannot run here (a missing library, model file or Python package)
-/// fails instead of skipping. The one name every test suite reads.
-const NO_SKIP: &str = "PLAN_ENE_NO_SKIP";
-
 #[derive(Parser)]
 #[command(name = "cargo xtask", about = "Project tasks for PLAN + ENE")]
 struct Cli {
@@ -81,7 +79,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Task {
     /// Run the paper's experiments and report our numbers beside the paper's.
-    ReproducePaper(ReproduceArgs),
+    ReproducePaper(experiment::ReproduceArgs),
     /// Write the 80/20 stratified split of every fixture for `seed`, with our
     /// plain-fit test accuracy, as JSON (for `fixtures/golden/compare_plain_fit.py`).
     ExportSplits {
@@ -224,66 +222,6 @@ enum Task {
     },
 }
 
-/// Options of `reproduce-paper`.
-#[derive(clap::Args)]
-pub(crate) struct ReproduceArgs {
-    /// Fewer seeds, for CI (3 instead of the default).
-    #[arg(long)]
-    pub(crate) quick: bool,
-    /// Where report.md and report.json go.
-    #[arg(long, default_value = "target/reproduce-paper")]
-    pub(crate) out: PathBuf,
-    /// Seeds per experiment (default 10, or 3 with --quick).
-    #[arg(long)]
-    pub(crate) seeds: Option<u64>,
-    /// Directory holding heart-splits/ (default: $PLAN_DATA_DIR, else the
-    /// shipped fixtures/datasets/).
-    #[arg(long)]
-    pub(crate) data_dir: Option<PathBuf>,
-    /// The Python whose pip fetches MuJoCo for the MuJoCo rows (without
-    /// it they are reported as skipped).
-    #[arg(long, default_value = "python3")]
-    pub(crate) python: String,
-    /// Skip the MuJoCo and LunarLander rows (most of a full run's time:
-    /// about 47 of its 50 minutes here); they are reported as skipped.
-    #[arg(long)]
-    pub(crate) no_native: bool,
-    /// Run only these sections (default: all), to reproduce one claim:
-    /// `--only lunarlander` is its two rows and figures.
-    #[arg(long, value_enum, value_delimiter = ',')]
-    pub(crate) only: Vec<Section>,
-}
-
-/// A section of `reproduce-paper`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub(crate) enum Section {
-    /// Heart disease, the fixtures, the 2-D sets and their figures.
-    Classification,
-    /// The classic control tasks.
-    Control,
-    /// HalfCheetah, Pusher and Humanoid (MuJoCo).
-    Mujoco,
-    /// LunarLanderContinuous (Box2D).
-    Lunarlander,
-    /// PLAN on text beside scikit-learn (20 Newsgroups, Reuters R8, the
-    /// IMDB sentences).
-    Text,
-}
-
-/// The folder holding heart-splits/: the flag, else `PLAN_DATA_DIR` (an
-/// empty value counts as unset, as shells mean by `PLAN_DATA_DIR=`), else
-/// the splits shipped in fixtures/datasets/.
-pub(crate) fn data_dir(flag: Option<&std::path::Path>) -> PathBuf {
-    data_dir_from(flag, std::env::var_os("PLAN_DATA_DIR"))
-}
-
-/// [`data_dir`] with the variable's value given.
-fn data_dir_from(flag: Option<&std::path::Path>, variable: Option<std::ffi::OsString>) -> PathBuf {
-    flag.map(PathBuf::from)
-        .or_else(|| variable.filter(|v| !v.is_empty()).map(PathBuf::from))
-        .unwrap_or_else(plan_fixtures::datasets_dir)
-}
-
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.task {
@@ -333,23 +271,5 @@ fn main() -> ExitCode {
             eprintln!("error: {e}");
             ExitCode::FAILURE
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn an_empty_plan_data_dir_is_unset() {
-        let shipped = plan_fixtures::datasets_dir();
-        assert_eq!(data_dir_from(None, Some("".into())), shipped);
-        assert_eq!(data_dir_from(None, None), shipped);
-        assert_eq!(data_dir_from(None, Some("d".into())), PathBuf::from("d"));
-        let flag = std::path::Path::new("f");
-        assert_eq!(
-            data_dir_from(Some(flag), Some("d".into())),
-            PathBuf::from("f")
-        );
     }
 }

@@ -6,7 +6,7 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use crate::native::NativeCrate;
+use crate::native_crate::NativeCrate;
 use crate::wheels::{self, Wheel};
 
 /// Where everything goes (ene-mujoco's `setup_dir` default).

@@ -3,7 +3,7 @@
 //! xtask (which itself must build without it), and its JSON
 //! (`ene_control::TrainLog`) becomes a report row and a figure.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use ene_control::{RunLog, TrainLog};
@@ -11,6 +11,7 @@ use plan_plot::{LinePanel, Series, line_panels};
 
 use crate::control::{ControlEntry, ControlRun, Point};
 use crate::ene_binary::{EneBinary, Engine};
+use crate::process::succeed;
 
 /// One experiment and its budget.
 pub(crate) struct Experiment {
@@ -65,73 +66,6 @@ impl Experiment {
         } else {
             self.generations
         }
-    }
-}
-
-/// A crate whose feature links a native library the xtask cannot link:
-/// how to build its examples and run its tests with it.
-pub(crate) struct NativeCrate {
-    pub(crate) package: &'static str,
-    pub(crate) feature: &'static str,
-    /// What the build and the tests need (library paths, tools).
-    pub(crate) env: Vec<(&'static str, PathBuf)>,
-    /// What a failed build most likely lacks.
-    pub(crate) hint: &'static str,
-}
-
-/// Runs `cmd`; an error naming `what` unless it succeeds.
-pub(crate) fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
-    let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("{what} failed ({status})"))
-    }
-}
-
-/// Runs `cmd` and reads what it prints as JSON; an error naming `what`
-/// (with the command's stderr) unless it succeeds and prints a `T`.
-pub(crate) fn json_output<T: serde::de::DeserializeOwned>(
-    cmd: &mut Command,
-    what: &str,
-) -> Result<T, String> {
-    let output = cmd.output().map_err(|e| format!("running {what}: {e}"))?;
-    if !output.status.success() {
-        return Err(format!(
-            "{what} failed: {}",
-            String::from_utf8_lossy(&output.stderr)
-        ));
-    }
-    serde_json::from_slice(&output.stdout).map_err(|e| format!("{what}'s output: {e}"))
-}
-
-impl NativeCrate {
-    /// `cargo` with what the crate's build needs in its environment.
-    pub(crate) fn cargo_command(&self) -> Command {
-        let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-        cmd.envs(self.env.iter().map(|(k, v)| (k, v)));
-        cmd
-    }
-
-    /// `cargo SUBCOMMAND --locked --release -p PACKAGE --features FEATURE`.
-    fn cargo(&self, subcommand: &str) -> Command {
-        let mut cmd = self.cargo_command();
-        cmd.args([subcommand, "--locked", "--release", "-p", self.package])
-            .args(["--features", self.feature]);
-        cmd
-    }
-
-    /// Runs the crate's tests with `required` set, which makes a test
-    /// that would skip fail instead.
-    pub(crate) fn test(&self) -> Result<(), String> {
-        eprintln!(
-            "[xtask] cargo test -p {} --features {} --release",
-            self.package, self.feature
-        );
-        succeed(
-            self.cargo("test").env(crate::NO_SKIP, "1"),
-            &format!("{}'s tests", self.package),
-        )
     }
 }
 

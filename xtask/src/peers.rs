@@ -113,8 +113,10 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
         );
     }
     if args.baselines_only {
-        let rows =
-            peers_baselines::compare(&args.python, &crate::data_dir(args.data_dir.as_deref()))?;
+        let rows = peers_baselines::compare(
+            &args.python,
+            &crate::data_dir::data_dir(args.data_dir.as_deref()),
+        )?;
         write_json(
             &serde_json::json!({ "baselines": rows }),
             "target/bench-peers-baselines.json",
@@ -129,7 +131,7 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
             "target/bench-peers-mujoco.json",
         );
     }
-    let data_dir = crate::data_dir(args.data_dir.as_deref());
+    let data_dir = crate::data_dir::data_dir(args.data_dir.as_deref());
     let list = if args.control_only {
         Vec::new()
     } else {

@@ -79,7 +79,7 @@ pub(crate) fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>,
         "[bench-peers] scikit-learn's baselines on {} splits",
         splits.len()
     );
-    let theirs: Vec<serde_json::Value> = crate::native::json_output(
+    let theirs: Vec<serde_json::Value> = crate::process::json_output(
         Command::new(&python).args(["benches/peers/sklearn_baselines.py", CASES]),
         "scikit-learn's baselines",
     )?;

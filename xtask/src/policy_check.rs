@@ -12,7 +12,7 @@ use serde::Deserialize;
 use plan_experiments::stats::{MeanCi, Paired};
 
 use crate::ene_binary::{EneBinary, Engine};
-use crate::native::{json_output, succeed};
+use crate::process::{json_output, succeed};
 
 /// gymnasium's tasks (Box2D and MuJoCo, the golden episodes' versions) and
 /// the wheel's run-time requirements; the wheel goes in after.

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::native::succeed;
+use crate::process::succeed;
 use crate::venv::pinned_venv;
 
 /// The test venv: maturin, pytest and what the tests compare against.
@@ -86,7 +86,7 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
             ])
             .arg(junit)
             .env("PLAN_CLI", &cli)
-            .env(crate::NO_SKIP, "1"),
+            .env(crate::process::NO_SKIP, "1"),
         "pytest crates/plan-py/tests",
     )?;
     // Nothing may skip here: this venv has Ray, Dask and gymnasium, and

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::native::succeed;
+use crate::process::succeed;
 
 /// The virtual environment `dir` made by `python` with the wheels of
 /// `requirements` installed: every file a complete, hash-pinned closure,
