@@ -102,9 +102,9 @@ impl NativeTrainer for Natives {
             return Ok(Err(why));
         }
         let log =
-            crate::native::read_train_log(&self.json).map_err(|reason| CompareError::Run {
-                what: self.json.display().to_string(),
-                reason,
+            plan_reproduce::native::read_train_log(&self.json).map_err(|e| CompareError::Run {
+                what: "a native run's log".into(),
+                reason: e.to_string(),
             })?;
         let _ = std::fs::remove_file(&self.json);
         Ok(Ok(log))

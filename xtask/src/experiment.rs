@@ -1,19 +1,13 @@
-//! The experiments of `reproduce-paper`: every training method on the
-//! shipped fixtures (80/20 stratified split per seed) and on the paper's
-//! heart-disease splits (the reference's exact split, when the data
-//! directory has it).
+//! `reproduce-paper`: plan-reproduce's sections (the text rows, which run
+//! scikit-learn in a venv, from here), the native rows through the `ene`
+//! this xtask builds with every engine it can set up.
 
-use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::path::PathBuf;
 
-use ene_train::{Mode, Silent, TrainParams, train_mlp, train_plan};
-use plan_activations::Activation;
-use plan_core::{Classifier, Dataset, split_indices, train_test_split};
-use plan_fixtures::{Fixture, HeartSplit};
+use plan_reproduce::{box2d, classification, control, mujoco, native, report};
 
 use crate::ene_binary::{EneBinary, Engine};
-use crate::report::{self, AccuracySummary, Entry};
-use crate::{baselines, box2d, control, figures, mujoco, native, text_rows, toy_data};
+use crate::text_rows;
 
 /// Options of `reproduce-paper`.
 #[derive(clap::Args)]
@@ -61,100 +55,6 @@ pub(crate) enum Section {
     Text,
 }
 
-/// A training method of the comparison.
-#[derive(Debug, Clone, Copy)]
-enum Method {
-    Plan(Mode),
-    Mlp,
-    LogisticRegression,
-    RandomForest,
-}
-
-impl Method {
-    const ALL: [Method; 7] = [
-        Method::Plan(Mode::Cumulative),
-        Method::Plan(Mode::Activations),
-        Method::Plan(Mode::Weights),
-        Method::Plan(Mode::WeightsFitStart),
-        Method::Mlp,
-        Method::LogisticRegression,
-        Method::RandomForest,
-    ];
-
-    fn id(self) -> String {
-        match self {
-            Method::Plan(m) => format!("plan-{}", m.name()),
-            Method::Mlp => "ene-mlp".into(),
-            Method::LogisticRegression => "logistic-regression".into(),
-            Method::RandomForest => "random-forest".into(),
-        }
-    }
-
-    fn describe(self, population: usize, generations: usize) -> String {
-        match self {
-            Method::LogisticRegression => {
-                "logistic regression, scikit-learn's defaults (smartcore, scaled)".into()
-            }
-            Method::RandomForest => {
-                "random forest, scikit-learn's defaults (smartcore, scaled)".into()
-            }
-            Method::Plan(Mode::Cumulative) => "PLAN cumulative fit (linear)".into(),
-            Method::Plan(m) => format!(
-                "PLAN + ENE {} (pop {population}, {generations} gen)",
-                m.name()
-            ),
-            Method::Mlp => {
-                format!("ENE + MLP, 16 tanh hidden (pop {population}, {generations} gen)")
-            }
-        }
-    }
-
-    /// Trains on `train` and returns the test accuracy on `test`.
-    fn run(
-        self,
-        train: &Dataset,
-        test: &Dataset,
-        population: usize,
-        generations: usize,
-        seed: u64,
-    ) -> Result<f64, String> {
-        let predicted = match self {
-            Method::Plan(mode) => {
-                let params = TrainParams::plan()
-                    .mode(mode)
-                    .population(population)
-                    .generations(generations)
-                    .seed(seed)
-                    .build()
-                    .map_err(|e| e.to_string())?;
-                train_plan(train, &params, &mut Silent)
-                    .and_then(|t| Ok(t.model.predict_indices(test.x())?))
-            }
-            Method::Mlp => {
-                let params = TrainParams::mlp()
-                    .hidden(vec![16])
-                    .hidden_activations(vec![Activation::Tanh])
-                    .population(population)
-                    .generations(generations)
-                    .seed(seed)
-                    .build()
-                    .map_err(|e| e.to_string())?;
-                train_mlp(train, &params, &mut Silent)
-                    .and_then(|t| Ok(t.model.predict_indices(test.x())?))
-            }
-            Method::LogisticRegression => return baselines::logistic_regression(train, test),
-            Method::RandomForest => return baselines::random_forest(train, test, seed),
-        }
-        .map_err(|e| e.to_string())?;
-        let hits = predicted
-            .iter()
-            .zip(test.targets())
-            .filter(|(p, t)| p == t)
-            .count();
-        Ok(hits as f64 / test.n_samples() as f64)
-    }
-}
-
 /// Runs the experiments (every section, or those `--only` names), prints
 /// a progress line for each and the table, and writes the report files.
 pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
@@ -166,7 +66,8 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let runs = |s: Section| args.only.is_empty() || args.only.contains(&s);
     let mut entries = if runs(Section::Classification) {
-        classification(args, seeds)?
+        let data_dir = crate::data_dir::data_dir(args.data_dir.as_deref());
+        classification::section(&data_dir, seeds, args.quick, &args.out)?
     } else {
         Vec::new()
     };
@@ -189,7 +90,11 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
     for (section, experiments, engine) in natives {
         if runs(section) {
             let budget = (control_seeds, args.quick);
-            let rows = native::run_or_skip(experiments, ene.as_ref(), engine, budget, &args.out)?;
+            let binary = ene
+                .as_ref()
+                .ok_or_else(|| "--no-native was given".to_owned())
+                .and_then(|b| b.with(engine));
+            let rows = native::run_or_skip(experiments, binary, budget, &args.out)?;
             control.extend(rows);
         }
     }
@@ -200,217 +105,5 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
         "[reproduce-paper] wrote {}/report.md and report.json",
         args.out.display()
     );
-    Ok(())
-}
-
-/// The classification experiments and their figures, `seeds` runs each.
-fn classification(args: &ReproduceArgs, seeds: u64) -> Result<Vec<Entry>, String> {
-    let data_dir = crate::data_dir::data_dir(args.data_dir.as_deref());
-    let mut entries = heart_disease(&data_dir, seeds, &args.out)?;
-    for fixture in Fixture::ALL {
-        entries.extend(fixture_experiments(fixture, seeds)?);
-    }
-    eprintln!("[reproduce-paper] figure: digits class images");
-    let digits = figures::digits_classes(&args.out)?;
-    attach(&mut entries, "digits-plan-cumulative", &digits);
-    let generations = if args.quick { 15 } else { 40 };
-    eprintln!("[reproduce-paper] figure: decision boundaries on the 2-D sets");
-    let boundaries = figures::decision_boundaries(&args.out, generations)?;
-    for set in toy_data::SETS {
-        for method in [
-            Method::Plan(Mode::Cumulative),
-            Method::Plan(Mode::Activations),
-        ] {
-            let id = format!("{set}-{}", method.id());
-            progress(&id, seeds);
-            let (accuracy, seconds) = repeat(seeds, |seed| {
-                let data = toy_data::make(set, 400, seed)?;
-                let (train, test) =
-                    train_test_split(&data, 0.3, seed, true).map_err(|e| e.to_string())?;
-                method.run(&train, &test, 26, generations, seed)
-            })?;
-            entries.push(Entry {
-                id,
-                dataset: format!("{set} (generated, 400 points, 30 % test)"),
-                method: method.describe(26, generations),
-                paper: None,
-                accuracy,
-                seconds,
-                figures: vec![boundaries.clone()],
-                note: None,
-            });
-        }
-    }
-    Ok(entries)
-}
-
-/// Adds `figure` to the entry `id`.
-fn attach(entries: &mut [Entry], id: &str, figure: &str) {
-    if let Some(e) = entries.iter_mut().find(|e| e.id == id) {
-        e.figures.push(figure.to_owned());
-    }
-}
-
-fn progress(id: &str, seeds: u64) {
-    eprintln!("[reproduce-paper] {id}: {seeds} seeds");
-}
-
-/// Mean seconds and accuracies of `seeds` runs of `run(seed)`.
-fn repeat(
-    seeds: u64,
-    mut run: impl FnMut(u64) -> Result<f64, String>,
-) -> Result<(AccuracySummary, f64), String> {
-    let start = Instant::now();
-    let accs = (0..seeds).map(&mut run).collect::<Result<Vec<_>, _>>()?;
-    Ok((
-        AccuracySummary::of(&accs),
-        start.elapsed().as_secs_f64() / seeds as f64,
-    ))
-}
-
-fn fixture_experiments(fixture: Fixture, seeds: u64) -> Result<Vec<Entry>, String> {
-    let data = fixture.load().map_err(|e| e.to_string())?;
-    // Digits is 1797 × 64 with 10 classes: fewer generations keep the full
-    // run within minutes.
-    let (population, generations) = if fixture == Fixture::Digits {
-        (26, 20)
-    } else {
-        (26, 50)
-    };
-    Method::ALL
-        .into_iter()
-        .map(|method| {
-            let id = format!("{}-{}", fixture.name(), method.id());
-            progress(&id, seeds);
-            let (accuracy, seconds) = repeat(seeds, |seed| {
-                let (train, test) =
-                    train_test_split(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
-                method.run(&train, &test, population, generations, seed)
-            })?;
-            Ok(Entry {
-                id,
-                dataset: fixture.name().into(),
-                method: method.describe(population, generations),
-                paper: None,
-                accuracy,
-                seconds,
-                figures: Vec::new(),
-                note: None,
-            })
-        })
-        .collect()
-}
-
-/// The paper's heart-disease table (ALGORITHM.md §7): PLAN in every mode and ENE +
-/// MLP on the reference's exact 20 % and 90 % test splits, beside the
-/// paper's figures.
-fn heart_disease(data_dir: &Path, seeds: u64, out: &Path) -> Result<Vec<Entry>, String> {
-    // (split, the paper's PLAN figure and range, then its MLP, LR, RF and XGBoost figures)
-    let splits = [
-        ("0.2", 0.95, "0.8833–0.9500", 0.93, 0.8833, 0.9000, 0.8833),
-        ("0.9", 0.8235, "0.8235", 0.4596, 0.7353, 0.7757, 0.7647),
-    ];
-    let mut entries = Vec::new();
-    for (heart, (split, paper_plan, plan_range, paper_mlp, paper_lr, paper_rf, paper_xgb)) in
-        HeartSplit::ALL.into_iter().zip(splits)
-    {
-        let loaded = heart.load_from(data_dir);
-        for method in Method::ALL {
-            let id = format!("heart-{split}-{}", method.id());
-            let paper = match method {
-                Method::Plan(Mode::WeightsFitStart) => Some(paper_plan),
-                Method::Mlp => Some(paper_mlp),
-                Method::LogisticRegression => Some(paper_lr),
-                Method::RandomForest => Some(paper_rf),
-                _ => None,
-            };
-            let (population, generations) = (100, 100);
-            let mut entry = Entry {
-                id: id.clone(),
-                dataset: format!(
-                    "heart disease, {}% test",
-                    if split == "0.2" { 20 } else { 90 }
-                ),
-                method: method.describe(population, generations),
-                paper,
-                accuracy: AccuracySummary::of(&[]),
-                seconds: 0.0,
-                figures: Vec::new(),
-                note: None,
-            };
-            match &loaded {
-                Ok((train, test)) => {
-                    progress(&id, seeds);
-                    let (accuracy, seconds) = repeat(seeds, |seed| {
-                        method.run(train, test, population, generations, seed)
-                    })?;
-                    entry.accuracy = accuracy;
-                    entry.seconds = seconds;
-                    if matches!(method, Method::Mlp) {
-                        entry.note = Some(format!(
-                            "paper's figure is its Keras MLP (gradient-trained){}",
-                            if split == "0.2" {
-                                ", range 0.8333–0.9300"
-                            } else {
-                                ""
-                            }
-                        ));
-                    }
-                    if matches!(method, Method::Plan(Mode::WeightsFitStart)) {
-                        entry.note = Some(format!("paper's PLAN figure: {plan_range}"));
-                        if split == "0.2" {
-                            eprintln!("[reproduce-paper] figure: heart-disease training history");
-                            entry.figures.push(figures::heart_history(train, out)?);
-                        }
-                    }
-                }
-                Err(why) => {
-                    entry.note = Some(format!(
-                        "skipped: {why}. The splits ship in fixtures/datasets/heart-splits/; \
-                         --data-dir or PLAN_DATA_DIR names another folder holding heart-splits/"
-                    ));
-                }
-            }
-            entries.push(entry);
-        }
-        entries.push(Entry {
-            id: format!("heart-{split}-xgboost"),
-            dataset: format!("heart disease, {}% test", if split == "0.2" { 20 } else { 90 }),
-            method: "XGBoost (the paper's row)".into(),
-            paper: Some(paper_xgb),
-            accuracy: AccuracySummary::of(&[]),
-            seconds: 0.0,
-            figures: Vec::new(),
-            note: Some("paper only: no XGBoost here; the random forest row is the tree-ensemble baseline we run".into()),
-        });
-    }
-    Ok(entries)
-}
-
-/// Writes, for every fixture, the train/test indices of the 80/20 stratified
-/// split of `seed` and our plain-fit test accuracy on it.
-pub(crate) fn export_splits(seed: u64, out: &Path) -> Result<(), String> {
-    let mut entries = Vec::new();
-    for fixture in Fixture::ALL {
-        let data = fixture.load().map_err(|e| e.to_string())?;
-        let (train_idx, test_idx) =
-            split_indices(&data, 0.2, seed, true).map_err(|e| e.to_string())?;
-        let (train, test) = (data.subset(&train_idx), data.subset(&test_idx));
-        let (train, test) = (
-            train.map_err(|e| e.to_string())?,
-            test.map_err(|e| e.to_string())?,
-        );
-        let accuracy = Method::Plan(Mode::Cumulative).run(&train, &test, 2, 1, seed)?;
-        entries.push(serde_json::json!({
-            "dataset": fixture.name(),
-            "file": fixture.path(),
-            "train": train_idx,
-            "test": test_idx,
-            "accuracy": accuracy,
-        }));
-    }
-    let text = serde_json::to_string(&entries).map_err(|e| e.to_string())?;
-    std::fs::write(out, text).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
-    eprintln!("wrote {}", out.display());
     Ok(())
 }

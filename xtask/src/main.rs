@@ -31,21 +31,15 @@
 //! - `load-held`: the out-of-core fit of a generated 10⁷-row CSV, its peak
 //!   memory, against the in-memory fit.
 
-mod baselines;
-mod box2d;
 mod box2d_setup;
 mod compare;
-mod control;
 mod data_dir;
 mod ene_binary;
 mod experiment;
-mod figures;
 mod fuzz;
 mod golden_models;
 mod load_held;
-mod mujoco;
 mod mujoco_setup;
-mod native;
 mod native_crate;
 mod peers;
 mod peers_baselines;
@@ -56,10 +50,8 @@ mod peers_steps;
 mod policy_check;
 mod process;
 mod python;
-mod report;
 mod text;
 mod text_rows;
-mod toy_data;
 mod units;
 mod venv;
 mod wheels;
@@ -226,7 +218,9 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.task {
         Task::ReproducePaper(args) => experiment::reproduce_paper(&args),
-        Task::CheckReport { report, ids, ran } => report::check(&report, &ids, &ran),
+        Task::CheckReport { report, ids, ran } => {
+            plan_reproduce::report::check(&report, &ids, &ran).map_err(String::from)
+        }
         Task::InstallEne { python } => ene_binary::install(&python),
         Task::SetupMujoco { python } => mujoco_setup::ensure(&python).map(|_| ()),
         Task::TestMujoco { python } => mujoco_setup::test(&python),
@@ -234,7 +228,9 @@ fn main() -> ExitCode {
         Task::TestBox2d { python } => box2d_setup::test(&python),
         Task::CargoBox2d { python, args } => box2d_setup::cargo(&python, &args),
         Task::CrossCheckPolicy { python } => policy_check::run(&python),
-        Task::ExportSplits { seed, out } => experiment::export_splits(seed, &out),
+        Task::ExportSplits { seed, out } => {
+            plan_reproduce::classification::export_splits(seed, &out).map_err(String::from)
+        }
         Task::BenchPeers(args) => peers::bench_peers(&args),
         Task::SetupText { python } => text::ensure(&python).map(|_| ()),
         Task::CrossCheckText {

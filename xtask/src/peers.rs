@@ -152,7 +152,7 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
         ));
     }
     let python = reference_venv(&args.python)?;
-    crate::experiment::export_splits(0, Path::new(SPLITS))?;
+    plan_reproduce::classification::export_splits(0, Path::new(SPLITS))?;
     let machine = measure_machine();
     eprintln!(
         "[bench-peers] machine: {} threads, faer GEMM {:.1} GFLOP/s",

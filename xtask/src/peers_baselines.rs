@@ -10,9 +10,9 @@ use plan_core::{Dataset, split_indices};
 use plan_fixtures::{Fixture, HeartSplit};
 use serde::Serialize;
 
-use crate::baselines;
 use crate::venv::pinned_venv;
 use plan_experiments::stats::median;
+use plan_reproduce as baselines;
 
 /// scikit-learn 1.5.2's venv (also `cross-check-text`'s).
 pub(crate) const VENV: &str = "target/peer-venv-sklearn";

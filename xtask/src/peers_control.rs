@@ -13,9 +13,9 @@ use std::process::Command;
 
 use serde::Serialize;
 
-use crate::control::{self, ControlRun, PolicyKind, RunSummary, Task};
 use plan_experiments::stats::MedianCi;
 use plan_experiments::stats::mann_whitney_p;
+use plan_reproduce::control::{self, ControlRun, PolicyKind, RunSummary, Task};
 
 const CACHE: &str = "target/peer-control-cache";
 

@@ -11,10 +11,10 @@ use std::process::Command;
 
 use serde::Serialize;
 
-use crate::control::{ControlRun, RunSummary};
 use crate::ene_binary::{EneBinary, Engine};
 use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
 use plan_experiments::stats::median;
+use plan_reproduce::control::{ControlRun, RunSummary};
 
 const VENV: &str = "target/peer-venv-mujoco";
 const TASKS: [&str; 3] = ["HalfCheetah-v5", "Pusher-v5", "Humanoid-v5"];
@@ -127,9 +127,9 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
         if !status.success() {
             return Err(format!("our Pusher run failed ({status})"));
         }
-        let log = crate::native::read_train_log(json)?;
+        let log = plan_reproduce::native::read_train_log(json)?;
         let run = log.runs.first().ok_or("our Pusher run logged no run")?;
-        Ok(crate::native::control_run(run, None))
+        Ok(plan_reproduce::native::control_run(run, None))
     };
     let (mut ours_runs, mut paper_runs, mut reference_runs) = (Vec::new(), Vec::new(), Vec::new());
     for seed in 0..seeds {

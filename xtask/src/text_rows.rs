@@ -13,8 +13,8 @@
 use std::path::Path;
 use std::time::Instant;
 
-use crate::report::{AccuracySummary, Entry};
 use crate::text::{self, BASELINES, CORPORA, ImdbFolds, PlanFit, SELECTED};
+use plan_reproduce::report::{AccuracySummary, Entry};
 
 /// The generations of ENE's search (`quick`: CI's).
 fn generations(quick: bool) -> usize {

@@ -33,7 +33,8 @@ const LUNARLANDER_PLAN: Experiment = Experiment {
     ),
 };
 
-pub(crate) const EXPERIMENTS: [Experiment; 3] = [
+/// The LunarLander rows.
+pub const EXPERIMENTS: [Experiment; 3] = [
     LUNARLANDER_PLAN,
     // The row above with ENE as we ship it: the same setup and budget,
     // without the per-task mutation threshold.

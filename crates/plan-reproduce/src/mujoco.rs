@@ -27,7 +27,8 @@ const HALFCHEETAH_PLAN: Experiment = Experiment {
     note: None,
 };
 
-pub(crate) const EXPERIMENTS: [Experiment; 7] = [
+/// The MuJoCo rows.
+pub const EXPERIMENTS: [Experiment; 7] = [
     HALFCHEETAH_PLAN,
     // The row above with ENE as we ship it: the same setup and budget.
     Experiment {

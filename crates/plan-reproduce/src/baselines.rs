@@ -9,6 +9,8 @@ use smartcore::ensemble::random_forest_classifier::{
 use smartcore::linalg::basic::matrix::DenseMatrix;
 use smartcore::linear::logistic_regression::{LogisticRegression, LogisticRegressionParameters};
 
+use crate::error::ReproduceError;
+
 /// scikit-learn's default inverse regularisation strength.
 const SKLEARN_C: f64 = 1.0;
 
@@ -36,7 +38,14 @@ fn accuracy(predicted: &[i32], test: &Dataset) -> f64 {
 /// `C·Σ loss + ½‖w‖²` and smartcore `Σ loss + ½·alpha·‖w‖²` (neither
 /// penalises the intercept), so alpha = 1/C gives the same minimiser.
 /// (smartcore's own default, alpha = 0, is unregularised.)
-pub(crate) fn logistic_regression(train: &Dataset, test: &Dataset) -> Result<f64, String> {
+pub fn logistic_regression(train: &Dataset, test: &Dataset) -> Result<f64, ReproduceError> {
+    logistic(train, test).map_err(|reason| ReproduceError::Run {
+        what: "logistic regression".into(),
+        reason,
+    })
+}
+
+fn logistic(train: &Dataset, test: &Dataset) -> Result<f64, String> {
     let scaler = StandardScaler::fit(train.x()).map_err(|e| e.to_string())?;
     let (xtr, xte) = (dense(train.x(), &scaler)?, dense(test.x(), &scaler)?);
     let model = LogisticRegression::fit(
@@ -50,7 +59,14 @@ pub(crate) fn logistic_regression(train: &Dataset, test: &Dataset) -> Result<f64
 }
 
 /// Test accuracy of a seeded random forest of 100 trees.
-pub(crate) fn random_forest(train: &Dataset, test: &Dataset, seed: u64) -> Result<f64, String> {
+pub fn random_forest(train: &Dataset, test: &Dataset, seed: u64) -> Result<f64, ReproduceError> {
+    forest(train, test, seed).map_err(|reason| ReproduceError::Run {
+        what: "random forest".into(),
+        reason,
+    })
+}
+
+fn forest(train: &Dataset, test: &Dataset, seed: u64) -> Result<f64, String> {
     let scaler = StandardScaler::fit(train.x()).map_err(|e| e.to_string())?;
     let (xtr, xte) = (dense(train.x(), &scaler)?, dense(test.x(), &scaler)?);
     let params = RandomForestClassifierParameters::default()

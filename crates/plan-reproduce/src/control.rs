@@ -14,21 +14,28 @@ use serde::{Deserialize, Serialize};
 
 use plan_experiments::stats::median;
 
+use crate::error::ReproduceError;
+
 /// Held-out episode seeds on which "solved" is judged: never trained on.
-pub(crate) const HELD_OUT: std::ops::Range<u64> = 1_000_000..1_000_010;
+pub const HELD_OUT: std::ops::Range<u64> = 1_000_000..1_000_010;
 
 /// One task and its budget.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Task {
-    pub(crate) env: &'static str,
+pub struct Task {
+    /// gymnasium's id.
+    pub env: &'static str,
     /// gymnasium's solved threshold, over 10 held-out episodes.
-    pub(crate) threshold: f64,
-    pub(crate) population: usize,
-    pub(crate) episodes: usize,
-    pub(crate) generations: usize,
+    pub threshold: f64,
+    /// Genomes per generation.
+    pub population: usize,
+    /// Episodes per genome per generation.
+    pub episodes: usize,
+    /// The generation budget.
+    pub generations: usize,
 }
 
-pub(crate) const TASKS: [Task; 4] = [
+/// The classic tasks, at the paper's budgets.
+pub const TASKS: [Task; 4] = [
     Task {
         env: "CartPole-v1",
         threshold: 475.0,
@@ -62,13 +69,16 @@ pub(crate) const TASKS: [Task; 4] = [
 
 /// The genome kind of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum PolicyKind {
+pub enum PolicyKind {
+    /// No hidden layer.
     Plan,
+    /// 16 tanh hidden units.
     Mlp,
 }
 
 impl PolicyKind {
-    pub(crate) fn name(self) -> &'static str {
+    /// Its name in the row ids.
+    pub fn name(self) -> &'static str {
         match self {
             PolicyKind::Plan => "plan",
             PolicyKind::Mlp => "mlp",
@@ -85,51 +95,64 @@ impl PolicyKind {
 
 /// One run's outcome.
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub(crate) struct ControlRun {
+pub struct ControlRun {
     /// (The reference's script does not print it.)
     #[serde(default)]
-    pub(crate) seed: u64,
-    pub(crate) generations: usize,
-    pub(crate) seconds: f64,
-    pub(crate) solved_generation: Option<usize>,
-    pub(crate) solved_seconds: Option<f64>,
-    pub(crate) best_held_out: f64,
+    pub seed: u64,
+    /// Generations it ran.
+    pub generations: usize,
+    /// Wall-clock seconds.
+    pub seconds: f64,
+    /// The generation that first reached the threshold.
+    pub solved_generation: Option<usize>,
+    /// The second at which it did.
+    pub solved_seconds: Option<f64>,
+    /// The best held-out return of any generation.
+    pub best_held_out: f64,
     /// The best controller's mean return on fresh test episodes (the
     /// native rows; none for the others and the reference's runs).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub(crate) test_return: Option<f64>,
+    pub test_return: Option<f64>,
     /// Environment steps of the rollouts that scored genomes (held-out
     /// evaluations not counted); absent for the reference's runs.
     #[serde(default)]
-    pub(crate) env_steps: Option<u64>,
+    pub env_steps: Option<u64>,
     /// Per generation, its best genome's held-out return.
     #[serde(skip)]
-    pub(crate) curve: Vec<Point>,
+    pub curve: Vec<Point>,
 }
 
 /// One generation of a run's curve.
 #[derive(Debug, Clone, Copy, Deserialize)]
-pub(crate) struct Point {
-    pub(crate) seconds: f64,
-    pub(crate) env_steps: u64,
-    pub(crate) held_out: f64,
+pub struct Point {
+    /// Seconds since the start.
+    pub seconds: f64,
+    /// Environment steps spent.
+    pub env_steps: u64,
+    /// The generation's held-out return.
+    pub held_out: f64,
 }
 
 /// What the runs of one case show.
 #[derive(Debug, Serialize)]
-pub(crate) struct RunSummary {
-    pub(crate) solved: usize,
-    pub(crate) runs: usize,
+pub struct RunSummary {
+    /// Runs that reached the threshold.
+    pub solved: usize,
+    /// Runs.
+    pub runs: usize,
     /// Medians over the solved runs.
-    pub(crate) median_generation_to_solve: Option<f64>,
-    pub(crate) median_seconds_to_solve: Option<f64>,
+    pub median_generation_to_solve: Option<f64>,
+    /// Over the runs that reached it.
+    pub median_seconds_to_solve: Option<f64>,
     /// Median over all runs (NaN without runs).
-    pub(crate) median_seconds_per_generation: f64,
-    pub(crate) mean_best_held_out: f64,
+    pub median_seconds_per_generation: f64,
+    /// Mean over the runs.
+    pub mean_best_held_out: f64,
 }
 
 impl RunSummary {
-    pub(crate) fn of(runs: &[ControlRun]) -> Self {
+    /// The summary of `runs`.
+    pub fn of(runs: &[ControlRun]) -> Self {
         Self {
             solved: runs
                 .iter()
@@ -153,16 +176,23 @@ impl RunSummary {
 
 /// One row of the control table.
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub(crate) struct ControlEntry {
-    pub(crate) id: String,
-    pub(crate) environment: String,
-    pub(crate) method: String,
+pub struct ControlEntry {
+    /// The row's id.
+    pub id: String,
+    /// The task.
+    pub environment: String,
+    /// What ran.
+    pub method: String,
     /// The solved threshold, where the task has one.
-    pub(crate) threshold: Option<f64>,
-    pub(crate) budget: String,
-    pub(crate) runs: Vec<ControlRun>,
-    pub(crate) figures: Vec<String>,
-    pub(crate) note: Option<String>,
+    pub threshold: Option<f64>,
+    /// The budget, in words.
+    pub budget: String,
+    /// Every run.
+    pub runs: Vec<ControlRun>,
+    /// The figures it is drawn in.
+    pub figures: Vec<String>,
+    /// What the table should say beside it.
+    pub note: Option<String>,
 }
 
 /// Runs `$body` with `$env` bound to the native environment named `$name`.
@@ -192,7 +222,14 @@ macro_rules! on_env {
 
 /// Trains `policy` for `task` from `seed` with observation normalisation,
 /// judging "solved" on the held-out seeds each generation.
-pub(crate) fn run(task: &Task, policy: PolicyKind, seed: u64) -> Result<ControlRun, String> {
+pub fn run(task: &Task, policy: PolicyKind, seed: u64) -> Result<ControlRun, ReproduceError> {
+    trained(task, policy, seed).map_err(|reason| ReproduceError::Run {
+        what: format!("{} ({}) from seed {seed}", task.env, policy.name()),
+        reason,
+    })
+}
+
+fn trained(task: &Task, policy: PolicyKind, seed: u64) -> Result<ControlRun, String> {
     let params = ControlParams::builder()
         .population(task.population)
         .generations(task.generations)
@@ -208,7 +245,14 @@ pub(crate) fn run(task: &Task, policy: PolicyKind, seed: u64) -> Result<ControlR
 
 /// The start states of the held-out episodes of `env` (so that the
 /// reference can be judged on the very same episodes).
-pub(crate) fn held_out_states(env: &str) -> Result<Vec<Vec<f64>>, String> {
+pub fn held_out_states(env: &str) -> Result<Vec<Vec<f64>>, ReproduceError> {
+    start_states(env).map_err(|reason| ReproduceError::Run {
+        what: format!("{env}'s held-out start states"),
+        reason,
+    })
+}
+
+fn start_states(env: &str) -> Result<Vec<Vec<f64>>, String> {
     on_env!(env, |env| {
         let mut env = env;
         let mut obs = vec![0.0f32; env.observation_dim()];
@@ -262,11 +306,18 @@ fn train<E: Environment + Clone + Sync>(
 /// Every task with both genome kinds over `seeds` seeds, and the figure.
 /// `quick` caps every budget at 50 generations (Pendulum's PLAN runs,
 /// which never solve, would otherwise take minutes).
-pub(crate) fn experiments(
+pub fn experiments(
     seeds: u64,
     quick: bool,
     out: &Path,
-) -> Result<Vec<ControlEntry>, String> {
+) -> Result<Vec<ControlEntry>, ReproduceError> {
+    section(seeds, quick, out).map_err(|reason| ReproduceError::Run {
+        what: "the control section".into(),
+        reason,
+    })
+}
+
+fn section(seeds: u64, quick: bool, out: &Path) -> Result<Vec<ControlEntry>, String> {
     let figure = "control-returns.png";
     let mut entries = Vec::new();
     let mut panels = Vec::new();
@@ -290,7 +341,7 @@ pub(crate) fn experiments(
             let id = format!("control-{}-{}", short(task.env), policy.name());
             eprintln!("[reproduce-paper] {id}: {seeds} seeds");
             let runs = (0..seeds)
-                .map(|seed| run(task, policy, seed))
+                .map(|seed| trained(task, policy, seed))
                 .collect::<Result<Vec<_>, _>>()?;
             panel.series.extend(runs.iter().map(|r| Series {
                 name: policy.describe().into(),

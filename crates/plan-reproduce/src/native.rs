@@ -10,45 +10,52 @@ use ene_control::{RunLog, TrainLog};
 use plan_plot::{LinePanel, Series, line_panels};
 
 use crate::control::{ControlEntry, ControlRun, Point};
-use crate::ene_binary::{EneBinary, Engine};
-use crate::process::succeed;
+use crate::error::ReproduceError;
 
 /// One experiment and its budget.
-pub(crate) struct Experiment {
-    pub(crate) id: &'static str,
+pub struct Experiment {
+    /// The row's id.
+    pub id: &'static str,
     /// `ene train`'s `--env`.
-    pub(crate) task: &'static str,
-    pub(crate) policy: &'static str,
+    pub task: &'static str,
+    /// `plan` or `mlp`.
+    pub policy: &'static str,
     /// `ene train`'s `--strategy`: [`PAPER`] or [`OURS`].
-    pub(crate) strategy: &'static str,
-    pub(crate) describe: &'static str,
-    pub(crate) population: usize,
-    pub(crate) episodes: usize,
-    pub(crate) generations: usize,
-    pub(crate) quick_generations: usize,
+    pub strategy: &'static str,
+    /// What ran, for the table.
+    pub describe: &'static str,
+    /// Genomes per generation.
+    pub population: usize,
+    /// Episodes per genome per generation.
+    pub episodes: usize,
+    /// The generation budget…
+    pub generations: usize,
+    /// …and the quick one.
+    pub quick_generations: usize,
     /// Held-out episodes each generation's best is judged on.
-    pub(crate) held_out: u64,
+    pub held_out: u64,
     /// At most this many seeds (these runs take minutes).
-    pub(crate) max_seeds: u64,
+    pub max_seeds: u64,
     /// The return a run counts as solved at (judged on the held-out
     /// curve).
-    pub(crate) threshold: Option<f64>,
+    pub threshold: Option<f64>,
     /// When a run stops early.
-    pub(crate) stop: Stop,
+    pub stop: Stop,
     /// Further arguments of `ene train`.
-    pub(crate) extra: &'static [&'static str],
+    pub extra: &'static [&'static str],
     /// The figure it is drawn in.
-    pub(crate) figure: &'static str,
-    pub(crate) note: Option<&'static str>,
+    pub figure: &'static str,
+    /// What the table should say beside it.
+    pub note: Option<&'static str>,
 }
 
 /// The paper's ENE (with our deviations), as most rows run it.
-pub(crate) const PAPER: &str = "ene-paper";
+pub const PAPER: &str = "ene-paper";
 /// ENE as this project ships it, in the rows beside the paper's.
-pub(crate) const OURS: &str = "ene";
+pub const OURS: &str = "ene";
 
 /// When a run stops before its budget (`ene train --target`).
-pub(crate) enum Stop {
+pub enum Stop {
     /// When its held-out return reaches the threshold.
     AtThreshold,
     /// When it reaches this higher bar: the run shows how far past the
@@ -69,23 +76,37 @@ impl Experiment {
     }
 }
 
-/// `experiments` of `engine` run through `ene` (`None` with
-/// `--no-native`), or all reported as skipped with the reason `ene` does
-/// not have the engine.
-pub(crate) fn run_or_skip(
+/// `experiments` run through the `ene` binary at `ene` (built with their
+/// engine), `seeds` runs each (one on the quick budgets), or all
+/// reported as skipped with the reason there is no such binary.
+pub fn run_or_skip(
     experiments: &[Experiment],
-    ene: Option<&EneBinary>,
-    engine: Engine,
+    ene: Result<&Path, String>,
     (seeds, quick): (u64, bool),
     out: &Path,
-) -> Result<Vec<ControlEntry>, String> {
-    let binary = ene.ok_or_else(|| "--no-native was given".to_owned());
-    match binary.and_then(|b| b.with(engine)) {
-        Ok(binary) => run(experiments, binary, seeds, quick, out),
+) -> Result<Vec<ControlEntry>, ReproduceError> {
+    match ene {
+        Ok(binary) => {
+            run(experiments, binary, seeds, quick, out).map_err(|reason| ReproduceError::Run {
+                what: "the native rows".into(),
+                reason,
+            })
+        }
         Err(reason) => {
-            eprintln!("[reproduce-paper] {engine:?} rows skipped: {reason}");
+            let ids: Vec<&str> = experiments.iter().map(|e| e.id).collect();
+            eprintln!("[reproduce-paper] {} skipped: {reason}", ids.join(", "));
             Ok(skipped(experiments, &reason, quick))
         }
+    }
+}
+
+/// Runs `cmd`; an error naming `what` unless it succeeds.
+fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
+    let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{what} failed ({status})"))
     }
 }
 
@@ -153,7 +174,7 @@ fn run(
         if !status.success() {
             return Err(format!("{}: the run failed ({status})", e.id));
         }
-        let log = read_train_log(&json)?;
+        let log = read_train_log(&json).map_err(|e| e.to_string())?;
         let _ = std::fs::remove_file(&json);
         let strip = out.join(play_figure(e));
         succeed(
@@ -208,14 +229,18 @@ fn run(
 }
 
 /// The JSON `ene train --json` wrote to `path`.
-pub(crate) fn read_train_log(path: &Path) -> Result<TrainLog, String> {
-    let text = std::fs::read_to_string(path).map_err(|err| format!("{}: {err}", path.display()))?;
-    serde_json::from_str(&text).map_err(|err| format!("{}: {err}", path.display()))
+pub fn read_train_log(path: &Path) -> Result<TrainLog, ReproduceError> {
+    let file = |reason: String| ReproduceError::File {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| file(e.to_string()))?;
+    serde_json::from_str(&text).map_err(|e| file(e.to_string()))
 }
 
 /// A run of a log as a report row's run, solved at the first generation
 /// whose held-out return reaches `threshold`.
-pub(crate) fn control_run(r: &RunLog, threshold: Option<f64>) -> ControlRun {
+pub fn control_run(r: &RunLog, threshold: Option<f64>) -> ControlRun {
     let solved = threshold.and_then(|t| r.curve.iter().position(|g| g.held_out >= t));
     ControlRun {
         seed: r.seed,

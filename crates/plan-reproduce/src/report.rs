@@ -6,19 +6,24 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::control::{ControlEntry, RunSummary};
+use crate::error::ReproduceError;
 
 /// Accuracy over the runs of one experiment.
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub(crate) struct AccuracySummary {
-    pub(crate) mean: f64,
-    pub(crate) min: f64,
-    pub(crate) max: f64,
-    pub(crate) runs: usize,
+pub struct AccuracySummary {
+    /// Mean accuracy.
+    pub mean: f64,
+    /// Lowest.
+    pub min: f64,
+    /// Highest.
+    pub max: f64,
+    /// Runs (0 for a row of the paper only, or skipped).
+    pub runs: usize,
 }
 
 impl AccuracySummary {
     /// Mean, min and max of `values` (all 0 when there are none).
-    pub(crate) fn of(values: &[f64]) -> Self {
+    pub fn of(values: &[f64]) -> Self {
         if values.is_empty() {
             return Self {
                 mean: 0.0,
@@ -38,22 +43,27 @@ impl AccuracySummary {
 
 /// One experiment's result.
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub(crate) struct Entry {
-    pub(crate) id: String,
-    pub(crate) dataset: String,
-    pub(crate) method: String,
+pub struct Entry {
+    /// The row's id.
+    pub id: String,
+    /// The data set.
+    pub dataset: String,
+    /// What ran.
+    pub method: String,
     /// The paper's figure, when it gives one.
-    pub(crate) paper: Option<f64>,
-    pub(crate) accuracy: AccuracySummary,
+    pub paper: Option<f64>,
+    /// Test accuracy over the runs.
+    pub accuracy: AccuracySummary,
     /// Mean seconds per run (fit and predict).
-    pub(crate) seconds: f64,
-    pub(crate) figures: Vec<String>,
+    pub seconds: f64,
+    /// The figures it is drawn in.
+    pub figures: Vec<String>,
     /// Why a row has no runs, or a remark on it.
-    pub(crate) note: Option<String>,
+    pub note: Option<String>,
 }
 
 /// The Markdown table of all entries.
-pub(crate) fn markdown(entries: &[Entry]) -> String {
+pub fn markdown(entries: &[Entry]) -> String {
     let mut s = String::from(
         "| experiment | dataset | method | paper | accuracy mean | min | max | runs | seconds/run | note |\n\
          |---|---|---|---|---|---|---|---|---|---|\n",
@@ -81,13 +91,21 @@ pub(crate) fn markdown(entries: &[Entry]) -> String {
 
 /// Writes `report.md` and `report.json` into `dir`, each atomically
 /// (a temporary file renamed into place).
-pub(crate) fn write(dir: &Path, entries: &[Entry], control: &[ControlEntry]) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+pub fn write(
+    dir: &Path,
+    entries: &[Entry],
+    control: &[ControlEntry],
+) -> Result<(), ReproduceError> {
+    let file = |path: &Path, e: &dyn std::fmt::Display| ReproduceError::File {
+        path: path.to_path_buf(),
+        reason: e.to_string(),
+    };
+    std::fs::create_dir_all(dir).map_err(|e| file(dir, &e))?;
     let json = serde_json::to_string_pretty(&Report {
         experiments: entries.to_vec(),
         control: control.to_vec(),
     })
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| file(&dir.join("report.json"), &e))?;
     let mut md = format!(
         "# reproduce-paper report\n\n{}\n## Control\n\n{}",
         markdown(entries),
@@ -109,8 +127,7 @@ pub(crate) fn write(dir: &Path, entries: &[Entry], control: &[ControlEntry]) -> 
     }
     for (name, text) in [("report.json", json), ("report.md", md)] {
         let path = dir.join(name);
-        plan_io::write_atomic(&path, text.as_bytes())
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        plan_io::write_atomic(&path, text.as_bytes()).map_err(|e| file(&path, &e))?;
     }
     Ok(())
 }
@@ -123,7 +140,7 @@ struct Report {
 }
 
 /// The Markdown table of the control runs: how many solved, and when.
-pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
+pub fn control_markdown(control: &[ControlEntry]) -> String {
     let mut s = String::from(
         "Solved: the best genome of a generation reaches the threshold as its mean return over \
          10 held-out episodes. Generation and seconds are medians over the solved runs; seconds \
@@ -157,7 +174,14 @@ pub(crate) fn control_markdown(control: &[ControlEntry]) -> String {
 /// Parses `path` as a report (every field of every entry must be present)
 /// and checks that each of `ids` is among its experiments, and that each
 /// of `ran` is among them with runs (not skipped).
-pub(crate) fn check(path: &Path, ids: &[String], ran: &[String]) -> Result<(), String> {
+pub fn check(path: &Path, ids: &[String], ran: &[String]) -> Result<(), ReproduceError> {
+    checked(path, ids, ran).map_err(|reason| ReproduceError::Check {
+        path: path.to_path_buf(),
+        reason,
+    })
+}
+
+fn checked(path: &Path, ids: &[String], ran: &[String]) -> Result<(), String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let report: Report =

@@ -1,0 +1,39 @@
+//! The paper's experiments as a library: what `cargo xtask
+//! reproduce-paper` runs and reports, section by section.
+//!
+//! - [`classification`]: every training method (PLAN in each of the
+//!   paper's modes, ENE + MLP, logistic regression and a random forest as
+//!   scikit-learn's defaults) on the paper's heart-disease splits, the
+//!   shipped fixtures and the 2-D sets, with the figures.
+//! - [`control`]: ENE with PLAN and MLP policies on the classic control
+//!   tasks, in-process.
+//! - [`native`]: the MuJoCo ([`mujoco::EXPERIMENTS`]) and Box2D
+//!   ([`box2d::EXPERIMENTS`]) rows, run through the `ene` binary built
+//!   with their engine (which only the caller can build), each with its
+//!   filmstrip.
+//! - [`report`]: the report's rows, its tables, its files and the checks
+//!   CI makes of them.
+//!
+//! ```
+//! use plan_reproduce::control::{self, PolicyKind, TASKS};
+//!
+//! // CartPole with a PLAN policy, as the report's control row runs it.
+//! let run = control::run(&TASKS[0], PolicyKind::Plan, 0)?;
+//! assert_eq!(run.generations, run.curve.len());
+//! assert!(run.solved_generation.is_some(), "CartPole is solved within its budget");
+//! # Ok::<(), plan_reproduce::ReproduceError>(())
+//! ```
+
+mod baselines;
+pub mod box2d;
+pub mod classification;
+pub mod control;
+mod error;
+mod figures;
+pub mod mujoco;
+pub mod native;
+pub mod report;
+mod toy_data;
+
+pub use baselines::{logistic_regression, random_forest};
+pub use error::ReproduceError;
