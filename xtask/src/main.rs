@@ -1,11 +1,12 @@
 //! Project tasks, run as `cargo xtask <task>` (`cargo xtask --help` lists
 //! the same, from clap):
 //!
-//! - `reproduce-paper`: runs the paper's experiments and writes a table
-//!   (`report.md`) and `report.json`;
+//! - `reproduce-paper`: runs the paper's experiments (plan-reproduce) and
+//!   writes a table (`report.md`) and `report.json`;
 //! - `check-report`: validates a `report.json` (CI runs it);
-//! - `compare-strategies`: ENE against its reference semantics, its
-//!   ablations, CMA-ES and ARS at equal budgets (docs/ENE.md);
+//! - `compare-strategies`: ENE's default against the paper's ENE, its
+//!   reference semantics and ablations, CMA-ES and ARS at equal budgets
+//!   (ene-compare; docs/ENE.md);
 //! - `bench-peers`: the same workloads through the reference and ours,
 //!   A/B, with the machine's limit beside each (see docs/PERFORMANCE.md);
 //! - `bench-python`, `bench-distributed`: the Python binding's cost, and
@@ -82,7 +83,7 @@ enum Task {
         #[arg(long, default_value = "target/splits.json")]
         out: PathBuf,
     },
-    /// Compare ENE's search with the reference's semantics, our ablations, CMA-ES and ARS at equal budgets.
+    /// Compare ENE's default with the paper's ENE, its reference semantics, our ablations, CMA-ES and ARS at equal budgets.
     CompareStrategies(compare::CompareArgs),
     /// Time the same workloads through the reference (in a venv it creates) and ours, side by side.
     BenchPeers(peers::PeerArgs),
@@ -110,7 +111,6 @@ enum Task {
         #[arg(long, hide = true)]
         child_out: Option<PathBuf>,
     },
-    /// Fetch MuJoCo 3.17.0's library and gymnasium 1.4.0's MuJoCo model files into target/mujoco/ (once).
     /// Install the `ene` command with MuJoCo and Box2D: their setups (pip
     /// fetches MuJoCo and cmake), then `cargo install` (Box2D needs a C++
     /// compiler; without one, `ene` is installed without it and says so).
@@ -119,6 +119,7 @@ enum Task {
         #[arg(long, default_value = "python3")]
         python: String,
     },
+    /// Fetch MuJoCo 3.17.0's library and gymnasium 1.4.0's MuJoCo model files into target/mujoco/ (once).
     SetupMujoco {
         /// The Python whose pip downloads the wheels.
         #[arg(long, default_value = "python3")]
