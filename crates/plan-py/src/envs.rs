@@ -63,6 +63,25 @@ pub(crate) fn policy_returns(file: &ene_control::PolicyFile, seeds: &[u64]) -> P
     })
 }
 
+/// A new native task of gymnasium id `id`.
+pub(crate) fn new_env(id: &str) -> PyResult<Box<dyn Environment + Sync>> {
+    with_env!(id, env => Ok(Box::new(env)))
+}
+
+/// A task's actions as Python sees them: `("discrete", n, None)` or
+/// `("box", low, high)`.
+pub(crate) fn space_tuple(
+    py: Python<'_>,
+    space: &ActionSpace,
+) -> PyResult<(&'static str, Py<PyAny>, Py<PyAny>)> {
+    Ok(match space {
+        ActionSpace::Discrete(n) => ("discrete", n.into_py_any(py)?, py.None()),
+        ActionSpace::Continuous { low, high } => {
+            ("box", low.into_py_any(py)?, high.into_py_any(py)?)
+        }
+    })
+}
+
 /// One native environment, stepped from Python.
 #[pyclass(module = "plan_ene._plan_ene")]
 pub(crate) struct Env {
@@ -77,11 +96,10 @@ pub(crate) struct Env {
 impl Env {
     #[new]
     fn new(id: &str) -> PyResult<Self> {
-        with_env!(id, env => {
-            let obs = vec![0.0; env.observation_dim()];
-            let space = env.action_space();
-            Ok(Self { env: Box::new(env), space, obs })
-        })
+        let env = new_env(id)?;
+        let obs = vec![0.0; env.observation_dim()];
+        let space = env.action_space();
+        Ok(Self { env, space, obs })
     }
 
     /// The gymnasium id.
@@ -105,12 +123,7 @@ impl Env {
     /// `("discrete", n, None)` or `("box", low, high)`.
     #[getter]
     fn action_space(&self, py: Python<'_>) -> PyResult<(&'static str, Py<PyAny>, Py<PyAny>)> {
-        Ok(match &self.space {
-            ActionSpace::Discrete(n) => ("discrete", n.into_py_any(py)?, py.None()),
-            ActionSpace::Continuous { low, high } => {
-                ("box", low.into_py_any(py)?, high.into_py_any(py)?)
-            }
-        })
+        space_tuple(py, &self.space)
     }
 
     /// Starts an episode from `seed`; the first observation.

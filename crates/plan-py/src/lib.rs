@@ -39,6 +39,7 @@ mod policy;
 mod population;
 mod scoring;
 mod train_options;
+mod vec_env;
 
 /// The native module.
 #[pymodule]
@@ -50,6 +51,7 @@ fn _plan_ene(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<evolver::Evolver>()?;
     m.add_class::<population::Population>()?;
     m.add_class::<envs::Env>()?;
+    m.add_class::<vec_env::VecEnv>()?;
     m.add_class::<policy::Policy>()?;
     m.add_class::<bench::RustApiBench>()?;
     m.add_function(wrap_pyfunction!(train_options::train_defaults, m)?)?;

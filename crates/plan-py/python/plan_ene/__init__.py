@@ -8,8 +8,9 @@
 - :class:`Policy`: a policy file of the ``ene`` command
   (``Policy.load(path).act(obs)``), to act in any loop, gymnasium's too.
 - :mod:`plan_ene.envs`: the native CartPole, Acrobot, MountainCarContinuous
-  and Pendulum with gymnasium's API, registered as ``plan_ene/<id>``
-  (needs gymnasium).
+  and Pendulum with gymnasium's API, registered as ``plan_ene/<id>``, and
+  :func:`make_vec`, many of them stepped at once in Rust threads as one
+  gymnasium ``VectorEnv`` (both need gymnasium).
 """
 
 from plan_ene._plan_ene import PlanError, Policy, Population
@@ -24,5 +25,7 @@ except ImportError:  # pragma: no cover - gymnasium is an optional extra
     pass
 else:
     from plan_ene import envs as _envs
+    from plan_ene.vector import make_vec
 
     _envs.register_envs()
+    __all__.append("make_vec")
