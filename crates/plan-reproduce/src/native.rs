@@ -1,7 +1,8 @@
 //! The rows of `reproduce-paper` whose tasks link a native library (MuJoCo,
-//! Box2D): each runs through `ene train`, built with the library by the
-//! xtask (which itself must build without it), and its JSON
-//! (`ene_control::TrainLog`) becomes a report row and a figure.
+//! Box2D): each runs through `ene train` of an `ene` binary built with the
+//! library (by the caller: the xtask, which itself must build without
+//! it), its JSON (`ene_control::TrainLog`) becomes a report row and a
+//! curve figure, and `ene play` draws its best policy's episode.
 
 use std::path::Path;
 use std::process::Command;
