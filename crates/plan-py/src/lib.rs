@@ -4,13 +4,16 @@
 //! `plan_ene._plan_ene`, built by maturin from `pyproject.toml`):
 //!
 //! - `PLANClassifier`, a scikit-learn estimator written in Python over
-//!   [`model::Model`]: fit in every training mode, the exact `partial_fit`,
+//!   `model::Model`: fit in every training mode, the exact `partial_fit`,
 //!   probabilities, and the CLI's model files;
-//! - `Evolver`, ENE's ask/tell over numpy ([`evolver::Evolver`]) for PLAN,
-//!   MLP and flat genomes, whose populations ([`population::Population`])
+//! - `Evolver`, ENE's ask/tell over numpy (`evolver::Evolver`) for PLAN,
+//!   MLP and flat genomes, whose populations (`population::Population`)
 //!   show their weights as `(population, rows, cols)` arrays;
 //! - `plan_ene.envs`, the native control tasks with gymnasium's API
-//!   ([`envs::Env`]) and a whole population's rollouts in Rust threads.
+//!   (`envs::Env`) and a whole population's rollouts in Rust threads;
+//!   `plan_ene.make_vec`, many of them stepped at once in Rust threads
+//!   (`vec_env::VecEnv`);
+//! - `Policy`, a policy file of the `ene` command (`policy::Policy`).
 //!
 //! Inputs of float32 in C order are read in place, and every computation
 //! runs with the GIL released. Its tests are in Python (`tests/`, pytest;
