@@ -9,7 +9,7 @@ use ene_control::{RunLog, RunState};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::train::Verbosity;
-use crate::train_args::TrainArgs;
+use crate::train_args::{DEFAULT_GENERATIONS, TrainArgs};
 
 /// What the bar measures the run against: the budget that bounds it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,10 +21,11 @@ enum Budget {
 
 impl Budget {
     fn of(args: &TrainArgs) -> Self {
-        match (args.steps, args.time_budget()) {
-            (Some(n), _) => Budget::Steps(n),
-            (None, Some(s)) => Budget::Seconds(s),
-            (None, None) => Budget::Generations(args.generation_budget()),
+        match (args.steps, args.time_budget(), args.generation_budget()) {
+            (Some(n), ..) => Budget::Steps(n),
+            (None, Some(s), _) => Budget::Seconds(s),
+            // Without steps or seconds there is always a generation budget.
+            (None, None, g) => Budget::Generations(g.unwrap_or(DEFAULT_GENERATIONS)),
         }
     }
 

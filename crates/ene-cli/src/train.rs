@@ -268,7 +268,7 @@ impl TrainArgs {
             },
             hidden: self.hidden.clone(),
             population: self.population,
-            generations: Some(self.generation_budget()).filter(|&g| g != usize::MAX),
+            generations: self.generation_budget(),
             episodes: self.episodes,
             held_out: self.held_out,
             test: self.test,

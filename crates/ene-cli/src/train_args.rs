@@ -261,12 +261,12 @@ impl TrainArgs {
     }
 
     /// The generations a run may take: `--generations`, else 100 unless
-    /// another budget bounds the run.
-    pub fn generation_budget(&self) -> usize {
+    /// another budget bounds the run (`None`: no generation budget).
+    pub fn generation_budget(&self) -> Option<usize> {
         match self.generations {
-            Some(n) => n,
-            None if self.steps.is_some() || self.time_budget().is_some() => usize::MAX,
-            None => DEFAULT_GENERATIONS,
+            Some(n) => Some(n),
+            None if self.steps.is_some() || self.time_budget().is_some() => None,
+            None => Some(DEFAULT_GENERATIONS),
         }
     }
 
@@ -303,7 +303,7 @@ impl TrainArgs {
     pub fn params(&self, seed: u64, defaults: TaskDefaults) -> Result<ControlParams, ControlError> {
         let mut builder = ControlParams::builder()
             .population(self.population)
-            .generations(self.generation_budget())
+            .generations(self.generation_budget().unwrap_or(usize::MAX))
             .episodes(self.episodes)
             .seed(seed)
             .held_out(self.held_out_seeds());

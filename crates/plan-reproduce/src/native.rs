@@ -169,12 +169,7 @@ fn run(
         if let Some(t) = target {
             cmd.args(["--target", &t.to_string()]);
         }
-        let status = cmd
-            .status()
-            .map_err(|err| format!("{}: {err}", binary.display()))?;
-        if !status.success() {
-            return Err(format!("{}: the run failed ({status})", e.id));
-        }
+        succeed(&mut cmd, &format!("{}: the run", e.id))?;
         let log = read_train_log(&json).map_err(|e| e.to_string())?;
         let _ = std::fs::remove_file(&json);
         let strip = out.join(play_figure(e));

@@ -53,6 +53,15 @@ def _observation_space(env_id):
     return spaces.Box(-high, high, dtype=np.float32)
 
 
+def _action_space(described):
+    """gymnasium's space for the native module's ``(kind, a, b)``:
+    ``("discrete", n, None)`` or ``("box", low, high)``."""
+    kind, a, b = described
+    if kind == "discrete":
+        return spaces.Discrete(a)
+    return spaces.Box(np.array(a, np.float32), np.array(b, np.float32), dtype=np.float32)
+
+
 class NativeEnv(gymnasium.Env):
     """A native task (``env_id`` one of :data:`ENV_IDS`) as a gymnasium
     environment. Its step runs in Rust; the time limit is the task's own,
@@ -67,11 +76,7 @@ class NativeEnv(gymnasium.Env):
         self._env = _plan_ene.Env(env_id)
         self.render_mode = None
         self.observation_space = _observation_space(env_id)
-        kind, a, b = self._env.action_space
-        if kind == "discrete":
-            self.action_space = spaces.Discrete(a)
-        else:
-            self.action_space = spaces.Box(np.array(a, np.float32), np.array(b, np.float32), dtype=np.float32)
+        self.action_space = _action_space(self._env.action_space)
 
     def reset(self, *, seed=None, options=None):
         """Starts an episode; the Rust task's seed is drawn from

@@ -31,7 +31,7 @@ except ImportError as e:  # pragma: no cover - gymnasium is an optional extra
 
 from plan_ene import _plan_ene
 from plan_ene._arrays import c_array
-from plan_ene.envs import _observation_space
+from plan_ene.envs import _action_space, _observation_space
 
 __all__ = ["NativeVectorEnv", "make_vec"]
 
@@ -51,11 +51,7 @@ class NativeVectorEnv(gymnasium.vector.VectorEnv):
         self.num_envs = int(num_envs)
         self.render_mode = None
         self.single_observation_space = _observation_space(env_id)
-        kind, a, b = self._vec.action_space
-        if kind == "discrete":
-            self.single_action_space = spaces.Discrete(a)
-        else:
-            self.single_action_space = spaces.Box(np.array(a, np.float32), np.array(b, np.float32), dtype=np.float32)
+        self.single_action_space = _action_space(self._vec.action_space)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self._rngs = [None] * self.num_envs
