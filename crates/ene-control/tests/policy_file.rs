@@ -215,6 +215,41 @@ proptest! {
     }
 }
 
+/// Each byte of a golden body flipped in turn, behind a right checksum:
+/// some flips give another whole policy (a weight's low bits), others a
+/// typed error (a length, a tag, a shape), and every policy that loads
+/// saves and loads back to itself; no flip panics.
+#[test]
+fn a_flipped_body_byte_gives_a_whole_policy_or_an_error() {
+    for (name, golden) in golden_policies() {
+        let bytes = golden.to_bytes().unwrap();
+        let frame =
+            plan_io::frame::unframe(&bytes, ene_control::POLICY_MAGIC, POLICY_FORMAT_VERSION)
+                .unwrap();
+        let (mut loaded, mut refused) = (0, 0);
+        for i in 0..frame.body.len() {
+            let mut body = frame.body.to_vec();
+            body[i] ^= 0x01;
+            let framed =
+                plan_io::frame::frame(ene_control::POLICY_MAGIC, frame.version, frame.kind, &body);
+            match PolicyFile::from_bytes(&framed, Path::new("flip.enepolicy")) {
+                Ok(policy) => {
+                    let again =
+                        PolicyFile::from_bytes(&policy.to_bytes().unwrap(), Path::new("again"))
+                            .unwrap();
+                    assert_eq!(again, policy, "{name}, byte {i}");
+                    loaded += 1;
+                }
+                Err(_) => refused += 1,
+            }
+        }
+        assert!(
+            loaded > 0 && refused > 0,
+            "{name}: {loaded} loaded, {refused} refused"
+        );
+    }
+}
+
 /// The policies of the golden files: fixed weights, every field set.
 fn golden_policies() -> Vec<(&'static str, PolicyFile)> {
     let plan = Controller {

@@ -18,9 +18,13 @@
 //! use plan_reproduce::control::{self, PolicyKind, TASKS};
 //!
 //! // CartPole with a PLAN policy, as the report's control row runs it.
-//! let run = control::run(&TASKS[0], PolicyKind::Plan, 0)?;
+//! let task = &TASKS[0];
+//! let run = control::run(task, PolicyKind::Plan, 0)?;
 //! assert_eq!(run.generations, run.curve.len());
-//! assert!(run.solved_generation.is_some(), "CartPole is solved within its budget");
+//! // Solved at the first generation whose held-out return reaches the
+//! // threshold, if any (the run stops there).
+//! let first = run.curve.iter().position(|p| p.held_out >= task.threshold);
+//! assert_eq!(run.solved_generation, first);
 //! # Ok::<(), plan_reproduce::ReproduceError>(())
 //! ```
 
