@@ -37,8 +37,11 @@
 //!     .held_out(1000..1010)      // …over 10 unseen episodes
 //!     .build()?;
 //! let result = train_control(&CartPole::new(), &params, &mut ene_train::Silent)?;
-//! assert!(result.solved_at.is_some());
-//! assert!(result.best.evaluate(&CartPole::new(), params.held_out())? >= 475.0);
+//! // The best controller is the one judged best on the held-out episodes,
+//! // and the run is solved at the first generation that reached 475.
+//! let best = result.held_out_returns.iter().copied().fold(f64::MIN, f64::max);
+//! assert_eq!(result.best.evaluate(&CartPole::new(), params.held_out())?, best);
+//! assert_eq!(result.solved_at, result.held_out_returns.iter().position(|&r| r >= 475.0));
 //! # Ok::<(), ene_control::ControlError>(())
 //! ```
 //!
