@@ -15,18 +15,20 @@ use std::time::{Duration, Instant};
 
 use rand::{Rng, SeedableRng};
 
-/// CartPole, two seeds of 25 generations, a checkpoint every generation.
+/// CartPole, three seeds of 30 generations, a checkpoint every
+/// generation: 90 generations, so twenty kills fit with room to spare
+/// even when a kill lands generations after the last checkpoint.
 const CARTPOLE: [&str; 14] = [
     "--env",
     "CartPole-v1",
     "--population",
     "16",
     "--generations",
-    "25",
+    "30",
     "--held-out",
     "2",
     "--seeds",
-    "2",
+    "3",
     "--checkpoint-every",
     "1",
     "--episodes",
@@ -79,7 +81,7 @@ fn a_halfcheetah_run_killed_and_resumed_is_the_run_never_killed() {
         "--population",
         "8",
         "--generations",
-        "12",
+        "20",
         "--held-out",
         "1",
         "--seeds",
@@ -95,18 +97,31 @@ fn a_halfcheetah_run_killed_and_resumed_is_the_run_never_killed() {
 /// Runs `flags` once whole, and once killed at `times` random moments
 /// and resumed each time; the two must end the same.
 fn killed_and_resumed(name: &str, flags: &[&str], times: usize) {
+    let logged = |dir: &Path| {
+        std::fs::read_to_string(dir.join("log.jsonl")).map_or(0, |l| l.lines().count())
+    };
+    // The whole run, timing its generations from the first logged to the
+    // last (start-up excluded), so a kill's delay is a share of a
+    // generation however the cores are shared.
     let whole = temp(&format!("{name}-whole"));
-    let start = Instant::now();
-    assert!(
-        spawn("2", &train_args(flags, &whole))
-            .wait()
-            .unwrap()
-            .success()
-    );
-    let length = start.elapsed();
+    let total = generations(flags);
+    let mut child = spawn("2", &train_args(flags, &whole));
+    let (mut first, mut seen) = (None, 0);
+    let mut last = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        let now = logged(&whole);
+        if now > seen {
+            seen = now;
+            last = Instant::now();
+            first.get_or_insert((seen, last));
+        }
+        std::thread::sleep(Duration::from_millis(1));
+    }
+    assert!(child.wait().unwrap().success());
+    let (first_seen, first_at) = first.expect("the whole run logs");
+    let generation = (last - first_at).div_f64((seen - first_seen).max(1) as f64);
 
     let killed = temp(&format!("{name}-killed"));
-    let total = generations(flags);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(20);
     let (mut kills, mut finished) = (0, false);
     while !finished {
@@ -121,16 +136,15 @@ fn killed_and_resumed(name: &str, flags: &[&str], times: usize) {
         };
         if kills < times {
             // Once the run has logged a generation more than it had (each
-            // checkpoint rewrites the log), a random moment later: in the
-            // middle of a generation, or of a checkpoint's writes.
-            let logged = || {
-                std::fs::read_to_string(killed.join("log.jsonl")).map_or(0, |l| l.lines().count())
-            };
-            let before = logged();
-            while logged() <= before && before < total && child.try_wait().unwrap().is_none() {
+            // checkpoint rewrites the log), a random moment within a
+            // generation later: in the middle of a generation, or of a
+            // checkpoint's writes.
+            let before = logged(&killed);
+            while logged(&killed) <= before && before < total && child.try_wait().unwrap().is_none()
+            {
                 std::thread::sleep(Duration::from_millis(1));
             }
-            std::thread::sleep(length.mul_f64(rng.random_range(0.0..0.02)));
+            std::thread::sleep(generation.mul_f64(rng.random_range(0.0..1.0)));
             if child.try_wait().unwrap().is_none() {
                 child.kill().unwrap(); // SIGKILL
                 child.wait().unwrap();
@@ -142,7 +156,10 @@ fn killed_and_resumed(name: &str, flags: &[&str], times: usize) {
         assert!(status.success(), "after {kills} kills: {status}");
         finished = true;
     }
-    assert_eq!(kills, times, "the run of {length:?} ended first");
+    assert_eq!(
+        kills, times,
+        "the run ({generation:?} a generation) ended first"
+    );
     for file in ["policy.enepolicy", "log.jsonl"] {
         assert_eq!(
             read(&killed, file),
