@@ -9,9 +9,11 @@
 //!   (ene-compare; docs/ENE.md);
 //! - `bench-peers`: the same workloads through the reference and ours,
 //!   A/B, with the machine's limit beside each (see docs/PERFORMANCE.md);
-//! - `bench-python`, `bench-distributed`: the Python binding's cost, and
-//!   Ray and Dask evaluation at 1 to N workers;
-//! - `test-python`: the `plan_ene` wheel, its pytest suite and a fresh venv;
+//! - `bench-python`, `bench-distributed`, `bench-vector`: the Python
+//!   binding's cost, Ray and Dask evaluation at 1 to N workers, and
+//!   `make_vec` against gymnasium's vector envs and EnvPool;
+//! - `wheel`, `test-python`: the `plan_ene` wheel (Box2D built in, a MuJoCo
+//!   build beside), its pytest suite and fresh venvs with and without MuJoCo;
 //! - `export-splits`: our splits and plain-fit accuracies, to compare with
 //!   the reference on identical data;
 //! - `golden-model-files`: the model files of the current format version
@@ -32,6 +34,7 @@
 //! - `load-held`: the out-of-core fit of a generated 10⁷-row CSV, its peak
 //!   memory, against the in-memory fit.
 
+mod bench_vector;
 mod box2d_setup;
 mod compare;
 mod data_dir;
@@ -179,11 +182,26 @@ enum Task {
         #[arg(long, hide = true, default_value_t = true, action = clap::ArgAction::Set)]
         child_standardize: bool,
     },
+    /// Build the Python package's wheel into target/wheels/ (Box2D built in, a MuJoCo build beside).
+    Wheel {
+        /// The Python that creates the venvs.
+        #[arg(long, default_value = "python3")]
+        python: String,
+    },
     /// Build the Python package's wheel (maturin), run its pytest suite in a venv, install it in a fresh venv.
     TestPython {
         /// The Python that creates the venvs.
         #[arg(long, default_value = "python3")]
         python: String,
+    },
+    /// plan_ene.make_vec against gymnasium's vector envs and EnvPool; ask/tell on HalfCheetah against the Rust trainer.
+    BenchVector {
+        /// The Python that creates the venvs.
+        #[arg(long, default_value = "python3")]
+        python: String,
+        /// Rounds, every side once in each.
+        #[arg(long, default_value_t = 3)]
+        rounds: usize,
     },
     /// Time PLANClassifier.fit/predict against the Rust API and the reference, side by side.
     BenchPython {
@@ -243,6 +261,8 @@ fn main() -> ExitCode {
             (Some(corpus), Some(corpora)) => text::pipeline(&corpora, &corpus, child_standardize),
             _ => text::cross_check(&python),
         },
+        Task::BenchVector { python, rounds } => bench_vector::run(&python, rounds),
+        Task::Wheel { python } => python::wheel(&python).map(|_| ()),
         Task::TestPython { python } => python::test(&python),
         Task::BenchPython {
             python,

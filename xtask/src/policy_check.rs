@@ -17,9 +17,10 @@ use crate::process::{json_output, succeed};
 /// gymnasium's tasks (Box2D and MuJoCo, the golden episodes' versions) and
 /// the wheel's run-time requirements; the wheel goes in after.
 const VENV: &str = "target/policy-check-venv";
-const REQUIREMENTS: [&str; 3] = [
+pub(crate) const REQUIREMENTS: [&str; 4] = [
     "fixtures/golden/lunarlander-requirements.txt",
     "benches/peers/policy-check-requirements.txt",
+    crate::python::MUJOCO_REQUIREMENTS,
     "crates/plan-py/requirements-runtime.txt",
 ];
 const DIR: &str = "target/policy-check";

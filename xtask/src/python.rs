@@ -12,30 +12,87 @@ use crate::venv::pinned_venv;
 /// The test venv: maturin, pytest and what the tests compare against.
 const TEST_VENV: &str = "target/py-venv";
 const TEST_REQUIREMENTS: &str = "crates/plan-py/requirements-test.txt";
+/// The wheel's `mujoco` extra, hash-pinned (the test venv has it).
+pub(crate) const MUJOCO_REQUIREMENTS: &str = "crates/plan-py/requirements-mujoco.txt";
 /// The fresh venv: the wheel's run-time requirements, then the wheel.
 const FRESH_VENV: &str = "target/py-fresh";
 const RUNTIME_REQUIREMENTS: &str = "crates/plan-py/requirements-runtime.txt";
 const WHEELS: &str = "target/wheels";
+/// A fresh venv with the `mujoco` extra: the run-time requirements, MuJoCo's
+/// wheel and gymnasium (with its Box2D, the golden episodes' set).
+const FRESH_MUJOCO_VENV: &str = "target/py-fresh-mujoco";
+const GYMNASIUM_REQUIREMENTS: &str = "fixtures/golden/lunarlander-requirements.txt";
+/// What a venv without the `mujoco` extra must say about a MuJoCo task.
+const NO_MUJOCO_CHECK: &str = r#"
+import plan_ene
+from plan_ene import Evolver, rollout
+try:
+    rollout(Evolver.plan(outputs=6, inputs=17, population=2).ask(), "HalfCheetah-v5")
+except ImportError as e:
+    assert "pip install 'plan-ene[mujoco]'" in str(e), e
+    print("without the mujoco extra:", e)
+else:
+    raise SystemExit("a MuJoCo task ran without the mujoco extra")
+"#;
+
+/// Where the wheel keeps the module's MuJoCo build (pyproject.toml's
+/// `include`; python/plan_ene/_native.py loads it).
+const MUJOCO_BUILD: &str = "crates/plan-py/python/plan_ene/_with_mujoco/_plan_ene.abi3.so";
 
 /// Builds the wheel with the test venv's maturin and installs it there;
 /// returns the venv's Python and the wheel.
 pub(crate) fn wheel_in_test_venv(python: &str) -> Result<(PathBuf, PathBuf), String> {
-    let py = pinned_venv(python, TEST_VENV, &[TEST_REQUIREMENTS])?;
+    let py = pinned_venv(python, TEST_VENV, &[TEST_REQUIREMENTS, MUJOCO_REQUIREMENTS])?;
+    let wheel = build_wheel(python, &py)?;
+    install_wheel(&py, &wheel, "the test venv")?;
+    Ok((py, wheel))
+}
+
+/// `cargo xtask wheel`: the wheel, into target/wheels/, built with the
+/// test venv's maturin; returns it.
+pub(crate) fn wheel(python: &str) -> Result<PathBuf, String> {
+    let py = pinned_venv(python, TEST_VENV, &[TEST_REQUIREMENTS, MUJOCO_REQUIREMENTS])?;
+    let wheel = build_wheel(python, &py)?;
+    println!("{}", wheel.display());
+    Ok(wheel)
+}
+
+/// The wheel, with `py` for maturin: the module built with MuJoCo and
+/// Box2D (MuJoCo's library and cmake from their setups), kept where
+/// pyproject.toml includes it from, then maturin's build with Box2D.
+fn build_wheel(python: &str, py: &Path) -> Result<PathBuf, String> {
+    let cmake = crate::box2d_setup::ensure(python)?;
+    let mujoco = crate::mujoco_setup::ensure(python)?;
+    eprintln!("[xtask] building the native module with MuJoCo and Box2D");
+    let mut env = crate::mujoco_setup::native(&mujoco).env;
+    env.push(("CMAKE", cmake.clone()));
+    succeed(
+        Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+            .args(["build", "--release", "--locked", "-q", "-p", "plan-py"])
+            .args(["--features", "mujoco,box2d"])
+            .envs(env.iter().map(|(k, v)| (k, v))),
+        "cargo build -p plan-py --features mujoco,box2d (the module's MuJoCo build)",
+    )?;
+    let built = Path::new("target/release/lib_plan_ene.so");
+    let kept = Path::new(MUJOCO_BUILD);
+    std::fs::create_dir_all(kept.parent().unwrap_or(Path::new(".")))
+        .and_then(|()| std::fs::copy(built, kept))
+        .map_err(|e| format!("copying {} to {}: {e}", built.display(), kept.display()))?;
     let _ = std::fs::remove_dir_all(WHEELS);
+    eprintln!("[xtask] maturin build --release (the plan_ene wheel)");
     succeed(
         Command::new(Path::new(TEST_VENV).join("bin/maturin"))
             .args(["build", "--release", "--locked", "--quiet"])
             .args(["-m", "crates/plan-py/Cargo.toml", "--out", WHEELS, "-i"])
-            .arg(&py),
+            .arg(py)
+            .env("CMAKE", &cmake),
         "maturin build --release (the plan_ene wheel)",
     )?;
-    let wheel = std::fs::read_dir(WHEELS)
+    std::fs::read_dir(WHEELS)
         .map_err(|e| format!("{WHEELS}: {e}"))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .find(|p| p.extension().is_some_and(|x| x == "whl"))
-        .ok_or_else(|| format!("maturin left no wheel in {WHEELS}"))?;
-    install_wheel(&py, &wheel, "the test venv")?;
-    Ok((py, wheel))
+        .ok_or_else(|| format!("maturin left no wheel in {WHEELS}"))
 }
 
 /// Installs the wheel (alone: its requirements are the venv's) into the
@@ -115,7 +172,35 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
             .current_dir("crates/plan-py/examples"),
         "the one-minute example in the fresh venv",
     )?;
-    eprintln!("[xtask] the Python package's tests passed, and its wheel works in a fresh venv");
+    // Without the `mujoco` extra the MuJoCo tasks say what to install.
+    succeed(
+        Command::new(&fresh).args(["-c", NO_MUJOCO_CHECK]),
+        "the MuJoCo tasks' error without the extra, in the fresh venv",
+    )?;
+    // With it (and gymnasium, whose model files the tasks load), a
+    // second fresh venv runs HalfCheetah.
+    let _ = std::fs::remove_dir_all(FRESH_MUJOCO_VENV);
+    let with_mujoco = std::env::current_dir()
+        .map_err(|e| e.to_string())?
+        .join(pinned_venv(
+            python,
+            FRESH_MUJOCO_VENV,
+            &[
+                RUNTIME_REQUIREMENTS,
+                MUJOCO_REQUIREMENTS,
+                GYMNASIUM_REQUIREMENTS,
+            ],
+        )?);
+    install_wheel(&with_mujoco, &wheel, "a fresh venv with the mujoco extra")?;
+    succeed(
+        Command::new(&with_mujoco)
+            .arg("halfcheetah.py")
+            .current_dir("crates/plan-py/examples"),
+        "the HalfCheetah example in the fresh venv with the mujoco extra",
+    )?;
+    eprintln!(
+        "[xtask] the Python package's tests passed, and its wheel works in fresh venvs with and without MuJoCo"
+    );
     Ok(())
 }
 

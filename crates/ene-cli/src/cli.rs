@@ -5,9 +5,9 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand};
 use serde::{Deserialize, Serialize};
 
-use crate::task::TaskId;
 use crate::throughput::BenchPolicy;
 use crate::train_args::{MapKind, TEST_START, TrainArgs};
+use ene_tasks::TaskId;
 
 /// `ene`: reinforcement learning with ENE on gymnasium's tasks, natively.
 #[derive(Debug, Parser)]

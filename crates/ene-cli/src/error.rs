@@ -32,7 +32,6 @@ pub enum CliError {
         how: &'static str,
     },
     /// MuJoCo could not start (no setup, a missing model file).
-    #[cfg(feature = "mujoco")]
     #[error(transparent)]
     Mujoco(#[from] ene_mujoco::MujocoError),
     /// A policy file names a task `ene` does not know.
@@ -66,5 +65,21 @@ impl CliError {
     pub fn io(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> CliError {
         let path = path.into();
         move |source| CliError::Io { path, source }
+    }
+}
+
+/// How to get an `ene` with the engine a task lacks.
+const HOW_TO_GET_ENGINES: &str = "install the `ene` that has it with `cargo xtask install-ene` (it fetches MuJoCo and cmake with pip, and builds Box2D with the C++ compiler)";
+
+impl From<ene_tasks::TaskError> for CliError {
+    fn from(e: ene_tasks::TaskError) -> Self {
+        match e {
+            ene_tasks::TaskError::EngineMissing { task, engine } => CliError::EngineMissing {
+                task,
+                engine,
+                how: HOW_TO_GET_ENGINES,
+            },
+            ene_tasks::TaskError::Mujoco(e) => CliError::Mujoco(e),
+        }
     }
 }

@@ -57,15 +57,14 @@ mod error;
 mod policy_parts;
 mod progress;
 mod run_dir;
-mod task;
 mod throughput;
 mod train;
 mod train_args;
 
 pub use checkpoint::{CHECKPOINT_MAGIC, CHECKPOINT_VERSION, Checkpoint, Kept, SavedRun};
+pub use ene_tasks::{Engine, TaskDefaults, TaskId, WithEnv};
 pub use error::CliError;
 pub use run_dir::{LogLine, RunDir, TimeLine};
-pub use task::{Engine, TaskDefaults, TaskId, WithEnv};
 pub use throughput::{BenchPolicy, seconds_per_generation, steps_per_second};
 pub use train::{Keeping, Trained, Verbosity, best_run};
 pub use train_args::{

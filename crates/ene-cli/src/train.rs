@@ -21,8 +21,8 @@ use crate::checkpoint::{Checkpoint, Kept, SavedRun};
 use crate::error::CliError;
 use crate::progress::Progress;
 use crate::run_dir::RunDir;
-use crate::task::TaskDefaults;
 use crate::train_args::{PolicyKind, TrainArgs};
+use ene_tasks::TaskDefaults;
 
 /// A run's log and its best controller.
 #[derive(Debug, Clone)]

@@ -14,7 +14,7 @@ use ene_evolve::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::task::TaskDefaults;
+use ene_tasks::TaskDefaults;
 
 /// Held-out seeds start here, far from the training seeds.
 pub const HELD_OUT_START: u64 = 1_000_000;

@@ -3,9 +3,12 @@
 //! population's rollouts in Rust threads, and the Rust API's own training
 //! loop to compare an ask/tell loop with.
 
-use ene_classic::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
-use ene_control::{ControlParams, episode_seeds, rollout, train_control};
+use std::path::PathBuf;
+use std::sync::RwLock;
+
+use ene_control::{ControlParams, PolicyFile, episode_seeds, rollout, train_control};
 use ene_env::{Action, ActionSpace, Environment, Step};
+use ene_tasks::{TaskId, WithEnv};
 use ene_train::Silent;
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::IntoPyObjectExt;
@@ -14,58 +17,79 @@ use pyo3::prelude::*;
 use crate::error::{PlanError, to_py};
 use crate::population::{Genomes, Population};
 
-/// The tasks, by gymnasium id.
-pub(crate) const ENV_IDS: [&str; 4] = [
-    "CartPole-v1",
-    "Acrobot-v1",
-    "MountainCarContinuous-v0",
-    "Pendulum-v1",
-];
-
-fn unknown(id: &str) -> PyErr {
-    PlanError::new_err(format!(
-        "unknown environment `{id}`; native ones: {}",
-        ENV_IDS.join(", ")
-    ))
+/// gymnasium's tasks (not the paper's HalfCheetah variant): each one's id,
+/// engine, and whether this build has the engine (the classic tasks
+/// always; LunarLander with Box2D built in, as in the wheel; the MuJoCo
+/// tasks in the build that links MuJoCo).
+pub(crate) fn tasks() -> Vec<(&'static str, &'static str, bool)> {
+    TaskId::ALL
+        .into_iter()
+        .filter(|t| *t != TaskId::HalfCheetahPaper)
+        .map(|t| (t.name(), t.engine().name(), t.engine().built_in()))
+        .collect()
 }
 
-/// Runs `$body` with `$env` bound to a new task of gymnasium id `$id`.
-macro_rules! with_env {
-    ($id:expr, $env:ident => $body:expr) => {
-        match $id {
-            "CartPole-v1" => {
-                let $env = CartPole::new();
-                $body
-            }
-            "Acrobot-v1" => {
-                let $env = Acrobot::new();
-                $body
-            }
-            "MountainCarContinuous-v0" => {
-                let $env = MountainCarContinuous::new();
-                $body
-            }
-            "Pendulum-v1" => {
-                let $env = Pendulum::new();
-                $body
-            }
-            other => Err(unknown(other)),
-        }
-    };
+/// The tasks of this build, by gymnasium id.
+pub(crate) fn env_ids() -> Vec<&'static str> {
+    tasks()
+        .into_iter()
+        .filter_map(|(id, _, built_in)| built_in.then_some(id))
+        .collect()
+}
+
+/// Where the MuJoCo tasks read gymnasium's model files (`assets/*.xml`):
+/// set from Python (`plan_ene._mujoco`) to the installed gymnasium's
+/// `envs/mujoco`; unset, the workspace's setup.
+static MUJOCO_DIR: RwLock<Option<PathBuf>> = RwLock::new(None);
+
+/// Reads the MuJoCo tasks' model files from `dir`'s `assets/` from now on.
+#[pyfunction]
+pub(crate) fn set_mujoco_dir(dir: PathBuf) {
+    *MUJOCO_DIR.write().unwrap_or_else(|e| e.into_inner()) = Some(dir);
+}
+
+/// Runs `work` on a fresh environment of the task of gymnasium id `id`.
+fn with_env<W: WithEnv>(id: &str, work: W) -> PyResult<W::Output> {
+    let task = TaskId::from_env_name(id)
+        .filter(|t| env_ids().contains(&t.name()))
+        .ok_or_else(|| {
+            PlanError::new_err(format!(
+                "unknown environment `{id}`; native ones: {}",
+                env_ids().join(", ")
+            ))
+        })?;
+    let dir = MUJOCO_DIR
+        .read()
+        .unwrap_or_else(|e| e.into_inner())
+        .clone()
+        .unwrap_or_else(ene_mujoco::setup_dir);
+    task.with_env_in(&dir, work).map_err(to_py)
 }
 
 /// `file`'s return on each episode of its task from `seeds`, natively:
 /// what a Python loop acting with it should get.
-pub(crate) fn policy_returns(file: &ene_control::PolicyFile, seeds: &[u64]) -> PyResult<Vec<f64>> {
-    with_env!(file.task.name.as_str(), env => {
-        let episodes = file.episodes(&env, seeds).map_err(to_py)?;
-        Ok(episodes.iter().map(|e| e.total_return).collect())
-    })
+pub(crate) fn policy_returns(file: &PolicyFile, seeds: &[u64]) -> PyResult<Vec<f64>> {
+    struct Returns<'a>(&'a PolicyFile, &'a [u64]);
+    impl WithEnv for Returns<'_> {
+        type Output = PyResult<Vec<f64>>;
+        fn run<E: Environment + Clone + Sync + 'static>(self, env: E) -> Self::Output {
+            let episodes = self.0.episodes(&env, self.1).map_err(to_py)?;
+            Ok(episodes.iter().map(|e| e.total_return).collect())
+        }
+    }
+    with_env(&file.task.name, Returns(file, seeds))?
 }
 
 /// A new native task of gymnasium id `id`.
 pub(crate) fn new_env(id: &str) -> PyResult<Box<dyn Environment + Sync>> {
-    with_env!(id, env => Ok(Box::new(env)))
+    struct Boxed;
+    impl WithEnv for Boxed {
+        type Output = Box<dyn Environment + Sync>;
+        fn run<E: Environment + Clone + Sync + 'static>(self, env: E) -> Self::Output {
+            Box::new(env)
+        }
+    }
+    with_env(id, Boxed)
 }
 
 /// A task's actions as Python sees them: `("discrete", n, None)` or
@@ -178,14 +202,27 @@ pub(crate) fn rollout_returns<'py>(
     seed: u64,
     generation: u64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let seeds = episode_seeds(seed, generation, episodes);
-    let returns = with_env!(env_id, env => py.detach(|| match &population.genomes {
-        Genomes::Plan(g) => rollout(&env, g, &seeds).map_err(to_py),
-        Genomes::Mlp(g) => rollout(&env, g, &seeds).map_err(to_py),
-        Genomes::Flat(_) => Err(PlanError::new_err(
-            "flat genomes are no policies: roll out PLAN or MLP genomes",
-        )),
-    }))?;
+    struct Rollout<'a> {
+        population: &'a Genomes,
+        seeds: Vec<u64>,
+    }
+    impl WithEnv for Rollout<'_> {
+        type Output = PyResult<Vec<f64>>;
+        fn run<E: Environment + Clone + Sync + 'static>(self, env: E) -> Self::Output {
+            match self.population {
+                Genomes::Plan(g) => rollout(&env, g, &self.seeds).map_err(to_py),
+                Genomes::Mlp(g) => rollout(&env, g, &self.seeds).map_err(to_py),
+                Genomes::Flat(_) => Err(PlanError::new_err(
+                    "flat genomes are no policies: roll out PLAN or MLP genomes",
+                )),
+            }
+        }
+    }
+    let work = Rollout {
+        population: &population.genomes,
+        seeds: episode_seeds(seed, generation, episodes),
+    };
+    let returns = py.detach(|| with_env(env_id, work))??;
     Ok(returns.into_pyarray(py))
 }
 
@@ -214,8 +251,13 @@ pub(crate) fn train_control_history(
         .seed(seed)
         .build()
         .map_err(to_py)?;
-    with_env!(env_id, env => {
-        let result = py.detach(|| train_control(&env, &params, &mut Silent)).map_err(to_py)?;
-        Ok(result.history.iter().map(|r| r.best_fitness).collect())
-    })
+    struct Train<'a>(&'a ControlParams);
+    impl WithEnv for Train<'_> {
+        type Output = PyResult<Vec<f64>>;
+        fn run<E: Environment + Clone + Sync + 'static>(self, env: E) -> Self::Output {
+            let result = train_control(&env, self.0, &mut Silent).map_err(to_py)?;
+            Ok(result.history.iter().map(|r| r.best_fitness).collect())
+        }
+    }
+    py.detach(|| with_env(env_id, Train(&params)))?
 }

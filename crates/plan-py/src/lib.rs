@@ -48,7 +48,8 @@ mod vec_env;
 #[pymodule]
 fn _plan_ene(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("PlanError", m.py().get_type::<error::PlanError>())?;
-    m.add("ENV_IDS", envs::ENV_IDS.to_vec())?;
+    m.add("ENV_IDS", envs::env_ids())?;
+    m.add("TASKS", envs::tasks())?;
     m.add("EVOLVER_KEYS", evolver_options::KEYS.to_vec())?;
     m.add_class::<model::Model>()?;
     m.add_class::<evolver::Evolver>()?;
@@ -61,6 +62,7 @@ fn _plan_ene(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(envs::rollout_returns, m)?)?;
     m.add_function(wrap_pyfunction!(envs::generation_seeds, m)?)?;
     m.add_function(wrap_pyfunction!(envs::train_control_history, m)?)?;
+    m.add_function(wrap_pyfunction!(envs::set_mujoco_dir, m)?)?;
     m.add_function(wrap_pyfunction!(scoring::plan_fitness, m)?)?;
     Ok(())
 }

@@ -69,6 +69,12 @@ impl VecEnv {
         self.envs.len()
     }
 
+    /// Values per observation of one sub-environment.
+    #[getter]
+    fn observation_dim(&self) -> usize {
+        self.dim
+    }
+
     /// `("discrete", n, None)` or `("box", low, high)` of one
     /// sub-environment.
     #[getter]

@@ -23,3 +23,15 @@ def plan_cli():
             pytest.fail(reason)
         pytest.skip(reason)
     return path
+
+
+@pytest.fixture
+def mujoco():
+    """Skips (fails under PLAN_ENE_NO_SKIP) where the MuJoCo build of the
+    module cannot load: without ``mujoco==3.17.0``, or a wheel without it."""
+    from plan_ene import _native
+
+    if _native.mujoco_missing:
+        if os.environ.get("PLAN_ENE_NO_SKIP"):
+            pytest.fail(_native.mujoco_missing)
+        pytest.skip(_native.mujoco_missing)

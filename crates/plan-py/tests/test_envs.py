@@ -10,10 +10,48 @@ from plan_ene import Evolver, PlanError, rollout
 from plan_ene.envs import ENV_IDS, NativeEnv
 
 
-@pytest.mark.parametrize("env_id", ENV_IDS)
+MUJOCO_IDS = ["HalfCheetah-v5", "Pusher-v5", "Humanoid-v5"]
+
+
+@pytest.mark.parametrize("env_id", [e for e in ENV_IDS if e not in MUJOCO_IDS])
 def test_registered_env_passes_check_env(env_id):
     env = gymnasium.make(f"plan_ene/{env_id}")
     check_env(env.unwrapped, skip_render_check=True)
+
+
+@pytest.mark.parametrize("env_id", MUJOCO_IDS)
+def test_registered_mujoco_env_passes_check_env(env_id, mujoco):
+    check_env(gymnasium.make(f"plan_ene/{env_id}").unwrapped, skip_render_check=True)
+
+
+@pytest.mark.parametrize("env_id", [*MUJOCO_IDS, "LunarLanderContinuous-v3"])
+def test_the_new_tasks_have_gymnasium_s_spaces_and_limits(env_id, request):
+    if env_id in MUJOCO_IDS:
+        request.getfixturevalue("mujoco")
+    ours = gymnasium.make(f"plan_ene/{env_id}")
+    # gymnasium's spaces, as gymnasium 1.4.0 declares them (recorded here:
+    # the test venv has no Box2D for gymnasium's own LunarLander).
+    shapes = {"HalfCheetah-v5": (17, 6, 1.0), "Pusher-v5": (23, 7, 2.0), "Humanoid-v5": (348, 17, 0.4)}
+    if env_id in shapes:
+        obs_dim, act_dim, bound = shapes[env_id]
+        assert ours.observation_space == gymnasium.spaces.Box(-np.inf, np.inf, (obs_dim,), np.float64)
+    else:
+        high = np.array([2.5, 2.5, 10, 10, 2 * np.pi, 10, 1, 1], np.float32)
+        low = -high
+        low[6:] = 0
+        assert ours.observation_space == gymnasium.spaces.Box(low, high, dtype=np.float32)
+        act_dim, bound = 2, 1.0
+    assert ours.action_space == gymnasium.spaces.Box(-bound, bound, (act_dim,), np.float32)
+    obs, _ = ours.reset(seed=4)
+    assert obs in ours.observation_space
+    steps, done = 0, False
+    while not done:
+        obs, reward, terminated, truncated, _ = ours.step(np.zeros(act_dim, np.float32))
+        steps += 1
+        done = terminated or truncated
+    assert np.isfinite(reward) and obs in ours.observation_space
+    if truncated and not terminated:
+        assert steps == {"Pusher-v5": 100}.get(env_id, 1000)
 
 
 def test_cartpole_episode_through_gymnasium():
@@ -48,7 +86,9 @@ def test_rollout_of_a_population():
 
 def test_bad_environment_input():
     with pytest.raises(PlanError, match="unknown environment"):
-        NativeEnv("Humanoid-v5")
+        NativeEnv("Humanoid-v4")
+    with pytest.raises(PlanError, match="unknown environment"):
+        plan_ene._plan_ene.Env("Humanoid-v4")
     ev = Evolver.plan(outputs=1, inputs=3, population=4, seed=0)
     with pytest.raises(PlanError, match="inputs"):
         rollout(ev.ask(), "CartPole-v1")

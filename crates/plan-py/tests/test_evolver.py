@@ -46,20 +46,26 @@ def test_ask_tell_improves_a_sphere():
     assert best.matrices[0].shape == (1, 1, 4)
 
 
-def test_ask_tell_with_rollout_is_the_rust_trainer():
+@pytest.mark.parametrize(
+    "env_id, shape, seed, population, generations, episodes",
+    [("CartPole-v1", (2, 4), 5, 20, 8, 3), ("HalfCheetah-v5", (6, 17), 3, 8, 3, 1)],
+)
+def test_ask_tell_with_rollout_is_the_rust_trainer(env_id, shape, seed, population, generations, episodes, request):
     # The Rust API's train_control with the same seed, population and
-    # episodes: the same best return in every generation.
-    seed, population, generations, episodes = 5, 20, 8, 3
-    rust = _plan_ene.train_control_history("CartPole-v1", population, generations, episodes, seed)
-    ev = Evolver.plan(outputs=2, inputs=4, population=population, seed=seed)
+    # episodes: the same best return in every generation (up to CartPole's
+    # 500, where the Rust trainer stops).
+    if env_id == "HalfCheetah-v5":
+        request.getfixturevalue("mujoco")
+    rust = _plan_ene.train_control_history(env_id, population, generations, episodes, seed)
+    ev = Evolver.plan(outputs=shape[0], inputs=shape[1], population=population, seed=seed)
     ours = []
     for g in range(generations):
-        returns = rollout(ev.ask(), "CartPole-v1", episodes=episodes, seed=seed, generation=g)
+        returns = rollout(ev.ask(), env_id, episodes=episodes, seed=seed, generation=g)
         ev.tell(returns)
         ours.append(float(returns.max()))
-        if returns.max() >= 500.0:
+        if env_id == "CartPole-v1" and returns.max() >= 500.0:
             break
-    assert ours == rust[: len(ours)]
+    assert ours == rust[: len(ours)] and len(ours) > 0
     assert len(episode_seeds(seed, 0, episodes)) == episodes
 
 

@@ -9,7 +9,8 @@ from gymnasium.vector import AutoresetMode, SyncVectorEnv
 import plan_ene
 from plan_ene import PlanError, make_vec
 
-ENV_IDS = ["CartPole-v1", "Acrobot-v1", "MountainCarContinuous-v0", "Pendulum-v1"]
+ENV_IDS = ["CartPole-v1", "Acrobot-v1", "MountainCarContinuous-v0", "Pendulum-v1", "LunarLanderContinuous-v3"]
+MUJOCO_IDS = ["HalfCheetah-v5", "Pusher-v5"]
 
 
 def actions_for(space, rng, n):
@@ -18,8 +19,10 @@ def actions_for(space, rng, n):
     return rng.uniform(space.low, space.high, size=(n, *space.shape)).astype(np.float32)
 
 
-@pytest.mark.parametrize("env_id", ENV_IDS)
-def test_it_steps_as_sync_vector_env_over_the_single_envs_does(env_id):
+@pytest.mark.parametrize("env_id", ENV_IDS + MUJOCO_IDS)
+def test_it_steps_as_sync_vector_env_over_the_single_envs_does(env_id, request):
+    if env_id in MUJOCO_IDS:
+        request.getfixturevalue("mujoco")
     n, steps = 3, 1100
     ours = make_vec(env_id, n)
     theirs = SyncVectorEnv(
@@ -42,7 +45,7 @@ def test_it_steps_as_sync_vector_env_over_the_single_envs_does(env_id):
         assert got[0] in ours.observation_space
         ended += int(np.sum(got[2] | got[3]))
     # Episodes ended and were reset along the way (the time limits are
-    # 200 to 999 steps), so autoreset was compared too.
+    # 100 to 1000 steps), so autoreset was compared too.
     assert ended > 0
     # A reset without a seed continues each sub-environment's generator.
     np.testing.assert_array_equal(ours.reset()[0], theirs.reset()[0])

@@ -8,9 +8,9 @@ use super::pretty;
 use crate::cli::{BenchCommand, StartStatesCommand};
 use crate::error::CliError;
 use crate::run_dir::write;
-use crate::task::WithEnv;
 use crate::throughput::{seconds_per_generation, steps_per_second};
 use crate::train_args::held_out_range;
+use ene_tasks::WithEnv;
 
 /// `ene bench`: the number it measures.
 pub fn bench(cmd: &BenchCommand, threads: usize) -> Result<f64, CliError> {

@@ -9,7 +9,7 @@ use serde::Serialize;
 use super::task_of;
 use crate::cli::EvaluateCommand;
 use crate::error::CliError;
-use crate::task::WithEnv;
+use ene_tasks::WithEnv;
 
 /// A policy's returns on fresh episodes.
 #[derive(Debug, Clone, PartialEq, Serialize)]

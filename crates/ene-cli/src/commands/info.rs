@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use crate::error::CliError;
 use crate::policy_parts::PolicyParts;
-use crate::task::{TaskId, WithEnv};
+use ene_tasks::{TaskId, WithEnv};
 
 /// One task of `ene envs`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -40,7 +40,7 @@ pub fn envs() -> Vec<EnvInfo> {
     TaskId::ALL
         .iter()
         .map(|&task| {
-            let spaces = task.with_env(Spaces);
+            let spaces = task.with_env(Spaces).map_err(CliError::from);
             EnvInfo {
                 id: task.name(),
                 engine: task.engine().name(),

@@ -13,8 +13,8 @@ use ene_control::PolicyFile;
 use serde::Serialize;
 
 use crate::error::CliError;
-use crate::task::TaskId;
 use crate::train_args::MapKind;
+use ene_tasks::TaskId;
 
 pub use bench::{bench, start_states};
 pub use evaluate::{Evaluation, evaluate};

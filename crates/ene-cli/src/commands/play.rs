@@ -7,7 +7,7 @@ use serde::Serialize;
 use super::task_of;
 use crate::cli::PlayCommand;
 use crate::error::CliError;
-use crate::task::WithEnv;
+use ene_tasks::WithEnv;
 
 /// What `ene play` drew.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -12,8 +12,8 @@ use crate::checkpoint::Checkpoint;
 use crate::cli::TrainCommand;
 use crate::error::CliError;
 use crate::run_dir::{RunDir, write};
-use crate::task::WithEnv;
 use crate::train::{Keeping, Verbosity, best_run};
+use ene_tasks::WithEnv;
 
 /// What `ene train` (or `ene resume`) did.
 #[derive(Debug, Clone)]

@@ -7,12 +7,15 @@
   genomes; :func:`rollout` plays a population's episodes in Rust threads.
 - :class:`Policy`: a policy file of the ``ene`` command
   (``Policy.load(path).act(obs)``), to act in any loop, gymnasium's too.
-- :mod:`plan_ene.envs`: the native CartPole, Acrobot, MountainCarContinuous
-  and Pendulum with gymnasium's API, registered as ``plan_ene/<id>``, and
-  :func:`make_vec`, many of them stepped at once in Rust threads as one
-  gymnasium ``VectorEnv`` (both need gymnasium).
+- :mod:`plan_ene.envs`: the native CartPole, Acrobot, MountainCarContinuous,
+  Pendulum and LunarLanderContinuous, and with ``pip install
+  'plan-ene[mujoco]'`` HalfCheetah, Pusher and Humanoid, with gymnasium's
+  API, registered as ``plan_ene/<id>``; and :func:`make_vec`, many of them
+  stepped at once in Rust threads as one gymnasium ``VectorEnv`` (both
+  need gymnasium).
 """
 
+from plan_ene import _native  # noqa: F401  (first: picks the native build)
 from plan_ene._plan_ene import PlanError, Policy, Population
 from plan_ene.classifier import PLANClassifier
 from plan_ene.evolver import Evolver, rollout

@@ -1,16 +1,22 @@
 """The native control tasks with gymnasium's API.
 
 ``import plan_ene`` registers them (when gymnasium is installed) as
-``plan_ene/CartPole-v1``, ``plan_ene/Acrobot-v1``,
-``plan_ene/MountainCarContinuous-v0`` and ``plan_ene/Pendulum-v1``:
+``plan_ene/<id>``: ``CartPole-v1``, ``Acrobot-v1``,
+``MountainCarContinuous-v0``, ``Pendulum-v1`` and
+``LunarLanderContinuous-v3`` (Box2D is built in), and ``HalfCheetah-v5``,
+``Pusher-v5`` and ``Humanoid-v5``, which need MuJoCo's library: ``pip
+install 'plan-ene[mujoco]'`` (without it, making one raises an
+``ImportError`` that says so).
 
 >>> import gymnasium, plan_ene
 >>> env = gymnasium.make("plan_ene/CartPole-v1")
 >>> obs, info = env.reset(seed=0)
 
-Their dynamics, rewards and limits are gymnasium's (the Rust crate replays
-gymnasium's trajectories); their reset draws are not numpy's, so a seed
-gives other (equally distributed) starts than gymnasium's own task.
+Their dynamics, rewards and limits are gymnasium's (the Rust crates replay
+gymnasium's trajectories), and so are their spaces (MuJoCo's observations
+float64, computed in float32); their reset draws are not numpy's, so a
+seed gives other (equally distributed) starts than gymnasium's own task.
+The MuJoCo tasks load the model files of the installed gymnasium.
 """
 
 from __future__ import annotations
@@ -25,13 +31,16 @@ try:
 except ImportError as e:  # pragma: no cover - gymnasium is an optional extra
     raise ImportError("plan_ene.envs needs gymnasium: pip install 'plan-ene[gym]'") from e
 
-from plan_ene import _plan_ene
+from plan_ene import _native, _plan_ene
 from plan_ene._arrays import c_array
 from plan_ene.evolver import rollout
 
-__all__ = ["NativeEnv", "register_envs", "ENV_IDS", "rollout"]
+__all__ = ["NativeEnv", "register_envs", "require", "ENV_IDS", "rollout"]
 
-ENV_IDS = tuple(_plan_ene.ENV_IDS)
+#: Every task's id, built in here or not.
+ENV_IDS = tuple(task for task, _, _ in _plan_ene.TASKS)
+_ENGINE = {task: engine for task, engine, _ in _plan_ene.TASKS}
+require = _native.require
 
 _INF = np.inf
 # Observation bounds as gymnasium declares them for each task.
@@ -42,10 +51,17 @@ _OBSERVATION_HIGH = {
 }
 _OBSERVATION_BOX = {
     "MountainCarContinuous-v0": ([-1.2, -0.07], [0.6, 0.07]),
+    "LunarLanderContinuous-v3": (
+        [-2.5, -2.5, -10.0, -10.0, -2 * math.pi, -10.0, -0.0, -0.0],
+        [2.5, 2.5, 10.0, 10.0, 2 * math.pi, 10.0, 1.0, 1.0],
+    ),
 }
 
 
-def _observation_space(env_id):
+def _observation_space(env_id, dim):
+    """gymnasium's observation space of ``env_id`` (``dim`` values)."""
+    if _ENGINE[env_id] == "MuJoCo":
+        return spaces.Box(-np.inf, np.inf, (dim,), dtype=np.float64)
     if env_id in _OBSERVATION_BOX:
         low, high = _OBSERVATION_BOX[env_id]
         return spaces.Box(np.array(low, np.float32), np.array(high, np.float32), dtype=np.float32)
@@ -72,18 +88,20 @@ class NativeEnv(gymnasium.Env):
     def __init__(self, env_id, render_mode=None):
         if render_mode is not None:
             raise ValueError("the native environments do not render")
+        require(env_id)
         self.env_id = env_id
         self._env = _plan_ene.Env(env_id)
         self.render_mode = None
-        self.observation_space = _observation_space(env_id)
+        self.observation_space = _observation_space(env_id, self._env.observation_dim)
         self.action_space = _action_space(self._env.action_space)
+        self._dtype = self.observation_space.dtype
 
     def reset(self, *, seed=None, options=None):
         """Starts an episode; the Rust task's seed is drawn from
         ``self.np_random`` (seeded by ``seed``, as gymnasium does)."""
         super().reset(seed=seed)
         rust_seed = int(self.np_random.integers(0, 2**63))
-        return self._env.reset(rust_seed), {}
+        return self._env.reset(rust_seed).astype(self._dtype, copy=False), {}
 
     def step(self, action):
         if isinstance(self.action_space, spaces.Discrete):
@@ -91,7 +109,7 @@ class NativeEnv(gymnasium.Env):
         else:
             action = c_array(np.reshape(action, -1), np.float32)
         obs, reward, terminated, truncated = self._env.step(action)
-        return obs, float(reward), terminated, truncated, {}
+        return obs.astype(self._dtype, copy=False), float(reward), terminated, truncated, {}
 
 
 def register_envs():

@@ -7,7 +7,7 @@ import pickle
 
 import numpy as np
 
-from plan_ene import _plan_ene
+from plan_ene import _native, _plan_ene
 from plan_ene._arrays import c_array
 
 __all__ = ["Evolver", "rollout", "episode_seeds"]
@@ -149,7 +149,9 @@ def rollout(population, env_id, episodes=1, seed=0, generation=0):
     """The mean return of every genome of ``population`` (PLAN or MLP, from
     :meth:`Evolver.ask`) on the native ``env_id`` over ``episodes`` episodes,
     all in Rust threads. The episodes are those the Rust trainer plays in
-    ``generation`` of a run seeded ``seed`` (:func:`episode_seeds`)."""
+    ``generation`` of a run seeded ``seed`` (:func:`episode_seeds`). A task
+    whose engine is missing raises ``ImportError`` naming what to install."""
+    _native.require(env_id)
     return _plan_ene.rollout_returns(population, env_id, episodes, seed, generation)
 
 

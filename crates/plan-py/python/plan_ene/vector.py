@@ -31,7 +31,7 @@ except ImportError as e:  # pragma: no cover - gymnasium is an optional extra
 
 from plan_ene import _plan_ene
 from plan_ene._arrays import c_array
-from plan_ene.envs import _action_space, _observation_space
+from plan_ene.envs import _action_space, _observation_space, require
 
 __all__ = ["NativeVectorEnv", "make_vec"]
 
@@ -46,11 +46,13 @@ class NativeVectorEnv(gymnasium.vector.VectorEnv):
     def __init__(self, env_id, num_envs, threads=0):
         if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive int, not {num_envs!r}")
+        require(env_id)
         self.env_id = env_id
         self._vec = _plan_ene.VecEnv(env_id, int(num_envs), int(threads))
         self.num_envs = int(num_envs)
         self.render_mode = None
-        self.single_observation_space = _observation_space(env_id)
+        self.single_observation_space = _observation_space(env_id, self._vec.observation_dim)
+        self._dtype = self.single_observation_space.dtype
         self.single_action_space = _action_space(self._vec.action_space)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
@@ -75,7 +77,7 @@ class NativeVectorEnv(gymnasium.vector.VectorEnv):
         rust = np.array([self._draw(i) for i in range(self.num_envs)], dtype=np.uint64)
         obs = self._vec.reset(rust)
         self._autoreset[:] = False
-        return obs, {}
+        return obs.astype(self._dtype, copy=False), {}
 
     def step(self, actions):
         if self._rngs[0] is None:
@@ -89,7 +91,7 @@ class NativeVectorEnv(gymnasium.vector.VectorEnv):
             actions = c_array(np.reshape(np.asarray(actions, dtype=np.float32), (self.num_envs, -1)), np.float32)
         obs, rewards, terminations, truncations = self._vec.step(actions, self._autoreset.copy(), seeds)
         self._autoreset = np.logical_or(terminations, truncations)
-        return obs, rewards, terminations, truncations, {}
+        return obs.astype(self._dtype, copy=False), rewards, terminations, truncations, {}
 
     def _draw(self, i):
         """Sub-environment ``i``'s next Rust seed, as ``plan_ene/<id>``

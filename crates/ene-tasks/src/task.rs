@@ -1,87 +1,62 @@
-//! The tasks `ene` knows, by gymnasium's names, and the engine each needs.
+//! The tasks by gymnasium's ids, and a fresh environment of one for any
+//! work.
 
-use clap::ValueEnum;
+use std::path::Path;
+
 use ene_classic::{Acrobot, CartPole, MountainCarContinuous, Pendulum};
 use ene_control::ActionMap;
 use ene_env::Environment;
 use serde::{Deserialize, Serialize};
 
-use crate::error::CliError;
+use crate::engine::Engine;
+use crate::error::TaskError;
 
-/// A task: its gymnasium id is its name on the command line (any case;
-/// the short lower-case names are aliases).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
+/// A task, by its gymnasium id (with the `clap` feature, its name on a
+/// command line: any case, the short lower-case names as aliases).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum TaskId {
     /// CartPole-v1 (discrete).
-    #[value(name = "CartPole-v1", alias = "cartpole")]
+    #[cfg_attr(feature = "clap", value(name = "CartPole-v1", alias = "cartpole"))]
     CartPole,
     /// Acrobot-v1 (discrete).
-    #[value(name = "Acrobot-v1", alias = "acrobot")]
+    #[cfg_attr(feature = "clap", value(name = "Acrobot-v1", alias = "acrobot"))]
     Acrobot,
     /// MountainCarContinuous-v0.
-    #[value(name = "MountainCarContinuous-v0", alias = "mountaincar")]
+    #[cfg_attr(
+        feature = "clap",
+        value(name = "MountainCarContinuous-v0", alias = "mountaincar")
+    )]
     MountainCar,
     /// Pendulum-v1.
-    #[value(name = "Pendulum-v1", alias = "pendulum")]
+    #[cfg_attr(feature = "clap", value(name = "Pendulum-v1", alias = "pendulum"))]
     Pendulum,
     /// HalfCheetah-v5 (MuJoCo).
-    #[value(name = "HalfCheetah-v5", alias = "halfcheetah")]
+    #[cfg_attr(
+        feature = "clap",
+        value(name = "HalfCheetah-v5", alias = "halfcheetah")
+    )]
     HalfCheetah,
     /// The paper's HalfCheetah: timestep 0.003 s; by default the
     /// reference's max-abs actions on raw observations and no activation
     /// additions (MuJoCo).
-    #[value(name = "HalfCheetah-paper", alias = "halfcheetah-paper")]
+    #[cfg_attr(
+        feature = "clap",
+        value(name = "HalfCheetah-paper", alias = "halfcheetah-paper")
+    )]
     HalfCheetahPaper,
     /// Pusher-v5 (MuJoCo).
-    #[value(name = "Pusher-v5", alias = "pusher")]
+    #[cfg_attr(feature = "clap", value(name = "Pusher-v5", alias = "pusher"))]
     Pusher,
     /// Humanoid-v5 (MuJoCo).
-    #[value(name = "Humanoid-v5", alias = "humanoid")]
+    #[cfg_attr(feature = "clap", value(name = "Humanoid-v5", alias = "humanoid"))]
     Humanoid,
     /// LunarLanderContinuous-v3 (Box2D).
-    #[value(name = "LunarLanderContinuous-v3", alias = "lunarlander")]
+    #[cfg_attr(
+        feature = "clap",
+        value(name = "LunarLanderContinuous-v3", alias = "lunarlander")
+    )]
     LunarLander,
-}
-
-/// The physics a task runs on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Engine {
-    /// Written here in Rust: always available.
-    Classic,
-    /// MuJoCo 3.17.0, linked (the `mujoco` feature).
-    Mujoco,
-    /// Box2D, built in (the `box2d` feature).
-    Box2d,
-}
-
-impl Engine {
-    /// Its name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Engine::Classic => "classic control",
-            Engine::Mujoco => "MuJoCo",
-            Engine::Box2d => "Box2D",
-        }
-    }
-
-    /// Whether this build of `ene` has it.
-    pub fn built_in(self) -> bool {
-        match self {
-            Engine::Classic => true,
-            Engine::Mujoco => cfg!(feature = "mujoco"),
-            Engine::Box2d => cfg!(feature = "box2d"),
-        }
-    }
-
-    /// How to get an `ene` that has it.
-    pub fn how_to_get(self) -> &'static str {
-        match self {
-            Engine::Classic => "",
-            Engine::Mujoco | Engine::Box2d => {
-                "install the `ene` that has it with `cargo xtask install-ene` (it fetches MuJoCo and cmake with pip, and builds Box2D with the C++ compiler)"
-            }
-        }
-    }
 }
 
 /// A task's settings where the flags say nothing.
@@ -171,62 +146,72 @@ impl TaskId {
         }
     }
 
-    /// Runs `work` on a fresh environment of this task; an error when this
-    /// build lacks its engine or the engine cannot start (MuJoCo without
-    /// its setup).
-    pub fn with_env<W: WithEnv>(self, work: W) -> Result<W::Output, CliError> {
+    /// Runs `work` on a fresh environment of this task, MuJoCo's model
+    /// files from its setup ([`ene_mujoco::setup_dir`]); an error when
+    /// this build lacks the task's engine or the engine cannot start
+    /// (MuJoCo without its setup).
+    pub fn with_env<W: WithEnv>(self, work: W) -> Result<W::Output, TaskError> {
+        self.with_env_in(&ene_mujoco::setup_dir(), work)
+    }
+
+    /// [`TaskId::with_env`], MuJoCo's model files from `mujoco_dir`'s
+    /// `assets/` (gymnasium's own `envs/mujoco` folder is one such).
+    pub fn with_env_in<W: WithEnv>(
+        self,
+        mujoco_dir: &Path,
+        work: W,
+    ) -> Result<W::Output, TaskError> {
         match self {
             TaskId::CartPole => Ok(work.run(CartPole::new())),
             TaskId::Acrobot => Ok(work.run(Acrobot::new())),
             TaskId::MountainCar => Ok(work.run(MountainCarContinuous::new())),
             TaskId::Pendulum => Ok(work.run(Pendulum::new())),
             TaskId::HalfCheetah | TaskId::HalfCheetahPaper | TaskId::Pusher | TaskId::Humanoid => {
-                self.with_mujoco(work)
+                self.with_mujoco(mujoco_dir, work)
             }
             TaskId::LunarLander => self.with_box2d(work),
         }
     }
 
     #[cfg(feature = "mujoco")]
-    fn with_mujoco<W: WithEnv>(self, work: W) -> Result<W::Output, CliError> {
-        use ene_mujoco::{HalfCheetah, Humanoid, Pusher};
+    fn with_mujoco<W: WithEnv>(self, dir: &Path, work: W) -> Result<W::Output, TaskError> {
+        use ene_mujoco::{CheetahVariant, HalfCheetah, Humanoid, Pusher};
         Ok(match self {
-            TaskId::HalfCheetahPaper => work.run(HalfCheetah::paper()?),
-            TaskId::Pusher => work.run(Pusher::new()?),
-            TaskId::Humanoid => work.run(Humanoid::new()?),
-            _ => work.run(HalfCheetah::new()?),
+            TaskId::HalfCheetahPaper => work.run(HalfCheetah::load(dir, CheetahVariant::Paper)?),
+            TaskId::Pusher => work.run(Pusher::load(dir)?),
+            TaskId::Humanoid => work.run(Humanoid::load(dir)?),
+            _ => work.run(HalfCheetah::load(dir, CheetahVariant::V5)?),
         })
     }
 
     #[cfg(not(feature = "mujoco"))]
-    fn with_mujoco<W: WithEnv>(self, _: W) -> Result<W::Output, CliError> {
+    fn with_mujoco<W: WithEnv>(self, _: &Path, _: W) -> Result<W::Output, TaskError> {
         Err(self.missing())
     }
 
     #[cfg(feature = "box2d")]
-    fn with_box2d<W: WithEnv>(self, work: W) -> Result<W::Output, CliError> {
+    fn with_box2d<W: WithEnv>(self, work: W) -> Result<W::Output, TaskError> {
         Ok(work.run(ene_box2d::LunarLander::new()))
     }
 
     #[cfg(not(feature = "box2d"))]
-    fn with_box2d<W: WithEnv>(self, _: W) -> Result<W::Output, CliError> {
+    fn with_box2d<W: WithEnv>(self, _: W) -> Result<W::Output, TaskError> {
         Err(self.missing())
     }
 
     /// The error for a task whose engine this build lacks.
     #[cfg(not(all(feature = "mujoco", feature = "box2d")))]
-    fn missing(self) -> CliError {
-        let engine = self.engine();
-        CliError::EngineMissing {
+    fn missing(self) -> TaskError {
+        TaskError::EngineMissing {
             task: self.name(),
-            engine: engine.name(),
-            how: engine.how_to_get(),
+            engine: self.engine().name(),
         }
     }
 
-    /// The task whose gymnasium name is `name` (as a policy file records
-    /// it), if `ene` knows it.
+    /// The task whose gymnasium id is `name` (any case), if there is one.
     pub fn from_env_name(name: &str) -> Option<TaskId> {
-        TaskId::from_str(name, true).ok()
+        TaskId::ALL
+            .into_iter()
+            .find(|task| task.name().eq_ignore_ascii_case(name))
     }
 }
