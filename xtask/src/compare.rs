@@ -75,19 +75,15 @@ struct Natives {
 impl NativeTrainer for Natives {
     fn train(
         &mut self,
-        engine: ene_cli::Engine,
+        engine: Engine,
         args: &[String],
     ) -> Result<Result<TrainLog, String>, CompareError> {
-        let engine = match engine {
-            ene_cli::Engine::Mujoco => Engine::Mujoco,
-            ene_cli::Engine::Box2d => Engine::Box2d,
-            ene_cli::Engine::Classic => {
-                return Err(CompareError::Run {
-                    what: "a native task".into(),
-                    reason: "a classic task runs in-process".into(),
-                });
-            }
-        };
+        if engine == Engine::Classic {
+            return Err(CompareError::Run {
+                what: "a native task".into(),
+                reason: "a classic task runs in-process".into(),
+            });
+        }
         let python = &self.python;
         let mut cmd = match self
             .built

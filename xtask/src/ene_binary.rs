@@ -9,27 +9,20 @@ use std::process::Command;
 
 use crate::native_crate::NativeCrate;
 
-/// A native engine.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Engine {
-    Mujoco,
-    Box2d,
-}
+pub(crate) use ene_cli::Engine;
 
-impl Engine {
-    const ALL: [Engine; 2] = [Engine::Mujoco, Engine::Box2d];
+/// The engines `ene` is built with where they can be set up.
+const NATIVE: [Engine; 2] = [Engine::Mujoco, Engine::Box2d];
 
-    /// Its setup: what building `ene` with it needs, or why it cannot be
-    /// had here.
-    fn setup(self, python: &str) -> Result<NativeCrate, String> {
-        match self {
-            Engine::Mujoco => {
-                crate::mujoco_setup::ensure(python).map(|d| crate::mujoco_setup::native(&d))
-            }
-            Engine::Box2d => {
-                crate::box2d_setup::ensure(python).map(|c| crate::box2d_setup::native(&c))
-            }
+/// A native engine's setup: what building `ene` with it needs, or why it
+/// cannot be had here.
+fn setup(engine: Engine, python: &str) -> Result<NativeCrate, String> {
+    match engine {
+        Engine::Mujoco => {
+            crate::mujoco_setup::ensure(python).map(|d| crate::mujoco_setup::native(&d))
         }
+        Engine::Box2d => crate::box2d_setup::ensure(python).map(|c| crate::box2d_setup::native(&c)),
+        Engine::Classic => Err("classic control is always built in".into()),
     }
 }
 
@@ -44,7 +37,7 @@ impl EneBinary {
     /// them (without one whose build fails, saying why).
     pub(crate) fn build(python: &str) -> EneBinary {
         let mut engines: Vec<(Engine, Result<NativeCrate, String>)> =
-            Engine::ALL.iter().map(|&e| (e, e.setup(python))).collect();
+            NATIVE.iter().map(|&e| (e, setup(e, python))).collect();
         loop {
             let with: Vec<&NativeCrate> = engines
                 .iter()
@@ -86,9 +79,8 @@ impl EneBinary {
     pub(crate) fn with(&self, engine: Engine) -> Result<&Path, String> {
         let path = self.path.as_ref().map_err(Clone::clone)?;
         match self.engines.iter().find(|(e, _)| *e == engine) {
-            Some((_, Ok(()))) => Ok(path),
             Some((_, Err(why))) => Err(why.clone()),
-            None => Err(format!("{engine:?} is not a native engine")),
+            Some((_, Ok(()))) | None => Ok(path),
         }
     }
 
@@ -128,8 +120,8 @@ fn build_with(crates: &[&NativeCrate]) -> Result<PathBuf, String> {
 pub(crate) fn install(python: &str) -> Result<(), String> {
     let mut features = Vec::new();
     let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    for engine in Engine::ALL {
-        match engine.setup(python) {
+    for engine in NATIVE {
+        match setup(engine, python) {
             Ok(c) => {
                 cmd.envs(c.env.iter().map(|(k, v)| (k, v)));
                 features.push(c.feature);

@@ -7,15 +7,7 @@ use std::process::Command;
 /// fails instead of skipping. The one name every test suite reads.
 pub(crate) const NO_SKIP: &str = "PLAN_ENE_NO_SKIP";
 
-/// Runs `cmd`; an error naming `what` unless it succeeds.
-pub(crate) fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
-    let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("{what} failed ({status})"))
-    }
-}
+pub(crate) use plan_reproduce::native::succeed;
 
 /// Runs `cmd` and reads what it prints as JSON; an error naming `what`
 /// (with the command's stderr) unless it succeeds and prints a `T`.

@@ -82,3 +82,34 @@ def test_bad_input_is_an_exception_with_the_reason():
     with pytest.raises(PlanError, match="2 values for a task of 1"):
         pendulum.step(np.zeros((2, 2), np.float32))
     assert "make_vec" in plan_ene.__all__
+
+
+@pytest.mark.parametrize("env_id", ["CartPole-v1", "LunarLanderContinuous-v3", "HalfCheetah-v5"])
+def test_it_keeps_the_vector_env_contract(env_id, request):
+    # What gymnasium's env checker asks of one environment, asked of the
+    # vector: batched spaces, seeded resets that repeat, results in the
+    # spaces with gymnasium's dtypes, and arrays that a later step does not
+    # overwrite.
+    if env_id == "HalfCheetah-v5":
+        request.getfixturevalue("mujoco")
+    n = 4
+    envs = make_vec(env_id, n)
+    single = gymnasium.make(f"plan_ene/{env_id}")
+    assert envs.single_observation_space == single.observation_space
+    assert envs.single_action_space == single.action_space
+    assert envs.observation_space == gymnasium.vector.utils.batch_space(single.observation_space, n)
+    assert envs.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
+    first, infos = envs.reset(seed=7)
+    assert isinstance(infos, dict) and first in envs.observation_space
+    np.testing.assert_array_equal(envs.reset(seed=7)[0], first)
+    assert not np.array_equal(envs.reset(seed=8)[0], first)
+    obs, _ = envs.reset(seed=7)
+    kept = obs.copy()
+    envs.action_space.seed(0)
+    for _ in range(3):
+        step = envs.step(envs.action_space.sample())
+        assert step[0] in envs.observation_space
+        assert step[1].dtype == np.float64 and step[1].shape == (n,)
+        assert step[2].dtype == np.bool_ and step[3].dtype == np.bool_
+    np.testing.assert_array_equal(obs, kept)
+    envs.close()

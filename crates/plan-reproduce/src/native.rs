@@ -101,8 +101,10 @@ pub fn run_or_skip(
     }
 }
 
-/// Runs `cmd`; an error naming `what` unless it succeeds.
-fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
+/// Runs `cmd`; an error naming `what` (and the exit status) unless it
+/// succeeds: how the native rows run `ene`, and how the xtask runs every
+/// other command.
+pub fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
     let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
     if status.success() {
         Ok(())
