@@ -7,7 +7,6 @@ use std::path::PathBuf;
 use plan_reproduce::{box2d, classification, control, mujoco, native, report};
 
 use crate::ene_binary::{EneBinary, Engine};
-use crate::text_rows;
 
 /// Options of `reproduce-paper`.
 #[derive(clap::Args)]
@@ -72,7 +71,7 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
         Vec::new()
     };
     if runs(Section::Text) {
-        entries.extend(text_rows::experiments(seeds, args.quick, &args.python)?);
+        entries.extend(crate::text::rows(seeds, args.quick, &args.python)?);
     }
     // The control section runs 5 seeds (3 with --quick) unless told.
     let control_seeds = args.seeds.unwrap_or(if args.quick { 3 } else { 5 });

@@ -55,7 +55,6 @@ mod policy_check;
 mod process;
 mod python;
 mod text;
-mod text_rows;
 mod units;
 mod venv;
 mod wheels;

@@ -11,6 +11,9 @@
 //!   ([`box2d::EXPERIMENTS`]) rows, run through the `ene` binary built
 //!   with their engine (which only the caller can build), each with its
 //!   filmstrip.
+//! - [`text`]: PLAN on TF-IDF features beside scikit-learn's models (20
+//!   Newsgroups, Reuters R8, the IMDB sentences' cross-validation), and
+//!   plan-text's agreement with scikit-learn's vectoriser.
 //! - [`report`]: the report's rows, its tables, its files and the checks
 //!   CI makes of them.
 //!
@@ -37,6 +40,7 @@ mod figures;
 pub mod mujoco;
 pub mod native;
 pub mod report;
+pub mod text;
 mod toy_data;
 
 pub use baselines::{logistic_regression, random_forest};
