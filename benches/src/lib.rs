@@ -1,7 +1,16 @@
-//! Shared inputs for the criterion benchmarks in `benches/`.
+//! Shared inputs for the criterion benchmarks in `benches/`, and our side
+//! of `cargo xtask bench-peers`.
 //!
-//! Run them with `cargo bench -p plan-benches`; each bench file is one layer
-//! of the workspace.
+//! Run the benchmarks with `cargo bench -p plan-benches`; each bench file
+//! is one layer of the workspace. [`workloads`] are what bench-peers times
+//! against the reference, each with the floor this machine sets it
+//! ([`measure_machine`], [`Workload::floor`]).
+
+mod machine;
+mod workloads;
+
+pub use machine::{Machine, Stream, measure_machine, stream_rate};
+pub use workloads::{Workload, workloads};
 
 use plan_core::{Dataset, Matrix};
 

@@ -6,13 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use ene_evolve::{Evolver, EvolverParams};
-use ene_train::{Mode, PlanGenome, Silent, TrainParams, train_plan};
-use faer::linalg::matmul::matmul;
-use faer::{Accum, Mat, Par};
-use plan_core::{Classifier, Dataset, PlanModel, train_test_split};
-use rand::SeedableRng;
-use rayon::prelude::*;
+use plan_benches::{Workload, measure_machine, workloads};
 use serde::Serialize;
 
 use crate::units::seconds;
@@ -83,24 +77,6 @@ struct Row {
     write_gb_per_s: Option<f64>,
     floor_s: f64,
     ours_over_floor: f64,
-}
-
-#[derive(Serialize)]
-struct Machine {
-    threads: usize,
-    gemm_gflop_per_s: f64,
-}
-
-/// A workload: its name (as `workloads.py` knows it), our run, and the
-/// bytes read (from a working set of `working_set` bytes) and written and
-/// the flops its floor counts.
-struct Workload {
-    name: String,
-    run: Box<dyn FnMut() -> Result<(), String>>,
-    read_bytes: f64,
-    working_set: f64,
-    written_bytes: f64,
-    flops: f64,
 }
 
 pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
@@ -175,10 +151,7 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
             median(ours).unwrap_or(f64::NAN),
             median(theirs).unwrap_or(f64::NAN),
         );
-        let read = stream_rate(w.working_set, Stream::Read);
-        let write = (w.written_bytes > 0.0).then(|| stream_rate(w.written_bytes, Stream::Write));
-        let floor = (w.read_bytes / read + write.map_or(0.0, |r| w.written_bytes / r))
-            .max(w.flops / (machine.gemm_gflop_per_s * 1e9));
+        let (floor, read, write) = w.floor(&machine);
         rows.push(Row {
             workload: w.name,
             ours_median_s: o,
@@ -334,208 +307,4 @@ fn reference(python: &Path, name: &str, reps: usize, data_dir: &Path) -> Result<
             out.status
         )
     })
-}
-
-/// The GEMM rate, measured now on all threads (as the workloads run).
-fn measure_machine() -> Machine {
-    let m = 1024;
-    let (a, b) = (
-        Mat::<f32>::from_fn(m, m, |i, j| (i + j) as f32 * 1e-3),
-        Mat::<f32>::from_fn(m, m, |i, j| (i * j % 7) as f32),
-    );
-    let mut c = Mat::<f32>::zeros(m, m);
-    let gemm = best_of_5(&mut || {
-        matmul(
-            c.as_mut(),
-            Accum::Replace,
-            a.as_ref(),
-            b.as_ref(),
-            1.0,
-            Par::rayon(0),
-        )
-    });
-    Machine {
-        threads: rayon::current_num_threads(),
-        gemm_gflop_per_s: 2.0 * (m * m * m) as f64 / gemm / 1e9,
-    }
-}
-
-fn best_of_5(f: &mut dyn FnMut()) -> f64 {
-    (0..5)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed().as_secs_f64()
-        })
-        .fold(f64::INFINITY, f64::min)
-}
-
-/// Which way a stream moves data.
-#[derive(Clone, Copy, PartialEq)]
-enum Stream {
-    Read,
-    Write,
-}
-
-/// The rate (bytes/s) at which all threads stream a working set of
-/// `bytes` (split between them), measured now: where the set sits (L1,
-/// L2, the shared L3 or memory) decides it, and it varies by 2× between
-/// 32 MB and 128 MB here. Small sets are streamed repeatedly, until 64 MB
-/// have passed.
-fn stream_rate(bytes: f64, way: Stream) -> f64 {
-    const PASS_BYTES: usize = 64 << 20;
-    let threads = rayon::current_num_threads();
-    let n = ((bytes / 4.0) as usize).clamp(1024 * threads, 64 << 20);
-    let passes = (PASS_BYTES / (n * 4)).max(1);
-    let mut buf = vec![1.0f32; n];
-    let t = best_of_5(&mut || {
-        buf.par_chunks_mut(n.div_ceil(threads)).for_each(|c| {
-            for _ in 0..passes {
-                match way {
-                    Stream::Read => {
-                        std::hint::black_box(lane_sums(std::hint::black_box(&*c)));
-                    }
-                    Stream::Write => {
-                        c.fill(std::hint::black_box(2.0));
-                        std::hint::black_box(&*c);
-                    }
-                }
-            }
-        })
-    });
-    (n * 4 * passes) as f64 / t
-}
-
-/// Sixteen lanes of partial sums, so the loop vectorises and the adds keep
-/// up with the loads.
-fn lane_sums(values: &[f32]) -> [f32; 16] {
-    values.chunks_exact(16).fold([0.0f32; 16], |mut acc, v| {
-        acc.iter_mut().zip(v).for_each(|(a, x)| *a += x);
-        acc
-    })
-}
-
-fn workloads(quick: bool, data_dir: &Path) -> Result<Vec<Workload>, String> {
-    let mut list = Vec::new();
-    let sizes: &[usize] = if quick {
-        &[1_000, 10_000, 100_000]
-    } else {
-        &[1_000, 10_000, 100_000, 1_000_000]
-    };
-    for &n in sizes {
-        let data = plan_benches::synthetic(n, 64, 10);
-        let (f, c) = (64.0, 10.0);
-        for (tag, pot) in [("linear", "linear"), ("tsr", "tanh+sigmoid+relu")] {
-            let params = PlanModel::params()
-                .potentiation(pot.parse().map_err(|e| format!("{e}"))?)
-                .standardize(false)
-                .build()
-                .map_err(|e| e.to_string())?;
-            let model = params.fit(&data).map_err(|e| e.to_string())?;
-            let (d1, p1) = (data.clone(), params.clone());
-            list.push(Workload {
-                name: format!("fit-{tag}-{n}"),
-                run: Box::new(move || p1.fit(&d1).map(|_| ()).map_err(|e| e.to_string())),
-                read_bytes: n as f64 * f * 4.0,
-                working_set: n as f64 * f * 4.0,
-                written_bytes: 0.0,
-                flops: 2.0 * n as f64 * f * c,
-            });
-            let d2 = data.clone();
-            list.push(Workload {
-                name: format!("predict-{tag}-{n}"),
-                run: Box::new(move || {
-                    model
-                        .predict_proba(d2.x())
-                        .map(|_| ())
-                        .map_err(|e| e.to_string())
-                }),
-                read_bytes: n as f64 * f * 4.0,
-                working_set: n as f64 * f * 4.0,
-                written_bytes: n as f64 * c * 4.0,
-                flops: 2.0 * n as f64 * f * c,
-            });
-        }
-    }
-    for p in [26usize, 100, 1000] {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(p as u64);
-        let population: Vec<PlanGenome> = (0..p)
-            .map(|_| PlanGenome::random(10, 64, &mut rng))
-            .collect::<Result<_, _>>()
-            .map_err(|e| e.to_string())?;
-        let fitness: Vec<f64> = (0..p).map(|i| (i * 7919 % p) as f64 / p as f64).collect();
-        let mut evolver = Evolver::new(EvolverParams::default(), 1);
-        list.push(Workload {
-            name: format!("evolver-{p}"),
-            run: Box::new(move || {
-                evolver
-                    .next_generation(&population, &fitness)
-                    .map(|_| ())
-                    .map_err(|e| e.to_string())
-            }),
-            read_bytes: p as f64 * 640.0 * 4.0,
-            working_set: p as f64 * 640.0 * 4.0,
-            written_bytes: p as f64 * 640.0 * 4.0,
-            flops: 0.0,
-        });
-    }
-    let (heart, _) = plan_fixtures::HeartSplit::Test20
-        .load_from(data_dir)
-        .map_err(|e| e.to_string())?;
-    list.push(training("learn-heart", heart, 100, 100)?);
-    let digits = plan_fixtures::Fixture::Digits
-        .load()
-        .map_err(|e| e.to_string())?;
-    let (train, _) = train_test_split(&digits, 0.2, 0, true).map_err(|e| e.to_string())?;
-    list.push(training("learn-digits", train, 26, 20)?);
-    Ok(list)
-}
-
-/// A weights-fit-start training run; its floor is one logits product per
-/// genome per generation.
-fn training(
-    name: &str,
-    data: Dataset,
-    population: usize,
-    generations: usize,
-) -> Result<Workload, String> {
-    let params = TrainParams::plan()
-        .mode(Mode::WeightsFitStart)
-        .population(population)
-        .generations(generations)
-        .build()
-        .map_err(|e| e.to_string())?;
-    let (n, f, c) = (
-        data.n_samples() as f64,
-        data.n_features() as f64,
-        data.n_classes() as f64,
-    );
-    let work = (population * generations) as f64;
-    Ok(Workload {
-        name: name.into(),
-        read_bytes: work * n * f * 4.0,
-        working_set: n * f * 4.0,
-        written_bytes: 0.0,
-        flops: work * 2.0 * n * f * c,
-        run: Box::new(move || {
-            train_plan(&data, &params, &mut Silent)
-                .map(|_| ())
-                .map_err(|e| e.to_string())
-        }),
-    })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn lane_sums_add_every_sixteenth_value() {
-        let values: Vec<f32> = (0..64).map(|i| i as f32).collect();
-        let sums = lane_sums(&values);
-        // Lane k holds k + (k + 16) + (k + 32) + (k + 48).
-        for (k, s) in sums.iter().enumerate() {
-            assert_eq!(*s, (4 * k + 96) as f32);
-        }
-    }
 }
