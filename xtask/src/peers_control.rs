@@ -14,41 +14,10 @@ use std::process::Command;
 use serde::Serialize;
 
 use plan_experiments::stats::MedianCi;
-use plan_experiments::stats::mann_whitney_p;
+use plan_reproduce::against_reference::{CASES, Quality};
 use plan_reproduce::control::{self, ControlRun, PolicyKind, RunSummary, Task};
 
 const CACHE: &str = "target/peer-control-cache";
-
-/// The cases compared: CartPole with PLAN genomes; Pendulum with MLP
-/// genomes (which can solve it) and with PLAN genomes (which cannot, so
-/// only the cost of a generation compares).
-const CASES: [(Task, PolicyKind); 3] = {
-    let [cartpole, _, _, pendulum] = control::TASKS;
-    // The reference needs about 1.5 s a Pendulum generation at pop 50 × 3
-    // episodes: a smaller budget than reproduce-paper's.
-    let pendulum = Task {
-        population: 50,
-        episodes: 3,
-        ..pendulum
-    };
-    [
-        (cartpole, PolicyKind::Plan),
-        (
-            Task {
-                generations: 200,
-                ..pendulum
-            },
-            PolicyKind::Mlp,
-        ),
-        (
-            Task {
-                generations: 20,
-                ..pendulum
-            },
-            PolicyKind::Plan,
-        ),
-    ]
-};
 
 /// One compared case.
 #[derive(Debug, Serialize)]
@@ -61,55 +30,6 @@ pub(crate) struct ControlRow {
     /// Reference seconds per generation over ours (medians).
     generation_ratio: f64,
     quality: Quality,
-}
-
-/// Quality at equal generations: each run's best held-out return within
-/// the generations the reference's run of the same seed reached (its
-/// wall-clock budget may cut it short of the generation budget), capped at
-/// the threshold.
-#[derive(Debug, Serialize)]
-pub(crate) struct Quality {
-    ours: Option<MedianCi>,
-    reference: Option<MedianCi>,
-    ours_scores: Vec<f64>,
-    reference_scores: Vec<f64>,
-    /// Two-sided Mann–Whitney p-value of ours against the reference's.
-    p_value: Option<f64>,
-    /// Ours lower at p < 0.05: the failure the search-quality issue
-    /// forbids.
-    ours_significantly_worse: bool,
-}
-
-impl Quality {
-    fn of(task: &Task, ours: &[ControlRun], reference: &[ControlRun]) -> Self {
-        let r: Vec<f64> = reference
-            .iter()
-            .map(|r| r.best_held_out.min(task.threshold))
-            .collect();
-        let o: Vec<f64> = ours
-            .iter()
-            .zip(reference)
-            .map(|(o, r)| {
-                o.curve
-                    .iter()
-                    .take(r.generations.max(1))
-                    .map(|p| p.held_out)
-                    .fold(f64::NEG_INFINITY, f64::max)
-                    .min(task.threshold)
-            })
-            .collect();
-        let p_value = mann_whitney_p(&o, &r);
-        let (mo, mr) = (MedianCi::of(&o), MedianCi::of(&r));
-        Self {
-            ours_significantly_worse: p_value.is_some_and(|p| p < 0.05)
-                && mo.zip(mr).is_some_and(|(o, r)| o.median < r.median),
-            ours: mo,
-            reference: mr,
-            ours_scores: o,
-            reference_scores: r,
-            p_value,
-        }
-    }
 }
 
 /// Runs every case `seeds` times on each side, alternating, the reference

@@ -14,6 +14,8 @@
 //! - [`text`]: PLAN on TF-IDF features beside scikit-learn's models (20
 //!   Newsgroups, Reuters R8, the IMDB sentences' cross-validation), and
 //!   plan-text's agreement with scikit-learn's vectoriser.
+//! - [`against_reference`]: bench-peers' control cases against the
+//!   reference's ENE, and their quality at equal generations.
 //! - [`report`]: the report's rows, its tables, its files and the checks
 //!   CI makes of them.
 //!
@@ -31,6 +33,7 @@
 //! # Ok::<(), plan_reproduce::ReproduceError>(())
 //! ```
 
+pub mod against_reference;
 mod baselines;
 pub mod box2d;
 pub mod classification;
