@@ -346,11 +346,11 @@ pub(crate) fn rows(
     } else {
         Ok(())
     };
-    text::experiments(
+    Ok(text::experiments(
         corpora.as_deref().map_err(Clone::clone),
         sentences,
         &mut peers,
         seeds,
         quick,
-    )
+    )?)
 }

@@ -34,6 +34,16 @@ pub enum ReproduceError {
     },
 }
 
+impl ReproduceError {
+    /// The error of step `what`, from the reason it failed.
+    pub(crate) fn step(what: &'static str) -> impl FnOnce(String) -> ReproduceError {
+        move |reason| ReproduceError::Run {
+            what: what.into(),
+            reason,
+        }
+    }
+}
+
 /// The xtask's commands report errors as one line of text.
 impl From<ReproduceError> for String {
     fn from(e: ReproduceError) -> Self {

@@ -9,6 +9,7 @@ use plan_core::SparseMatrix;
 use plan_text::{Chi2Selection, DocFrequency, TfidfParams};
 
 use super::fit::{encode, read_split};
+use crate::ReproduceError;
 
 /// The largest difference allowed between a value of ours and
 /// scikit-learn's (relative for chi-squared scores, which reach hundreds).
@@ -75,7 +76,11 @@ pub fn checks() -> Vec<Check> {
 
 /// Ours against scikit-learn's files of one check (its dump in `theirs`);
 /// a table row, or the first difference.
-pub fn compare(check: &Check, corpora: &Path, theirs: &Path) -> Result<String, String> {
+pub fn compare(check: &Check, corpora: &Path, theirs: &Path) -> Result<String, ReproduceError> {
+    compared(check, corpora, theirs).map_err(ReproduceError::step("plan-text against scikit-learn"))
+}
+
+fn compared(check: &Check, corpora: &Path, theirs: &Path) -> Result<String, String> {
     let (train, test) = read_split(corpora, check.corpus)?;
     let (vectorizer, x_train) = check
         .ours

@@ -10,6 +10,8 @@ use plan_core::{Classes, Label, PlanModel};
 use plan_text::{Corpus, TextClassifier, TfidfParams};
 use serde::{Deserialize, Serialize};
 
+use crate::ReproduceError;
+
 /// The corpora the accuracy and speed table covers.
 pub const CORPORA: [&str; 2] = ["20newsgroups", "reuters-r8"];
 
@@ -65,6 +67,20 @@ impl PlanFit {
         docs: &[S],
         labels: &[L],
         select: Option<usize>,
+    ) -> Result<TextClassifier, ReproduceError>
+    where
+        S: AsRef<str> + Sync,
+        L: Clone + Into<Label>,
+    {
+        self.fitted(docs, labels, select)
+            .map_err(ReproduceError::step("fitting PLAN on documents"))
+    }
+
+    fn fitted<S, L>(
+        self,
+        docs: &[S],
+        labels: &[L],
+        select: Option<usize>,
     ) -> Result<TextClassifier, String>
     where
         S: AsRef<str> + Sync,
@@ -111,10 +127,13 @@ impl PlanFit {
 }
 
 /// The train and test documents of `corpus` (Orange `.tab` files).
-pub fn read_split(corpora: &Path, corpus: &str) -> Result<(Corpus, Corpus), String> {
+pub fn read_split(corpora: &Path, corpus: &str) -> Result<(Corpus, Corpus), ReproduceError> {
     let read = |part: &str| {
-        Corpus::read_orange_tab(&corpora.join(format!("{corpus}-{part}.tab")))
-            .map_err(|e| e.to_string())
+        let path = corpora.join(format!("{corpus}-{part}.tab"));
+        Corpus::read_orange_tab(&path).map_err(|e| ReproduceError::File {
+            reason: e.to_string(),
+            path,
+        })
     };
     Ok((read("train")?, read("test")?))
 }
@@ -127,7 +146,16 @@ pub(crate) fn encode(labels: &[String]) -> (Classes, Vec<usize>) {
 /// Files to predictions with plan-text and PLAN (TF-IDF defaults, every
 /// term), with the seconds and this process's peak resident memory: run
 /// it in a process of its own for the memory to be the pipeline's.
-pub fn pipeline(corpora: &Path, corpus: &str, standardize: bool) -> Result<PipelineRun, String> {
+pub fn pipeline(
+    corpora: &Path,
+    corpus: &str,
+    standardize: bool,
+) -> Result<PipelineRun, ReproduceError> {
+    timed_pipeline(corpora, corpus, standardize)
+        .map_err(ReproduceError::step("PLAN's text pipeline"))
+}
+
+fn timed_pipeline(corpora: &Path, corpus: &str, standardize: bool) -> Result<PipelineRun, String> {
     let start = Instant::now();
     let (train, test) = read_split(corpora, corpus)?;
     let model = PlanFit::Cumulative { standardize }.fit(&train.texts, &train.labels, None)?;

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use plan_text::Corpus;
 
 use super::fit::{PlanFit, accuracy, encode};
+use crate::ReproduceError;
 
 /// Folds of the IMDB sentences' cross-validation.
 pub const FOLDS: usize = 10;
@@ -24,11 +25,15 @@ pub struct ImdbFolds {
 
 impl ImdbFolds {
     /// The sentences of `corpora`'s `sentiment-imdb.json` and their folds.
-    pub fn read(corpora: &Path) -> Result<Self, String> {
+    pub fn read(corpora: &Path) -> Result<Self, ReproduceError> {
         let path = corpora.join("sentiment-imdb.json");
-        let corpus = Corpus::read_sentiment_json(&path).map_err(|e| e.to_string())?;
+        let corpus = Corpus::read_sentiment_json(&path).map_err(|e| ReproduceError::File {
+            path: path.clone(),
+            reason: e.to_string(),
+        })?;
         let (_, targets) = encode(&corpus.labels);
-        let folds = plan_core::stratified_folds(&targets, FOLDS).map_err(|e| e.to_string())?;
+        let folds = plan_core::stratified_folds(&targets, FOLDS)
+            .map_err(|e| ReproduceError::step("the IMDB folds")(e.to_string()))?;
         Ok(Self {
             corpus,
             folds,
@@ -44,7 +49,7 @@ pub fn plan_cv(
     folds: &[usize],
     select: Option<usize>,
     fit: PlanFit,
-) -> Result<f64, String> {
+) -> Result<f64, ReproduceError> {
     let mut total = 0.0;
     for fold in 0..FOLDS {
         let part = |test: bool| -> (Vec<&str>, Vec<&str>) {
@@ -64,7 +69,9 @@ pub fn plan_cv(
             cumulative => cumulative,
         };
         let model = fit.fit(&train_x, &train_y, select)?;
-        let predicted = model.predict(&test_x).map_err(|e| e.to_string())?;
+        let predicted = model
+            .predict(&test_x)
+            .map_err(|e| ReproduceError::step("PLAN's cross-validation")(e.to_string()))?;
         total += accuracy(&predicted, &test_y);
     }
     Ok(total / FOLDS as f64)

@@ -34,6 +34,8 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
+use crate::ReproduceError;
+
 pub use fit::{
     BASELINES, CORPORA, ENE_POPULATION, ENE_VALIDATION, PipelineRun, PlanFit, accuracy, pipeline,
     read_split,
@@ -60,7 +62,14 @@ pub trait TextPeers {
 /// scikit-learn as they are) of PLAN and of scikit-learn's models, at every
 /// TF-IDF feature and at the 100 of the largest chi² (selected on each
 /// training fold); a table of the mean test accuracies.
-pub fn cross_validation(corpora: &Path, peers: &mut dyn TextPeers) -> Result<String, String> {
+pub fn cross_validation(
+    corpora: &Path,
+    peers: &mut dyn TextPeers,
+) -> Result<String, ReproduceError> {
+    table(corpora, peers).map_err(ReproduceError::step("the IMDB sentences' cross-validation"))
+}
+
+fn table(corpora: &Path, peers: &mut dyn TextPeers) -> Result<String, String> {
     let imdb = ImdbFolds::read(corpora)?;
     let corpus = &imdb.corpus;
     let folds = &imdb.folds;

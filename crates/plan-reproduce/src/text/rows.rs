@@ -14,6 +14,7 @@ use super::fit::{
     BASELINES, CORPORA, ENE_POPULATION, ENE_VALIDATION, PlanFit, accuracy, read_split,
 };
 use super::folds::{ImdbFolds, SELECTED, plan_cv};
+use crate::ReproduceError;
 use crate::report::{AccuracySummary, Entry};
 
 /// The generations of ENE's search (`quick`: CI's).
@@ -29,6 +30,16 @@ fn generations(quick: bool) -> usize {
 /// whether the IMDB sentences are in it, or why not; `peers` runs what
 /// only the caller can.
 pub fn experiments(
+    corpora: Result<&Path, String>,
+    sentences: Result<(), String>,
+    peers: &mut dyn TextPeers,
+    seeds: u64,
+    quick: bool,
+) -> Result<Vec<Entry>, ReproduceError> {
+    rows(corpora, sentences, peers, seeds, quick).map_err(ReproduceError::step("the text rows"))
+}
+
+fn rows(
     corpora: Result<&Path, String>,
     sentences: Result<(), String>,
     peers: &mut dyn TextPeers,
