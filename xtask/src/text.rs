@@ -346,11 +346,11 @@ pub(crate) fn rows(
     } else {
         Ok(())
     };
-    Ok(text::experiments(
-        corpora.as_deref().map_err(Clone::clone),
+    let inputs = text::TextInputs {
+        corpora: corpora.as_deref().map_err(Clone::clone),
         sentences,
-        &mut peers,
         seeds,
         quick,
-    )?)
+    };
+    Ok(text::experiments(inputs, &mut peers)?)
 }

@@ -209,24 +209,20 @@ fn read_bytes<const N: usize>(path: &Path) -> Result<Vec<[u8; N]>, String> {
 }
 
 fn read_f64(path: &Path) -> Result<Vec<f64>, String> {
-    Ok(read_bytes::<8>(path)?
-        .into_iter()
-        .map(f64::from_le_bytes)
-        .collect())
+    read_le(path, f64::from_le_bytes)
 }
 
 fn read_i64(path: &Path) -> Result<Vec<i64>, String> {
-    Ok(read_bytes::<8>(path)?
-        .into_iter()
-        .map(i64::from_le_bytes)
-        .collect())
+    read_le(path, i64::from_le_bytes)
 }
 
 fn read_i32(path: &Path) -> Result<Vec<i32>, String> {
-    Ok(read_bytes::<4>(path)?
-        .into_iter()
-        .map(i32::from_le_bytes)
-        .collect())
+    read_le(path, i32::from_le_bytes)
+}
+
+/// The little-endian values of `path`, `N` bytes each.
+fn read_le<T, const N: usize>(path: &Path, value: fn([u8; N]) -> T) -> Result<Vec<T>, String> {
+    Ok(read_bytes::<N>(path)?.into_iter().map(value).collect())
 }
 
 #[cfg(test)]

@@ -72,28 +72,18 @@ impl PlanFit {
         S: AsRef<str> + Sync,
         L: Clone + Into<Label>,
     {
-        self.fitted(docs, labels, select)
-            .map_err(ReproduceError::step("fitting PLAN on documents"))
-    }
-
-    fn fitted<S, L>(
-        self,
-        docs: &[S],
-        labels: &[L],
-        select: Option<usize>,
-    ) -> Result<TextClassifier, String>
-    where
-        S: AsRef<str> + Sync,
-        L: Clone + Into<Label>,
-    {
+        let failed = |e: &dyn std::fmt::Display| ReproduceError::Run {
+            what: "fitting PLAN on documents".into(),
+            reason: e.to_string(),
+        };
         let tfidf = TfidfParams::default();
         match self {
             PlanFit::Cumulative { standardize } => {
                 let plan = PlanModel::params()
                     .standardize(standardize)
                     .build()
-                    .map_err(|e| e.to_string())?;
-                TextClassifier::fit(docs, labels, &tfidf, select, &plan).map_err(|e| e.to_string())
+                    .map_err(|e| failed(&e))?;
+                TextClassifier::fit(docs, labels, &tfidf, select, &plan).map_err(|e| failed(&e))
             }
             PlanFit::Activations { generations, seed } => {
                 let params = ene_train::TrainParams::plan()
@@ -103,7 +93,7 @@ impl PlanFit {
                     .validation_fraction(ENE_VALIDATION)
                     .seed(seed)
                     .build()
-                    .map_err(|e| e.to_string())?;
+                    .map_err(|e| failed(&e))?;
                 TextClassifier::fit_with(
                     docs,
                     labels,
@@ -120,7 +110,7 @@ impl PlanFit {
                         Ok(trained.model)
                     },
                 )
-                .map_err(|e| e.to_string())
+                .map_err(|e| failed(&e))
             }
         }
     }

@@ -41,7 +41,7 @@ pub use fit::{
     read_split,
 };
 pub use folds::{FOLDS, ImdbFolds, SELECTED, plan_cv};
-pub use rows::experiments;
+pub use rows::{TextInputs, experiments};
 
 /// What the text experiments need run outside this process.
 pub trait TextPeers {

@@ -22,30 +22,36 @@ fn generations(quick: bool) -> usize {
     if quick { 5 } else { 15 }
 }
 
-/// The text rows, ENE's over `seeds` seeds on the train/test corpora (the
-/// cross-validation seeds its search by the fold).
-///
-/// `corpora` is the folder of the corpora, or why it is not there (the
-/// rows are then reported as skipped with the reason); `sentences`
-/// whether the IMDB sentences are in it, or why not; `peers` runs what
-/// only the caller can.
-pub fn experiments(
-    corpora: Result<&Path, String>,
-    sentences: Result<(), String>,
-    peers: &mut dyn TextPeers,
-    seeds: u64,
-    quick: bool,
-) -> Result<Vec<Entry>, ReproduceError> {
-    rows(corpora, sentences, peers, seeds, quick).map_err(ReproduceError::step("the text rows"))
+/// What the text rows run on.
+#[derive(Debug)]
+pub struct TextInputs<'a> {
+    /// The folder of the corpora, or why it is not there (the rows are
+    /// then reported as skipped with the reason).
+    pub corpora: Result<&'a Path, String>,
+    /// Whether the IMDB sentences are in it, or why not.
+    pub sentences: Result<(), String>,
+    /// Seeds of ENE's search on the train/test corpora (the
+    /// cross-validation seeds it by the fold).
+    pub seeds: u64,
+    /// CI's shorter search.
+    pub quick: bool,
 }
 
-fn rows(
-    corpora: Result<&Path, String>,
-    sentences: Result<(), String>,
+/// The text rows; `peers` runs what only the caller can.
+pub fn experiments(
+    inputs: TextInputs<'_>,
     peers: &mut dyn TextPeers,
-    seeds: u64,
-    quick: bool,
-) -> Result<Vec<Entry>, String> {
+) -> Result<Vec<Entry>, ReproduceError> {
+    rows(inputs, peers).map_err(ReproduceError::step("the text rows"))
+}
+
+fn rows(inputs: TextInputs<'_>, peers: &mut dyn TextPeers) -> Result<Vec<Entry>, String> {
+    let TextInputs {
+        corpora,
+        sentences,
+        seeds,
+        quick,
+    } = inputs;
     let generations = generations(quick);
     let mut entries = Vec::new();
     for corpus in CORPORA {
