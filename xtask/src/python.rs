@@ -68,10 +68,10 @@ fn build_wheel(python: &str, py: &Path) -> Result<PathBuf, String> {
     env.push(("CMAKE", cmake.clone()));
     succeed(
         Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-            .args(["build", "--release", "--locked", "-q", "-p", "plan-py"])
-            .args(["--features", "mujoco,box2d"])
+            .args(["rustc", "--release", "--locked", "-q", "-p", "plan-py", "--lib"])
+            .args(["--features", "mujoco,box2d", "--", "-C", "strip=symbols"])
             .envs(env.iter().map(|(k, v)| (k, v))),
-        "cargo build -p plan-py --features mujoco,box2d (the module's MuJoCo build)",
+        "cargo rustc -p plan-py --features mujoco,box2d (the module's MuJoCo build, stripped as maturin strips the other)",
     )?;
     let built = Path::new("target/release/lib_plan_ene.so");
     let kept = Path::new(MUJOCO_BUILD);
