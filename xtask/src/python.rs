@@ -68,10 +68,18 @@ fn build_wheel(python: &str, py: &Path) -> Result<PathBuf, String> {
     env.push(("CMAKE", cmake.clone()));
     succeed(
         Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-            .args(["rustc", "--release", "--locked", "-q", "-p", "plan-py", "--lib"])
+            .args([
+                "rustc",
+                "--release",
+                "--locked",
+                "-q",
+                "-p",
+                "plan-py",
+                "--lib",
+            ])
             .args(["--features", "mujoco,box2d", "--", "-C", "strip=symbols"])
             .envs(env.iter().map(|(k, v)| (k, v))),
-        "cargo rustc -p plan-py --features mujoco,box2d (the module's MuJoCo build, stripped as maturin strips the other)",
+        "cargo rustc -p plan-py --features mujoco,box2d (the module's MuJoCo build, stripped as maturin strips the other; Box2D's build needs a C++ compiler and make)",
     )?;
     let built = Path::new("target/release/lib_plan_ene.so");
     let kept = Path::new(MUJOCO_BUILD);
@@ -86,7 +94,7 @@ fn build_wheel(python: &str, py: &Path) -> Result<PathBuf, String> {
             .args(["-m", "crates/plan-py/Cargo.toml", "--out", WHEELS, "-i"])
             .arg(py)
             .env("CMAKE", &cmake),
-        "maturin build --release (the plan_ene wheel)",
+        "maturin build --release (the plan_ene wheel; Box2D's build needs a C++ compiler and make: apt-get install g++ make)",
     )?;
     std::fs::read_dir(WHEELS)
         .map_err(|e| format!("{WHEELS}: {e}"))?
