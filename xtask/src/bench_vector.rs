@@ -47,10 +47,10 @@ pub(crate) fn run(python: &str, rounds: usize) -> Result<(), String> {
     let (_, wheel) = crate::python::wheel_in_test_venv(python)?;
     let mut requirements = crate::policy_check::REQUIREMENTS.to_vec();
     requirements.push(ENVPOOL);
-    let py = crate::venv::pinned_venv(python, VENV, &requirements)?;
+    let py = plan_setup::pinned_venv(python, VENV, &requirements)?;
     crate::python::install_wheel(&py, &wheel, VENV)?;
     eprintln!("[xtask] bench_vector.py, {rounds} rounds");
-    let report: Report = crate::process::json_output(
+    let report: Report = plan_setup::json_output(
         Command::new(&py).args(["benches/peers/bench_vector.py", &rounds.to_string()]),
         "benches/peers/bench_vector.py",
     )?;

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use ene_compare::{CompareError, CompareOptions, NativeTrainer, compare};
 use ene_control::TrainLog;
 
-use crate::ene_binary::{EneBinary, Engine};
+use plan_setup::{EneBinary, Engine};
 
 /// Options of `compare-strategies`.
 #[derive(clap::Args)]
@@ -94,7 +94,7 @@ impl NativeTrainer for Natives {
             Err(why) => return Ok(Err(why)),
         };
         cmd.args(args).arg("--json").arg(&self.json);
-        if let Err(why) = crate::process::succeed(&mut cmd, &args.join(" ")) {
+        if let Err(why) = plan_setup::succeed(&mut cmd, &args.join(" ")) {
             return Ok(Err(why));
         }
         let log =

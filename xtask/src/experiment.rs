@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use plan_reproduce::{box2d, classification, control, mujoco, native, report};
 
-use crate::ene_binary::{EneBinary, Engine};
+use plan_setup::{EneBinary, Engine};
 
 /// Options of `reproduce-paper`.
 #[derive(clap::Args)]

@@ -35,16 +35,12 @@
 //!   memory, against the in-memory fit.
 
 mod bench_vector;
-mod box2d_setup;
 mod compare;
 mod data_dir;
-mod ene_binary;
 mod experiment;
 mod fuzz;
 mod golden_models;
 mod load_held;
-mod mujoco_setup;
-mod native_crate;
 mod peers;
 mod peers_baselines;
 mod peers_control;
@@ -52,12 +48,9 @@ mod peers_lunarlander;
 mod peers_mujoco;
 mod peers_steps;
 mod policy_check;
-mod process;
 mod python;
 mod text;
 mod units;
-mod venv;
-mod wheels;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -239,12 +232,12 @@ fn main() -> ExitCode {
         Task::CheckReport { report, ids, ran } => {
             plan_reproduce::report::check(&report, &ids, &ran).map_err(String::from)
         }
-        Task::InstallEne { python } => ene_binary::install(&python),
-        Task::SetupMujoco { python } => mujoco_setup::ensure(&python).map(|_| ()),
-        Task::TestMujoco { python } => mujoco_setup::test(&python),
-        Task::SetupBox2d { python } => box2d_setup::ensure(&python).map(|_| ()),
-        Task::TestBox2d { python } => box2d_setup::test(&python),
-        Task::CargoBox2d { python, args } => box2d_setup::cargo(&python, &args),
+        Task::InstallEne { python } => plan_setup::install_ene(&python),
+        Task::SetupMujoco { python } => plan_setup::mujoco::ensure(&python).map(|_| ()),
+        Task::TestMujoco { python } => plan_setup::mujoco::test(&python),
+        Task::SetupBox2d { python } => plan_setup::box2d::ensure(&python).map(|_| ()),
+        Task::TestBox2d { python } => plan_setup::box2d::test(&python),
+        Task::CargoBox2d { python, args } => plan_setup::box2d::cargo(&python, &args),
         Task::CrossCheckPolicy { python } => policy_check::run(&python),
         Task::ExportSplits { seed, out } => {
             plan_reproduce::classification::export_splits(seed, &out).map_err(String::from)

@@ -277,7 +277,7 @@ fn warm_up(run: &mut dyn FnMut() -> Result<(), String>) -> Result<(), String> {
 
 /// The virtual environment with the reference, created on first use.
 pub(crate) fn reference_venv(python: &str) -> Result<PathBuf, String> {
-    crate::venv::pinned_venv(
+    plan_setup::pinned_venv(
         python,
         VENV,
         &[

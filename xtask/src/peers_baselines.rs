@@ -10,9 +10,9 @@ use plan_core::{Dataset, split_indices};
 use plan_fixtures::{Fixture, HeartSplit};
 use serde::Serialize;
 
-use crate::venv::pinned_venv;
 use plan_experiments::stats::median;
 use plan_reproduce as baselines;
+use plan_setup::pinned_venv;
 
 /// scikit-learn 1.5.2's venv (also `cross-check-text`'s).
 pub(crate) const VENV: &str = "target/peer-venv-sklearn";
@@ -79,7 +79,7 @@ pub(crate) fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>,
         "[bench-peers] scikit-learn's baselines on {} splits",
         splits.len()
     );
-    let theirs: Vec<serde_json::Value> = crate::process::json_output(
+    let theirs: Vec<serde_json::Value> = plan_setup::json_output(
         Command::new(&python).args(["benches/peers/sklearn_baselines.py", CASES]),
         "scikit-learn's baselines",
     )?;

@@ -11,9 +11,9 @@ use std::process::Command;
 
 use serde::Serialize;
 
-use crate::ene_binary::{EneBinary, Engine};
 use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
 use plan_experiments::stats::median;
+use plan_setup::{EneBinary, Engine};
 
 const VENV: &str = "target/peer-venv-lunarlander";
 const SCRIPT: &str = "benches/peers/reference_lunarlander.py";
@@ -107,7 +107,7 @@ pub(crate) fn print(rows: &LunarLanderRows) {
 
 /// The reference's virtual environment with gymnasium's Box2D tasks.
 fn venv(python: &str) -> Result<PathBuf, String> {
-    crate::venv::pinned_venv(
+    plan_setup::pinned_venv(
         python,
         VENV,
         &[

@@ -11,10 +11,10 @@ use std::process::Command;
 
 use serde::Serialize;
 
-use crate::ene_binary::{EneBinary, Engine};
 use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
 use plan_experiments::stats::median;
 use plan_reproduce::control::{ControlRun, RunSummary};
+use plan_setup::{EneBinary, Engine};
 
 const VENV: &str = "target/peer-venv-mujoco";
 const TASKS: [&str; 3] = ["HalfCheetah-v5", "Pusher-v5", "Humanoid-v5"];
@@ -209,7 +209,7 @@ pub(crate) fn print(rows: &MujocoRows) {
 
 /// The reference's virtual environment with gymnasium's MuJoCo tasks.
 fn venv(python: &str) -> Result<PathBuf, String> {
-    crate::venv::pinned_venv(
+    plan_setup::pinned_venv(
         python,
         VENV,
         &[

@@ -11,8 +11,8 @@ use serde::Deserialize;
 
 use plan_experiments::stats::{MeanCi, Paired};
 
-use crate::ene_binary::{EneBinary, Engine};
-use crate::process::{json_output, succeed};
+use plan_setup::{EneBinary, Engine};
+use plan_setup::{json_output, succeed};
 
 /// gymnasium's tasks (Box2D and MuJoCo, the golden episodes' versions) and
 /// the wheel's run-time requirements; the wheel goes in after.
@@ -105,7 +105,7 @@ struct Scored {
 pub(crate) fn run(python: &str) -> Result<(), String> {
     let ene = EneBinary::build(python);
     let (_, wheel) = crate::python::wheel_in_test_venv(python)?;
-    let gym = crate::venv::pinned_venv(python, VENV, &REQUIREMENTS)?;
+    let gym = plan_setup::pinned_venv(python, VENV, &REQUIREMENTS)?;
     crate::python::install_wheel(&gym, &wheel, VENV)?;
     let mut lines = Vec::new();
     let mut ok = true;

@@ -6,8 +6,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::process::succeed;
-use crate::venv::pinned_venv;
+use plan_setup::pinned_venv;
+use plan_setup::succeed;
 
 /// The test venv: maturin, pytest and what the tests compare against.
 const TEST_VENV: &str = "target/py-venv";
@@ -61,10 +61,10 @@ pub(crate) fn wheel(python: &str) -> Result<PathBuf, String> {
 /// Box2D (MuJoCo's library and cmake from their setups), kept where
 /// pyproject.toml includes it from, then maturin's build with Box2D.
 fn build_wheel(python: &str, py: &Path) -> Result<PathBuf, String> {
-    let cmake = crate::box2d_setup::ensure(python)?;
-    let mujoco = crate::mujoco_setup::ensure(python)?;
+    let cmake = plan_setup::box2d::ensure(python)?;
+    let mujoco = plan_setup::mujoco::ensure(python)?;
     eprintln!("[xtask] building the native module with MuJoCo and Box2D");
-    let mut env = crate::mujoco_setup::native(&mujoco).env;
+    let mut env = plan_setup::mujoco::native(&mujoco).env;
     env.push(("CMAKE", cmake.clone()));
     succeed(
         Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
@@ -151,7 +151,7 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
             ])
             .arg(junit)
             .env("PLAN_CLI", &cli)
-            .env(crate::process::NO_SKIP, "1"),
+            .env(plan_setup::NO_SKIP, "1"),
         "pytest crates/plan-py/tests",
     )?;
     // Nothing may skip here: this venv has Ray, Dask and gymnasium, and

@@ -7,6 +7,8 @@
 use std::path::Path;
 use std::process::Command;
 
+use plan_setup::succeed;
+
 use ene_control::{RunLog, TrainLog};
 use plan_plot::{LinePanel, Series, line_panels};
 
@@ -98,18 +100,6 @@ pub fn run_or_skip(
             eprintln!("[reproduce-paper] {} skipped: {reason}", ids.join(", "));
             Ok(skipped(experiments, &reason, quick))
         }
-    }
-}
-
-/// Runs `cmd`; an error naming `what` (and the exit status) unless it
-/// succeeds: how the native rows run `ene`, and how the xtask runs every
-/// other command.
-pub fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
-    let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("{what} failed ({status})"))
     }
 }
 

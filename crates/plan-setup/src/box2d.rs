@@ -11,13 +11,13 @@ const VENV: &str = "target/box2d/venv";
 const REQUIREMENTS: &str = "xtask/box2d-requirements.txt";
 
 /// The cmake to build Box2D with, installing it first if needed.
-pub(crate) fn ensure(python: &str) -> Result<PathBuf, String> {
+pub fn ensure(python: &str) -> Result<PathBuf, String> {
     crate::venv::pinned_venv(python, VENV, &[REQUIREMENTS])?;
     std::path::absolute(Path::new(VENV).join("bin/cmake")).map_err(|e| e.to_string())
 }
 
 /// ene-box2d with Box2D, built by `cmake`.
-pub(crate) fn native(cmake: &Path) -> NativeCrate {
+pub fn native(cmake: &Path) -> NativeCrate {
     NativeCrate {
         package: "ene-box2d",
         feature: "box2d",
@@ -28,14 +28,14 @@ pub(crate) fn native(cmake: &Path) -> NativeCrate {
 
 /// `test-box2d`: cmake, then ene-box2d's tests with Box2D, told that
 /// skipping is a failure.
-pub(crate) fn test(python: &str) -> Result<(), String> {
+pub fn test(python: &str) -> Result<(), String> {
     native(&ensure(python)?).test()
 }
 
 /// `cargo SUBCOMMAND ARGS…` with cmake provided, for building or linting
 /// ene-box2d with its `box2d` feature by hand (`cargo xtask cargo-box2d
 /// clippy -p ene-box2d --features box2d`).
-pub(crate) fn cargo(python: &str, args: &[String]) -> Result<(), String> {
+pub fn cargo(python: &str, args: &[String]) -> Result<(), String> {
     let cmake = ensure(python)?;
     crate::process::succeed(
         native(&cmake).cargo_command().args(args),

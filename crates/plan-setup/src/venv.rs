@@ -14,11 +14,7 @@ use crate::process::succeed;
 /// that misses a dependency fails at import, not silently at install).
 /// The marker file names a checksum of the files' contents: an edited file
 /// removes the venv and installs it again from nothing. Returns its Python.
-pub(crate) fn pinned_venv(
-    python: &str,
-    dir: &str,
-    requirements: &[&str],
-) -> Result<PathBuf, String> {
+pub fn pinned_venv(python: &str, dir: &str, requirements: &[&str]) -> Result<PathBuf, String> {
     let mut digest = crc32fast::Hasher::new();
     for file in requirements {
         let text = std::fs::read(file).map_err(|e| format!("{file}: {e}"))?;

@@ -2,16 +2,25 @@
 
 use std::process::Command;
 
-/// Set in the environment of the tests this xtask runs: a test that
+/// Set in the environment of the tests the xtask runs: a test that
 /// cannot run here (a missing library, model file or Python package)
 /// fails instead of skipping. The one name every test suite reads.
-pub(crate) const NO_SKIP: &str = "PLAN_ENE_NO_SKIP";
+pub const NO_SKIP: &str = "PLAN_ENE_NO_SKIP";
 
-pub(crate) use plan_reproduce::native::succeed;
+/// Runs `cmd`; an error naming `what` (and the exit status) unless it
+/// succeeds.
+pub fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
+    let status = cmd.status().map_err(|e| format!("{what}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{what} failed ({status})"))
+    }
+}
 
 /// Runs `cmd` and reads what it prints as JSON; an error naming `what`
 /// (with the command's stderr) unless it succeeds and prints a `T`.
-pub(crate) fn json_output<T: serde::de::DeserializeOwned>(
+pub fn json_output<T: serde::de::DeserializeOwned>(
     cmd: &mut Command,
     what: &str,
 ) -> Result<T, String> {

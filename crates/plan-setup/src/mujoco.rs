@@ -10,7 +10,7 @@ use crate::native_crate::NativeCrate;
 use crate::wheels::{self, Wheel};
 
 /// Where everything goes (ene-mujoco's `setup_dir` default).
-pub(crate) const DIR: &str = "target/mujoco";
+pub const DIR: &str = "target/mujoco";
 
 const LIBRARY: &str = "libmujoco.so.3.17.0";
 
@@ -44,7 +44,7 @@ const WHEELS: [Wheel; 2] = [
 
 /// Runs the setup if it has not run; returns the setup directory, or why
 /// it cannot run here and how to fix that.
-pub(crate) fn ensure(python: &str) -> Result<PathBuf, String> {
+pub fn ensure(python: &str) -> Result<PathBuf, String> {
     let dir = Path::new(DIR);
     let ready = dir.join("READY");
     if fs::read_to_string(&ready).is_ok_and(|s| s == wheels::stamp(&WHEELS)) {
@@ -74,7 +74,7 @@ fn absolute(dir: &Path) -> PathBuf {
 
 /// ene-mujoco with MuJoCo linked against the setup in `dir` (its library
 /// to link, its model files to load).
-pub(crate) fn native(dir: &Path) -> NativeCrate {
+pub fn native(dir: &Path) -> NativeCrate {
     NativeCrate {
         package: "ene-mujoco",
         feature: "mujoco",
@@ -88,6 +88,6 @@ pub(crate) fn native(dir: &Path) -> NativeCrate {
 
 /// `test-mujoco`: the setup, then ene-mujoco's tests with MuJoCo linked,
 /// told that skipping is a failure.
-pub(crate) fn test(python: &str) -> Result<(), String> {
+pub fn test(python: &str) -> Result<(), String> {
     native(&ensure(python)?).test()
 }

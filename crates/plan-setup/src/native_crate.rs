@@ -8,18 +8,20 @@ use crate::process::succeed;
 
 /// A crate whose feature links a native library the xtask cannot link:
 /// how to build its examples and run its tests with it.
-pub(crate) struct NativeCrate {
-    pub(crate) package: &'static str,
-    pub(crate) feature: &'static str,
+pub struct NativeCrate {
+    /// The crate.
+    pub package: &'static str,
+    /// Its feature that links the library.
+    pub feature: &'static str,
     /// What the build and the tests need (library paths, tools).
-    pub(crate) env: Vec<(&'static str, PathBuf)>,
+    pub env: Vec<(&'static str, PathBuf)>,
     /// What a failed build most likely lacks.
-    pub(crate) hint: &'static str,
+    pub hint: &'static str,
 }
 
 impl NativeCrate {
     /// `cargo` with what the crate's build needs in its environment.
-    pub(crate) fn cargo_command(&self) -> Command {
+    pub fn cargo_command(&self) -> Command {
         let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
         cmd.envs(self.env.iter().map(|(k, v)| (k, v)));
         cmd
@@ -35,7 +37,7 @@ impl NativeCrate {
 
     /// Runs the crate's tests with `required` set, which makes a test
     /// that would skip fail instead.
-    pub(crate) fn test(&self) -> Result<(), String> {
+    pub fn test(&self) -> Result<(), String> {
         eprintln!(
             "[xtask] cargo test -p {} --features {} --release",
             self.package, self.feature

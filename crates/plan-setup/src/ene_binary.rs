@@ -9,7 +9,7 @@ use std::process::Command;
 
 use crate::native_crate::NativeCrate;
 
-pub(crate) use ene_cli::Engine;
+pub use ene_tasks::Engine;
 
 /// The engines `ene` is built with where they can be set up.
 const NATIVE: [Engine; 2] = [Engine::Mujoco, Engine::Box2d];
@@ -18,16 +18,14 @@ const NATIVE: [Engine; 2] = [Engine::Mujoco, Engine::Box2d];
 /// cannot be had here.
 fn setup(engine: Engine, python: &str) -> Result<NativeCrate, String> {
     match engine {
-        Engine::Mujoco => {
-            crate::mujoco_setup::ensure(python).map(|d| crate::mujoco_setup::native(&d))
-        }
-        Engine::Box2d => crate::box2d_setup::ensure(python).map(|c| crate::box2d_setup::native(&c)),
+        Engine::Mujoco => crate::mujoco::ensure(python).map(|d| crate::mujoco::native(&d)),
+        Engine::Box2d => crate::box2d::ensure(python).map(|c| crate::box2d::native(&c)),
         Engine::Classic => Err("classic control is always built in".into()),
     }
 }
 
 /// The built binary and, per engine, whether it has it.
-pub(crate) struct EneBinary {
+pub struct EneBinary {
     path: Result<PathBuf, String>,
     engines: Vec<(Engine, Result<(), String>)>,
 }
@@ -35,7 +33,7 @@ pub(crate) struct EneBinary {
 impl EneBinary {
     /// Sets up every engine it can with `python`, then builds `ene` with
     /// them (without one whose build fails, saying why).
-    pub(crate) fn build(python: &str) -> EneBinary {
+    pub fn build(python: &str) -> EneBinary {
         let mut engines: Vec<(Engine, Result<NativeCrate, String>)> =
             NATIVE.iter().map(|&e| (e, setup(e, python))).collect();
         loop {
@@ -76,7 +74,7 @@ impl EneBinary {
     }
 
     /// The binary, if it has `engine`; else why not.
-    pub(crate) fn with(&self, engine: Engine) -> Result<&Path, String> {
+    pub fn with(&self, engine: Engine) -> Result<&Path, String> {
         let path = self.path.as_ref().map_err(Clone::clone)?;
         match self.engines.iter().find(|(e, _)| *e == engine) {
             Some((_, Err(why))) => Err(why.clone()),
@@ -85,7 +83,7 @@ impl EneBinary {
     }
 
     /// A command running the binary with `engine`.
-    pub(crate) fn command(&self, engine: Engine) -> Result<Command, String> {
+    pub fn command(&self, engine: Engine) -> Result<Command, String> {
         self.with(engine).map(Command::new)
     }
 }
@@ -117,7 +115,7 @@ fn build_with(crates: &[&NativeCrate]) -> Result<PathBuf, String> {
 /// `install-ene`: every engine's setup, then `cargo install` of `ene` with
 /// them into cargo's bin folder (the binary finds MuJoCo's library and
 /// model files in this checkout's target/mujoco/).
-pub(crate) fn install(python: &str) -> Result<(), String> {
+pub fn install(python: &str) -> Result<(), String> {
     let mut features = Vec::new();
     let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
     for engine in NATIVE {
