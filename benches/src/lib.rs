@@ -12,6 +12,8 @@ mod workloads;
 pub use machine::{Machine, Stream, measure_machine, stream_rate};
 pub use workloads::{Workload, workloads};
 
+pub mod peers;
+
 use plan_core::{Dataset, Matrix};
 
 /// A deterministic pseudo-random data set of `n × f` values in [−3, 3) with

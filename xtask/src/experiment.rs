@@ -65,7 +65,7 @@ pub(crate) fn reproduce_paper(args: &ReproduceArgs) -> Result<(), String> {
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let runs = |s: Section| args.only.is_empty() || args.only.contains(&s);
     let mut entries = if runs(Section::Classification) {
-        let data_dir = crate::data_dir::data_dir(args.data_dir.as_deref());
+        let data_dir = plan_fixtures::data_dir(args.data_dir.as_deref());
         classification::section(&data_dir, seeds, args.quick, &args.out)?
     } else {
         Vec::new()

@@ -34,23 +34,16 @@
 //! - `load-held`: the out-of-core fit of a generated 10⁷-row CSV, its peak
 //!   memory, against the in-memory fit.
 
+mod bench_peers;
 mod bench_vector;
 mod compare;
-mod data_dir;
 mod experiment;
 mod fuzz;
 mod golden_models;
 mod load_held;
-mod peers;
-mod peers_baselines;
-mod peers_control;
-mod peers_lunarlander;
-mod peers_mujoco;
-mod peers_steps;
 mod policy_check;
 mod python;
 mod text;
-mod units;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -81,7 +74,7 @@ enum Task {
     /// Compare ENE's default with the paper's ENE, its reference semantics, our ablations, CMA-ES and ARS at equal budgets.
     CompareStrategies(compare::CompareArgs),
     /// Time the same workloads through the reference (in a venv it creates) and ours, side by side.
-    BenchPeers(peers::PeerArgs),
+    BenchPeers(bench_peers::PeerArgs),
     /// Write the golden model files of the current format version (run once per version).
     GoldenModelFiles {
         /// Where they go.
@@ -242,7 +235,7 @@ fn main() -> ExitCode {
         Task::ExportSplits { seed, out } => {
             plan_reproduce::classification::export_splits(seed, &out).map_err(String::from)
         }
-        Task::BenchPeers(args) => peers::bench_peers(&args),
+        Task::BenchPeers(args) => plan_benches::peers::bench_peers(&args.options()),
         Task::SetupText { python } => text::ensure(&python).map(|_| ()),
         Task::CrossCheckText {
             python,

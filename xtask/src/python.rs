@@ -217,7 +217,7 @@ pub(crate) fn test(python: &str) -> Result<(), String> {
 /// (its own venv), `rounds` times alternately, medians of every call.
 pub(crate) fn bench(python: &str, rounds: usize, reps: usize) -> Result<(), String> {
     let (ours_py, _) = wheel_in_test_venv(python)?;
-    let reference_py = crate::peers::reference_venv(python)?;
+    let reference_py = plan_benches::peers::reference_venv(python)?;
     let mut calls: std::collections::BTreeMap<(String, String), Vec<f64>> = Default::default();
     for round in 0..rounds {
         eprintln!("[xtask] round {}/{rounds}", round + 1);
@@ -270,10 +270,10 @@ pub(crate) fn bench(python: &str, rounds: usize, reps: usize) -> Result<(), Stri
             let overhead = binding / rust - 1.0;
             md.push_str(&format!(
                 "| {op}, {workload} | {} | {} | {:+.1} % | {} | {:.1}× |\n",
-                crate::units::seconds(rust),
-                crate::units::seconds(binding),
+                plan_experiments::seconds(rust),
+                plan_experiments::seconds(binding),
                 overhead * 100.0,
-                crate::units::seconds(reference),
+                plan_experiments::seconds(reference),
                 reference / binding
             ));
             rows.push(serde_json::json!({

@@ -242,8 +242,8 @@ pub(crate) fn cross_check(python: &str) -> Result<(), String> {
 pub(crate) fn sklearn_venv(python: &str) -> Result<PathBuf, String> {
     plan_setup::pinned_venv(
         python,
-        crate::peers_baselines::VENV,
-        &[crate::peers_baselines::REQUIREMENTS],
+        plan_benches::peers::baselines::VENV,
+        &[plan_benches::peers::baselines::REQUIREMENTS],
     )
 }
 

@@ -25,3 +25,6 @@
 //! ```
 
 pub mod stats;
+mod units;
+
+pub use units::seconds;

@@ -15,6 +15,7 @@
 //! # Ok::<(), plan_fixtures::FixtureError>(())
 //! ```
 
+mod data_dir;
 mod error;
 mod golden;
 mod names;
@@ -23,6 +24,7 @@ use std::path::{Path, PathBuf};
 
 use plan_core::{Classes, Dataset, Label, Matrix};
 
+pub use data_dir::data_dir;
 pub use error::FixtureError;
 pub use golden::{golden_file, golden_json, golden_path, json_floats};
 

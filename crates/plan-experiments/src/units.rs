@@ -1,7 +1,7 @@
-//! How the benches print a duration.
+//! How the reports print a duration.
 
 /// `s` seconds in the unit that reads best: s, ms or µs.
-pub(crate) fn seconds(s: f64) -> String {
+pub fn seconds(s: f64) -> String {
     if s >= 1.0 {
         format!("{s:.2} s")
     } else if s >= 1e-3 {

@@ -11,7 +11,7 @@ use std::process::Command;
 
 use serde::Serialize;
 
-use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
+use super::steps::{StepsRow, number, print_steps, steps_row};
 use plan_experiments::stats::median;
 use plan_reproduce::control::{ControlRun, RunSummary};
 use plan_setup::{EneBinary, Engine};
@@ -23,8 +23,10 @@ const STEP_SECONDS: f64 = 3.0;
 /// Pusher's budget on both sides.
 const PUSHER: (usize, usize, usize) = (50, 3, 100);
 
+/// The MuJoCo tasks against the reference: steps per second, a HalfCheetah
+/// generation's cost, and Pusher's quality at the bench budget.
 #[derive(Debug, Serialize)]
-pub(crate) struct MujocoRows {
+pub struct MujocoRows {
     steps: Vec<StepsRow>,
     /// Seconds of one HalfCheetah generation (PLAN, pop 50, one episode
     /// each): medians of alternating runs.
@@ -46,7 +48,7 @@ pub(crate) struct MujocoRows {
 
 /// Runs the MuJoCo cases, alternating the two sides, `seeds` Pusher runs
 /// each.
-pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoRows, String> {
+pub fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoRows, String> {
     let ene = EneBinary::build(python);
     let ours = ene.with(Engine::Mujoco)?;
     let reference = venv(python)?;
@@ -181,7 +183,7 @@ pub(crate) fn compare(python: &str, seeds: u64, rounds: usize) -> Result<MujocoR
 }
 
 /// Prints the tables.
-pub(crate) fn print(rows: &MujocoRows) {
+pub fn print(rows: &MujocoRows) {
     print_steps(&rows.steps);
     println!(
         "\nOne ENE generation on HalfCheetah-v5 (PLAN, pop 50, one episode each): reference {:.2} s, ours {:.3} s, {:.1}×",

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 /// The folder holding heart-splits/: the flag, else `PLAN_DATA_DIR` (an
 /// empty value counts as unset, as shells mean by `PLAN_DATA_DIR=`), else
 /// the splits shipped in fixtures/datasets/.
-pub(crate) fn data_dir(flag: Option<&std::path::Path>) -> PathBuf {
+pub fn data_dir(flag: Option<&std::path::Path>) -> PathBuf {
     data_dir_from(flag, std::env::var_os("PLAN_DATA_DIR"))
 }
 
@@ -14,7 +14,7 @@ pub(crate) fn data_dir(flag: Option<&std::path::Path>) -> PathBuf {
 fn data_dir_from(flag: Option<&std::path::Path>, variable: Option<std::ffi::OsString>) -> PathBuf {
     flag.map(PathBuf::from)
         .or_else(|| variable.filter(|v| !v.is_empty()).map(PathBuf::from))
-        .unwrap_or_else(plan_fixtures::datasets_dir)
+        .unwrap_or_else(crate::datasets_dir)
 }
 
 #[cfg(test)]
@@ -23,7 +23,7 @@ mod tests {
 
     #[test]
     fn an_empty_plan_data_dir_is_unset() {
-        let shipped = plan_fixtures::datasets_dir();
+        let shipped = crate::datasets_dir();
         assert_eq!(data_dir_from(None, Some("".into())), shipped);
         assert_eq!(data_dir_from(None, None), shipped);
         assert_eq!(data_dir_from(None, Some("d".into())), PathBuf::from("d"));

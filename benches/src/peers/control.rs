@@ -21,7 +21,7 @@ const CACHE: &str = "target/peer-control-cache";
 
 /// One compared case.
 #[derive(Debug, Serialize)]
-pub(crate) struct ControlRow {
+pub struct ControlRow {
     case: String,
     ours: RunSummary,
     reference: RunSummary,
@@ -34,7 +34,7 @@ pub(crate) struct ControlRow {
 
 /// Runs every case `seeds` times on each side, alternating, the reference
 /// stopped after `budget` seconds a run.
-pub(crate) fn compare(python: &Path, seeds: u64, budget: f64) -> Result<Vec<ControlRow>, String> {
+pub fn compare(python: &Path, seeds: u64, budget: f64) -> Result<Vec<ControlRow>, String> {
     let mut rows = Vec::new();
     for (task, policy) in &CASES {
         let case = format!(
@@ -146,8 +146,8 @@ fn run_reference(python: &Path, run: &Run<'_>) -> Result<String, String> {
 }
 
 /// The Markdown table of the rows.
-pub(crate) fn print(rows: &[ControlRow]) {
-    let secs = |v: Option<f64>| v.map_or("—".to_owned(), crate::units::seconds);
+pub fn print(rows: &[ControlRow]) {
+    let secs = |v: Option<f64>| v.map_or("—".to_owned(), plan_experiments::seconds);
     println!(
         "\n| control case | side | solved | generation | seconds to solve | seconds / generation | best held-out |\n|---|---|---|---|---|---|---|"
     );

@@ -11,7 +11,7 @@ use std::process::Command;
 
 use serde::Serialize;
 
-use crate::peers_steps::{StepsRow, number, print_steps, steps_row};
+use super::steps::{StepsRow, number, print_steps, steps_row};
 use plan_experiments::stats::median;
 use plan_setup::{EneBinary, Engine};
 
@@ -22,8 +22,9 @@ const STEP_SECONDS: f64 = 3.0;
 /// Generations timed per measurement (their median is taken).
 const GENERATIONS: &str = "3";
 
+/// LunarLander against the reference: steps per second and a generation's cost.
 #[derive(Debug, Serialize)]
-pub(crate) struct LunarLanderRows {
+pub struct LunarLanderRows {
     steps: Vec<StepsRow>,
     /// Seconds of one generation (PLAN, pop 300, one episode each, raw
     /// observations, max-abs actions): medians of alternating runs.
@@ -33,7 +34,7 @@ pub(crate) struct LunarLanderRows {
 }
 
 /// Runs the cases, alternating the two sides `rounds` times.
-pub(crate) fn compare(python: &str, rounds: usize) -> Result<LunarLanderRows, String> {
+pub fn compare(python: &str, rounds: usize) -> Result<LunarLanderRows, String> {
     let ene = EneBinary::build(python);
     let ours = ene.with(Engine::Box2d)?;
     let reference = venv(python)?;
@@ -97,7 +98,7 @@ pub(crate) fn compare(python: &str, rounds: usize) -> Result<LunarLanderRows, St
 }
 
 /// Prints the tables.
-pub(crate) fn print(rows: &LunarLanderRows) {
+pub fn print(rows: &LunarLanderRows) {
     print_steps(&rows.steps);
     println!(
         "\nOne ENE generation on LunarLanderContinuous-v3 (PLAN, pop 300, one episode each): reference {:.2} s, ours {:.3} s, {:.1}×",

@@ -2,65 +2,57 @@
 //! implementation (in a virtual environment this task creates) and through
 //! ours, alternating A/B, with the machine's limit for each workload.
 
+pub mod baselines;
+pub mod control;
+pub mod lunarlander;
+pub mod mujoco;
+mod steps;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use plan_benches::{Workload, measure_machine, workloads};
+use crate::{Workload, measure_machine, workloads};
 use serde::Serialize;
 
-use crate::units::seconds;
-use crate::{peers_baselines, peers_control, peers_lunarlander, peers_mujoco};
+use plan_experiments::seconds;
+
 use plan_experiments::stats::median;
 
-/// Options of `bench-peers`.
-#[derive(clap::Args)]
-pub(crate) struct PeerArgs {
+/// What `bench-peers` runs, and how often.
+#[derive(Debug, Clone)]
+pub struct PeerOptions {
     /// Rounds of A/B alternation per workload.
-    #[arg(long, default_value_t = 3)]
-    rounds: usize,
+    pub rounds: usize,
     /// Timed runs per side and round.
-    #[arg(long, default_value_t = 5)]
-    reps: usize,
+    pub reps: usize,
     /// Skip the 10⁶-row workloads.
-    #[arg(long)]
-    quick: bool,
-    /// Directory holding heart-splits/ (default: $PLAN_DATA_DIR, else the
-    /// shipped fixtures/datasets/).
-    #[arg(long)]
-    data_dir: Option<PathBuf>,
+    pub quick: bool,
+    /// Directory holding heart-splits/.
+    pub data_dir: PathBuf,
     /// The Python 3 used to create the virtual environment.
-    #[arg(long, default_value = "python3")]
-    python: String,
+    pub python: String,
     /// Seeds per control case (ENE on our environments against the
     /// reference's ENE on gymnasium; the quality comparison's rank test
     /// wants 10); 0 skips the control cases.
-    #[arg(long, default_value_t = 10)]
-    control_seeds: u64,
+    pub control_seeds: u64,
     /// Seconds after which a reference control run stops unsolved.
-    #[arg(long, default_value_t = 300.0)]
-    control_budget: f64,
+    pub control_budget: f64,
     /// Run only the control cases.
-    #[arg(long)]
-    control_only: bool,
+    pub control_only: bool,
     /// Pusher runs per side in the MuJoCo cases (at 5 a side the rank test
     /// can reach p = 0.008; at 3, no less than 0.1); 0 skips them.
-    #[arg(long, default_value_t = 5)]
-    mujoco_seeds: u64,
+    pub mujoco_seeds: u64,
     /// Run only the MuJoCo cases.
-    #[arg(long)]
-    mujoco_only: bool,
+    pub mujoco_only: bool,
     /// Run only the LunarLander cases.
-    #[arg(long)]
-    lunarlander_only: bool,
+    pub lunarlander_only: bool,
     /// Run only the classification baselines against scikit-learn's
     /// (fails when our logistic regression is more than 0.01 off).
-    #[arg(long)]
-    baselines_only: bool,
+    pub baselines_only: bool,
     /// Run only the workloads whose name contains this text (e.g.
     /// `predict-linear`).
-    #[arg(long)]
-    only: Option<String>,
+    pub only: Option<String>,
 }
 
 const VENV: &str = "target/peer-venv";
@@ -79,35 +71,33 @@ struct Row {
     ours_over_floor: f64,
 }
 
-pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
+/// Runs what `options` asks for and writes its reports under `target/`.
+pub fn bench_peers(args: &PeerOptions) -> Result<(), String> {
     if args.lunarlander_only {
-        let rows = peers_lunarlander::compare(&args.python, args.rounds)?;
-        peers_lunarlander::print(&rows);
+        let rows = lunarlander::compare(&args.python, args.rounds)?;
+        lunarlander::print(&rows);
         return write_json(
             &serde_json::json!({ "lunarlander": rows }),
             "target/bench-peers-lunarlander.json",
         );
     }
     if args.baselines_only {
-        let rows = peers_baselines::compare(
-            &args.python,
-            &crate::data_dir::data_dir(args.data_dir.as_deref()),
-        )?;
+        let rows = baselines::compare(&args.python, &args.data_dir.clone())?;
         write_json(
             &serde_json::json!({ "baselines": rows }),
             "target/bench-peers-baselines.json",
         )?;
-        return peers_baselines::print(&rows);
+        return baselines::print(&rows);
     }
     if args.mujoco_only {
-        let rows = peers_mujoco::compare(&args.python, args.mujoco_seeds, args.rounds)?;
-        peers_mujoco::print(&rows);
+        let rows = mujoco::compare(&args.python, args.mujoco_seeds, args.rounds)?;
+        mujoco::print(&rows);
         return write_json(
             &serde_json::json!({ "mujoco": rows }),
             "target/bench-peers-mujoco.json",
         );
     }
-    let data_dir = crate::data_dir::data_dir(args.data_dir.as_deref());
+    let data_dir = args.data_dir.clone();
     let list = if args.control_only {
         Vec::new()
     } else {
@@ -181,21 +171,21 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
     let baselines = if args.control_only {
         None
     } else {
-        let rows = peers_baselines::compare(&args.python, &data_dir)?;
-        if let Err(e) = peers_baselines::print(&rows) {
+        let rows = baselines::compare(&args.python, &data_dir)?;
+        if let Err(e) = baselines::print(&rows) {
             eprintln!("[bench-peers] {e}");
         }
         Some(rows)
     };
     let control = if args.control_seeds > 0 {
-        peers_control::compare(&python, args.control_seeds, args.control_budget)?
+        control::compare(&python, args.control_seeds, args.control_budget)?
     } else {
         Vec::new()
     };
-    peers_control::print(&control);
+    control::print(&control);
     let mujoco = if args.mujoco_seeds > 0 && !args.control_only {
-        let rows = peers_mujoco::compare(&args.python, args.mujoco_seeds, args.rounds)?;
-        peers_mujoco::print(&rows);
+        let rows = mujoco::compare(&args.python, args.mujoco_seeds, args.rounds)?;
+        mujoco::print(&rows);
         Some(rows)
     } else {
         None
@@ -203,8 +193,8 @@ pub(crate) fn bench_peers(args: &PeerArgs) -> Result<(), String> {
     let lunarlander = if args.control_only {
         None
     } else {
-        let rows = peers_lunarlander::compare(&args.python, args.rounds)?;
-        peers_lunarlander::print(&rows);
+        let rows = lunarlander::compare(&args.python, args.rounds)?;
+        lunarlander::print(&rows);
         Some(rows)
     };
     write_json(
@@ -276,7 +266,7 @@ fn warm_up(run: &mut dyn FnMut() -> Result<(), String>) -> Result<(), String> {
 }
 
 /// The virtual environment with the reference, created on first use.
-pub(crate) fn reference_venv(python: &str) -> Result<PathBuf, String> {
+pub fn reference_venv(python: &str) -> Result<PathBuf, String> {
     plan_setup::pinned_venv(
         python,
         VENV,

@@ -15,17 +15,18 @@ use plan_reproduce as baselines;
 use plan_setup::pinned_venv;
 
 /// scikit-learn 1.5.2's venv (also `cross-check-text`'s).
-pub(crate) const VENV: &str = "target/peer-venv-sklearn";
-pub(crate) const REQUIREMENTS: &str = "benches/peers/sklearn-requirements.txt";
+pub const VENV: &str = "target/peer-venv-sklearn";
+/// Its hash-pinned requirements.
+pub const REQUIREMENTS: &str = "benches/peers/sklearn-requirements.txt";
 const CASES: &str = "target/baseline-splits.json";
 /// How far from scikit-learn's accuracy ours may be.
-pub(crate) const TOLERANCE: f64 = 0.01;
+pub const TOLERANCE: f64 = 0.01;
 /// Forest seeds per split (each side's median is compared).
 const FOREST_SEEDS: u64 = 5;
 
 /// One split's accuracies, ours and scikit-learn's.
 #[derive(Debug, Serialize)]
-pub(crate) struct BaselineRow {
+pub struct BaselineRow {
     name: String,
     lr_ours: f64,
     lr_sklearn: f64,
@@ -58,7 +59,7 @@ fn rows(d: &Dataset) -> Vec<Vec<f32>> {
 }
 
 /// Runs both sides and returns a row per split.
-pub(crate) fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>, String> {
+pub fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>, String> {
     let python = pinned_venv(python, VENV, &[REQUIREMENTS])?;
     let splits = splits(data_dir)?;
     let seeds: Vec<u64> = (0..FOREST_SEEDS).collect();
@@ -115,7 +116,7 @@ pub(crate) fn compare(python: &str, data_dir: &Path) -> Result<Vec<BaselineRow>,
 /// The table, and an error when our logistic regression is not within
 /// [`TOLERANCE`] of scikit-learn's on every split (the forests' draws
 /// differ, so theirs is reported, not required).
-pub(crate) fn print(rows: &[BaselineRow]) -> Result<(), String> {
+pub fn print(rows: &[BaselineRow]) -> Result<(), String> {
     println!(
         "\n| split | LR ours | LR scikit-learn | RF ours (median of {FOREST_SEEDS}) | RF scikit-learn |\n|---|---|---|---|---|"
     );

@@ -9,7 +9,7 @@ use serde::Serialize;
 use plan_experiments::stats::median;
 
 #[derive(Debug, Serialize)]
-pub(crate) struct StepsRow {
+pub struct StepsRow {
     env: String,
     gymnasium: f64,
     ours_one_thread: f64,
@@ -23,7 +23,7 @@ pub(crate) struct StepsRow {
 /// Measures steps per second of `env`: gymnasium's (the number
 /// `gym()` prints) and ours on 1 and 2 threads (`ours(threads)`),
 /// alternating, `rounds` times; medians.
-pub(crate) fn steps_row(
+pub fn steps_row(
     env: &str,
     rounds: usize,
     gym: impl Fn() -> Command,
@@ -47,7 +47,7 @@ pub(crate) fn steps_row(
 }
 
 /// Prints a steps-per-second table.
-pub(crate) fn print_steps(steps: &[StepsRow]) {
+pub fn print_steps(steps: &[StepsRow]) {
     println!(
         "\n| task | gymnasium steps/s | ours, 1 thread | ours, 2 threads | 1 thread / gymnasium | 2 threads / 1 |\n|---|---|---|---|---|---|"
     );
@@ -60,7 +60,7 @@ pub(crate) fn print_steps(steps: &[StepsRow]) {
 }
 
 /// Runs `cmd` and parses the number it prints.
-pub(crate) fn number(cmd: &mut Command) -> Result<f64, String> {
+pub fn number(cmd: &mut Command) -> Result<f64, String> {
     let out = cmd.output().map_err(|e| e.to_string())?;
     let text = String::from_utf8_lossy(&out.stdout);
     text.trim()
