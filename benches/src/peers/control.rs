@@ -91,20 +91,16 @@ struct Run<'a> {
 
 /// The reference's run: from the cache, else run and cached.
 fn reference(python: &Path, run: &Run<'_>) -> Result<ControlRun, String> {
-    let Run {
-        task,
-        policy,
-        seed,
-        budget,
-        ..
-    } = *run;
+    let task = run.task;
     let key = format!(
-        "{}-{}-p{}-e{}-g{}-s{seed}-b{budget}.json",
+        "{}-{}-p{}-e{}-g{}-s{}-b{}.json",
         task.env,
-        policy.name(),
+        run.policy.name(),
         task.population,
         task.episodes,
-        task.generations
+        task.generations,
+        run.seed,
+        run.budget
     );
     let cached = Path::new(CACHE).join(key);
     if let Ok(text) = std::fs::read_to_string(&cached)
@@ -119,18 +115,16 @@ fn reference(python: &Path, run: &Run<'_>) -> Result<ControlRun, String> {
 }
 
 fn run_reference(python: &Path, run: &Run<'_>) -> Result<String, String> {
-    let Run {
-        task,
-        policy,
-        seed,
-        budget,
-        states,
-    } = *run;
+    let Run { task, policy, .. } = *run;
     let out = Command::new(python)
         .arg("benches/peers/reference_control.py")
         .args([task.env, policy.name()])
         .args([task.population, task.episodes, task.generations].map(|v| v.to_string()))
-        .args([seed.to_string(), budget.to_string(), states.to_owned()])
+        .args([
+            run.seed.to_string(),
+            run.budget.to_string(),
+            run.states.to_owned(),
+        ])
         .output()
         .map_err(|e| format!("running the reference: {e}"))?;
     let text = String::from_utf8_lossy(&out.stdout).trim().to_owned();

@@ -30,6 +30,13 @@ impl View {
     }
 }
 
+/// A side view `width` metres wide that follows the torso (the first
+/// position), heights `y`.
+pub(crate) fn side_view(sim: &Sim, width: f64, y: (f64, f64)) -> Scene {
+    let x = sim.data.qpos()[0];
+    scene(sim, View::Side, (x - width / 2.0, x + width / 2.0), y)
+}
+
 /// The scene of `sim`'s geoms in `view`, over the region `x` × `y`.
 pub(crate) fn scene(sim: &Sim, view: View, x: (f64, f64), y: (f64, f64)) -> Scene {
     let model = sim.model();

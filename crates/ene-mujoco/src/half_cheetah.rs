@@ -81,22 +81,10 @@ impl Task for HalfCheetah {
 
     /// A side view that follows the torso, 5 m wide.
     fn scene(&self) -> ene_env::Scene {
-        let x = self.core.sim.data.qpos()[0];
-        crate::drawing::scene(
-            &self.core.sim,
-            crate::drawing::View::Side,
-            (x - 2.5, x + 2.5),
-            (-0.4, 1.6),
-        )
+        crate::drawing::side_view(&self.core.sim, 5.0, (-0.4, 1.6))
     }
 
-    fn core(&self) -> &Core {
-        &self.core
-    }
-
-    fn core_mut(&mut self) -> &mut Core {
-        &mut self.core
-    }
+    crate::task::core_field!();
 
     /// Positions uniform within ±0.1 of the default pose, velocities
     /// normal with standard deviation 0.1.

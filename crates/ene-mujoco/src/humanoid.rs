@@ -84,22 +84,10 @@ impl Task for Humanoid {
 
     /// A side view that follows the torso, 3 m wide.
     fn scene(&self) -> ene_env::Scene {
-        let x = self.core.sim.data.qpos()[0];
-        crate::drawing::scene(
-            &self.core.sim,
-            crate::drawing::View::Side,
-            (x - 1.5, x + 1.5),
-            (-0.3, 2.2),
-        )
+        crate::drawing::side_view(&self.core.sim, 3.0, (-0.3, 2.2))
     }
 
-    fn core(&self) -> &Core {
-        &self.core
-    }
-
-    fn core_mut(&mut self) -> &mut Core {
-        &mut self.core
-    }
+    crate::task::core_field!();
 
     /// Positions and velocities uniform within ±0.01 of the default pose
     /// and of rest.

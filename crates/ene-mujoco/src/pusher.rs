@@ -75,13 +75,7 @@ impl Task for Pusher {
         )
     }
 
-    fn core(&self) -> &Core {
-        &self.core
-    }
-
-    fn core_mut(&mut self) -> &mut Core {
-        &mut self.core
-    }
+    crate::task::core_field!();
 
     /// The arm at its default pose; the cylinder uniform in
     /// [−0.3, 0] × [−0.2, 0.2] but farther than 0.17 from the goal at the

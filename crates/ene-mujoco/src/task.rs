@@ -25,6 +25,21 @@ impl Core {
     }
 }
 
+/// [`Task::core`] and [`Task::core_mut`] of a task that keeps its [`Core`]
+/// in its field `core`.
+macro_rules! core_field {
+    () => {
+        fn core(&self) -> &crate::task::Core {
+            &self.core
+        }
+
+        fn core_mut(&mut self) -> &mut crate::task::Core {
+            &mut self.core
+        }
+    };
+}
+pub(crate) use core_field;
+
 /// One task's rules: its start distribution, observation and reward.
 pub(crate) trait Task {
     const NAME: &'static str;
