@@ -42,7 +42,7 @@ const MUJOCO_BUILD: &str = "crates/plan-py/python/plan_ene/_with_mujoco/_plan_en
 /// Builds the wheel with the test venv's maturin and installs it there;
 /// returns the venv's Python and the wheel.
 pub(crate) fn wheel_in_test_venv(python: &str) -> Result<(PathBuf, PathBuf), String> {
-    let py = pinned_venv(python, TEST_VENV, &[TEST_REQUIREMENTS, MUJOCO_REQUIREMENTS])?;
+    let py = test_venv(python)?;
     let wheel = build_wheel(python, &py)?;
     install_wheel(&py, &wheel, "the test venv")?;
     Ok((py, wheel))
@@ -51,10 +51,14 @@ pub(crate) fn wheel_in_test_venv(python: &str) -> Result<(PathBuf, PathBuf), Str
 /// `cargo xtask wheel`: the wheel, into target/wheels/, built with the
 /// test venv's maturin; returns it.
 pub(crate) fn wheel(python: &str) -> Result<PathBuf, String> {
-    let py = pinned_venv(python, TEST_VENV, &[TEST_REQUIREMENTS, MUJOCO_REQUIREMENTS])?;
-    let wheel = build_wheel(python, &py)?;
+    let wheel = build_wheel(python, &test_venv(python)?)?;
     println!("{}", wheel.display());
     Ok(wheel)
+}
+
+/// The test venv (it has maturin, and the `mujoco` extra); its Python.
+fn test_venv(python: &str) -> Result<PathBuf, String> {
+    pinned_venv(python, TEST_VENV, &[TEST_REQUIREMENTS, MUJOCO_REQUIREMENTS])
 }
 
 /// The wheel, with `py` for maturin: the module built with MuJoCo and
@@ -64,10 +68,10 @@ fn build_wheel(python: &str, py: &Path) -> Result<PathBuf, String> {
     let cmake = plan_setup::box2d::ensure(python)?;
     let mujoco = plan_setup::mujoco::ensure(python)?;
     eprintln!("[xtask] building the native module with MuJoCo and Box2D");
-    let mut env = plan_setup::mujoco::native(&mujoco).env;
-    env.push(("CMAKE", cmake.clone()));
     succeed(
-        Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+        plan_setup::mujoco::native(&mujoco)
+            .cargo_command()
+            .env("CMAKE", &cmake)
             .args([
                 "rustc",
                 "--release",
@@ -77,8 +81,7 @@ fn build_wheel(python: &str, py: &Path) -> Result<PathBuf, String> {
                 "plan-py",
                 "--lib",
             ])
-            .args(["--features", "mujoco,box2d", "--", "-C", "strip=symbols"])
-            .envs(env.iter().map(|(k, v)| (k, v))),
+            .args(["--features", "mujoco,box2d", "--", "-C", "strip=symbols"]),
         "cargo rustc -p plan-py --features mujoco,box2d (the module's MuJoCo build, stripped as maturin strips the other; Box2D's build needs a C++ compiler and make)",
     )?;
     let built = Path::new("target/release/lib_plan_ene.so");

@@ -38,7 +38,7 @@ pub(crate) fn env_ids() -> Vec<&'static str> {
 }
 
 /// Where the MuJoCo tasks read gymnasium's model files (`assets/*.xml`):
-/// set from Python (`plan_ene._mujoco`) to the installed gymnasium's
+/// set from Python (`plan_ene._native`) to the installed gymnasium's
 /// `envs/mujoco`; unset, the workspace's setup.
 static MUJOCO_DIR: RwLock<Option<PathBuf>> = RwLock::new(None);
 
@@ -48,10 +48,11 @@ pub(crate) fn set_mujoco_dir(dir: PathBuf) {
     *MUJOCO_DIR.write().unwrap_or_else(|e| e.into_inner()) = Some(dir);
 }
 
-/// Runs `work` on a fresh environment of the task of gymnasium id `id`.
+/// Runs `work` on a fresh environment of the task of gymnasium id `id`
+/// (a task whose engine this build lacks is ene-tasks' error that says so).
 fn with_env<W: WithEnv>(id: &str, work: W) -> PyResult<W::Output> {
     let task = TaskId::from_env_name(id)
-        .filter(|t| env_ids().contains(&t.name()))
+        .filter(|t| *t != TaskId::HalfCheetahPaper)
         .ok_or_else(|| {
             PlanError::new_err(format!(
                 "unknown environment `{id}`; native ones: {}",

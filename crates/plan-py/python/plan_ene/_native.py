@@ -69,16 +69,17 @@ def _models_from_gymnasium(module):
 
 
 native, mujoco_missing = _load()
+#: Every task's engine and whether this build has it, by id.
+ENGINES = {task: (engine, built_in) for task, engine, built_in in native.TASKS}
 
 
 def require(env_id):
     """Raises what keeps task ``env_id`` from this build: ``PlanError`` (a
     ``ValueError``) for an unknown id, ``ImportError`` naming what to install for a task
     whose engine is missing."""
-    engines = {task: (engine, built_in) for task, engine, built_in in native.TASKS}
-    if env_id not in engines:
-        raise native.PlanError(f"unknown environment {env_id!r}; native ones: {', '.join(engines)}")
-    engine, built_in = engines[env_id]
+    if env_id not in ENGINES:
+        raise native.PlanError(f"unknown environment {env_id!r}; native ones: {', '.join(ENGINES)}")
+    engine, built_in = ENGINES[env_id]
     if built_in:
         return
     if engine == "MuJoCo":

@@ -38,8 +38,7 @@ from plan_ene.evolver import rollout
 __all__ = ["NativeEnv", "register_envs", "require", "ENV_IDS", "rollout"]
 
 #: Every task's id, built in here or not.
-ENV_IDS = tuple(task for task, _, _ in _plan_ene.TASKS)
-_ENGINE = {task: engine for task, engine, _ in _plan_ene.TASKS}
+ENV_IDS = tuple(_native.ENGINES)
 require = _native.require
 
 _INF = np.inf
@@ -60,7 +59,7 @@ _OBSERVATION_BOX = {
 
 def _observation_space(env_id, dim):
     """gymnasium's observation space of ``env_id`` (``dim`` values)."""
-    if _ENGINE[env_id] == "MuJoCo":
+    if _native.ENGINES[env_id][0] == "MuJoCo":
         return spaces.Box(-np.inf, np.inf, (dim,), dtype=np.float64)
     if env_id in _OBSERVATION_BOX:
         low, high = _OBSERVATION_BOX[env_id]
