@@ -210,13 +210,10 @@ pub(crate) fn cross_check(python: &str) -> Result<(), String> {
         report.push_str(&row);
     }
     report.push_str("\n| corpus | model | test accuracy | seconds, files to predictions | peak memory (MiB) |\n|---|---|---|---|---|\n");
-    let mut peers = Peers {
-        venv,
-        corpora: corpora.clone(),
-    };
+    let mut peers = Peers { venv };
     for corpus in CORPORA {
         for standardize in [true, false] {
-            let run = peers.plan_pipeline(corpus, standardize)?;
+            let run = peers.plan_pipeline(&corpora, corpus, standardize)?;
             let model = if standardize {
                 "PLAN (scaler folded in)"
             } else {
@@ -225,7 +222,7 @@ pub(crate) fn cross_check(python: &str) -> Result<(), String> {
             push_run(&mut report, corpus, model, &run);
         }
         for model in BASELINES {
-            let run = peers.sklearn_pipeline(corpus, model)?;
+            let run = peers.sklearn_pipeline(&corpora, corpus, model)?;
             push_run(&mut report, corpus, &format!("scikit-learn {model}"), &run);
         }
     }
@@ -250,28 +247,37 @@ pub(crate) fn sklearn_venv(python: &str) -> Result<PathBuf, String> {
 /// scikit-learn in `venv` and PLAN's pipeline in a child of this xtask.
 pub(crate) struct Peers {
     pub(crate) venv: PathBuf,
-    pub(crate) corpora: PathBuf,
 }
 
 impl TextPeers for Peers {
-    fn sklearn_pipeline(&mut self, corpus: &str, model: &str) -> Result<PipelineRun, String> {
+    fn sklearn_pipeline(
+        &mut self,
+        corpora: &Path,
+        corpus: &str,
+        model: &str,
+    ) -> Result<PipelineRun, String> {
         plan_setup::json_output(
             Command::new(&self.venv)
                 .arg(SCRIPT)
                 .arg("pipeline")
-                .arg(&self.corpora)
+                .arg(corpora)
                 .args([corpus, model]),
             &format!("{SCRIPT} pipeline {corpus} {model}"),
         )
     }
 
-    fn plan_pipeline(&mut self, corpus: &str, standardize: bool) -> Result<PipelineRun, String> {
+    fn plan_pipeline(
+        &mut self,
+        corpora: &Path,
+        corpus: &str,
+        standardize: bool,
+    ) -> Result<PipelineRun, String> {
         let exe = std::env::current_exe().map_err(|e| e.to_string())?;
         plan_setup::json_output(
             Command::new(exe)
                 .args(["cross-check-text", "--child-corpus", corpus])
                 .arg("--child-corpora")
-                .arg(&self.corpora)
+                .arg(corpora)
                 .args([
                     "--child-standardize",
                     if standardize { "true" } else { "false" },
@@ -324,30 +330,23 @@ pub(crate) fn rows(
     quick: bool,
     python: &str,
 ) -> Result<Vec<plan_reproduce::report::Entry>, String> {
-    let setup = ensure_orange(python).and_then(|corpora| Ok((sklearn_venv(python)?, corpora)));
-    let (mut peers, corpora) = match setup {
-        Ok((venv, corpora)) => (
-            Peers {
-                venv,
-                corpora: corpora.clone(),
-            },
-            Ok(corpora),
-        ),
-        Err(why) => (
-            Peers {
-                venv: PathBuf::new(),
-                corpora: PathBuf::new(),
-            },
-            Err(why),
-        ),
+    let setup = ensure_orange(python).and_then(|corpora| Ok((corpora, sklearn_venv(python)?)));
+    let sentences = match &setup {
+        Ok(_) => ensure_sentences(),
+        Err(_) => Ok(()),
     };
-    let sentences = if corpora.is_ok() {
-        ensure_sentences()
-    } else {
-        Ok(())
+    // Without the corpora every row is skipped and scikit-learn never runs.
+    let mut peers = Peers {
+        venv: setup
+            .as_ref()
+            .map(|(_, venv)| venv.clone())
+            .unwrap_or_default(),
     };
     let inputs = text::TextInputs {
-        corpora: corpora.as_deref().map_err(Clone::clone),
+        corpora: setup
+            .as_ref()
+            .map(|(corpora, _)| corpora.as_path())
+            .map_err(Clone::clone),
         sentences,
         seeds,
         quick,

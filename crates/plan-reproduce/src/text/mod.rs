@@ -45,12 +45,22 @@ pub use rows::{TextInputs, experiments};
 
 /// What the text experiments need run outside this process.
 pub trait TextPeers {
-    /// scikit-learn's `model` on `corpus`'s split, from the files to the
-    /// predictions, in a process of its own.
-    fn sklearn_pipeline(&mut self, corpus: &str, model: &str) -> Result<PipelineRun, String>;
+    /// scikit-learn's `model` on the split of `corpus` in `corpora`, from
+    /// the files to the predictions, in a process of its own.
+    fn sklearn_pipeline(
+        &mut self,
+        corpora: &Path,
+        corpus: &str,
+        model: &str,
+    ) -> Result<PipelineRun, String>;
     /// [`pipeline`] in a process of its own (so that its peak memory is
     /// its own).
-    fn plan_pipeline(&mut self, corpus: &str, standardize: bool) -> Result<PipelineRun, String>;
+    fn plan_pipeline(
+        &mut self,
+        corpora: &Path,
+        corpus: &str,
+        standardize: bool,
+    ) -> Result<PipelineRun, String>;
     /// scikit-learn's mean test accuracies on `folds`, keyed `MODEL@all`
     /// and `MODEL@100` (and the seconds of each cross-validation,
     /// `MODEL@all@seconds`, `MODEL@100@seconds`).

@@ -199,7 +199,7 @@ fn split_row(
 ) -> Result<Entry, String> {
     let (accuracy, seconds) = match method {
         Method::Plan(PlanFit::Cumulative { standardize }, _) => {
-            let run = peers.plan_pipeline(corpus, standardize)?;
+            let run = peers.plan_pipeline(corpora, corpus, standardize)?;
             (AccuracySummary::of(&[run.accuracy]), run.seconds)
         }
         Method::Plan(PlanFit::Activations { generations, .. }, seeds) => {
@@ -219,7 +219,7 @@ fn split_row(
             )
         }
         Method::Sklearn(model) => {
-            let run = peers.sklearn_pipeline(corpus, model)?;
+            let run = peers.sklearn_pipeline(corpora, corpus, model)?;
             (AccuracySummary::of(&[run.accuracy]), run.seconds)
         }
     };
