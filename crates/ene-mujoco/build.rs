@@ -1,15 +1,5 @@
 //! With the `mujoco` feature, bakes the directory of MuJoCo's shared
-//! library (the `MUJOCO_DYNAMIC_LINK_DIR` that mujoco-rs links against,
-//! set by `.cargo/config.toml` to `target/mujoco/lib`) into this crate's
-//! tests, examples and binaries as an rpath, so they start without
-//! `LD_LIBRARY_PATH`.
+//! library into this crate's tests, examples and binaries as an rpath
+//! (`rpath.rs`, shared with ene-cli).
 
-fn main() {
-    println!("cargo::rerun-if-env-changed=MUJOCO_DYNAMIC_LINK_DIR");
-    if std::env::var_os("CARGO_FEATURE_MUJOCO").is_none() {
-        return;
-    }
-    if let Some(dir) = std::env::var_os("MUJOCO_DYNAMIC_LINK_DIR") {
-        println!("cargo::rustc-link-arg=-Wl,-rpath,{}", dir.to_string_lossy());
-    }
-}
+include!("rpath.rs");

@@ -51,34 +51,21 @@ impl Default for ArsParams {
 pub struct ArsParamsBuilder(ArsParams);
 
 impl ArsParamsBuilder {
-    /// Directions N per generation (2N evaluations), at least 1.
-    pub fn directions(mut self, n: usize) -> Self {
-        self.0.directions = n;
-        self
-    }
+    plan_core::setters! {
+        /// Directions N per generation (2N evaluations), at least 1.
+        directions: usize => 0.directions;
 
-    /// Directions b kept, the best by `max(r₊, r₋)`: 1 ≤ b ≤ N (default N).
-    pub fn top(mut self, b: usize) -> Self {
-        self.0.top = Some(b);
-        self
-    }
+        /// Directions b kept, the best by `max(r₊, r₋)`: 1 ≤ b ≤ N (default N).
+        top: usize => Some(0.top);
 
-    /// Step size α (finite, positive).
-    pub fn step_size(mut self, alpha: f64) -> Self {
-        self.0.step_size = alpha;
-        self
-    }
+        /// Step size α (finite, positive).
+        step_size: f64 => 0.step_size;
 
-    /// Exploration noise ν (finite, positive).
-    pub fn noise(mut self, nu: f64) -> Self {
-        self.0.noise = nu;
-        self
-    }
+        /// Exploration noise ν (finite, positive).
+        noise: f64 => 0.noise;
 
-    /// Seed of the run.
-    pub fn seed(mut self, seed: u64) -> Self {
-        self.0.seed = seed;
-        self
+        /// Seed of the run.
+        seed: u64 => 0.seed;
     }
 
     /// The checked parameters, or the first value out of its range.

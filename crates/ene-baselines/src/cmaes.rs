@@ -48,22 +48,15 @@ impl Default for CmaEsParams {
 pub struct CmaEsParamsBuilder(CmaEsParams);
 
 impl CmaEsParamsBuilder {
-    /// The initial step size σ₀ (finite, positive).
-    pub fn sigma(mut self, sigma: f64) -> Self {
-        self.0.sigma = sigma;
-        self
-    }
+    plan_core::setters! {
+        /// The initial step size σ₀ (finite, positive).
+        sigma: f64 => 0.sigma;
 
-    /// Samples per generation λ (at least 2); default `4 + ⌊3 ln n⌋`.
-    pub fn population(mut self, lambda: usize) -> Self {
-        self.0.population = Some(lambda);
-        self
-    }
+        /// Samples per generation λ (at least 2); default `4 + ⌊3 ln n⌋`.
+        population: usize => Some(0.population);
 
-    /// Seed of the run.
-    pub fn seed(mut self, seed: u64) -> Self {
-        self.0.seed = seed;
-        self
+        /// Seed of the run.
+        seed: u64 => 0.seed;
     }
 
     /// The checked parameters, or the first value out of its range.

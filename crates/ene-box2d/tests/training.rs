@@ -20,15 +20,12 @@ fn a_run_is_the_same_on_one_and_two_threads() {
         .build()
         .unwrap();
     let on = |threads| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(|| {
-                let r = train_control(&LunarLander::new(), &params, &mut Silent).unwrap();
-                let fitness: Vec<f64> = r.history.iter().map(|h| h.best_fitness).collect();
-                (r.best, fitness, r.held_out_returns, r.env_steps)
-            })
+        plan_fixtures::on_threads(threads, || {
+            let r = train_control(&LunarLander::new(), &params, &mut Silent).unwrap();
+            let fitness: Vec<f64> = r.history.iter().map(|h| h.best_fitness).collect();
+            (r.best, fitness, r.held_out_returns, r.env_steps)
+        })
+        .unwrap()
     };
     let (one, two) = (on(1), on(2));
     assert_eq!(one, two);
@@ -46,13 +43,7 @@ fn ene_improves_a_plan_policy() {
         .build()
         .unwrap();
     let r = train_control(&LunarLander::new(), &params, &mut Silent).unwrap();
-    let (first, best) = (
-        r.held_out_returns[0],
-        r.held_out_returns
-            .iter()
-            .copied()
-            .fold(f64::NEG_INFINITY, f64::max),
-    );
+    let (first, best) = (r.held_out_returns[0], r.best_held_out().unwrap());
     assert!(
         best > first + 50.0,
         "held-out returns {:?}",

@@ -39,7 +39,7 @@
 //! let result = train_control(&CartPole::new(), &params, &mut ene_train::Silent)?;
 //! // The best controller is the one judged best on the held-out episodes,
 //! // and the run is solved at the first generation that reached 475.
-//! let best = result.held_out_returns.iter().copied().fold(f64::MIN, f64::max);
+//! let best = result.best_held_out().expect("held-out seeds were given");
 //! assert_eq!(result.best.evaluate(&CartPole::new(), params.held_out())?, best);
 //! assert_eq!(result.solved_at, result.held_out_returns.iter().position(|&r| r >= 475.0));
 //! # Ok::<(), ene_control::ControlError>(())

@@ -68,11 +68,7 @@ impl RunLog {
             seed,
             seconds: curve.last().map_or(0.0, |p| p.seconds),
             solved_generation: result.solved_at,
-            best_held_out: result
-                .held_out_returns
-                .iter()
-                .copied()
-                .fold(f64::NEG_INFINITY, f64::max),
+            best_held_out: result.best_held_out().unwrap_or(f64::NEG_INFINITY),
             test_return: None,
             curve,
         }

@@ -143,55 +143,36 @@ impl Default for ControlParamsBuilder {
 }
 
 impl ControlParamsBuilder {
-    /// Genomes per generation: even, at least 2 (default 50).
-    pub fn population(mut self, n: usize) -> Self {
-        self.params.population = n;
-        self
-    }
+    plan_core::setters! {
+        /// Genomes per generation: even, at least 2 (default 50).
+        population: usize => params.population;
 
-    /// Generation limit, at least 1 (default 100).
-    pub fn generations(mut self, n: usize) -> Self {
-        self.params.generations = n;
-        self
-    }
+        /// Generation limit, at least 1 (default 100).
+        generations: usize => params.generations;
 
-    /// Episodes per genome per generation, at least 1 (default 3): the
-    /// same seeds for every genome of a generation, new seeds each
-    /// generation.
-    pub fn episodes(mut self, n: usize) -> Self {
-        self.params.episodes = n;
-        self
-    }
+        /// Episodes per genome per generation, at least 1 (default 3): the
+        /// same seeds for every genome of a generation, new seeds each
+        /// generation.
+        episodes: usize => params.episodes;
 
-    /// Seed of the run (default 0).
-    pub fn seed(mut self, seed: u64) -> Self {
-        self.params.seed = seed;
-        self
-    }
+        /// Seed of the run (default 0).
+        seed: u64 => params.seed;
 
-    /// Stop when this (finite) return is reached: by the generation's best
-    /// genome on the held-out seeds if there are any, else by its training
-    /// return.
-    pub fn target_return(mut self, target: f64) -> Self {
-        self.params.target_return = Some(target);
-        self
-    }
+        /// Stop when this (finite) return is reached: by the generation's best
+        /// genome on the held-out seeds if there are any, else by its training
+        /// return.
+        target_return: f64 => Some(params.target_return);
 
-    /// Stop after the first generation that ends past this wall-clock time
-    /// (default none). A run so cut depends on the machine's speed, not
-    /// only on its seed: what it did up to then is the same on any number
-    /// of threads, how far it got is not.
-    pub fn time_limit(mut self, limit: Duration) -> Self {
-        self.params.time_limit = Some(limit);
-        self
-    }
+        /// Stop after the first generation that ends past this wall-clock time
+        /// (default none). A run so cut depends on the machine's speed, not
+        /// only on its seed: what it did up to then is the same on any number
+        /// of threads, how far it got is not.
+        time_limit: Duration => Some(params.time_limit);
 
-    /// Stop after the first generation whose rollouts bring the run's
-    /// environment steps to `steps` or more (default none): the budget of
-    /// equal-cost comparisons between strategies.
-    pub fn env_step_budget(mut self, steps: u64) -> Self {
-        self.params.env_step_budget = Some(steps);
-        self
+        /// Stop after the first generation whose rollouts bring the run's
+        /// environment steps to the budget or more (default none): the budget of
+        /// equal-cost comparisons between strategies.
+        env_step_budget: u64 => Some(params.env_step_budget);
     }
 
     /// Episode seeds on which each generation's best genome is evaluated
@@ -201,31 +182,21 @@ impl ControlParamsBuilder {
         self
     }
 
-    /// Normalise observations with running statistics, frozen within a
-    /// generation (default off).
-    pub fn normalize_observations(mut self, on: bool) -> Self {
-        self.params.normalize_observations = on;
-        self
-    }
+    plan_core::setters! {
+        /// Normalise observations with running statistics, frozen within a
+        /// generation (default off).
+        normalize_observations: bool => params.normalize_observations;
 
-    /// What the policies read: the observation, or it and its pairwise
-    /// products (which PLAN needs for Pendulum-v1's swing-up). Default raw.
-    pub fn features(mut self, features: ObsFeatures) -> Self {
-        self.params.features = features;
-        self
-    }
+        /// What the policies read: the observation, or it and its pairwise
+        /// products (which PLAN needs for Pendulum-v1's swing-up). Default raw.
+        features: ObsFeatures => params.features;
 
-    /// How outputs become continuous actions (default `tanh` scaled to the
-    /// bounds; `ActionMap::MaxAbs` is the reference's).
-    pub fn action_map(mut self, map: ActionMap) -> Self {
-        self.params.action_map = map;
-        self
-    }
+        /// How outputs become continuous actions (default `tanh` scaled to the
+        /// bounds; `ActionMap::MaxAbs` is the reference's).
+        action_map: ActionMap => params.action_map;
 
-    /// Evolver parameters (default: the paper's).
-    pub fn evolver(mut self, params: EvolverParams) -> Self {
-        self.params.evolver = params;
-        self
+        /// Evolver parameters (default: the paper's).
+        evolver: EvolverParams => params.evolver;
     }
 
     /// Validates and returns the parameters.
@@ -282,6 +253,14 @@ pub struct ControlResult<G> {
     /// Per generation, the search's state in a few named numbers
     /// ([`Search::summary`]: ENE's step factor, CMA-ES's σ, …).
     pub summaries: Vec<Vec<(String, f64)>>,
+}
+
+impl<G> ControlResult<G> {
+    /// The best held-out return of any generation (`None` without
+    /// held-out seeds): the best controller's, when there were some.
+    pub fn best_held_out(&self) -> Option<f64> {
+        self.held_out_returns.iter().copied().reduce(f64::max)
+    }
 }
 
 /// Episode seeds of a generation of run `run`, the same for every genome:

@@ -44,7 +44,7 @@ fn cartpole_file() -> PolicyFile {
         generations: r.history.len(),
         env_steps: r.env_steps.last().copied().unwrap_or(0),
         best_return: r.best_return,
-        held_out_return: r.held_out_returns.iter().copied().reduce(f64::max),
+        held_out_return: r.best_held_out(),
     };
     PolicyFile::new(SavedPolicy::Plan(r.best), &CartPole::new(), training).unwrap()
 }

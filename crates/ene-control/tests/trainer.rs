@@ -142,13 +142,7 @@ fn a_run_is_the_same_on_one_and_two_threads() {
             m.held_out_returns,
         )
     };
-    let on = |threads| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(run)
-    };
+    let on = |threads| plan_fixtures::on_threads(threads, run).unwrap();
     assert_eq!(on(1), on(2));
 }
 

@@ -525,23 +525,16 @@ pub struct EvolverParamsBuilder {
 pub const RECOMBINE_SIGMA: f64 = 0.5;
 
 impl EvolverParamsBuilder {
-    /// Sets both selection probabilities from a preset (default
-    /// more-selective); explicit probabilities override it.
-    pub fn strategy(mut self, strategy: Strategy) -> Self {
-        self.strategy = strategy;
-        self
-    }
+    plan_core::setters! {
+        /// Sets both selection probabilities from a preset (default
+        /// more-selective); explicit probabilities override it.
+        strategy: Strategy => strategy;
 
-    /// Probability that the second parent is a bad genome.
-    pub fn bad_selection_prob(mut self, p: f64) -> Self {
-        self.bad_selection_prob = Some(p);
-        self
-    }
+        /// Probability that the second parent is a bad genome.
+        bad_selection_prob: f64 => Some(bad_selection_prob);
 
-    /// Probability that a mutant is a copy of a bad genome.
-    pub fn bad_mutation_prob(mut self, p: f64) -> Self {
-        self.bad_mutation_prob = Some(p);
-        self
+        /// Probability that a mutant is a copy of a bad genome.
+        bad_mutation_prob: f64 => Some(bad_mutation_prob);
     }
 
     /// The candidate ENE (`ene-recombine`, docs/ENE.md): fitness by rank

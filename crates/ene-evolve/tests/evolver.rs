@@ -203,16 +203,8 @@ fn same_on_one_and_two_threads(params: EvolverParams) {
         }
         pop
     };
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(run);
-    let two = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .unwrap()
-        .install(run);
+    let one = plan_fixtures::on_threads(1, run).unwrap();
+    let two = plan_fixtures::on_threads(2, run).unwrap();
     assert_eq!(one, two);
     // And a different seed gives a different run.
     let mut ev = Evolver::new(params.clone(), 12);

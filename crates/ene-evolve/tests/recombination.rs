@@ -149,32 +149,29 @@ fn a_recombining_run_resumes_exactly_on_any_thread_count() {
         .build()
         .unwrap();
     let run = |threads: usize| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(|| {
-                let mut a = AskTell::new(population(16, 3, 5, 2), params.clone(), 4).unwrap();
-                for _ in 0..4 {
-                    let f = scored(a.ask(), slope);
-                    a.tell(&f).unwrap();
-                }
-                let state = a.state();
-                let mut b = AskTell::from_state(state.clone(), params.clone(), 4).unwrap();
-                let mut fresh = state;
-                fresh.step = Default::default();
-                let mut c = AskTell::from_state(fresh, params.clone(), 4).unwrap();
-                for _ in 0..3 {
-                    let f = scored(a.ask(), slope);
-                    a.tell(&f).unwrap();
-                    b.tell(&f).unwrap();
-                    c.tell(&f).unwrap();
-                }
-                assert_eq!(a.ask(), b.ask());
-                assert_ne!(a.ask(), c.ask());
-                assert_ne!(a.state().step.scale, 1.0);
-                a.ask().to_vec()
-            })
+        plan_fixtures::on_threads(threads, || {
+            let mut a = AskTell::new(population(16, 3, 5, 2), params.clone(), 4).unwrap();
+            for _ in 0..4 {
+                let f = scored(a.ask(), slope);
+                a.tell(&f).unwrap();
+            }
+            let state = a.state();
+            let mut b = AskTell::from_state(state.clone(), params.clone(), 4).unwrap();
+            let mut fresh = state;
+            fresh.step = Default::default();
+            let mut c = AskTell::from_state(fresh, params.clone(), 4).unwrap();
+            for _ in 0..3 {
+                let f = scored(a.ask(), slope);
+                a.tell(&f).unwrap();
+                b.tell(&f).unwrap();
+                c.tell(&f).unwrap();
+            }
+            assert_eq!(a.ask(), b.ask());
+            assert_ne!(a.ask(), c.ask());
+            assert_ne!(a.state().step.scale, 1.0);
+            a.ask().to_vec()
+        })
+        .unwrap()
     };
     assert_eq!(run(1), run(2));
 }

@@ -11,52 +11,41 @@ use serde::{Deserialize, Serialize};
 use crate::engine::Engine;
 use crate::error::TaskError;
 
-/// A task, by its gymnasium id (with the `clap` feature, its name on a
-/// command line: any case, the short lower-case names as aliases).
+/// A task, by its gymnasium id (with the `clap` feature, a value on a
+/// command line: its [`TaskId::name`], or its [`TaskId::alias`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum TaskId {
     /// CartPole-v1 (discrete).
-    #[cfg_attr(feature = "clap", value(name = "CartPole-v1", alias = "cartpole"))]
     CartPole,
     /// Acrobot-v1 (discrete).
-    #[cfg_attr(feature = "clap", value(name = "Acrobot-v1", alias = "acrobot"))]
     Acrobot,
     /// MountainCarContinuous-v0.
-    #[cfg_attr(
-        feature = "clap",
-        value(name = "MountainCarContinuous-v0", alias = "mountaincar")
-    )]
     MountainCar,
     /// Pendulum-v1.
-    #[cfg_attr(feature = "clap", value(name = "Pendulum-v1", alias = "pendulum"))]
     Pendulum,
     /// HalfCheetah-v5 (MuJoCo).
-    #[cfg_attr(
-        feature = "clap",
-        value(name = "HalfCheetah-v5", alias = "halfcheetah")
-    )]
     HalfCheetah,
     /// The paper's HalfCheetah: timestep 0.003 s; by default the
     /// reference's max-abs actions on raw observations and no activation
     /// additions (MuJoCo).
-    #[cfg_attr(
-        feature = "clap",
-        value(name = "HalfCheetah-paper", alias = "halfcheetah-paper")
-    )]
     HalfCheetahPaper,
     /// Pusher-v5 (MuJoCo).
-    #[cfg_attr(feature = "clap", value(name = "Pusher-v5", alias = "pusher"))]
     Pusher,
     /// Humanoid-v5 (MuJoCo).
-    #[cfg_attr(feature = "clap", value(name = "Humanoid-v5", alias = "humanoid"))]
     Humanoid,
     /// LunarLanderContinuous-v3 (Box2D).
-    #[cfg_attr(
-        feature = "clap",
-        value(name = "LunarLanderContinuous-v3", alias = "lunarlander")
-    )]
     LunarLander,
+}
+
+#[cfg(feature = "clap")]
+impl clap::ValueEnum for TaskId {
+    fn value_variants<'a>() -> &'a [Self] {
+        &TaskId::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.name()).alias(self.alias()))
+    }
 }
 
 /// A task's settings where the flags say nothing.
@@ -116,6 +105,21 @@ impl TaskId {
             TaskId::Pusher => "Pusher-v5",
             TaskId::Humanoid => "Humanoid-v5",
             TaskId::LunarLander => "LunarLanderContinuous-v3",
+        }
+    }
+
+    /// Its short lower-case name, which the command line takes too.
+    pub fn alias(self) -> &'static str {
+        match self {
+            TaskId::CartPole => "cartpole",
+            TaskId::Acrobot => "acrobot",
+            TaskId::MountainCar => "mountaincar",
+            TaskId::Pendulum => "pendulum",
+            TaskId::HalfCheetah => "halfcheetah",
+            TaskId::HalfCheetahPaper => "halfcheetah-paper",
+            TaskId::Pusher => "pusher",
+            TaskId::Humanoid => "humanoid",
+            TaskId::LunarLander => "lunarlander",
         }
     }
 

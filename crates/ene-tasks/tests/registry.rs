@@ -51,3 +51,19 @@ fn a_task_has_its_environment_exactly_when_its_engine_is_built_in() {
     let (_, dim, actions) = TaskId::CartPole.with_env(Spaces).unwrap();
     assert_eq!((dim, actions), (4, ActionSpace::Discrete(2)));
 }
+
+#[cfg(feature = "clap")]
+#[test]
+fn the_command_line_takes_each_id_and_alias_in_any_case() {
+    use clap::ValueEnum;
+    for task in TaskId::ALL {
+        for name in [task.name(), task.alias()] {
+            for spelled in [name.to_owned(), name.to_uppercase()] {
+                assert_eq!(TaskId::from_str(&spelled, true), Ok(task), "{spelled}");
+            }
+        }
+        assert!(TaskId::from_str(&task.name().to_uppercase(), false).is_err());
+    }
+    let aliases: std::collections::HashSet<_> = TaskId::ALL.map(TaskId::alias).into();
+    assert_eq!(aliases.len(), TaskId::ALL.len());
+}

@@ -309,24 +309,17 @@ impl<K> TrainParamsBuilder<K> {
         }
     }
 
-    /// Genomes per generation: even, at least 2, and at least 26 with a fit
-    /// start (default 26).
-    pub fn population(mut self, n: usize) -> Self {
-        self.population = Some(n);
-        self
-    }
+    plan_core::setters! {
+        /// Genomes per generation: even, at least 2, and at least 26 with a fit
+        /// start (default 26).
+        population: usize => Some(population);
 
-    /// Generation limit (default 100).
-    pub fn generations(mut self, n: usize) -> Self {
-        self.generations = n;
-        self
-    }
+        /// Generation limit (default 100).
+        generations: usize => generations;
 
-    /// Score every generation on a stratified random fraction in (0, 1] of
-    /// the scoring data, one draw per generation shared by all genomes.
-    pub fn batch_fraction(mut self, fraction: f64) -> Self {
-        self.batch_fraction = Some(fraction);
-        self
+        /// Score every generation on a stratified random fraction in (0, 1] of
+        /// the scoring data, one draw per generation shared by all genomes.
+        batch_fraction: f64 => Some(batch_fraction);
     }
 
     /// WALS weights of accuracy and loss (default 0.9 and 0.1).
@@ -336,51 +329,32 @@ impl<K> TrainParamsBuilder<K> {
         self
     }
 
-    /// Stop when the best genome reaches this accuracy.
-    pub fn target_accuracy(mut self, acc: f64) -> Self {
-        self.target_accuracy = Some(acc);
-        self
-    }
+    plan_core::setters! {
+        /// Stop when the best genome reaches this accuracy.
+        target_accuracy: f64 => Some(target_accuracy);
 
-    /// Stop when the best genome's loss is at most this.
-    pub fn target_loss(mut self, loss: f64) -> Self {
-        self.target_loss = Some(loss);
-        self
-    }
+        /// Stop when the best genome's loss is at most this.
+        target_loss: f64 => Some(target_loss);
 
-    /// Stop when the best accuracy did not improve between two generations.
-    pub fn early_stop(mut self, on: bool) -> Self {
-        self.early_stop = on;
-        self
-    }
+        /// Stop when the best accuracy did not improve between two generations.
+        early_stop: bool => early_stop;
 
-    /// Seed of every random draw (default 0).
-    pub fn seed(mut self, seed: u64) -> Self {
-        self.seed = seed;
-        self
-    }
+        /// Seed of every random draw (default 0).
+        seed: u64 => seed;
 
-    /// Evolver parameters (default: the paper's). In `activations` mode
-    /// weight evolution is switched off whatever is given here.
-    pub fn evolver(mut self, params: EvolverParams) -> Self {
-        self.evolver = params;
-        self
-    }
+        /// Evolver parameters (default: the paper's). In `activations` mode
+        /// weight evolution is switched off whatever is given here.
+        evolver: EvolverParams => evolver;
 
-    /// Fit a standard scaler on the training data and store it in the model
-    /// (default true).
-    pub fn standardize(mut self, on: bool) -> Self {
-        self.standardize = on;
-        self
-    }
+        /// Fit a standard scaler on the training data and store it in the model
+        /// (default true).
+        standardize: bool => standardize;
 
-    /// Guard against overfitting: hold out this stratified fraction in
-    /// (0, 1) of the training data and score fitness on it (the weights of
-    /// `activations` mode are fitted on the rest). Off by default, as in the
-    /// paper.
-    pub fn validation_fraction(mut self, fraction: f64) -> Self {
-        self.validation_fraction = Some(fraction);
-        self
+        /// Guard against overfitting: hold out this stratified fraction in
+        /// (0, 1) of the training data and score fitness on it (the weights of
+        /// `activations` mode are fitted on the rest). Off by default, as in the
+        /// paper.
+        validation_fraction: f64 => Some(validation_fraction);
     }
 
     /// Checks the shared options for a run whose population must be at
@@ -461,41 +435,28 @@ impl<K> TrainParamsBuilder<K> {
 }
 
 impl TrainParamsBuilder<PlanOptions> {
-    /// How PLAN and ENE are combined (default weights-fit-start).
-    pub fn mode(mut self, mode: Mode) -> Self {
-        self.kind.mode = mode;
-        self
-    }
+    plan_core::setters! {
+        /// How PLAN and ENE are combined (default weights-fit-start).
+        mode: Mode => kind.mode;
 
-    /// The potentiation of the `cumulative` mode (default linear).
-    pub fn potentiation(mut self, potentiation: Potentiation) -> Self {
-        self.kind.potentiation = potentiation;
-        self
-    }
+        /// The potentiation of the `cumulative` mode (default linear).
+        potentiation: Potentiation => kind.potentiation;
 
-    /// Guard against overfitting: subtract `penalty × potentiation length`
-    /// from every genome's fitness, so long potentiations must earn their
-    /// place (default 0, as in the paper).
-    pub fn length_penalty(mut self, penalty: f64) -> Self {
-        self.kind.length_penalty = penalty;
-        self
-    }
+        /// Guard against overfitting: subtract `penalty × potentiation length`
+        /// from every genome's fitness, so long potentiations must earn their
+        /// place (default 0, as in the paper).
+        length_penalty: f64 => kind.length_penalty;
 
-    /// Resume from a population (its size becomes the population size)
-    /// instead of generation 0 of the mode. Genomes must fit the data's
-    /// classes × features.
-    pub fn start_population(mut self, population: Vec<PlanGenome>) -> Self {
-        self.kind.start = Some(population);
-        self
-    }
+        /// Resume from a population (its size becomes the population size)
+        /// instead of generation 0 of the mode. Genomes must fit the data's
+        /// classes × features.
+        start_population: Vec<PlanGenome> => Some(kind.start);
 
-    /// Resume from one genome (a trained model's, say): generation 0 is
-    /// `population` copies of it, which the evolver then varies. Like
-    /// [`TrainParamsBuilder::start_population`], it replaces the mode's
-    /// generation 0.
-    pub fn start_genome(mut self, genome: PlanGenome) -> Self {
-        self.kind.start_genome = Some(genome);
-        self
+        /// Resume from one genome (a trained model's, say): generation 0 is
+        /// `population` copies of it, which the evolver then varies. Like
+        /// [`TrainParamsBuilder::start_population`], it replaces the mode's
+        /// generation 0.
+        start_genome: PlanGenome => Some(kind.start_genome);
     }
 
     /// Validates and returns the parameters.
@@ -542,18 +503,14 @@ impl TrainParamsBuilder<PlanOptions> {
 }
 
 impl TrainParamsBuilder<MlpOptions> {
-    /// Units of each hidden layer, input side first (default none: a
-    /// single dense layer from features to classes).
-    pub fn hidden(mut self, units: Vec<usize>) -> Self {
-        self.kind.hidden = units;
-        self
-    }
+    plan_core::setters! {
+        /// Units of each hidden layer, input side first (default none: a
+        /// single dense layer from features to classes).
+        hidden: Vec<usize> => kind.hidden;
 
-    /// The starting activation of each hidden layer (default: a random
-    /// pool activation each); evolution may change them.
-    pub fn hidden_activations(mut self, activations: Vec<Activation>) -> Self {
-        self.kind.activations = Some(activations);
-        self
+        /// The starting activation of each hidden layer (default: a random
+        /// pool activation each); evolution may change them.
+        hidden_activations: Vec<Activation> => Some(kind.activations);
     }
 
     /// Validates and returns the parameters.

@@ -90,13 +90,10 @@ fn a_validated_search_is_the_same_on_any_thread_count() {
             .build()
             .unwrap();
         let run = |threads: usize| {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            pool.install(|| {
+            plan_fixtures::on_threads(threads, || {
                 train_plan_sparse(&x, &targets, classes.clone(), &params, &mut Silent).unwrap()
             })
+            .unwrap()
         };
         let (one, two) = (run(1), run(2));
         assert_eq!(one.model, two.model, "{}", mode.name());

@@ -168,16 +168,8 @@ fn the_same_seed_gives_the_same_model_on_any_thread_count() {
             t.history.iter().map(|r| r.best_fitness).collect::<Vec<_>>(),
         )
     };
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(|| run(4));
-    let two = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .unwrap()
-        .install(|| run(4));
+    let one = plan_fixtures::on_threads(1, || run(4)).unwrap();
+    let two = plan_fixtures::on_threads(2, || run(4)).unwrap();
     assert_eq!(one, two);
     assert_ne!(one.1, run(5).1, "another seed, another run");
 }

@@ -32,27 +32,35 @@ fn iris_dir(tag: &str) -> PathBuf {
     dir
 }
 
+/// `plan fit` of `train.csv`'s `target` column into `out`, then `extra`.
+fn fit_args<'a>(target: &'a str, out: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec![
+        "fit",
+        "--data",
+        "train.csv",
+        "--target",
+        target,
+        "--out",
+        out,
+    ];
+    args.extend_from_slice(extra);
+    args
+}
+
+/// Asserts that `path` holds a PNG image.
+fn assert_png(path: &Path) {
+    assert_eq!(&std::fs::read(path).unwrap()[..8], b"\x89PNG\r\n\x1a\n");
+}
+
 #[test]
 fn fit_evaluate_predict_explain_reverse_and_inspect() {
     let dir = iris_dir("flow");
-    let out = stdout(&plan(
-        &[
-            "fit",
-            "--data",
-            "train.csv",
-            "--target",
-            "species",
-            "--out",
-            "iris.plan",
-            "--test",
-            "test.csv",
-            "--generations",
-            "20",
-            "--seed",
-            "3",
-        ],
-        &dir,
-    ));
+    let fit = fit_args(
+        "species",
+        "iris.plan",
+        &["--test", "test.csv", "--generations", "20", "--seed", "3"],
+    );
+    let out = stdout(&plan(&fit, &dir));
     assert!(out.contains("test accuracy:"), "{out}");
 
     let json: serde_json::Value = serde_json::from_str(&stdout(&plan(
@@ -105,10 +113,7 @@ fn fit_evaluate_predict_explain_reverse_and_inspect() {
         &dir,
     ));
     assert!(explain.contains("class setosa: strongest features"));
-    assert_eq!(
-        &std::fs::read(dir.join("w.png")).unwrap()[..8],
-        b"\x89PNG\r\n\x1a\n"
-    );
+    assert_png(&dir.join("w.png"));
     let reverse = stdout(&plan(
         &["reverse", "--model", "iris.plan", "--class", "virginica"],
         &dir,
@@ -124,18 +129,7 @@ fn fit_evaluate_predict_explain_reverse_and_inspect() {
 
 /// `m.plan`: a quiet cumulative fit of `train.csv`.
 fn fit_cumulative(dir: &Path) {
-    let args = [
-        "fit",
-        "--data",
-        "train.csv",
-        "--target",
-        "species",
-        "--out",
-        "m.plan",
-        "--mode",
-        "cumulative",
-        "--quiet",
-    ];
+    let args = fit_args("species", "m.plan", &["--mode", "cumulative", "--quiet"]);
     stdout(&plan(&args, dir));
 }
 
@@ -169,6 +163,7 @@ fn errors_are_one_line_and_a_failure_code() {
     fit_cumulative(&dir);
     std::fs::write(dir.join("other.csv"), "a,b\n1,2\n").unwrap();
     std::fs::write(dir.join("junk.plan"), "not a model").unwrap();
+    let no_target = fit_args("nope", "x.plan", &[]);
     let cases: [(&[&str], &str); 5] = [
         (
             &["predict", "--model", "absent.plan", "--data", "test.csv"],
@@ -178,18 +173,7 @@ fn errors_are_one_line_and_a_failure_code() {
             &["predict", "--model", "m.plan", "--data", "other.csv"],
             "missing [\"sepal_length\"",
         ),
-        (
-            &[
-                "fit",
-                "--data",
-                "train.csv",
-                "--target",
-                "nope",
-                "--out",
-                "x.plan",
-            ],
-            "no target column `nope`",
-        ),
+        (&no_target, "no target column `nope`"),
         (&["inspect", "junk.plan"], "not a PLAN model file"),
         (
             &["reverse", "--model", "m.plan", "--class", "rose"],
@@ -213,27 +197,24 @@ fn errors_are_one_line_and_a_failure_code() {
 #[test]
 fn mlp_models_train_and_are_read_like_plan_models() {
     let dir = iris_dir("mlp");
-    let fit = [
-        "fit",
-        "--data",
-        "train.csv",
-        "--target",
+    let fit = fit_args(
         "species",
-        "--out",
         "mlp.plan",
-        "--genome",
-        "mlp",
-        "--hidden",
-        "8",
-        "--hidden-activation",
-        "tanh",
-        "--generations",
-        "30",
-        "--population",
-        "20",
-        "--test",
-        "test.csv",
-    ];
+        &[
+            "--genome",
+            "mlp",
+            "--hidden",
+            "8",
+            "--hidden-activation",
+            "tanh",
+            "--generations",
+            "30",
+            "--population",
+            "20",
+            "--test",
+            "test.csv",
+        ],
+    );
     let out = stdout(&plan(&fit, &dir));
     assert!(
         out.contains("MLP, layers 4 → 8 → 3, hidden activations tanh"),
@@ -268,15 +249,7 @@ fn mlp_models_train_and_are_read_like_plan_models() {
 #[test]
 fn options_of_the_other_kind_of_model_are_refused() {
     let dir = iris_dir("kinds");
-    let base = [
-        "fit",
-        "--data",
-        "train.csv",
-        "--target",
-        "species",
-        "--out",
-        "x.plan",
-    ];
+    let base = fit_args("species", "x.plan", &[]);
     let cases: [(&[&str], &str); 3] = [
         (
             &["--genome", "mlp", "--mode", "weights"],
@@ -302,18 +275,7 @@ fn options_of_the_other_kind_of_model_are_refused() {
 #[test]
 fn batch_fraction_and_its_deprecated_name() {
     let dir = iris_dir("batch");
-    let base = [
-        "fit",
-        "--data",
-        "train.csv",
-        "--target",
-        "species",
-        "--out",
-        "b.plan",
-        "--generations",
-        "3",
-        "--quiet",
-    ];
+    let base = fit_args("species", "b.plan", &["--generations", "3", "--quiet"]);
     let run = |flag: &str| {
         let args: Vec<&str> = base.iter().copied().chain([flag, "0.5"]).collect();
         plan(&args, &dir)
@@ -331,20 +293,17 @@ fn batch_fraction_and_its_deprecated_name() {
 #[test]
 fn repeated_genes_read_collapsed_and_heatmaps_can_show_values() {
     let dir = iris_dir("collapsed");
-    let args = [
-        "fit",
-        "--data",
-        "train.csv",
-        "--target",
+    let args = fit_args(
         "species",
-        "--out",
         "r.plan",
-        "--mode",
-        "cumulative",
-        "--activations",
-        "sine,sine,sine,tanh",
-        "--quiet",
-    ];
+        &[
+            "--mode",
+            "cumulative",
+            "--activations",
+            "sine,sine,sine,tanh",
+            "--quiet",
+        ],
+    );
     stdout(&plan(&args, &dir));
     let inspect = stdout(&plan(&["inspect", "r.plan"], &dir));
     assert!(inspect.contains("activations:  sine×3+tanh"), "{inspect}");
@@ -360,10 +319,7 @@ fn repeated_genes_read_collapsed_and_heatmaps_can_show_values() {
         &dir,
     ));
     assert!(explain.contains("potentiation: sine×3+tanh"), "{explain}");
-    assert_eq!(
-        &std::fs::read(dir.join("v.png")).unwrap()[..8],
-        b"\x89PNG\r\n\x1a\n"
-    );
+    assert_png(&dir.join("v.png"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -397,18 +353,7 @@ fn an_output_that_is_an_input_is_refused_and_the_input_left_as_it_was() {
         &dir,
     );
     assert!(String::from_utf8_lossy(&o.stderr).contains("same file as --model"));
-    let o = plan(
-        &[
-            "fit",
-            "--data",
-            "train.csv",
-            "--target",
-            "species",
-            "--out",
-            "train.csv",
-        ],
-        &dir,
-    );
+    let o = plan(&fit_args("species", "train.csv", &[]), &dir);
     assert!(String::from_utf8_lossy(&o.stderr).contains("same file as --data"));
     assert!(dir.join("train.csv").exists());
     // A new output file is written whole, and no temporary is left.

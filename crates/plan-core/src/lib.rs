@@ -63,6 +63,7 @@ mod mlp;
 mod plan;
 mod products;
 mod scaler;
+mod setters;
 mod sparse;
 mod sparse_products;
 mod split;

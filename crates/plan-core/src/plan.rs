@@ -46,25 +46,18 @@ impl Default for PlanParamsBuilder {
 }
 
 impl PlanParamsBuilder {
-    /// The potentiation `A` applied to every (scaled) sample.
-    pub fn potentiation(mut self, potentiation: Potentiation) -> Self {
-        self.params.potentiation = potentiation;
-        self
-    }
+    crate::setters! {
+        /// The potentiation `A` applied to every (scaled) sample.
+        potentiation: Potentiation => params.potentiation;
 
-    /// Whether to fit a [`StandardScaler`] on the training data and apply it
-    /// before the potentiation (default true).
-    pub fn standardize(mut self, on: bool) -> Self {
-        self.params.standardize = on;
-        self
-    }
+        /// Whether to fit a [`StandardScaler`] on the training data and apply it
+        /// before the potentiation (default true).
+        standardize: bool => params.standardize;
 
-    /// Whether to divide each sample's `A(x)` by its max-abs (default false).
-    /// The reference divides by the max-abs of the whole batch, which makes
-    /// a prediction depend on the other samples; we do it per sample.
-    pub fn auto_normalize(mut self, on: bool) -> Self {
-        self.params.auto_normalize = on;
-        self
+        /// Whether to divide each sample's `A(x)` by its max-abs (default false).
+        /// The reference divides by the max-abs of the whole batch, which makes
+        /// a prediction depend on the other samples; we do it per sample.
+        auto_normalize: bool => params.auto_normalize;
     }
 
     /// Checks and returns the parameters. Every value a setter takes is
@@ -385,16 +378,7 @@ impl PlanModel {
     pub fn update_sparse(&mut self, x: &SparseMatrix, targets: &[usize]) -> Result<(), CoreError> {
         self.check_features(x.cols())?;
         check_labelled((x.rows(), x.cols()), targets, &self.classes)?;
-        let raw = self.raw.as_mut().ok_or(CoreError::NotCumulative)?;
-        sparse_products::add_class_sums(
-            raw.as_mut_slice(),
-            &self.input,
-            x,
-            targets,
-            self.classes.len(),
-        )?;
-        self.renormalize();
-        Ok(())
+        self.add_to_sums(|raw, input, k| sparse_products::add_class_sums(raw, input, x, targets, k))
     }
 
     fn update_checked(
@@ -403,15 +387,20 @@ impl PlanModel {
         targets: &[usize],
         check_finite: bool,
     ) -> Result<(), CoreError> {
+        self.add_to_sums(|raw, input, k| {
+            products::add_class_sums(raw, input, x, targets, k, check_finite)
+        })
+    }
+
+    /// Adds samples to the raw class sums with `add` (given the sums, the
+    /// input transform and the number of classes), then renormalises; an
+    /// error for a model that keeps no raw sums.
+    fn add_to_sums(
+        &mut self,
+        add: impl FnOnce(&mut [f32], &InputTransform, usize) -> Result<(), CoreError>,
+    ) -> Result<(), CoreError> {
         let raw = self.raw.as_mut().ok_or(CoreError::NotCumulative)?;
-        products::add_class_sums(
-            raw.as_mut_slice(),
-            &self.input,
-            x,
-            targets,
-            self.classes.len(),
-            check_finite,
-        )?;
+        add(raw.as_mut_slice(), &self.input, self.classes.len())?;
         self.renormalize();
         Ok(())
     }

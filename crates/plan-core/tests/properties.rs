@@ -276,16 +276,8 @@ fn results_do_not_depend_on_the_thread_count() {
         let p = m.predict_proba(data.x()).unwrap();
         (m, p)
     };
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(fit);
-    let two = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .unwrap()
-        .install(fit);
+    let one = plan_fixtures::on_threads(1, fit).unwrap();
+    let two = plan_fixtures::on_threads(2, fit).unwrap();
     assert_eq!(one, two);
 }
 

@@ -19,6 +19,7 @@ mod data_dir;
 mod error;
 mod golden;
 mod names;
+mod threads;
 
 use std::path::{Path, PathBuf};
 
@@ -27,6 +28,7 @@ use plan_core::{Classes, Dataset, Label, Matrix};
 pub use data_dir::data_dir;
 pub use error::FixtureError;
 pub use golden::{golden_file, golden_json, golden_path, json_floats};
+pub use threads::on_threads;
 
 /// One of the shipped data sets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

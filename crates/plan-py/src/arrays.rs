@@ -72,6 +72,18 @@ pub(crate) fn view<'a>(a: &'a PyReadonlyArray2<'_, f32>) -> PyResult<MatrixRef<'
     MatrixRef::new(rows, cols, data).map_err(to_py)
 }
 
+/// `f` of the rows of `x` (a float32 array or CSR arrays), run with the GIL
+/// released; its error becomes a `PlanError`.
+pub(crate) fn with_rows<T: Send, E: std::fmt::Display + Send>(
+    py: Python<'_>,
+    x: &Bound<'_, PyAny>,
+    f: impl FnOnce(Rows<'_>) -> Result<T, E> + Send,
+) -> PyResult<T> {
+    let samples = samples(x)?;
+    let rows = Rows::of(&samples)?;
+    py.detach(|| f(rows)).map_err(to_py)
+}
+
 /// [`Samples`] as the Rust side reads them (and can send to the threads
 /// that run with the GIL released).
 #[derive(Clone, Copy)]

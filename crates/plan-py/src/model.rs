@@ -13,7 +13,7 @@ use plan_io::{ModelFile, Preprocessing, SavedModel, TrainingMetadata};
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 
-use crate::arrays::{Rows, samples, to_numpy};
+use crate::arrays::{Rows, samples, to_numpy, with_rows};
 use crate::error::{PlanError, to_py};
 use crate::labels::{encode_ints, labels_of, reindex, to_py_label};
 use crate::train_options::train_params;
@@ -180,15 +180,11 @@ impl Model {
     ) -> PyResult<Self> {
         let classes = Classes::new(labels_of(&labels)?).map_err(to_py)?;
         let potentiation = crate::train_options::potentiation(activations)?;
-        let samples = samples(x)?;
-        let x = Rows::of(&samples)?;
-        let model = py
-            .detach(|| {
-                let scaler = standardize.then(|| x.scaler()).transpose()?;
-                let input = InputTransform::new(potentiation, scaler, false);
-                PlanModel::empty(input, classes, x.cols())
-            })
-            .map_err(to_py)?;
+        let model = with_rows(py, x, |x| {
+            let scaler = standardize.then(|| x.scaler()).transpose()?;
+            let input = InputTransform::new(potentiation, scaler, false);
+            PlanModel::empty(input, classes, x.cols())
+        })?;
         let metadata = TrainingMetadata {
             mode: Some(Mode::Cumulative.name().into()),
             ..TrainingMetadata::default()
@@ -207,11 +203,8 @@ impl Model {
     ) -> PyResult<Self> {
         let labels = labels_of(&labels)?;
         let targets = reindex(&labels, targets.as_slice()?, self.plan().classes())?;
-        let samples = samples(x)?;
-        let x = Rows::of(&samples)?;
         let mut model = self.plan().clone();
-        py.detach(|| x.update(&mut model, &targets))
-            .map_err(to_py)?;
+        with_rows(py, x, |x| x.update(&mut model, &targets))?;
         Ok(self.with_plan(model))
     }
 
@@ -221,9 +214,7 @@ impl Model {
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        let samples = samples(x)?;
-        let x = Rows::of(&samples)?;
-        let p = py.detach(|| x.proba(self.plan())).map_err(to_py)?;
+        let p = with_rows(py, x, |x| x.proba(self.plan()))?;
         to_numpy(py, p)
     }
 
@@ -234,16 +225,14 @@ impl Model {
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<i64>>> {
-        let samples = samples(x)?;
-        let x = Rows::of(&samples)?;
-        let indices = py
-            .detach(|| {
-                let p = x.proba(self.plan())?;
-                Ok(p.iter_rows()
+        let indices = with_rows(py, x, |x| {
+            let p = x.proba(self.plan())?;
+            Ok::<_, plan_core::CoreError>(
+                p.iter_rows()
                     .map(|row| plan_activations::argmax(row) as i64)
-                    .collect::<Vec<i64>>())
-            })
-            .map_err(|e: plan_core::CoreError| to_py(e))?;
+                    .collect::<Vec<i64>>(),
+            )
+        })?;
         Ok(indices.into_pyarray(py))
     }
 
@@ -253,9 +242,7 @@ impl Model {
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        let samples = samples(x)?;
-        let x = Rows::of(&samples)?;
-        let s = py.detach(|| x.logits(self.plan())).map_err(to_py)?;
+        let s = with_rows(py, x, |x| x.logits(self.plan()))?;
         to_numpy(py, s)
     }
 

@@ -27,6 +27,26 @@ const HALFCHEETAH_PLAN: Experiment = Experiment {
     note: None,
 };
 
+/// Pusher-v5 with a PLAN policy, the paper's ENE.
+const PUSHER_PLAN: Experiment = Experiment {
+    id: "control-pusher-plan",
+    task: "pusher",
+    policy: "plan",
+    strategy: PAPER,
+    describe: "ENE + PLAN policy (no hidden layer)",
+    population: 50,
+    episodes: 3,
+    generations: 50,
+    quick_generations: 5,
+    held_out: 10,
+    max_seeds: 3,
+    stop: Stop::AtThreshold,
+    threshold: None,
+    extra: &[],
+    figure: "control-pusher.png",
+    note: None,
+};
+
 /// The MuJoCo rows.
 pub const EXPERIMENTS: [Experiment; 7] = [
     HALFCHEETAH_PLAN,
@@ -40,18 +60,9 @@ pub const EXPERIMENTS: [Experiment; 7] = [
     },
     Experiment {
         id: "control-halfcheetah-mlp",
-        task: "halfcheetah",
         policy: "mlp",
-        strategy: PAPER,
         describe: "ENE + MLP policy (16 tanh hidden), max-abs actions",
-        population: 50,
-        episodes: 1,
         generations: 35,
-        quick_generations: 5,
-        held_out: 10,
-        max_seeds: 3,
-        stop: Stop::AtThreshold,
-        threshold: Some(3000.0),
         extra: &[
             "--action-map",
             "max-abs",
@@ -60,8 +71,7 @@ pub const EXPERIMENTS: [Experiment; 7] = [
             "--hidden",
             "16",
         ],
-        figure: "control-halfcheetah.png",
-        note: None,
+        ..HALFCHEETAH_PLAN
     },
     Experiment {
         id: "control-halfcheetah-paper-plan",
@@ -83,41 +93,13 @@ pub const EXPERIMENTS: [Experiment; 7] = [
             "paper (figure 9): about 4000 in about 200 s, as the best training episode of a generation",
         ),
     },
-    Experiment {
-        id: "control-pusher-plan",
-        task: "pusher",
-        policy: "plan",
-        strategy: PAPER,
-        describe: "ENE + PLAN policy (no hidden layer)",
-        population: 50,
-        episodes: 3,
-        generations: 50,
-        quick_generations: 5,
-        held_out: 10,
-        max_seeds: 3,
-        stop: Stop::AtThreshold,
-        threshold: None,
-        extra: &[],
-        figure: "control-pusher.png",
-        note: None,
-    },
+    PUSHER_PLAN,
     Experiment {
         id: "control-pusher-mlp",
-        task: "pusher",
         policy: "mlp",
-        strategy: PAPER,
         describe: "ENE + MLP policy (16 tanh hidden)",
-        population: 50,
-        episodes: 3,
-        generations: 50,
-        quick_generations: 5,
-        held_out: 10,
-        max_seeds: 3,
-        stop: Stop::AtThreshold,
-        threshold: None,
         extra: &["--hidden", "16"],
-        figure: "control-pusher.png",
-        note: None,
+        ..PUSHER_PLAN
     },
     Experiment {
         id: "control-humanoid-plan",

@@ -79,28 +79,18 @@ impl TfidfParams {
         self
     }
 
-    /// Drops terms in fewer documents than this.
-    pub fn min_df(mut self, bound: DocFrequency) -> Self {
-        self.min_df = bound;
-        self
-    }
+    plan_core::setters! {
+        /// Drops terms in fewer documents than this.
+        min_df: DocFrequency => min_df;
 
-    /// Drops terms in more documents than this.
-    pub fn max_df(mut self, bound: DocFrequency) -> Self {
-        self.max_df = bound;
-        self
-    }
+        /// Drops terms in more documents than this.
+        max_df: DocFrequency => max_df;
 
-    /// Keeps only the terms of the largest counts over the corpus.
-    pub fn max_features(mut self, n: Option<usize>) -> Self {
-        self.max_features = n;
-        self
-    }
+        /// Keeps only the terms of the largest counts over the corpus.
+        max_features: Option<usize> => max_features;
 
-    /// Uses `1 + ln(count)` instead of the count.
-    pub fn sublinear_tf(mut self, on: bool) -> Self {
-        self.sublinear_tf = on;
-        self
+        /// Uses `1 + ln(count)` instead of the count.
+        sublinear_tf: bool => sublinear_tf;
     }
 
     /// Whether documents are lower-cased.
