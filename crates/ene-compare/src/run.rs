@@ -312,13 +312,19 @@ fn classify_run(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::task::{classify, control};
     use ene_cli::TaskId;
     use plan_fixtures::Fixture;
 
     #[test]
     fn every_strategy_spends_the_budget_and_repeats_for_a_seed() {
-        let task = classify("iris", Data::Fixture(Fixture::Iris), 10, 200);
+        let task = Task {
+            id: "iris",
+            kind: Kind::Classify {
+                data: Data::Fixture(Fixture::Iris),
+                population: 10,
+                evaluations: 200,
+            },
+        };
         for strategy in Strategy::all(false) {
             let a = run(&task, strategy, 3).unwrap_or_else(|e| panic!("{e}"));
             assert!(a.evaluations >= 200, "{}: {}", strategy.id(), a.evaluations);
@@ -335,15 +341,17 @@ mod tests {
 
     #[test]
     fn a_control_run_stops_at_its_step_budget_and_finds_the_threshold() {
-        let task = control(
-            "cartpole",
-            TaskId::CartPole,
-            Policy::Plan,
-            475.0,
-            20,
-            2,
-            60_000,
-        );
+        let task = Task {
+            id: "cartpole",
+            kind: Kind::Control {
+                env: TaskId::CartPole,
+                policy: Policy::Plan,
+                threshold: 475.0,
+                population: 20,
+                episodes: 2,
+                steps: 60_000,
+            },
+        };
         let r = run(&task, Strategy::Cmaes, 0).unwrap_or_else(|e| panic!("{e}"));
         let steps: Vec<u64> = r.curve.iter().filter_map(|p| p.env_steps).collect();
         assert!(steps.last().is_some_and(|&s| s >= 60_000));

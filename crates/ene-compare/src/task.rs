@@ -81,106 +81,115 @@ pub struct Task {
     pub kind: Kind,
 }
 
-pub(crate) const fn control(
-    id: &'static str,
-    env: TaskId,
-    policy: Policy,
-    threshold: f64,
-    population: usize,
-    episodes: usize,
-    steps: u64,
-) -> Task {
-    Task {
-        id,
-        kind: Kind::Control {
-            env,
-            policy,
-            threshold,
-            population,
-            episodes,
-            steps,
-        },
-    }
-}
-
-pub(crate) const fn classify(
-    id: &'static str,
-    data: Data,
-    population: usize,
-    evaluations: u64,
-) -> Task {
-    Task {
-        id,
-        kind: Kind::Classify {
-            data,
-            population,
-            evaluations,
-        },
-    }
-}
-
 /// Every task, with ENE's population and episodes of reproduce-paper's
 /// control rows (pop 50 × 3 episodes; Pendulum 100 × 10; Pusher 50 × 3
 /// for 50 generations; LunarLander's PLAN setup, 300 × 3, raw
 /// observations) and the paper's heart-disease budget (pop 100 × 100
 /// generations).
 pub const TASKS: [Task; 14] = [
-    control(
-        "cartpole",
-        TaskId::CartPole,
-        Policy::Plan,
-        475.0,
-        50,
-        3,
-        1_500_000,
-    ),
-    control(
-        "acrobot",
-        TaskId::Acrobot,
-        Policy::Plan,
-        -100.0,
-        50,
-        3,
-        1_500_000,
-    ),
-    control(
-        "mountaincar",
-        TaskId::MountainCar,
-        Policy::Plan,
-        90.0,
-        50,
-        3,
-        3_000_000,
-    ),
-    control(
-        "pendulum-mlp",
-        TaskId::Pendulum,
-        Policy::Mlp,
-        -200.0,
-        100,
-        10,
-        20_000_000,
-    ),
-    control(
-        "pendulum-plan",
-        TaskId::Pendulum,
-        Policy::Plan,
-        -200.0,
-        100,
-        10,
-        10_000_000,
-    ),
-    classify("heart-0.2", Data::Heart(HeartSplit::Test20), 100, 10_000),
-    classify("heart-0.9", Data::Heart(HeartSplit::Test90), 100, 10_000),
-    classify("iris", Data::Fixture(Fixture::Iris), 50, 5_000),
-    classify("wine", Data::Fixture(Fixture::Wine), 50, 5_000),
-    classify(
-        "breast_cancer",
-        Data::Fixture(Fixture::BreastCancer),
-        50,
-        5_000,
-    ),
-    classify("digits", Data::Fixture(Fixture::Digits), 50, 5_000),
+    Task {
+        id: "cartpole",
+        kind: Kind::Control {
+            env: TaskId::CartPole,
+            policy: Policy::Plan,
+            threshold: 475.0,
+            population: 50,
+            episodes: 3,
+            steps: 1_500_000,
+        },
+    },
+    Task {
+        id: "acrobot",
+        kind: Kind::Control {
+            env: TaskId::Acrobot,
+            policy: Policy::Plan,
+            threshold: -100.0,
+            population: 50,
+            episodes: 3,
+            steps: 1_500_000,
+        },
+    },
+    Task {
+        id: "mountaincar",
+        kind: Kind::Control {
+            env: TaskId::MountainCar,
+            policy: Policy::Plan,
+            threshold: 90.0,
+            population: 50,
+            episodes: 3,
+            steps: 3_000_000,
+        },
+    },
+    Task {
+        id: "pendulum-mlp",
+        kind: Kind::Control {
+            env: TaskId::Pendulum,
+            policy: Policy::Mlp,
+            threshold: -200.0,
+            population: 100,
+            episodes: 10,
+            steps: 20_000_000,
+        },
+    },
+    Task {
+        id: "pendulum-plan",
+        kind: Kind::Control {
+            env: TaskId::Pendulum,
+            policy: Policy::Plan,
+            threshold: -200.0,
+            population: 100,
+            episodes: 10,
+            steps: 10_000_000,
+        },
+    },
+    Task {
+        id: "heart-0.2",
+        kind: Kind::Classify {
+            data: Data::Heart(HeartSplit::Test20),
+            population: 100,
+            evaluations: 10_000,
+        },
+    },
+    Task {
+        id: "heart-0.9",
+        kind: Kind::Classify {
+            data: Data::Heart(HeartSplit::Test90),
+            population: 100,
+            evaluations: 10_000,
+        },
+    },
+    Task {
+        id: "iris",
+        kind: Kind::Classify {
+            data: Data::Fixture(Fixture::Iris),
+            population: 50,
+            evaluations: 5_000,
+        },
+    },
+    Task {
+        id: "wine",
+        kind: Kind::Classify {
+            data: Data::Fixture(Fixture::Wine),
+            population: 50,
+            evaluations: 5_000,
+        },
+    },
+    Task {
+        id: "breast_cancer",
+        kind: Kind::Classify {
+            data: Data::Fixture(Fixture::BreastCancer),
+            population: 50,
+            evaluations: 5_000,
+        },
+    },
+    Task {
+        id: "digits",
+        kind: Kind::Classify {
+            data: Data::Fixture(Fixture::Digits),
+            population: 50,
+            evaluations: 5_000,
+        },
+    },
     Task {
         id: "pusher",
         kind: Kind::Native {
