@@ -115,7 +115,13 @@ pub(crate) fn write(dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| err(&e))?;
     let csv = dir.join("rows.csv");
     std::fs::write(&csv, rows_csv()).map_err(|e| err(&e))?;
-    let (data, prep) = read_csv(&csv, &CsvOptions::target_name("kind")).map_err(|e| err(&e))?;
+    let (data, prep) = read_csv(
+        &csv,
+        &CsvOptions::target_name("kind")
+            .build()
+            .map_err(|e| err(&e))?,
+    )
+    .map_err(|e| err(&e))?;
 
     let plan = TrainParams::plan()
         .mode(Mode::WeightsFitStart)

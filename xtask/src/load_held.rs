@@ -70,7 +70,9 @@ fn write_csv(path: &Path, rows: u64) -> Result<(), String> {
 pub(crate) fn child(data: &Path, out: &Path) -> Result<(), String> {
     let (model, prep) = fit_csv_chunked(
         data,
-        &CsvOptions::target_name("label"),
+        &CsvOptions::target_name("label")
+            .build()
+            .map_err(|e| e.to_string())?,
         &"tanh+linear".parse().map_err(|e| format!("{e}"))?,
         CHUNK_ROWS,
     )

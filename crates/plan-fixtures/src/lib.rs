@@ -144,7 +144,7 @@ impl HeartSplit {
 /// It is `plan_io::read_csv`, the reader of the `plan` command, keeping the
 /// data set only.
 pub fn load_labelled_csv(path: &Path, target: &str) -> Result<Dataset, FixtureError> {
-    let (data, _) = plan_io::read_csv(path, &plan_io::CsvOptions::target_name(target))?;
+    let (data, _) = plan_io::read_csv(path, &plan_io::CsvOptions::target_name(target).build()?)?;
     Ok(data)
 }
 

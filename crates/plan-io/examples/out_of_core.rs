@@ -82,7 +82,7 @@ fn peak_of(mode: &str, path: &Path) -> Result<f64, Box<dyn std::error::Error>> {
 }
 
 fn child(chunked: bool, path: &Path) -> Result<(), Box<dyn std::error::Error>> {
-    let opts = CsvOptions::target_name("label");
+    let opts = CsvOptions::target_name("label").build()?;
     if chunked {
         fit_csv_chunked(path, &opts, &"tanh+linear".parse()?, 4096)?;
     } else {

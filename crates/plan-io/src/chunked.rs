@@ -26,7 +26,7 @@ use crate::error::CsvError;
 /// # let path = dir.join("big.csv");
 /// # std::fs::write(&path, "a,b,y\n1,2,x\n2,1,z\n1.5,2.5,x\n2.5,0.5,z\n")?;
 /// use plan_io::{fit_csv_chunked, CsvOptions};
-/// let (model, prep) = fit_csv_chunked(&path, &CsvOptions::target_name("y"), &"linear".parse()?, 2)?;
+/// let (model, prep) = fit_csv_chunked(&path, &CsvOptions::target_name("y").build()?, &"linear".parse()?, 2)?;
 /// assert_eq!(model.n_classes(), 2);
 /// assert_eq!(prep.feature_names(), ["a", "b"]);
 /// # std::fs::remove_dir_all(&dir)?;

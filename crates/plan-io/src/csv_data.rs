@@ -20,8 +20,9 @@ pub enum Target {
     Index(usize),
 }
 
-/// How to read a CSV file. Defaults: a header row, missing values written
-/// as empty, `?`, `NA` or `NaN`.
+/// How to read a CSV file, checked ([`CsvOptionsBuilder::build`]): where
+/// the labels are, the column names if the file has no header, and the
+/// strings that mean "missing".
 #[derive(Debug, Clone)]
 pub struct CsvOptions {
     target: Target,
@@ -29,36 +30,94 @@ pub struct CsvOptions {
     missing: Vec<String>,
 }
 
+/// The unchecked builder of [`CsvOptions`]. Defaults: a header row,
+/// missing values written as empty, `?`, `NA` or `NaN`.
+///
+/// ```
+/// use plan_io::{CsvOptions, UCI_HEART_COLUMNS};
+/// let heart = CsvOptions::target_name("num").column_names(&UCI_HEART_COLUMNS).build()?;
+/// assert!(CsvOptions::target_name("y").column_names(&["a", "a", "y"]).build().is_err());
+/// assert!(CsvOptions::target_index(3).column_names(&["a", "y"]).build().is_err());
+/// assert!(CsvOptions::target_name("z").column_names(&["a", "y"]).build().is_err());
+/// # Ok::<(), plan_io::CsvError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct CsvOptionsBuilder {
+    options: CsvOptions,
+}
+
 impl CsvOptions {
     /// Labels in the column named `name`.
-    pub fn target_name(name: impl Into<String>) -> Self {
-        Self::new(Target::Name(name.into()))
+    pub fn target_name(name: impl Into<String>) -> CsvOptionsBuilder {
+        Self::builder(Target::Name(name.into()))
     }
 
     /// Labels in the column at 0-based `index`.
-    pub fn target_index(index: usize) -> Self {
-        Self::new(Target::Index(index))
+    pub fn target_index(index: usize) -> CsvOptionsBuilder {
+        Self::builder(Target::Index(index))
     }
 
-    fn new(target: Target) -> Self {
-        Self {
-            target,
-            names: None,
-            missing: ["", "?", "NA", "NaN"].map(String::from).to_vec(),
+    fn builder(target: Target) -> CsvOptionsBuilder {
+        CsvOptionsBuilder {
+            options: Self {
+                target,
+                names: None,
+                missing: ["", "?", "NA", "NaN"].map(String::from).to_vec(),
+            },
         }
     }
+}
 
+impl CsvOptionsBuilder {
     /// The file has no header; these are its column names (the UCI heart
     /// file, say: [`UCI_HEART_COLUMNS`]).
     pub fn column_names(mut self, names: &[&str]) -> Self {
-        self.names = Some(names.iter().map(|s| (*s).to_owned()).collect());
+        self.options.names = Some(names.iter().map(|s| (*s).to_owned()).collect());
         self
     }
 
     /// The strings that mean "missing" (compared after trimming spaces).
     pub fn missing_markers(mut self, markers: &[&str]) -> Self {
-        self.missing = markers.iter().map(|s| (*s).to_owned()).collect();
+        self.options.missing = markers.iter().map(|s| (*s).to_owned()).collect();
         self
+    }
+
+    /// The checked options: given column names are at least two, each
+    /// named once, and hold the target. (A file's own header is checked
+    /// when it is read.)
+    pub fn build(self) -> Result<CsvOptions, CsvError> {
+        let o = self.options;
+        let Some(names) = &o.names else {
+            return Ok(o);
+        };
+        let bad = |why: String| Err(CsvError::Options(why));
+        if names.len() < 2 {
+            return bad(format!(
+                "{} column names given; a feature and the target need two",
+                names.len()
+            ));
+        }
+        for (second, name) in names.iter().enumerate() {
+            if let Some(first) = names[..second].iter().position(|n| n == name) {
+                return bad(format!(
+                    "column name `{}` given twice (columns {} and {})",
+                    excerpt(name),
+                    first + 1,
+                    second + 1
+                ));
+            }
+        }
+        match &o.target {
+            Target::Name(n) if !names.contains(n) => bad(format!(
+                "the target `{}` is not among the column names given",
+                excerpt(n)
+            )),
+            Target::Index(i) if *i >= names.len() => bad(format!(
+                "the target is column {i} (0-based) of {} column names given",
+                names.len()
+            )),
+            _ => Ok(o),
+        }
     }
 }
 
@@ -518,7 +577,7 @@ pub fn read_labelled(
 /// # let (train, new) = (dir.join("train.csv"), dir.join("new.csv"));
 /// std::fs::write(&train, "x,label\n1,a\n2,b\n3,a\n")?;
 /// std::fs::write(&new, "x\n1\n2\n3\n4\n5\n")?;
-/// let (_, prep) = plan_io::read_csv(&train, &plan_io::CsvOptions::target_name("label"))?;
+/// let (_, prep) = plan_io::read_csv(&train, &plan_io::CsvOptions::target_name("label").build()?)?;
 /// let mut sizes = Vec::new();
 /// plan_io::read_features_chunked(&new, &prep, 2, |x| {
 ///     sizes.push(x.rows());

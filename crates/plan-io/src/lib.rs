@@ -18,7 +18,7 @@
 //!   empty, truncated, bit-flipped, foreign, newer-version or inconsistent
 //!   file returns a typed [`ModelFileError`] that says which, and never a
 //!   model.
-//! - [`read_csv`]: a header row (or [`CsvOptions::column_names`] for
+//! - [`read_csv`]: a header row (or [`CsvOptionsBuilder::column_names`] for
 //!   headerless files such as the UCI heart file), the target column by
 //!   name or index, numeric columns with missing values (empty, `?`, `NA`,
 //!   `NaN`) imputed by the training mean, text columns one-hot encoded,
@@ -73,8 +73,8 @@ pub use atomic::{AtomicFile, AtomicPath, write as write_atomic};
 pub use chunked::fit_csv_chunked;
 pub use columns::{ColumnEncoding, Preprocessing};
 pub use csv_data::{
-    CsvOptions, Target, UCI_HEART_COLUMNS, read_csv, read_features, read_features_chunked,
-    read_labelled,
+    CsvOptions, CsvOptionsBuilder, Target, UCI_HEART_COLUMNS, read_csv, read_features,
+    read_features_chunked, read_labelled,
 };
 pub use error::{CsvError, ModelFileError};
 pub use model_file::{FORMAT_VERSION, MAGIC, ModelFile, SavedModel, TrainingMetadata};

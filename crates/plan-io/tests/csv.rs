@@ -28,7 +28,7 @@ fn numbers_text_and_missing_values_become_features() {
         "mixed",
         "size,colour,weight,label\n1.0,red,10,cat\n2.0,blue,?,dog\n,red,30,cat\n4.0,green,NA,dog\n",
     );
-    let (data, prep) = read_csv(&p, &CsvOptions::target_name("label")).unwrap();
+    let (data, prep) = read_csv(&p, &CsvOptions::target_name("label").build().unwrap()).unwrap();
     assert_eq!(
         prep.feature_names(),
         [
@@ -62,14 +62,14 @@ fn numbers_text_and_missing_values_become_features() {
 #[test]
 fn numeric_labels_and_target_by_index() {
     let p = file("numeric", "a,b,c\n1,2,0\n2,1,1\n3,3,1\n");
-    let (data, _) = read_csv(&p, &CsvOptions::target_index(2)).unwrap();
+    let (data, _) = read_csv(&p, &CsvOptions::target_index(2).build().unwrap()).unwrap();
     assert_eq!(data.classes().labels(), &[Label::Int(0), Label::Int(1)]);
     assert_eq!(data.n_features(), 2);
 }
 
 #[test]
 fn every_error_names_the_file_line_and_column() {
-    let opts = CsvOptions::target_name("y");
+    let opts = CsvOptions::target_name("y").build().unwrap();
     let e = err("ragged", "a,b,y\n1,2,0\n1,0\n", &opts);
     assert!(
         matches!(
@@ -121,7 +121,11 @@ fn every_error_names_the_file_line_and_column() {
             .contains("no target column `y` (columns: a, b, c)")
     );
     assert!(matches!(
-        err("notarget2", "a,b\n1,2\n", &CsvOptions::target_index(5)),
+        err(
+            "notarget2",
+            "a,b\n1,2\n",
+            &CsvOptions::target_index(5).build().unwrap()
+        ),
         CsvError::MissingTarget { .. }
     ));
 
@@ -147,7 +151,7 @@ fn every_error_names_the_file_line_and_column() {
 fn predict_time_errors_say_what_does_not_match() {
     let (_, prep) = read_csv(
         &file("train", "a,colour,y\n1,red,0\n2,blue,1\n"),
-        &CsvOptions::target_name("y"),
+        &CsvOptions::target_name("y").build().unwrap(),
     )
     .unwrap();
     let e = read_features(&file("unseen", "a,colour\n1,green\n"), &prep).unwrap_err();
@@ -200,7 +204,11 @@ fn predict_time_errors_say_what_does_not_match() {
         ),
         "{e}"
     );
-    let e = err("big", "a,y\n1,0\n1e400,1\n", &CsvOptions::target_name("y"));
+    let e = err(
+        "big",
+        "a,y\n1,0\n1e400,1\n",
+        &CsvOptions::target_name("y").build().unwrap(),
+    );
     assert!(
         matches!(
             e,
@@ -219,7 +227,7 @@ fn two_columns_of_one_name_are_refused_at_fit_and_at_predict_time() {
     let e = err(
         "dup",
         "a,a,y\n1,2,0\n2,1,1\n",
-        &CsvOptions::target_name("y"),
+        &CsvOptions::target_name("y").build().unwrap(),
     );
     assert!(
         matches!(&e, CsvError::DuplicateColumn { name, first: 1, second: 2, .. } if name == "a"),
@@ -232,7 +240,7 @@ fn two_columns_of_one_name_are_refused_at_fit_and_at_predict_time() {
     );
     let (_, prep) = read_csv(
         &file("train-dup", "a,b,y\n1,2,0\n2,1,1\n"),
-        &CsvOptions::target_name("y"),
+        &CsvOptions::target_name("y").build().unwrap(),
     )
     .unwrap();
     let e = read_features(&file("dup-predict", "a,b,b\n1,2,3\n"), &prep).unwrap_err();
@@ -255,7 +263,7 @@ fn an_error_quotes_a_long_field_in_part() {
     let e = err(
         "long",
         &format!("a,y\n1,0\n{long},1\n"),
-        &CsvOptions::target_name("y"),
+        &CsvOptions::target_name("y").build().unwrap(),
     );
     assert!(matches!(e, CsvError::OutOfRange { line: 3, .. }), "{e}");
     let line = e.to_string();
@@ -264,7 +272,7 @@ fn an_error_quotes_a_long_field_in_part() {
     let e = err(
         "longtext",
         &format!("a,y\n1,0\n{}x,1\n", "é".repeat(100)),
-        &CsvOptions::target_name("y"),
+        &CsvOptions::target_name("y").build().unwrap(),
     );
     assert!(
         e.to_string().contains(&format!("`{}…`", "é".repeat(60))),
@@ -278,7 +286,10 @@ fn headerless_files_take_given_names() {
     let text = "63.0,1.0,1.0,145.0,233.0,1.0,2.0,150.0,0.0,2.3,3.0,0.0,6.0,0\n\
                 67.0,1.0,4.0,160.0,286.0,0.0,2.0,108.0,1.0,1.5,2.0,3.0,3.0,2\n\
                 67.0,1.0,4.0,120.0,229.0,0.0,2.0,129.0,1.0,2.6,2.0,?,7.0,1\n";
-    let opts = CsvOptions::target_name("num").column_names(&UCI_HEART_COLUMNS);
+    let opts = CsvOptions::target_name("num")
+        .column_names(&UCI_HEART_COLUMNS)
+        .build()
+        .unwrap();
     let (data, prep) = read_csv(&file("heart", text), &opts).unwrap();
     assert_eq!(
         (data.n_samples(), data.n_features(), data.n_classes()),
@@ -312,7 +323,7 @@ fn the_chunked_fit_equals_the_in_memory_fit() {
         text.push_str(&format!("{a},{b},{kind},{x3},{y}\n"));
     }
     let p = file("chunked", &text);
-    let opts = CsvOptions::target_name("y");
+    let opts = CsvOptions::target_name("y").build().unwrap();
     let (data, _) = read_csv(&p, &opts).unwrap();
     let pot = "tanh+linear".parse().unwrap();
     let memory = PlanModel::params()

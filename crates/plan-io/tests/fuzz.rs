@@ -179,7 +179,7 @@ proptest! {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join(format!("{seed}.csv"));
         std::fs::write(&path, mutate(&head, seed)).unwrap();
-        let result = read_csv(&path, &CsvOptions::target_name("kind"));
+        let result = read_csv(&path, &CsvOptions::target_name("kind").build().unwrap());
         std::fs::remove_file(&path).unwrap();
         if let Ok((data, prep)) = result {
             prop_assert_eq!(data.n_features(), prep.n_features());

@@ -223,7 +223,8 @@ fn inconsistent_bodies_are_rejected_even_with_a_valid_checksum() {
         let dir = tempdir("prep");
         let p = dir.join("d.csv");
         std::fs::write(&p, "a,b,y\n1,2,0\n2,1,1\n").unwrap();
-        let r = plan_io::read_csv(&p, &plan_io::CsvOptions::target_name("y")).unwrap();
+        let r =
+            plan_io::read_csv(&p, &plan_io::CsvOptions::target_name("y").build().unwrap()).unwrap();
         std::fs::remove_dir_all(&dir).unwrap();
         r
     };

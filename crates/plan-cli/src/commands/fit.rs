@@ -32,7 +32,7 @@ pub(super) fn run(a: &FitArgs) -> Result<(), CliError> {
             a.data.display()
         ))
     })?;
-    let (data, prep) = read_csv(&a.data, &CsvOptions::target_name(target))?;
+    let (data, prep) = read_csv(&a.data, &CsvOptions::target_name(target).build()?)?;
     let (mut train, test) = match (a.test_fraction, &a.test) {
         (Some(f), _) => {
             let (tr, te) = train_test_split(&data, f, a.seed, true)
