@@ -233,6 +233,11 @@ pub struct TrainArgs {
     /// (give `--fixed-sigma`).
     #[arg(long)]
     pub recombine: Option<f64>,
+    /// Weighted recombination's children in mirrored pairs: child 2k + 1
+    /// takes child 2k's step negated (docs/DEVIATIONS.md #19; needs
+    /// `--recombine` or `--strategy ene`).
+    #[arg(long)]
+    pub mirrored: bool,
     /// Normalise fitness by rank (`FitnessShaping::Ranks`) instead of the
     /// paper's `(f + M) / 2M`.
     #[arg(long)]
@@ -372,6 +377,9 @@ impl TrainArgs {
             }
             (None, false) => evolver = evolver.recombination(Recombination::Pairs),
             (None, true) => {}
+        }
+        if self.mirrored {
+            evolver = evolver.mirrored_steps(true);
         }
         let evolver = evolver.build()?;
         builder

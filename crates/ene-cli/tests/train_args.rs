@@ -146,6 +146,20 @@ fn enes_default_is_the_recombine_preset_and_flags_override_it() {
         ene_evolve::Recombination::Weighted { sigma: 0.2 }
     );
     assert_eq!(smaller.fitness_shaping(), ours.fitness_shaping());
+    // Mirrored steps: a switch on the default or on any weighted
+    // recombination, refused where there is none to mirror.
+    assert!(!ours.mirrored_steps());
+    assert!(evolver(&["--mirrored"]).mirrored_steps());
+    let paper = |extra: &[&str]| {
+        let mut a = vec!["--strategy", "ene-paper", "--mirrored"];
+        a.extend_from_slice(extra);
+        args(&a)
+            .params(0, Default::default())
+            .map(|p| p.evolver().mirrored_steps())
+    };
+    assert!(paper(&["--recombine", "0.5"]).unwrap());
+    let refused = paper(&[]).unwrap_err().to_string();
+    assert!(refused.contains("mirrored_steps"), "{refused}");
 }
 
 #[test]

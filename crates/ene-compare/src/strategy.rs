@@ -34,6 +34,9 @@ pub enum Strategy {
     /// made from the good half only: `Ene` without its recombined
     /// children.
     EnePerturb,
+    /// `Ene` with its recombined children in mirrored pairs
+    /// (`mirrored_steps`, DEVIATIONS #19): the candidate default.
+    EneMirrored,
     /// CMA-ES from zero weights, σ₀ = 0.5, Hansen's default λ.
     Cmaes,
     /// ARS V1-t (V2-t on control, whose observations are normalised), from
@@ -98,6 +101,7 @@ impl Strategy {
         if !quick {
             v.extend(Deviation::ALL.map(Strategy::EneWithout));
             v.extend([
+                Strategy::EneMirrored,
                 Strategy::EneRelative,
                 Strategy::EneRanks,
                 Strategy::EnePerturb,
@@ -116,6 +120,7 @@ impl Strategy {
             Strategy::EneRelative => "ene-relative".into(),
             Strategy::EneRanks => "ene-ranks".into(),
             Strategy::EnePerturb => "ene-perturb".into(),
+            Strategy::EneMirrored => "ene-mirrored".into(),
             Strategy::Cmaes => "cmaes".into(),
             Strategy::Ars => "ars".into(),
         }
@@ -137,6 +142,9 @@ impl Strategy {
             Strategy::EnePerturb => format!(
                 "the paper's ENE, ranks, Gaussian weight steps (σ {PERTURB_SIGMA}), mutants of the good half"
             ),
+            Strategy::EneMirrored => {
+                "ENE's default with its recombined children in mirrored pairs".into()
+            }
             Strategy::Cmaes => "CMA-ES (σ₀ 0.5, default λ, from 0)".into(),
             Strategy::Ars => "ARS V1-t (N 8, b 4, α 0.02, ν 0.03, from 0)".into(),
         }
@@ -154,13 +162,21 @@ impl Strategy {
             Strategy::EneWithout(_)
             | Strategy::EneRelative
             | Strategy::EneRanks
-            | Strategy::EnePerturb => None,
+            | Strategy::EnePerturb
+            | Strategy::EneMirrored => None,
         }
     }
 
     /// The flags of `ene train` that run it (`None` for
     /// the ablations, which run on the in-process tasks only).
     pub fn train_flags(self) -> Option<Vec<String>> {
+        if self == Strategy::EneMirrored {
+            return Some(
+                ["--strategy", "ene", "--mirrored"]
+                    .map(str::to_owned)
+                    .into(),
+            );
+        }
         if self == Strategy::EnePerturb {
             // evolver_params' settings, as the flags say them.
             let mut flags: Vec<String> = ["--strategy", "ene-paper", "--ranks", "--sigma"]
@@ -184,7 +200,8 @@ impl Strategy {
             | Strategy::EnePaper
             | Strategy::EneRelative
             | Strategy::EneRanks
-            | Strategy::EnePerturb => Deviations::OURS,
+            | Strategy::EnePerturb
+            | Strategy::EneMirrored => Deviations::OURS,
             Strategy::EneReference => Deviations::REFERENCE,
             Strategy::EneWithout(d) => Deviations::OURS.without(d.id().0).map_err(|e| err(&e))?,
             Strategy::Cmaes | Strategy::Ars => return Err(err(&"not ENE")),
@@ -193,6 +210,7 @@ impl Strategy {
         match self {
             // ene-cli's `--strategy ene` is the same preset.
             Strategy::Ene => b = b.recombine(),
+            Strategy::EneMirrored => b = b.recombine().mirrored_steps(true),
             Strategy::EnePerturb => {
                 b = b
                     .fitness_shaping(FitnessShaping::Ranks)

@@ -158,12 +158,22 @@ impl Evolver {
             self.step.mean = recombination::weighted_mean(population, &ranked, &weights);
         }
         let (mean, child_sigma) = (&self.step.mean, recombine.map(|s| s * self.step.scale));
-        // A child of weighted recombination: the paper's crossover gives
-        // its activations, the mean and a step its weights.
-        let recombined = |child: Result<G, EvolveError>, rng: &mut _| {
+        let (seed, generation) = (self.seed, self.generation);
+        let mirrored = self.params.mirrored_steps;
+        // Child `i` of weighted recombination: the paper's crossover gives
+        // its activations, the mean and a step its weights. Mirrored, the
+        // step of pair `i / 2` comes from a stream of its own, negated for
+        // the odd child.
+        let recombined = |child: Result<G, EvolveError>, i: usize, rng: &mut _| {
             child.map(|mut c| {
-                if let Some(sigma) = child_sigma {
-                    recombination::step_from(&mut c, mean, sigma, rng);
+                match child_sigma {
+                    Some(sigma) if mirrored => {
+                        let mut pair = random::stream(seed, generation, i / 2, Purpose::Mirror);
+                        let sign = if i.is_multiple_of(2) { 1.0 } else { -1.0 };
+                        recombination::step_from(&mut c, mean, sign * sigma, &mut pair);
+                    }
+                    Some(sigma) => recombination::step_from(&mut c, mean, sigma, rng),
+                    None => {}
                 }
                 c
             })
@@ -182,7 +192,6 @@ impl Evolver {
             }
             _ => &self.params,
         };
-        let (seed, generation) = (self.seed, self.generation);
 
         let uniform = p.deviations.uniform_indices;
         // Child i's parents (positions in the population) and the stream
@@ -233,7 +242,7 @@ impl Evolver {
                             p,
                             &mut rng,
                         );
-                        recombined(child, &mut rng)
+                        recombined(child, j, &mut rng)
                     } else {
                         Ok(mutant(j - half).1)
                     }
@@ -274,7 +283,7 @@ impl Evolver {
                         p,
                         &mut rng,
                     );
-                    recombined(child, &mut rng)
+                    recombined(child, i, &mut rng)
                 })
                 .collect::<Result<_, EvolveError>>()?;
             children

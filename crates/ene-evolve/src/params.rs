@@ -366,6 +366,7 @@ pub struct EvolverParams {
     pub(crate) weight_mutation: WeightMutation,
     pub(crate) fitness_shaping: FitnessShaping,
     pub(crate) recombination: Recombination,
+    pub(crate) mirrored_steps: bool,
 }
 
 impl Default for EvolverParams {
@@ -393,6 +394,7 @@ impl Default for EvolverParams {
             weight_mutation: WeightMutation::Redraw,
             fitness_shaping: FitnessShaping::MaxAbs,
             recombination: Recombination::Pairs,
+            mirrored_steps: false,
         }
     }
 }
@@ -469,6 +471,11 @@ fields! {
     /// How the crossover half is made (default [`Recombination::Pairs`],
     /// the paper's).
     recombination: Recombination;
+    /// With [`Recombination::Weighted`], whether its children come in
+    /// mirrored pairs (docs/DEVIATIONS.md #19): child `2k + 1` takes
+    /// child `2k`'s step negated, so each pair probes one direction both
+    /// ways (default false). Needs weighted recombination.
+    mirrored_steps: bool;
 }
 
 impl EvolverParams {
@@ -616,6 +623,14 @@ impl EvolverParamsBuilder {
             return Err(EvolveError::InvalidParameter {
                 name: "weight_mutation",
                 reason: format!("Perturb's sigma must be finite and positive, found {sigma}"),
+            });
+        }
+        if p.mirrored_steps && !matches!(p.recombination, Recombination::Weighted { .. }) {
+            return Err(EvolveError::InvalidParameter {
+                name: "mirrored_steps",
+                reason: "mirrors the steps of weighted recombination's children; \
+                         set Recombination::Weighted too"
+                    .into(),
             });
         }
         if let Recombination::Weighted { sigma } = p.recombination {

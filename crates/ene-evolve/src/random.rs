@@ -9,6 +9,7 @@ use rand_chacha::ChaCha8Rng;
 pub(crate) enum Purpose {
     Child = 1,
     Mutant = 2,
+    Mirror = 3,
 }
 
 /// The random stream of one (seed, generation, index, purpose): a ChaCha

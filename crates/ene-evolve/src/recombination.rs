@@ -84,7 +84,8 @@ pub(crate) fn weighted_mean<G: Genome>(
     mean
 }
 
-/// Writes `mean + sigma·N(0, I)` into `child`'s weights.
+/// Writes `mean + sigma·N(0, I)` into `child`'s weights (a negative
+/// `sigma` gives the mirrored step of the same draws).
 pub(crate) fn step_from<G: Genome>(child: &mut G, mean: &[f64], sigma: f64, rng: &mut impl Rng) {
     for (w, m) in child.chromosomes_mut().iter_weights_mut().zip(mean) {
         let z: f64 = StandardNormal.sample(rng);

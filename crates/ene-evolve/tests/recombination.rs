@@ -211,3 +211,44 @@ fn recommend_is_the_mean_under_weighted_recombination() {
         assert_eq!(search.recommend().unwrap(), best);
     }
 }
+
+/// Mirrored steps (DEVIATIONS.md #19): the children come in pairs whose
+/// steps from the mean are each other's negation, whatever the fitness;
+/// without weighted recombination there is nothing to mirror, and the
+/// parameters say so.
+#[test]
+fn mirrored_children_step_both_ways_from_the_mean() {
+    let params = EvolverParams::builder()
+        .recombination(Recombination::Weighted { sigma: 0.3 })
+        .mirrored_steps(true)
+        .save_best_genome(false)
+        .build()
+        .unwrap();
+    for seed in 0..4 {
+        let pop = population(12, 3, 4, seed);
+        let fit = scored(&pop, bowl);
+        let (_, mean) = ranked_mean(&pop, &fit);
+        let next = Evolver::new(params.clone(), seed)
+            .next_generation(&pop, &fit)
+            .unwrap();
+        let half = pop.len() / 2;
+        for k in 0..half / 2 {
+            let (a, b) = (
+                next[2 * k].chromosomes().flat_weights(),
+                next[2 * k + 1].chromosomes().flat_weights(),
+            );
+            assert_ne!(a, b);
+            for ((x, y), m) in a.iter().zip(&b).zip(&mean) {
+                let (dx, dy) = (f64::from(*x) - m, f64::from(*y) - m);
+                assert!((dx + dy).abs() < 1e-5, "pair {k}: steps {dx} and {dy}");
+            }
+        }
+    }
+    let unmirrored = EvolverParams::builder().mirrored_steps(true).build();
+    assert!(
+        unmirrored
+            .unwrap_err()
+            .to_string()
+            .contains("mirrored_steps")
+    );
+}

@@ -11,7 +11,7 @@ use pyo3::types::PyDict;
 use crate::error::{PlanError, to_py};
 
 /// The keys a dict of evolver parameters may hold.
-pub(crate) const KEYS: [&str; 23] = [
+pub(crate) const KEYS: [&str; 24] = [
     "policy",
     "strategy",
     "bad_selection_prob",
@@ -35,6 +35,7 @@ pub(crate) const KEYS: [&str; 23] = [
     "weight_sigma_fixed",
     "fitness_shaping",
     "recombine_sigma",
+    "mirrored_steps",
 ];
 
 /// Checked evolver parameters from `options` (`None`: the defaults).
@@ -97,6 +98,8 @@ pub(crate) fn evolver_params(options: Option<&Bound<'_, PyDict>>) -> PyResult<Ev
                 Some(sigma) => Recombination::Weighted { sigma },
                 None => Recombination::Pairs,
             }),
+            // The children of recombine_sigma in mirrored pairs.
+            "mirrored_steps" => b.mirrored_steps(on()?),
             "bad_selection_prob" => b.bad_selection_prob(f()?),
             "bad_mutation_prob" => b.bad_mutation_prob(f()?),
             "fitness_bias" => b.fitness_bias(f()?),

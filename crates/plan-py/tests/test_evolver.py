@@ -76,6 +76,9 @@ def test_evolver_options_are_checked():
     with pytest.raises(PlanError, match="sigma must be finite and positive"):
         Evolver.flat(dim=3, population=4, seed=0, weight_sigma=0.0)
     Evolver.flat(dim=3, population=4, seed=0, recombine_sigma=0.2)
+    Evolver.flat(dim=3, population=4, seed=0, recombine_sigma=0.2, mirrored_steps=True)
+    with pytest.raises(PlanError, match="mirrored_steps"):
+        Evolver.flat(dim=3, population=4, seed=0, mirrored_steps=True)
     with pytest.raises(PlanError, match="Weighted's sigma must be finite and positive"):
         Evolver.flat(dim=3, population=4, seed=0, recombine_sigma=float("nan"))
     with pytest.raises(PlanError, match="success rule"):
