@@ -407,10 +407,7 @@ macro_rules! fields {
             $($(#[$doc])* pub fn $name(&self) -> $t { self.$name })*
         }
         impl EvolverParamsBuilder {
-            $($(#[$doc])* pub fn $name(mut self, value: $t) -> Self {
-                self.params.$name = value;
-                self
-            })*
+            plan_core::setters! { $($(#[$doc])* $name: $t => params.$name;)* }
         }
     };
 }

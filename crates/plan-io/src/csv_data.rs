@@ -97,15 +97,13 @@ impl CsvOptionsBuilder {
                 names.len()
             ));
         }
-        for (second, name) in names.iter().enumerate() {
-            if let Some(first) = names[..second].iter().position(|n| n == name) {
-                return bad(format!(
-                    "column name `{}` given twice (columns {} and {})",
-                    excerpt(name),
-                    first + 1,
-                    second + 1
-                ));
-            }
+        if let Some((first, second)) = first_repeat(names) {
+            return bad(format!(
+                "column name `{}` given twice (columns {} and {})",
+                excerpt(&names[second]),
+                first + 1,
+                second + 1
+            ));
         }
         match &o.target {
             Target::Name(n) if !names.contains(n) => bad(format!(
@@ -476,17 +474,26 @@ const EXCERPT: usize = 60;
 /// `Ok` when no two columns share a name: which of two `a` columns a model
 /// reads would be a guess at predict time.
 fn unique_names(path: &Path, names: &[String]) -> Result<(), CsvError> {
-    for (second, name) in names.iter().enumerate() {
-        if let Some(first) = names[..second].iter().position(|n| n == name) {
-            return Err(CsvError::DuplicateColumn {
-                path: path.to_owned(),
-                name: excerpt(name),
-                first: first + 1,
-                second: second + 1,
-            });
-        }
+    match first_repeat(names) {
+        Some((first, second)) => Err(CsvError::DuplicateColumn {
+            path: path.to_owned(),
+            name: excerpt(&names[second]),
+            first: first + 1,
+            second: second + 1,
+        }),
+        None => Ok(()),
     }
-    Ok(())
+}
+
+/// The 0-based positions `(first, second)` of the first name that repeats
+/// an earlier one: the earlier one's, then its own.
+fn first_repeat(names: &[String]) -> Option<(usize, usize)> {
+    names.iter().enumerate().find_map(|(second, name)| {
+        names[..second]
+            .iter()
+            .position(|n| n == name)
+            .map(|first| (first, second))
+    })
 }
 
 fn field_error(

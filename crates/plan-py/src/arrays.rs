@@ -21,7 +21,7 @@ pub(crate) enum Samples<'py> {
 }
 
 /// The samples `x` holds (see [`Samples`]).
-pub(crate) fn samples<'py>(x: &Bound<'py, PyAny>) -> PyResult<Samples<'py>> {
+fn samples<'py>(x: &Bound<'py, PyAny>) -> PyResult<Samples<'py>> {
     if let Ok(dense) = x.extract::<PyReadonlyArray2<'py, f32>>() {
         return Ok(Samples::Dense(dense));
     }

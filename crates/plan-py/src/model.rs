@@ -13,7 +13,7 @@ use plan_io::{ModelFile, Preprocessing, SavedModel, TrainingMetadata};
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 
-use crate::arrays::{Rows, samples, to_numpy, with_rows};
+use crate::arrays::{Rows, to_numpy, with_rows};
 use crate::error::{PlanError, to_py};
 use crate::labels::{encode_ints, labels_of, reindex, to_py_label};
 use crate::train_options::train_params;
@@ -126,41 +126,34 @@ impl Model {
     ) -> PyResult<Self> {
         let (classes, targets) = classes_of(labels.as_deref(), &targets)?;
         let params = train_params(options, evolver)?;
-        let samples = samples(x)?;
-        let x = Rows::of(&samples)?;
         let mode = params.mode();
-        let (model, history) = py
-            .detach(|| -> Result<_, String> {
-                if mode == Mode::Cumulative {
-                    // The cumulative fit of ene-train's cumulative mode, on the
-                    // caller's buffer (dense) or the CSR arrays: no dense copy.
-                    let params = PlanModel::params()
-                        .potentiation(params.options().potentiation().clone())
-                        .standardize(params.standardize())
-                        .build();
-                    let model = match x {
-                        Rows::Dense(x) => params.and_then(|p| p.fit_view(x, &targets, classes)),
-                        Rows::Sparse(x) => params.and_then(|p| p.fit_sparse(x, &targets, classes)),
-                    }
-                    .map_err(|e| e.to_string())?;
-                    return Ok((model, Vec::new()));
-                }
-                let trained = match x {
-                    Rows::Dense(x) => {
-                        let data =
-                            Dataset::from_indices(x.to_matrix(), targets.into_owned(), classes)
-                                .map_err(|e| e.to_string())?;
-                        train_plan(&data, &params, &mut Silent)
-                    }
-                    // ENE on the CSR arrays, in O(non-zeros) a genome.
-                    Rows::Sparse(x) => {
-                        train_plan_sparse(x, &targets, classes, &params, &mut Silent)
-                    }
+        let (model, history) = with_rows(py, x, |x| -> Result<_, String> {
+            if mode == Mode::Cumulative {
+                // The cumulative fit of ene-train's cumulative mode, on the
+                // caller's buffer (dense) or the CSR arrays: no dense copy.
+                let params = PlanModel::params()
+                    .potentiation(params.options().potentiation().clone())
+                    .standardize(params.standardize())
+                    .build();
+                let model = match x {
+                    Rows::Dense(x) => params.and_then(|p| p.fit_view(x, &targets, classes)),
+                    Rows::Sparse(x) => params.and_then(|p| p.fit_sparse(x, &targets, classes)),
                 }
                 .map_err(|e| e.to_string())?;
-                Ok((trained.model, trained.history))
-            })
-            .map_err(PlanError::new_err)?;
+                return Ok((model, Vec::new()));
+            }
+            let trained = match x {
+                Rows::Dense(x) => {
+                    let data = Dataset::from_indices(x.to_matrix(), targets.into_owned(), classes)
+                        .map_err(|e| e.to_string())?;
+                    train_plan(&data, &params, &mut Silent)
+                }
+                // ENE on the CSR arrays, in O(non-zeros) a genome.
+                Rows::Sparse(x) => train_plan_sparse(x, &targets, classes, &params, &mut Silent),
+            }
+            .map_err(|e| e.to_string())?;
+            Ok((trained.model, trained.history))
+        })?;
         let metadata = TrainingMetadata::of_run(mode.name(), params.seed(), &history);
         Self::trained(model, feature_names, metadata, history)
     }
