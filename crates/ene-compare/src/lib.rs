@@ -13,6 +13,9 @@
 //! - [`run`]: one strategy on one in-process task from one seed;
 //!   [`compare`]: every task and strategy asked for, into a [`Report`]
 //!   with the curve figures, written as `report.md` and `report.json`.
+//! - [`Cells`]: each finished task and strategy kept on disk, stamped with
+//!   [`code_fingerprint`], so a comparison of hours that is stopped and
+//!   started again goes on where it was, with the same results.
 //!
 //! ```
 //! use ene_compare::{CompareOptions, NoNatives, compare};
@@ -37,6 +40,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod cell;
 mod error;
 mod native;
 mod report;
@@ -44,6 +48,7 @@ mod run;
 mod strategy;
 mod task;
 
+pub use cell::{Cells, code_fingerprint};
 pub use error::CompareError;
 pub use native::{NativeTrainer, NoNatives, runs_of, train_args};
 pub use report::{CompareOptions, Report, StrategyResult, TaskResult, compare};

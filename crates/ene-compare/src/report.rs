@@ -8,6 +8,7 @@ use plan_experiments::stats::{MedianCi, mann_whitney_p, median, quantile};
 use plan_plot::{Band, LinePanel, Series, line_panels};
 use serde::Serialize;
 
+use crate::cell::Cells;
 use crate::error::CompareError;
 use crate::native::{NativeTrainer, runs_of, train_args};
 use crate::run::{Run, run};
@@ -29,6 +30,9 @@ pub struct CompareOptions {
     /// Only these strategies (their ids); ENE's default always runs,
     /// first, as the one the others are tested against.
     pub strategies: Vec<String>,
+    /// Keep each finished task and strategy here, and take the ones
+    /// already kept instead of running them again (see [`Cells`]).
+    pub cells: Option<Cells>,
 }
 
 /// A comparison's results.
@@ -149,7 +153,7 @@ pub fn compare(
                 strategy.id(),
                 task.seeds(seeds)
             ));
-            match runs(task, strategy, seeds, natives)? {
+            match kept_or_run(task, strategy, seeds, natives, options, progress)? {
                 Ok(runs) => per_strategy.push((strategy, runs)),
                 Err(why) => {
                     progress(&format!("{} skipped: {why}", task.id));
@@ -211,6 +215,35 @@ impl Report {
         }
         Ok(paths)
     }
+}
+
+/// The runs of `strategy` on `task` as [`runs`] gives them, from the
+/// comparison's cells when they hold them (and kept there when not).
+fn kept_or_run(
+    task: &Task,
+    strategy: Strategy,
+    seeds: u64,
+    natives: &mut dyn NativeTrainer,
+    options: &CompareOptions,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Result<Vec<Run>, String>, CompareError> {
+    let Some(cells) = &options.cells else {
+        return runs(task, strategy, seeds, natives);
+    };
+    let seeds = task.seeds(seeds);
+    if let Some(kept) = cells.load(task, strategy, seeds)? {
+        progress(&format!(
+            "{} · {}: kept from an earlier run",
+            task.id,
+            strategy.id()
+        ));
+        return Ok(Ok(kept));
+    }
+    let fresh = runs(task, strategy, seeds, natives)?;
+    if let Ok(runs) = &fresh {
+        cells.store(task, strategy, seeds, runs)?;
+    }
+    Ok(fresh)
 }
 
 /// The runs of `strategy` on `task`, seeds `0..seeds` (at most a native
@@ -395,7 +428,55 @@ fn markdown(results: &[TaskResult], seeds: u64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::native::NoNatives;
     use crate::run::Point;
+
+    #[test]
+    fn a_comparison_started_again_takes_its_kept_cells_and_reports_the_same() {
+        let out = std::env::temp_dir().join(format!("ene-compare-again-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&out);
+        let options = CompareOptions {
+            quick: true,
+            seeds: Some(2),
+            only: Some("iris".into()),
+            strategies: vec!["cmaes".into()],
+            cells: Some(Cells::new(out.join("cells"), "this code")),
+            ..CompareOptions::default()
+        };
+        let mut lines = Vec::new();
+        let first = compare(&options, &mut NoNatives, &out, &mut |l| {
+            lines.push(l.to_owned())
+        })
+        .unwrap();
+        assert!(!lines.iter().any(|l| l.contains("kept")), "{lines:?}");
+        lines.clear();
+        let again = compare(&options, &mut NoNatives, &out, &mut |l| {
+            lines.push(l.to_owned())
+        })
+        .unwrap();
+        assert_eq!(
+            lines.iter().filter(|l| l.contains("kept")).count(),
+            2,
+            "{lines:?}"
+        );
+        let json = |r: &Report| serde_json::to_string(r).unwrap();
+        assert_eq!(json(&first), json(&again));
+        // And kept cells change nothing but the seconds against no cells.
+        let plain = CompareOptions {
+            cells: None,
+            ..options
+        };
+        let fresh = compare(&plain, &mut NoNatives, &out, &mut |_| {}).unwrap();
+        let scores = |r: &Report| -> Vec<f64> {
+            r.tasks[0]
+                .strategies
+                .iter()
+                .flat_map(|s| s.runs.iter().map(|r| r.score))
+                .collect()
+        };
+        assert_eq!(scores(&fresh), scores(&first));
+        std::fs::remove_dir_all(&out).unwrap();
+    }
 
     #[test]
     fn a_curve_is_read_at_the_last_point_before_x_and_quantiles_interpolate() {

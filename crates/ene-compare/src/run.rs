@@ -16,7 +16,7 @@ use plan_core::{Dataset, Matrix, StandardScaler, split_indices};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::error::CompareError;
 use crate::strategy::Strategy;
@@ -27,7 +27,7 @@ pub const HELD_OUT: u64 = 10;
 
 /// One point of a run's curve: after `evaluations` genome evaluations
 /// (`env_steps` steps, for control), the score of the strategy's answer.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct Point {
     /// Genome evaluations so far (0 for a native run, which logs steps).
     pub evaluations: u64,
