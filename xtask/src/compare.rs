@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use ene_compare::{Cells, CompareError, CompareOptions, NativeTrainer, code_fingerprint, compare};
+use ene_compare::{Cells, CompareError, CompareOptions, NativeTrainer, compare};
 use ene_control::TrainLog;
 
 use plan_setup::{EneBinary, Engine};
@@ -44,7 +44,7 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
     // Finished cells are kept under OUT/cells, stamped with the code they
     // came from, so a stopped comparison started again goes on from there.
     let workspace = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
-    let cells = match code_fingerprint(workspace) {
+    let cells = match plan_setup::code_fingerprint(workspace) {
         Ok(code) => Some(Cells::new(args.out.join("cells"), code)),
         Err(why) => {
             eprintln!("[compare-strategies] not resumable, every cell runs afresh: {why}");

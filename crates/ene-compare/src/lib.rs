@@ -14,7 +14,7 @@
 //!   [`compare`]: every task and strategy asked for, into a [`Report`]
 //!   with the curve figures, written as `report.md` and `report.json`.
 //! - [`Cells`]: each finished task and strategy kept on disk, stamped with
-//!   [`code_fingerprint`], so a comparison of hours that is stopped and
+//!   a fingerprint of the code that ran it, so a comparison of hours that is stopped and
 //!   started again goes on where it was, with the same results.
 //!
 //! ```
@@ -48,7 +48,7 @@ mod run;
 mod strategy;
 mod task;
 
-pub use cell::{Cells, code_fingerprint};
+pub use cell::Cells;
 pub use error::CompareError;
 pub use native::{NativeTrainer, NoNatives, runs_of, train_args};
 pub use report::{CompareOptions, Report, StrategyResult, TaskResult, compare};

@@ -153,7 +153,14 @@ pub fn compare(
                 strategy.id(),
                 task.seeds(seeds)
             ));
-            match kept_or_run(task, strategy, seeds, natives, options, progress)? {
+            match kept_or_run(
+                task,
+                strategy,
+                seeds,
+                natives,
+                options.cells.as_ref(),
+                progress,
+            )? {
                 Ok(runs) => per_strategy.push((strategy, runs)),
                 Err(why) => {
                     progress(&format!("{} skipped: {why}", task.id));
@@ -224,10 +231,10 @@ fn kept_or_run(
     strategy: Strategy,
     seeds: u64,
     natives: &mut dyn NativeTrainer,
-    options: &CompareOptions,
+    cells: Option<&Cells>,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Result<Vec<Run>, String>, CompareError> {
-    let Some(cells) = &options.cells else {
+    let Some(cells) = cells else {
         return runs(task, strategy, seeds, natives);
     };
     let seeds = task.seeds(seeds);

@@ -6,6 +6,8 @@
 //! - [`pinned_venv`]: a Python venv of hash-pinned wheels, rebuilt
 //!   whenever its requirement files change; [`succeed`] and
 //!   [`json_output`] run a command (a script in it) and read its answer.
+//! - [`code_fingerprint`]: the git hashes of the committed code, so
+//!   results kept on disk are taken again only from the same code.
 //! - [`wheels`]: members of pinned wheels, hashes checked, unpacked under
 //!   `target/`; [`mujoco`] (MuJoCo 3.17.0's library and gymnasium's model
 //!   files) and [`box2d`] (cmake for Box2D's build) are two such setups.
@@ -27,6 +29,7 @@
 
 pub mod box2d;
 mod ene_binary;
+mod fingerprint;
 pub mod mujoco;
 mod native_crate;
 mod process;
@@ -34,6 +37,7 @@ mod venv;
 pub mod wheels;
 
 pub use ene_binary::{EneBinary, Engine, install as install_ene};
+pub use fingerprint::code_fingerprint;
 pub use native_crate::NativeCrate;
-pub use process::{NO_SKIP, json_output, succeed};
+pub use process::{NO_SKIP, json_output, stdout_of, succeed};
 pub use venv::pinned_venv;

@@ -1,4 +1,4 @@
-//! Running a command: success required, or its JSON output read.
+//! Running a command: success required, or what it prints read.
 
 use std::process::Command;
 
@@ -18,18 +18,25 @@ pub fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
     }
 }
 
+/// Runs `cmd` and returns what it prints; an error naming `what` (with
+/// the command's stderr) unless it succeeds.
+pub fn stdout_of(cmd: &mut Command, what: &str) -> Result<Vec<u8>, String> {
+    let output = cmd.output().map_err(|e| format!("running {what}: {e}"))?;
+    if !output.status.success() {
+        return Err(format!(
+            "{what} failed: {}",
+            String::from_utf8_lossy(&output.stderr).trim()
+        ));
+    }
+    Ok(output.stdout)
+}
+
 /// Runs `cmd` and reads what it prints as JSON; an error naming `what`
 /// (with the command's stderr) unless it succeeds and prints a `T`.
 pub fn json_output<T: serde::de::DeserializeOwned>(
     cmd: &mut Command,
     what: &str,
 ) -> Result<T, String> {
-    let output = cmd.output().map_err(|e| format!("running {what}: {e}"))?;
-    if !output.status.success() {
-        return Err(format!(
-            "{what} failed: {}",
-            String::from_utf8_lossy(&output.stderr)
-        ));
-    }
-    serde_json::from_slice(&output.stdout).map_err(|e| format!("{what}'s output: {e}"))
+    let stdout = stdout_of(cmd, what)?;
+    serde_json::from_slice(&stdout).map_err(|e| format!("{what}'s output: {e}"))
 }
