@@ -19,6 +19,11 @@ const LUNARLANDER_PLAN: Experiment = Experiment {
     episodes: 3,
     generations: 150,
     quick_generations: 5,
+    // About what the paper's ENE spent in its 150 generations (21–33 M
+    // steps, solved at generations 30–66), and an equal budget for the
+    // row of our default beside it, whose landers hover longer: 57–61 M
+    // steps in 150 generations, solved by generation 17.
+    steps: Some(20_000_000),
     held_out: 100,
     max_seeds: 5,
     threshold: Some(200.0),
@@ -58,6 +63,7 @@ pub const EXPERIMENTS: [Experiment; 3] = [
         episodes: 10,
         generations: 30,
         quick_generations: 1,
+        steps: None,
         held_out: 100,
         max_seeds: 1,
         threshold: Some(200.0),

@@ -35,6 +35,9 @@ pub struct Experiment {
     pub generations: usize,
     /// …and the quick one.
     pub quick_generations: usize,
+    /// A budget of environment steps too (`ene train --steps`): the run
+    /// ends at whichever budget it meets first.
+    pub steps: Option<u64>,
     /// Held-out episodes each generation's best is judged on.
     pub held_out: u64,
     /// At most this many seeds (these runs take minutes).
@@ -161,6 +164,9 @@ fn run(
         if let Some(t) = target {
             cmd.args(["--target", &t.to_string()]);
         }
+        if let Some(steps) = e.steps {
+            cmd.args(["--steps", &steps.to_string()]);
+        }
         succeed(&mut cmd, &format!("{}: the run", e.id))?;
         let log = read_train_log(&json).map_err(|e| e.to_string())?;
         let _ = std::fs::remove_file(&json);
@@ -265,10 +271,14 @@ fn entry(
         method: e.describe.into(),
         threshold: e.threshold,
         budget: format!(
-            "pop {} × {} episode{}, ≤ {generations} generations{}",
+            "pop {} × {} episode{}, ≤ {generations} generations{}{}",
             e.population,
             e.episodes,
             if e.episodes == 1 { "" } else { "s" },
+            e.steps.map_or(String::new(), |s| format!(
+                " and {} M steps",
+                s as f64 / 1e6
+            )),
             if quick { " (quick budget)" } else { "" }
         ),
         figures: if runs.is_empty() {
@@ -305,8 +315,11 @@ fn figures(experiments: &[Experiment], entries: &[ControlEntry], out: &Path) -> 
                 .iter()
                 .enumerate()
                 .flat_map(|(colour, e)| {
+                    // The row's id: the table beside the figure says
+                    // what ran, and a method's description overruns
+                    // the legend.
                     e.runs.iter().map(move |r| Series {
-                        name: e.method.clone(),
+                        name: e.id.clone(),
                         points: r.curve.iter().map(|p| (x(p), p.held_out)).collect(),
                         colour,
                     })
