@@ -70,11 +70,11 @@ pub enum Selection {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize, Deserialize)]
 pub enum SearchKind {
     /// ENE as this project ships it (docs/ENE.md): fitness by rank,
-    /// children of the good half's weighted mean, mutants of the good
-    /// half, Gaussian steps adapted over the run (DEVIATIONS.md #16–#18;
-    /// `EvolverParams::builder().recombine()`); the evolver's flags
-    /// override its parts. `ene-recombine` is its name from before it
-    /// became the default.
+    /// children of the good half's weighted mean in mirrored pairs,
+    /// mutants of the good half, Gaussian steps adapted over the run
+    /// (DEVIATIONS.md #16–#19; `EvolverParams::builder().recombine()`);
+    /// the evolver's flags override its parts. `ene-recombine` is its
+    /// name from before it became the default.
     #[value(name = "ene", alias = "ene-recombine")]
     #[serde(rename = "ene", alias = "EneRecombine")]
     Ene,
@@ -128,6 +128,12 @@ impl SearchKind {
             )?)),
         })
     }
+}
+
+/// What a `command.json` without `mirrored` ran: the builds that wrote
+/// it had no mirrored steps.
+fn unmirrored() -> Option<bool> {
+    Some(false)
 }
 
 /// The flags of `ene train`.
@@ -234,10 +240,14 @@ pub struct TrainArgs {
     #[arg(long)]
     pub recombine: Option<f64>,
     /// Weighted recombination's children in mirrored pairs: child 2k + 1
-    /// takes child 2k's step negated (docs/DEVIATIONS.md #19; needs
-    /// `--recombine` or `--strategy ene`).
-    #[arg(long)]
-    pub mirrored: bool,
+    /// takes child 2k's step negated (docs/DEVIATIONS.md #19; default:
+    /// on for `--strategy ene`, whose preset it is part of, and off
+    /// otherwise; on needs `--recombine` or `--strategy ene`). A run
+    /// directory written before they were the default reads as it ran:
+    /// off.
+    #[arg(long, num_args = 0..=1, default_missing_value = "true")]
+    #[serde(default = "unmirrored")]
+    pub mirrored: Option<bool>,
     /// Normalise fitness by rank (`FitnessShaping::Ranks`) instead of the
     /// paper's `(f + M) / 2M`.
     #[arg(long)]
@@ -378,8 +388,8 @@ impl TrainArgs {
             (None, false) => evolver = evolver.recombination(Recombination::Pairs),
             (None, true) => {}
         }
-        if self.mirrored {
-            evolver = evolver.mirrored_steps(true);
+        if let Some(mirrored) = self.mirrored {
+            evolver = evolver.mirrored_steps(mirrored);
         }
         let evolver = evolver.build()?;
         builder

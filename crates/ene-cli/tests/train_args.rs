@@ -131,6 +131,7 @@ fn enes_default_is_the_recombine_preset_and_flags_override_it() {
         "0",
         "--recombine",
         "0.5",
+        "--mirrored",
     ]);
     assert_eq!(ours, spelled);
     // Its name from before it was the default still runs it.
@@ -146,10 +147,16 @@ fn enes_default_is_the_recombine_preset_and_flags_override_it() {
         ene_evolve::Recombination::Weighted { sigma: 0.2 }
     );
     assert_eq!(smaller.fitness_shaping(), ours.fitness_shaping());
-    // Mirrored steps: a switch on the default or on any weighted
+    // Mirrored steps: part of the default, a switch on any weighted
     // recombination, refused where there is none to mirror.
-    assert!(!ours.mirrored_steps());
+    assert!(ours.mirrored_steps());
     assert!(evolver(&["--mirrored"]).mirrored_steps());
+    let unmirrored = evolver(&["--mirrored", "false"]);
+    assert!(!unmirrored.mirrored_steps());
+    assert_eq!(
+        unmirrored,
+        ours.to_builder().mirrored_steps(false).build().unwrap()
+    );
     let paper = |extra: &[&str]| {
         let mut a = vec!["--strategy", "ene-paper", "--mirrored"];
         a.extend_from_slice(extra);
@@ -173,4 +180,31 @@ fn a_run_directory_of_an_earlier_build_names_its_strategy_as_it_meant_it() {
         serde_json::to_string(&SearchKind::EnePaper).unwrap(),
         "\"ene-paper\""
     );
+}
+
+#[test]
+fn a_run_directory_of_an_earlier_build_resumes_unmirrored_as_it_ran() {
+    let written = serde_json::to_value(args(&[])).unwrap();
+    let mirrored = |edit: &dyn Fn(&mut serde_json::Map<String, serde_json::Value>)| {
+        let mut json = written.clone();
+        edit(json.as_object_mut().unwrap());
+        let read: TrainArgs = serde_json::from_value(json).unwrap();
+        read.params(0, Default::default())
+            .unwrap()
+            .evolver()
+            .mirrored_steps()
+    };
+    // Written by this build: the default's mirrored steps.
+    assert!(mirrored(&|_| {}));
+    // Written before the flag existed, or before mirrored steps were
+    // the default: the runs had none.
+    assert!(!mirrored(&|m| {
+        m.remove("mirrored");
+    }));
+    assert!(!mirrored(&|m| {
+        m.insert("mirrored".into(), false.into());
+    }));
+    assert!(mirrored(&|m| {
+        m.insert("mirrored".into(), true.into());
+    }));
 }

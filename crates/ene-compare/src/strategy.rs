@@ -14,7 +14,7 @@ use crate::error::CompareError;
 pub enum Strategy {
     /// ENE as this project ships it (`ene train`'s default): ranks,
     /// children of the good half's weighted mean moved by an adapted
-    /// Gaussian step, mutants of the good half.
+    /// Gaussian step, in mirrored pairs, mutants of the good half.
     Ene,
     /// The paper's ENE, with our deviations (DEVIATIONS #7–#15).
     EnePaper,
@@ -34,9 +34,9 @@ pub enum Strategy {
     /// made from the good half only: `Ene` without its recombined
     /// children.
     EnePerturb,
-    /// `Ene` with its recombined children in mirrored pairs
-    /// (`mirrored_steps`, DEVIATIONS #19): the candidate default.
-    EneMirrored,
+    /// `Ene` without mirrored pairs (DEVIATIONS #19): the default until
+    /// the comparison chose them.
+    EneUnmirrored,
     /// CMA-ES from zero weights, σ₀ = 0.5, Hansen's default λ.
     Cmaes,
     /// ARS V1-t (V2-t on control, whose observations are normalised), from
@@ -101,7 +101,7 @@ impl Strategy {
         if !quick {
             v.extend(Deviation::ALL.map(Strategy::EneWithout));
             v.extend([
-                Strategy::EneMirrored,
+                Strategy::EneUnmirrored,
                 Strategy::EneRelative,
                 Strategy::EneRanks,
                 Strategy::EnePerturb,
@@ -120,7 +120,7 @@ impl Strategy {
             Strategy::EneRelative => "ene-relative".into(),
             Strategy::EneRanks => "ene-ranks".into(),
             Strategy::EnePerturb => "ene-perturb".into(),
-            Strategy::EneMirrored => "ene-mirrored".into(),
+            Strategy::EneUnmirrored => "ene-unmirrored".into(),
             Strategy::Cmaes => "cmaes".into(),
             Strategy::Ars => "ars".into(),
         }
@@ -130,7 +130,7 @@ impl Strategy {
     pub fn describe(self) -> String {
         match self {
             Strategy::Ene => format!(
-                "ENE (our default): ranks, children of the good half's weighted mean and mutants of the good half, Gaussian steps from σ {RECOMBINE_SIGMA}, adapted"
+                "ENE (our default): ranks, children of the good half's weighted mean in mirrored pairs and mutants of the good half, Gaussian steps from σ {RECOMBINE_SIGMA}, adapted"
             ),
             Strategy::EnePaper => "the paper's ENE, with our deviations".into(),
             Strategy::EneReference => "the paper's ENE, the reference's operator semantics".into(),
@@ -142,8 +142,8 @@ impl Strategy {
             Strategy::EnePerturb => format!(
                 "the paper's ENE, ranks, Gaussian weight steps (σ {PERTURB_SIGMA}), mutants of the good half"
             ),
-            Strategy::EneMirrored => {
-                "ENE's default with its recombined children in mirrored pairs".into()
+            Strategy::EneUnmirrored => {
+                "ENE's default without mirrored pairs (the default before them)".into()
             }
             Strategy::Cmaes => "CMA-ES (σ₀ 0.5, default λ, from 0)".into(),
             Strategy::Ars => "ARS V1-t (N 8, b 4, α 0.02, ν 0.03, from 0)".into(),
@@ -163,16 +163,16 @@ impl Strategy {
             | Strategy::EneRelative
             | Strategy::EneRanks
             | Strategy::EnePerturb
-            | Strategy::EneMirrored => None,
+            | Strategy::EneUnmirrored => None,
         }
     }
 
     /// The flags of `ene train` that run it (`None` for
     /// the ablations, which run on the in-process tasks only).
     pub fn train_flags(self) -> Option<Vec<String>> {
-        if self == Strategy::EneMirrored {
+        if self == Strategy::EneUnmirrored {
             return Some(
-                ["--strategy", "ene", "--mirrored"]
+                ["--strategy", "ene", "--mirrored", "false"]
                     .map(str::to_owned)
                     .into(),
             );
@@ -201,7 +201,7 @@ impl Strategy {
             | Strategy::EneRelative
             | Strategy::EneRanks
             | Strategy::EnePerturb
-            | Strategy::EneMirrored => Deviations::OURS,
+            | Strategy::EneUnmirrored => Deviations::OURS,
             Strategy::EneReference => Deviations::REFERENCE,
             Strategy::EneWithout(d) => Deviations::OURS.without(d.id().0).map_err(|e| err(&e))?,
             Strategy::Cmaes | Strategy::Ars => return Err(err(&"not ENE")),
@@ -210,7 +210,7 @@ impl Strategy {
         match self {
             // ene-cli's `--strategy ene` is the same preset.
             Strategy::Ene => b = b.recombine(),
-            Strategy::EneMirrored => b = b.recombine().mirrored_steps(true),
+            Strategy::EneUnmirrored => b = b.recombine().mirrored_steps(false),
             Strategy::EnePerturb => {
                 b = b
                     .fitness_shaping(FitnessShaping::Ranks)

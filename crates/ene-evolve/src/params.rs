@@ -541,18 +541,22 @@ impl EvolverParamsBuilder {
         bad_mutation_prob: f64 => Some(bad_mutation_prob);
     }
 
-    /// The candidate ENE (`ene-recombine`, docs/ENE.md): fitness by rank
+    /// ENE as `ene train` ships it (docs/ENE.md): fitness by rank
     /// (DEVIATIONS.md #17), every child the good half's rank-weighted mean
     /// moved by a Gaussian step of first size [`RECOMBINE_SIGMA`], adapted
-    /// over the run (#18), and mutants of the good half moved by Gaussian
-    /// steps scaled alike (#16); the rest of the paper's operators stay.
-    /// Setters called after this one override its parts.
+    /// over the run (#18), the children in mirrored pairs (#19), and
+    /// mutants of the good half moved by Gaussian steps scaled alike
+    /// (#16); the rest of the paper's operators stay. Setters called
+    /// after this one override its parts (the paper's crossover of
+    /// parent pairs needs `mirrored_steps(false)` too: it has no step to
+    /// mirror).
     ///
     /// ```
     /// use ene_evolve::{EvolverParams, FitnessShaping, Recombination, RECOMBINE_SIGMA};
     /// let p = EvolverParams::builder().recombine().build()?;
     /// assert_eq!(p.fitness_shaping(), FitnessShaping::Ranks);
     /// assert_eq!(p.recombination(), Recombination::Weighted { sigma: RECOMBINE_SIGMA });
+    /// assert!(p.mirrored_steps());
     /// assert_eq!(p.bad_mutation_prob(), 0.0);
     /// # Ok::<(), ene_evolve::EvolveError>(())
     /// ```
@@ -566,6 +570,7 @@ impl EvolverParamsBuilder {
             .recombination(Recombination::Weighted {
                 sigma: RECOMBINE_SIGMA,
             })
+            .mirrored_steps(true)
     }
 
     /// Validates and returns the parameters: every probability in [0, 1],

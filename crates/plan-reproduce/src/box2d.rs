@@ -46,7 +46,7 @@ pub const EXPERIMENTS: [Experiment; 3] = [
     Experiment {
         id: "control-lunarlander-plan-ours",
         strategy: OURS,
-        describe: "our default ENE (ranks, weighted recombination, adapted Gaussian steps) + PLAN policy, pop 300, raw observations",
+        describe: "our default ENE (ranks, weighted recombination, adapted Gaussian steps in mirrored pairs) + PLAN policy, pop 300, raw observations",
         extra: &["--normalize", "false"],
         note: Some(
             "not the paper's ENE: the row above, run with `ene train`'s default strategy and no per-task threshold",

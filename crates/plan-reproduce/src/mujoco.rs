@@ -56,7 +56,7 @@ pub const EXPERIMENTS: [Experiment; 7] = [
     Experiment {
         id: "control-halfcheetah-plan-ours",
         strategy: OURS,
-        describe: "our default ENE (ranks, weighted recombination, adapted Gaussian steps) + PLAN policy, max-abs actions",
+        describe: "our default ENE (ranks, weighted recombination, adapted Gaussian steps in mirrored pairs) + PLAN policy, max-abs actions",
         note: Some("not the paper's ENE: the row above, run with `ene train`'s default strategy"),
         ..HALFCHEETAH_PLAN
     },
