@@ -103,21 +103,17 @@ pub(crate) fn run(rows: u64) -> Result<(), String> {
     );
     let t = Instant::now();
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let out = Command::new(exe)
-        .args(["load-held", "--child-data"])
-        .arg(&csv)
-        .arg("--child-out")
-        .arg(&model_path)
-        .output()
-        .map_err(|e| e.to_string())?;
+    let out = plan_setup::stdout_of(
+        Command::new(exe)
+            .args(["load-held", "--child-data"])
+            .arg(&csv)
+            .arg("--child-out")
+            .arg(&model_path),
+        "the streaming fit",
+    );
+    // The data file goes whether the fit succeeded or not.
     let _ = std::fs::remove_file(&csv);
-    if !out.status.success() {
-        return Err(format!(
-            "the streaming fit failed: {}",
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
-    let peak = String::from_utf8_lossy(&out.stdout).trim().to_owned();
+    let peak = String::from_utf8_lossy(&out?).trim().to_owned();
     println!(
         "[load-held] streaming fit (chunks of {CHUNK_ROWS} rows) in {:.0} s, peak resident memory {peak}",
         t.elapsed().as_secs_f64()

@@ -14,8 +14,9 @@
 //!   [`compare`]: every task and strategy asked for, into a [`Report`]
 //!   with the curve figures, written as `report.md` and `report.json`.
 //! - [`Cells`]: each finished task and strategy kept on disk, stamped with
-//!   a fingerprint of the code that ran it, so a comparison of hours that is stopped and
-//!   started again goes on where it was, with the same results.
+//!   a fingerprint of the code that ran it, so a comparison of hours that
+//!   is stopped and started again goes on where it was, with the same
+//!   results.
 //!
 //! ```
 //! use ene_compare::{CompareOptions, NoNatives, compare};

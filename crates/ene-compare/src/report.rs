@@ -358,8 +358,9 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
                 band.push((x / scale, q1, q3));
             }
         }
+        // The ids, short enough for the legend; the report describes them.
         panel.series.push(Series {
-            name: strategy.describe(),
+            name: strategy.id(),
             points: line,
             colour,
         });
@@ -370,9 +371,7 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
     }
     let name = format!("compare-{}.png", task.id);
     let title = format!(
-        "{}: each strategy's median {} over {} seeds (line) and interquartile band",
-        task.id,
-        task.measure(),
+        "median of {} seeds (line) and interquartile band",
         per.first().map_or(0, |(_, r)| r.len())
     );
     let path = out.join(&name);

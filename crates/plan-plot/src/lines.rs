@@ -187,19 +187,70 @@ where
             .label(name.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], grey));
     }
+    let lines = panel.series.iter().flat_map(|s| s.points.iter().copied());
+    let reference = panel
+        .reference
+        .iter()
+        .flat_map(|&(_, y)| [(x0, y), (x1, y)]);
     chart
         .configure_series_labels()
         .label_font(("sans-serif", 12))
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
-        .position(SeriesLabelPosition::LowerRight)
+        .position(legend_corner(lines.chain(reference), (x0, x1), (y0, y1)))
         .draw()
         .map_err(|e| plot_err(path, e))
 }
 
+/// The corner for the legend: the quarter of the chart that the fewest
+/// line points fall in, so the legend hides as little as it can (lower
+/// right on a tie, where rising curves leave room).
+fn legend_corner(
+    points: impl Iterator<Item = (f64, f64)>,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> SeriesLabelPosition {
+    let (xm, ym) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    // Lower right, upper left, lower left, upper right.
+    let mut count = [0usize; 4];
+    for (x, y) in points.filter(|p| p.0.is_finite() && p.1.is_finite()) {
+        let quarter = match (x >= xm, y >= ym) {
+            (true, false) => 0,
+            (false, true) => 1,
+            (false, false) => 2,
+            (true, true) => 3,
+        };
+        count[quarter] += 1;
+    }
+    let fewest = (0..4).min_by_key(|&i| count[i]).unwrap_or(0);
+    [
+        SeriesLabelPosition::LowerRight,
+        SeriesLabelPosition::UpperLeft,
+        SeriesLabelPosition::LowerLeft,
+        SeriesLabelPosition::UpperRight,
+    ][fewest]
+        .clone()
+}
+
 #[cfg(test)]
 mod tests {
-    use super::tick;
+    use plotters::prelude::SeriesLabelPosition;
+
+    use super::{legend_corner, tick};
+
+    #[test]
+    fn the_legend_goes_to_the_emptiest_quarter() {
+        let corner =
+            |points: &[(f64, f64)]| legend_corner(points.iter().copied(), (0.0, 10.0), (0.0, 10.0));
+        // A curve that rises early and stays high leaves the lower right.
+        let rising = [(0.0, 0.0), (1.0, 5.0), (2.0, 9.0), (6.0, 9.5), (9.0, 9.8)];
+        assert!(matches!(corner(&rising), SeriesLabelPosition::LowerRight));
+        // A line along the bottom (a strategy that never moves) and a
+        // rising one: the upper right is taken, the upper left is free.
+        let mut both = vec![(0.0, 1.0), (3.0, 1.0), (6.0, 1.0), (9.0, 1.0)];
+        both.extend([(0.5, 2.0), (2.0, 4.0), (6.0, 8.0), (8.0, 9.0), (9.5, 9.5)]);
+        assert!(matches!(corner(&both), SeriesLabelPosition::UpperLeft));
+    }
 
     #[test]
     fn ticks_read_as_millions_thousands_and_whole_numbers() {

@@ -39,5 +39,5 @@ pub mod wheels;
 pub use ene_binary::{EneBinary, Engine, install as install_ene};
 pub use fingerprint::code_fingerprint;
 pub use native_crate::NativeCrate;
-pub use process::{NO_SKIP, json_output, succeed};
+pub use process::{NO_SKIP, json_output, stdout_of, succeed};
 pub use venv::pinned_venv;

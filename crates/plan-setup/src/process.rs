@@ -20,7 +20,7 @@ pub fn succeed(cmd: &mut Command, what: &str) -> Result<(), String> {
 
 /// Runs `cmd` and returns what it prints; an error naming `what` (with
 /// the command's stderr) unless it succeeds.
-pub(crate) fn stdout_of(cmd: &mut Command, what: &str) -> Result<Vec<u8>, String> {
+pub fn stdout_of(cmd: &mut Command, what: &str) -> Result<Vec<u8>, String> {
     let output = cmd.output().map_err(|e| format!("running {what}: {e}"))?;
     if !output.status.success() {
         return Err(format!(
