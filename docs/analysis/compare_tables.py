@@ -1,0 +1,150 @@
+"""docs/ENE.md's tables of the full comparison, from its kept cells.
+
+    pip install scipy==1.14.1
+    python docs/analysis/compare_tables.py [docs/compare-strategies/cells]
+
+Each cell (one task and strategy of `cargo xtask compare-strategies`)
+holds every seed's curve of the answer's score; a run's final score is
+its curve's last point. Prints, in Markdown: every main strategy's
+median final score with its two-sided Mann-Whitney p against ENE's
+default and the default against the better (by median) of CMA-ES and
+ARS; the ablations against the paper's ENE; the evaluations and steps
+to each task's threshold; HalfCheetah's thresholds within its budget.
+"""
+import json, sys, os, statistics
+from scipy.stats import mannwhitneyu
+
+cells = sys.argv[1] if len(sys.argv) > 1 else "docs/compare-strategies/cells"
+import re
+
+
+def emit(line=""):
+    """Prints a line with minus signs as the docs write them."""
+    print(re.sub(r"(^|[ (|*])-([0-9])", r"\1−\2", line))
+TASKS = [("cartpole", "1.5 M steps", 475), ("acrobot", "1.5 M steps", -100), ("mountaincar", "3 M steps", 90),
+         ("pendulum-mlp", "20 M steps", -200), ("pendulum-plan", "10 M steps", -200),
+         ("heart-0.2", "10 000 evaluations", None), ("heart-0.9", "10 000 evaluations", None),
+         ("iris", "5 000 evaluations", None), ("wine", "5 000 evaluations", None),
+         ("breast_cancer", "5 000 evaluations", None), ("digits", "5 000 evaluations", None),
+         ("pusher", "750 k steps", None), ("lunarlander-plan", "5 M steps", 200), ("halfcheetah", "10 M steps", 3000)]
+
+def load(task, strat):
+    f = os.path.join(cells, f"{task}.{strat}.json")
+    if not os.path.exists(f):
+        return None
+    runs = sorted(json.load(open(f))["runs"], key=lambda r: r["seed"])
+    return runs
+
+def final(runs):
+    return [r["curve"][-1]["score"] for r in runs]
+
+def reached(runs, thr, within=None):
+    n = 0
+    for r in runs:
+        for p in r["curve"]:
+            if p["score"] >= thr and (within is None or (p.get("env_steps") or 0) <= within):
+                n += 1
+                break
+    return n
+
+def p(a, b):
+    if sorted(a) == sorted(b) or (len(set(a + b)) == 1):
+        return 1.0
+    return mannwhitneyu(a, b, alternative="two-sided").pvalue
+
+def fmt(x, classif):
+    return f"{x:.4f}" if classif else (f"{x:.1f}" if abs(x) < 1000 else f"{x:.0f}")
+
+def ps(v):
+    return "p < 0.001" if v < 0.001 else f"p {v:.3f}"
+
+def cell(task, thr, classif, runs, ref):
+    s = fmt(statistics.median(final(runs)), classif)
+    if thr is not None:
+        s += f" · {reached(runs, thr)}/{len(runs)}"
+    if ref is not None:
+        pv = p(final(runs), ref)
+        s = f"**{s} ({ps(pv)})**" if pv < 0.05 else f"{s} ({ps(pv)})"
+    return s
+
+main = ["ene", "ene-unmirrored", "ene-paper", "ene-reference", "cmaes", "ars"]
+emit("| task | budget | " + " | ".join(f"`{m}`" for m in main) + " | the default against the better of CMA-ES and ARS |")
+emit("|" + "---|" * (len(main) + 3))
+below = above = 0
+for task, budget, thr in TASKS:
+    classif = thr is None and task != "pusher"
+    got = {m: load(task, m) for m in main}
+    if got["ene"] is None:
+        continue
+    ene = final(got["ene"])
+    row = [task, budget]
+    for m in main:
+        row.append("—" if got[m] is None else cell(task, thr, classif, got[m], None if m == "ene" else ene))
+    verdict = "—"
+    if got["cmaes"] and got["ars"]:
+        c, a = final(got["cmaes"]), final(got["ars"])
+        bid, b = max((("CMA-ES", c), ("ARS", a)), key=lambda t: statistics.median(t[1]))
+        me = statistics.median(ene)
+        if p(ene, b) < 0.05 and me < statistics.median(b):
+            verdict = f"**below** {bid} ({ps(p(ene, b))})"; below += 1
+        elif p(ene, c) < 0.05 and p(ene, a) < 0.05 and me > max(statistics.median(c), statistics.median(a)):
+            verdict = f"**above both** ({ps(p(ene, c))}, {ps(p(ene, a))})"; above += 1
+        elif sorted(ene) == sorted(b):
+            verdict = "equal"
+        else:
+            verdict = f"not different ({ps(p(ene, b))})"
+    row.append(verdict)
+    emit("| " + " | ".join(row) + " |")
+emit(f"\nbelow the better baseline: {below}; above both: {above}")
+
+emit("\n## ablations against ene-paper\n")
+abl = ["ene-reference", "ene-without-7", "ene-without-8", "ene-without-10", "ene-without-11", "ene-without-15", "ene-relative", "ene-ranks", "ene-perturb"]
+emit("| task | `ene-paper` | " + " | ".join(f"`{m}`" for m in abl) + " |")
+emit("|" + "---|" * (len(abl) + 2))
+for task, budget, thr in TASKS:
+    classif = thr is None and task != "pusher"
+    base = load(task, "ene-paper")
+    if base is None:
+        continue
+    b = final(base)
+    row = [task, fmt(statistics.median(b), classif)]
+    for m in abl:
+        r = load(task, m)
+        if r is None:
+            row.append("—"); continue
+        v = final(r); pv = p(v, b); md = statistics.median(v)
+        sign = "=" if md == statistics.median(b) else ("+" if md > statistics.median(b) else "−")
+        row.append(f"{sign}{'*' if pv < 0.05 else ''} {fmt(md, classif)}")
+    emit("| " + " | ".join(row) + " |")
+
+hc = load("halfcheetah", "ene")
+if hc:
+    for m in main:
+        r = load("halfcheetah", m)
+        if r:
+            best = [max(q["score"] for q in x["curve"]) for x in r]
+            emit(f"{m}: 3000 within 3 M steps {reached(r, 3000, 3_000_000)}/{len(r)}, 5000 within 10 M {reached(r, 5000)}/{len(r)}, best held-out {[round(x, 1) for x in best]}")
+
+emit("\n## to the threshold\n")
+cols = ["ene", "ene-paper", "cmaes", "ars"]
+emit("| task | " + " | ".join(f"`{m}`" for m in cols) + " |")
+emit("|" + "---|" * (len(cols) + 1))
+def k(x):
+    return f"{x/1e6:.2f} M" if x >= 1e6 else f"{x/1e3:.0f} k"
+for task, budget, thr in TASKS:
+    if thr is None or load(task, "ene") is None:
+        continue
+    row = [task]
+    for m in cols:
+        r = load(task, m)
+        ev, st = [], []
+        for x in r or []:
+            for q in x["curve"]:
+                if q["score"] >= thr:
+                    ev.append(q.get("evaluations") or 0); st.append(q.get("env_steps") or 0); break
+        if not st:
+            row.append("—"); continue
+        e = statistics.median(ev); s = statistics.median(st)
+        row.append((f"{e:.0f} / " if e > 0 else "") + k(s) + f" ({len(st)}/{len(r)})")
+    if any(c != "—" for c in row[1:]):
+        emit("| " + " | ".join(row) + " |")
