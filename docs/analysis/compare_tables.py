@@ -11,16 +11,17 @@ default and the default against the better (by median) of CMA-ES and
 ARS; the ablations against the paper's ENE; the evaluations and steps
 to each task's threshold; HalfCheetah's thresholds within its budget.
 """
-import json, sys, os, statistics
+import json, os, re, statistics, sys
 from scipy.stats import mannwhitneyu
 
 cells = sys.argv[1] if len(sys.argv) > 1 else "docs/compare-strategies/cells"
-import re
 
 
 def emit(line=""):
     """Prints a line with minus signs as the docs write them."""
     print(re.sub(r"(^|[ (|*])-([0-9])", r"\1−\2", line))
+
+
 TASKS = [("cartpole", "1.5 M steps", 475), ("acrobot", "1.5 M steps", -100), ("mountaincar", "3 M steps", 90),
          ("pendulum-mlp", "20 M steps", -200), ("pendulum-plan", "10 M steps", -200),
          ("heart-0.2", "10 000 evaluations", None), ("heart-0.9", "10 000 evaluations", None),
@@ -38,14 +39,14 @@ def load(task, strat):
 def final(runs):
     return [r["curve"][-1]["score"] for r in runs]
 
+def first_at(run, thr):
+    """The first point of a run's curve at or over the threshold, or None."""
+    return next((q for q in run["curve"] if q["score"] >= thr), None)
+
 def reached(runs, thr, within=None):
-    n = 0
-    for r in runs:
-        for p in r["curve"]:
-            if p["score"] >= thr and (within is None or (p.get("env_steps") or 0) <= within):
-                n += 1
-                break
-    return n
+    """How many runs reached the threshold (within that many steps)."""
+    hits = [first_at(r, thr) for r in runs]
+    return sum(1 for q in hits if q and (within is None or (q.get("env_steps") or 0) <= within))
 
 def p(a, b):
     if sorted(a) == sorted(b) or (len(set(a + b)) == 1):
@@ -137,11 +138,9 @@ for task, budget, thr in TASKS:
     row = [task]
     for m in cols:
         r = load(task, m)
-        ev, st = [], []
-        for x in r or []:
-            for q in x["curve"]:
-                if q["score"] >= thr:
-                    ev.append(q.get("evaluations") or 0); st.append(q.get("env_steps") or 0); break
+        hits = [q for q in (first_at(x, thr) for x in r or []) if q]
+        ev = [q.get("evaluations") or 0 for q in hits]
+        st = [q.get("env_steps") or 0 for q in hits]
         if not st:
             row.append("—"); continue
         e = statistics.median(ev); s = statistics.median(st)
