@@ -9,7 +9,8 @@ its curve's last point. Prints, in Markdown: every main strategy's
 median final score with its two-sided Mann-Whitney p against ENE's
 default and the default against the better (by median) of CMA-ES and
 ARS; the ablations against the paper's ENE; the evaluations and steps
-to each task's threshold; HalfCheetah's thresholds within its budget.
+to each task's threshold; HalfCheetah's thresholds within its budget
+and each run's best held-out return along its curve.
 """
 import json, os, re, statistics, sys
 from scipy.stats import mannwhitneyu
@@ -42,6 +43,10 @@ def final(runs):
 def first_at(run, thr):
     """The first point of a run's curve at or over the threshold, or None."""
     return next((q for q in run["curve"] if q["score"] >= thr), None)
+
+def best_held_out(runs):
+    """Each run's best score along its curve (the native tasks: held-out)."""
+    return [max(q["score"] for q in x["curve"]) for x in runs]
 
 def reached(runs, thr, within=None):
     """How many runs reached the threshold (within that many steps)."""
@@ -120,11 +125,14 @@ for task, budget, thr in TASKS:
 
 hc = load("halfcheetah", "ene")
 if hc:
+    # The p of the best held-out returns is a look taken after the runs, not
+    # a bar's test: the bars score every strategy's final answer.
     for m in main:
         r = load("halfcheetah", m)
         if r:
-            best = [max(q["score"] for q in x["curve"]) for x in r]
-            emit(f"{m}: 3000 within 3 M steps {reached(r, 3000, 3_000_000)}/{len(r)}, 5000 within 10 M {reached(r, 5000)}/{len(r)}, best held-out {[round(x, 1) for x in best]}")
+            best = best_held_out(r)
+            vs = "" if m == "ene" else f" ({ps(p(best, best_held_out(hc)))} against the default's)"
+            emit(f"{m}: 3000 within 3 M steps {reached(r, 3000, 3_000_000)}/{len(r)}, 5000 within 10 M {reached(r, 5000)}/{len(r)}, best held-out {[round(x, 1) for x in best]}{vs}")
 
 emit("\n## to the threshold\n")
 cols = ["ene", "ene-paper", "cmaes", "ars"]
