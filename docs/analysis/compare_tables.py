@@ -48,6 +48,10 @@ def best_held_out(runs):
     """Each run's best score along its curve (the native tasks: held-out)."""
     return [max(q["score"] for q in x["curve"]) for x in runs]
 
+def classification(task, thr):
+    """Scored by test accuracy (printed to four places), not by a return."""
+    return thr is None and task != "pusher"
+
 def reached(runs, thr, within=None):
     """How many runs reached the threshold (within that many steps)."""
     hits = [first_at(r, thr) for r in runs]
@@ -78,7 +82,7 @@ emit("| task | budget | " + " | ".join(f"`{m}`" for m in main) + " | the default
 emit("|" + "---|" * (len(main) + 3))
 below = above = 0
 for task, budget, thr in TASKS:
-    classif = thr is None and task != "pusher"
+    classif = classification(task, thr)
     got = {m: load(task, m) for m in main}
     if got["ene"] is None:
         continue
@@ -108,7 +112,7 @@ abl = ["ene-reference", "ene-without-7", "ene-without-8", "ene-without-10", "ene
 emit("| task | `ene-paper` | " + " | ".join(f"`{m}`" for m in abl) + " |")
 emit("|" + "---|" * (len(abl) + 2))
 for task, budget, thr in TASKS:
-    classif = thr is None and task != "pusher"
+    classif = classification(task, thr)
     base = load(task, "ene-paper")
     if base is None:
         continue
@@ -127,11 +131,12 @@ hc = load("halfcheetah", "ene")
 if hc:
     # The p of the best held-out returns is a look taken after the runs, not
     # a bar's test: the bars score every strategy's final answer.
+    hc_best = best_held_out(hc)
     for m in main:
         r = load("halfcheetah", m)
         if r:
             best = best_held_out(r)
-            vs = "" if m == "ene" else f" ({ps(p(best, best_held_out(hc)))} against the default's)"
+            vs = "" if m == "ene" else f" ({ps(p(best, hc_best))} against the default's)"
             emit(f"{m}: 3000 within 3 M steps {reached(r, 3000, 3_000_000)}/{len(r)}, 5000 within 10 M {reached(r, 5000)}/{len(r)}, best held-out {[round(x, 1) for x in best]}{vs}")
 
 emit("\n## to the threshold\n")
