@@ -16,9 +16,15 @@ pub(crate) struct CompareArgs {
     /// strategies).
     #[arg(long)]
     quick: bool,
-    /// Seeds per task and strategy (default 10, or 3 with --quick).
+    /// Seeds per task and strategy (default 10, or 3 with --quick);
+    /// HalfCheetah runs 5 of them at most.
     #[arg(long)]
     seeds: Option<u64>,
+    /// The first seed: a comparison from a seed no earlier one reached is
+    /// a fresh sample (runs are deterministic, so the same seeds give the
+    /// same runs again).
+    #[arg(long, default_value_t = 0)]
+    first_seed: u64,
     /// Where report.md, report.json and the figures go.
     #[arg(long, default_value = "target/compare-strategies")]
     out: PathBuf,
@@ -54,6 +60,7 @@ pub(crate) fn compare_strategies(args: &CompareArgs) -> Result<(), String> {
     let options = CompareOptions {
         quick: args.quick,
         seeds: args.seeds,
+        first_seed: args.first_seed,
         only: args.only.clone(),
         no_native: args.no_native,
         strategies: args.strategies.clone(),

@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::CompareError;
 use crate::run::{Point, Run};
+use crate::seeds::Seeds;
 use crate::strategy::Strategy;
 use crate::task::Task;
 
@@ -40,6 +41,9 @@ struct Stamp {
     task: String,
     strategy: String,
     seeds: u64,
+    /// Cells from before there was a first seed ran from 0.
+    #[serde(default)]
+    first_seed: u64,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -63,12 +67,13 @@ impl Cells {
         self.dir.join(format!("{}.{}.json", task.id, strategy.id()))
     }
 
-    fn stamp(&self, task: &Task, strategy: Strategy, seeds: u64) -> Stamp {
+    fn stamp(&self, task: &Task, strategy: Strategy, seeds: Seeds) -> Stamp {
         Stamp {
             fingerprint: self.fingerprint.clone(),
             task: format!("{task:?}"),
             strategy: format!("{strategy:?}"),
-            seeds,
+            seeds: seeds.count,
+            first_seed: seeds.first,
         }
     }
 
@@ -78,7 +83,7 @@ impl Cells {
         &self,
         task: &Task,
         strategy: Strategy,
-        seeds: u64,
+        seeds: Seeds,
     ) -> Result<Option<Vec<Run>>, CompareError> {
         let path = self.path(task, strategy);
         let text = match std::fs::read_to_string(&path) {
@@ -106,7 +111,7 @@ impl Cells {
         &self,
         task: &Task,
         strategy: Strategy,
-        seeds: u64,
+        seeds: Seeds,
         runs: &[Run],
     ) -> Result<(), CompareError> {
         let path = self.path(task, strategy);
@@ -155,13 +160,15 @@ mod tests {
     fn a_stored_cell_gives_back_its_runs_only_for_the_same_code_task_strategy_and_seeds() {
         let dir = scratch("stamp");
         let iris = TASKS.iter().find(|t| t.id == "iris").unwrap().quick();
-        let runs: Vec<Run> = (0..2)
+        let two = Seeds::new(0, 2).unwrap();
+        let runs: Vec<Run> = two
+            .range()
             .map(|s| run(&iris, Strategy::Cmaes, s).unwrap())
             .collect();
         let cells = Cells::new(&dir, "code-a");
-        assert!(cells.load(&iris, Strategy::Cmaes, 2).unwrap().is_none());
-        cells.store(&iris, Strategy::Cmaes, 2, &runs).unwrap();
-        let back = cells.load(&iris, Strategy::Cmaes, 2).unwrap().unwrap();
+        assert!(cells.load(&iris, Strategy::Cmaes, two).unwrap().is_none());
+        cells.store(&iris, Strategy::Cmaes, two, &runs).unwrap();
+        let back = cells.load(&iris, Strategy::Cmaes, two).unwrap().unwrap();
         assert_eq!(back.len(), 2);
         for (a, b) in runs.iter().zip(&back) {
             assert_eq!(
@@ -174,17 +181,19 @@ mod tests {
         // Other code, other seeds, another budget: not this cell.
         assert!(
             Cells::new(&dir, "code-b")
-                .load(&iris, Strategy::Cmaes, 2)
+                .load(&iris, Strategy::Cmaes, two)
                 .unwrap()
                 .is_none()
         );
-        assert!(cells.load(&iris, Strategy::Cmaes, 3).unwrap().is_none());
+        for other in [Seeds::new(0, 3).unwrap(), Seeds::new(1, 2).unwrap()] {
+            assert!(cells.load(&iris, Strategy::Cmaes, other).unwrap().is_none());
+        }
         let full = TASKS.iter().find(|t| t.id == "iris").unwrap();
-        assert!(cells.load(full, Strategy::Cmaes, 2).unwrap().is_none());
+        assert!(cells.load(full, Strategy::Cmaes, two).unwrap().is_none());
         // A cell edited by hand is an error that names it.
         std::fs::write(cells.path(&iris, Strategy::Cmaes), "{").unwrap();
         let e = cells
-            .load(&iris, Strategy::Cmaes, 2)
+            .load(&iris, Strategy::Cmaes, two)
             .unwrap_err()
             .to_string();
         assert!(

@@ -21,6 +21,14 @@ pub enum CompareError {
     /// Zero seeds.
     #[error("give at least one seed")]
     NoSeeds,
+    /// Seeds whose end is past the last `u64`.
+    #[error("{count} seeds from {first} run past the last seed there is ({})", u64::MAX - 1)]
+    SeedsPastTheEnd {
+        /// The first seed asked for.
+        first: u64,
+        /// How many.
+        count: u64,
+    },
     /// A run could not be made or failed: what and why.
     #[error("{what}: {reason}")]
     Run {

@@ -13,6 +13,9 @@
 //! - [`run`]: one strategy on one in-process task from one seed;
 //!   [`compare`]: every task and strategy asked for, into a [`Report`]
 //!   with the curve figures, written as `report.md` and `report.json`.
+//! - [`Seeds`]: the seeds every strategy of a task runs on, from a first
+//!   seed (a first seed no earlier comparison reached gives a fresh
+//!   sample).
 //! - [`Cells`]: each finished task and strategy kept on disk, stamped with
 //!   a fingerprint of the code that ran it, so a comparison of hours that
 //!   is stopped and started again goes on where it was, with the same
@@ -46,6 +49,7 @@ mod error;
 mod native;
 mod report;
 mod run;
+mod seeds;
 mod strategy;
 mod task;
 
@@ -54,5 +58,6 @@ pub use error::CompareError;
 pub use native::{NativeTrainer, NoNatives, runs_of, train_args};
 pub use report::{CompareOptions, Report, StrategyResult, TaskResult, compare};
 pub use run::{HELD_OUT, Point, Run, run};
+pub use seeds::Seeds;
 pub use strategy::{Deviation, Strategy};
 pub use task::{Data, Kind, Policy, TASKS, Task};

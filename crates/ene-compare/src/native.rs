@@ -7,6 +7,7 @@ use ene_control::TrainLog;
 
 use crate::error::CompareError;
 use crate::run::{HELD_OUT, Point, Run};
+use crate::seeds::Seeds;
 use crate::strategy::Strategy;
 use crate::task::{Kind, Task};
 
@@ -35,10 +36,10 @@ impl NativeTrainer for NoNatives {
     }
 }
 
-/// `ene train`'s arguments for `strategy`'s runs on a native `task`,
-/// seeds `0..seeds` (without `--json`); `None` for an in-process task or
-/// a strategy `ene train` cannot run.
-pub fn train_args(task: &Task, strategy: Strategy, seeds: u64) -> Option<(Engine, Vec<String>)> {
+/// `ene train`'s arguments for `strategy`'s runs on a native `task` on
+/// `seeds` (up to the task's cap; without `--json`); `None` for an
+/// in-process task or a strategy `ene train` cannot run.
+pub fn train_args(task: &Task, strategy: Strategy, seeds: Seeds) -> Option<(Engine, Vec<String>)> {
     let Kind::Native {
         task: id,
         population,
@@ -54,8 +55,10 @@ pub fn train_args(task: &Task, strategy: Strategy, seeds: u64) -> Option<(Engine
         .map(str::to_owned)
         .into();
     args.extend(strategy.train_flags()?);
+    let seeds = task.seeds(seeds);
     let pairs = [
-        ("--seeds", task.seeds(seeds).to_string()),
+        ("--seeds", seeds.count.to_string()),
+        ("--seed", seeds.first.to_string()),
         ("--population", population.to_string()),
         ("--episodes", episodes.to_string()),
         ("--held-out", HELD_OUT.to_string()),
@@ -96,19 +99,24 @@ mod tests {
 
     #[test]
     fn a_native_task_runs_its_strategy_at_its_budget_and_an_in_process_one_does_not() {
+        let seeds = Seeds::new(100, 20).unwrap();
         let pusher = TASKS.iter().find(|t| t.id == "pusher").unwrap();
-        let (engine, args) = train_args(pusher, Strategy::Cmaes, 20).unwrap();
+        let (engine, args) = train_args(pusher, Strategy::Cmaes, seeds).unwrap();
         assert_eq!(engine, Engine::Mujoco);
         let joined = args.join(" ");
         assert!(joined.starts_with("train --env Pusher-v5 --policy plan --strategy cmaes"));
-        assert!(joined.contains("--seeds 10 "), "{joined}");
+        assert!(joined.contains("--seeds 20 --seed 100 "), "{joined}");
         assert!(joined.contains("--steps 750000"), "{joined}");
+        // HalfCheetah runs its first 5 of them.
+        let cheetah = TASKS.iter().find(|t| t.id == "halfcheetah").unwrap();
+        let (_, args) = train_args(cheetah, Strategy::Ene, seeds).unwrap();
+        assert!(args.join(" ").contains("--seeds 5 --seed 100 "), "{args:?}");
         let cartpole = TASKS.iter().find(|t| t.id == "cartpole").unwrap();
-        assert!(train_args(cartpole, Strategy::Cmaes, 3).is_none());
+        assert!(train_args(cartpole, Strategy::Cmaes, seeds).is_none());
         let ablation = Strategy::all(false)
             .into_iter()
             .find(|s| s.train_flags().is_none())
             .unwrap();
-        assert!(train_args(pusher, ablation, 3).is_none());
+        assert!(train_args(pusher, ablation, seeds).is_none());
     }
 }

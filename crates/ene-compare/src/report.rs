@@ -12,6 +12,7 @@ use crate::cell::Cells;
 use crate::error::CompareError;
 use crate::native::{NativeTrainer, runs_of, train_args};
 use crate::run::{Run, run};
+use crate::seeds::Seeds;
 use crate::strategy::Strategy;
 use crate::task::{Kind, TASKS, Task};
 
@@ -23,6 +24,9 @@ pub struct CompareOptions {
     pub quick: bool,
     /// Seeds per task and strategy (default 10, or 3 when quick).
     pub seeds: Option<u64>,
+    /// The first seed (default 0): a comparison from a seed no earlier
+    /// one reached is a fresh sample.
+    pub first_seed: u64,
     /// Only the tasks whose id contains this text.
     pub only: Option<String>,
     /// Leave the native tasks out, as `quick` does.
@@ -38,8 +42,9 @@ pub struct CompareOptions {
 /// A comparison's results.
 #[derive(Debug, Clone, Serialize)]
 pub struct Report {
-    /// Seeds per task and strategy.
-    pub seeds: u64,
+    /// The seeds of every task and strategy (a capped task runs the
+    /// first of them).
+    pub seeds: Seeds,
     /// Whether it was the quick comparison.
     pub quick: bool,
     /// Every task's results.
@@ -105,10 +110,10 @@ pub fn compare(
     out: &Path,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Report, CompareError> {
-    let seeds = options.seeds.unwrap_or(if options.quick { 3 } else { 10 });
-    if seeds == 0 {
-        return Err(CompareError::NoSeeds);
-    }
+    let seeds = Seeds::new(
+        options.first_seed,
+        options.seeds.unwrap_or(if options.quick { 3 } else { 10 }),
+    )?;
     let known: Vec<String> = Strategy::all(false).iter().map(|s| s.id()).collect();
     if let Some(unknown) = options.strategies.iter().find(|s| !known.contains(s)) {
         return Err(CompareError::UnknownStrategy {
@@ -148,7 +153,7 @@ pub fn compare(
         let mut skipped = None;
         for &strategy in &strategies {
             progress(&format!(
-                "{} · {}: {} seeds",
+                "{} · {}: {}",
                 task.id,
                 strategy.id(),
                 task.seeds(seeds)
@@ -229,7 +234,7 @@ impl Report {
 fn kept_or_run(
     task: &Task,
     strategy: Strategy,
-    seeds: u64,
+    seeds: Seeds,
     natives: &mut dyn NativeTrainer,
     cells: Option<&Cells>,
     progress: &mut dyn FnMut(&str),
@@ -253,13 +258,13 @@ fn kept_or_run(
     Ok(fresh)
 }
 
-/// The runs of `strategy` on `task`, seeds `0..seeds` (at most a native
-/// task's `max_seeds`); a native task whose engine cannot be had here is
-/// an `Ok(Err(why))`.
+/// The runs of `strategy` on `task`, on `seeds` (the first of them up to
+/// a native task's cap); a native task whose engine cannot be had here
+/// is an `Ok(Err(why))`.
 fn runs(
     task: &Task,
     strategy: Strategy,
-    seeds: u64,
+    seeds: Seeds,
     natives: &mut dyn NativeTrainer,
 ) -> Result<Result<Vec<Run>, String>, CompareError> {
     if native_task(task) {
@@ -270,7 +275,8 @@ fn runs(
             .train(engine, &args)?
             .map(|log| runs_of(&log, task.threshold())));
     }
-    (0..seeds)
+    seeds
+        .range()
         .map(|seed| run(task, strategy, seed))
         .collect::<Result<Vec<_>, _>>()
         .map(Ok)
@@ -382,9 +388,10 @@ fn figure(task: &Task, per: &[(Strategy, Vec<Run>)], out: &Path) -> Result<Strin
     Ok(name)
 }
 
-fn markdown(results: &[TaskResult], seeds: u64) -> String {
+fn markdown(results: &[TaskResult], seeds: Seeds) -> String {
     let mut s = format!(
-        "# compare-strategies\n\nEqual budgets per task; {seeds} seeds per strategy. Score: the final \
+        "# compare-strategies\n\nEqual budgets per task; every strategy runs on {seeds} (a \
+         capped native task on the first of them). Score: the final \
          answer's score (ENE's default: the good half's weighted mean; the paper's ENE: the best \
          genome of the last generation; CMA-ES and ARS: their mean), \
          median over seeds with a bootstrap 95 % interval; p: two-sided Mann–Whitney rank test \
@@ -481,6 +488,27 @@ mod tests {
                 .collect()
         };
         assert_eq!(scores(&fresh), scores(&first));
+        // From a later first seed: those seeds' runs, the same as run alone.
+        let later = CompareOptions {
+            first_seed: 1,
+            ..plain
+        };
+        let shifted = compare(&later, &mut NoNatives, &out, &mut |_| {}).unwrap();
+        assert_eq!(shifted.seeds, Seeds::new(1, 2).unwrap());
+        let cmaes = &shifted.tasks[0].strategies[1];
+        assert_eq!(
+            cmaes.runs.iter().map(|r| r.seed).collect::<Vec<_>>(),
+            [1, 2]
+        );
+        let iris = TASKS.iter().find(|t| t.id == "iris").unwrap().quick();
+        assert_eq!(
+            cmaes.runs[1].score,
+            run(&iris, Strategy::Cmaes, 2).unwrap().score
+        );
+        assert_eq!(
+            cmaes.runs[0].score,
+            first.tasks[0].strategies[1].runs[1].score
+        );
         std::fs::remove_dir_all(&out).unwrap();
     }
 

@@ -6,6 +6,8 @@
 use ene_cli::TaskId;
 use plan_fixtures::{Fixture, HeartSplit};
 
+use crate::seeds::Seeds;
+
 /// What a policy genome is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Policy {
@@ -67,8 +69,9 @@ pub enum Kind {
         steps: u64,
         /// Further arguments of `ene train`.
         extra: &'static [&'static str],
-        /// At most this many seeds (a run takes minutes).
-        max_seeds: u64,
+        /// At most this many seeds, if any cap (HalfCheetah's runs take
+        /// most of an hour each).
+        seed_cap: Option<u64>,
     },
 }
 
@@ -199,7 +202,7 @@ pub const TASKS: [Task; 14] = [
             episodes: 3,
             steps: 750_000,
             extra: &[],
-            max_seeds: 10,
+            seed_cap: None,
         },
     },
     // 5 M steps, the budget of ENE's LunarLander bar (200 on 100
@@ -213,7 +216,7 @@ pub const TASKS: [Task; 14] = [
             episodes: 3,
             steps: 5_000_000,
             extra: &["--normalize", "false"],
-            max_seeds: 10,
+            seed_cap: None,
         },
     },
     // reproduce-paper's HalfCheetah-v5 row: PLAN, max-abs actions on raw
@@ -227,7 +230,7 @@ pub const TASKS: [Task; 14] = [
             episodes: 1,
             steps: 10_000_000,
             extra: &["--action-map", "max-abs", "--normalize", "false"],
-            max_seeds: 5,
+            seed_cap: Some(5),
         },
     },
 ];
@@ -245,11 +248,11 @@ impl Task {
         }
     }
 
-    /// The seeds it runs of the `seeds` asked for (a native task's runs
-    /// take minutes, so it caps them).
-    pub fn seeds(&self, seeds: u64) -> u64 {
+    /// The seeds it runs of the `seeds` asked for: the first of them up
+    /// to its cap, if it has one.
+    pub fn seeds(&self, seeds: Seeds) -> Seeds {
         match self.kind {
-            Kind::Native { max_seeds, .. } => seeds.min(max_seeds),
+            Kind::Native { seed_cap, .. } => seeds.capped(seed_cap),
             _ => seeds,
         }
     }
