@@ -10,7 +10,8 @@ median final score with its two-sided Mann-Whitney p against ENE's
 default and the default against the better (by median) of CMA-ES and
 ARS; the ablations against the paper's ENE; the evaluations and steps
 to each task's threshold; HalfCheetah's thresholds within its budget
-and each run's best held-out return along its curve.
+(5000 also within 30 minutes of a run) and each run's best held-out
+return along its curve.
 """
 import json, os, re, statistics, sys
 from scipy.stats import mannwhitneyu
@@ -51,6 +52,15 @@ def best_held_out(runs):
 def classification(task, thr):
     """Scored by test accuracy (printed to four places), not by a return."""
     return thr is None and task != "pusher"
+
+def minutes_to(run, thr):
+    """Minutes into a run when its curve first reached the threshold, as
+    the run's seconds times the share of its steps taken by then (a cell
+    keeps each run's seconds, not a clock per point), or None."""
+    q = first_at(run, thr)
+    if q is None:
+        return None
+    return run["seconds"] * q["env_steps"] / run["curve"][-1]["env_steps"] / 60
 
 def reached(runs, thr, within=None):
     """How many runs reached the threshold (within that many steps)."""
@@ -137,7 +147,10 @@ if hc:
         if r:
             best = best_held_out(r)
             vs = "" if m == "ene" else f" ({ps(p(best, hc_best))} against the default's)"
-            emit(f"{m}: 3000 within 3 M steps {reached(r, 3000, 3_000_000)}/{len(r)}, 5000 within 10 M {reached(r, 5000)}/{len(r)}, best held-out {[round(x, 1) for x in best]}{vs}")
+            mins = [minutes_to(x, 5000) for x in r]
+            in30 = sum(1 for t in mins if t is not None and t <= 30)
+            shown = [None if t is None else round(t, 1) for t in mins]
+            emit(f"{m}: 3000 within 3 M steps {reached(r, 3000, 3_000_000)}/{len(r)}, 5000 within 10 M {reached(r, 5000)}/{len(r)}, within 30 minutes {in30}/{len(r)} (minutes {shown}), best held-out {[round(x, 1) for x in best]}{vs}")
 
 emit("\n## to the threshold\n")
 cols = ["ene", "ene-paper", "cmaes", "ars"]
