@@ -72,8 +72,8 @@ impl Cells {
             fingerprint: self.fingerprint.clone(),
             task: format!("{task:?}"),
             strategy: format!("{strategy:?}"),
-            seeds: seeds.count,
-            first_seed: seeds.first,
+            seeds: seeds.count(),
+            first_seed: seeds.first(),
         }
     }
 

@@ -57,8 +57,8 @@ pub fn train_args(task: &Task, strategy: Strategy, seeds: Seeds) -> Option<(Engi
     args.extend(strategy.train_flags()?);
     let seeds = task.seeds(seeds);
     let pairs = [
-        ("--seeds", seeds.count.to_string()),
-        ("--seed", seeds.first.to_string()),
+        ("--seeds", seeds.count().to_string()),
+        ("--seed", seeds.first().to_string()),
         ("--population", population.to_string()),
         ("--episodes", episodes.to_string()),
         ("--held-out", HELD_OUT.to_string()),

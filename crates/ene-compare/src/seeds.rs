@@ -2,19 +2,19 @@
 //! run is deterministic for its seed, so a comparison from a first seed
 //! no earlier one reached is a fresh sample, not the same runs again.
 
+use std::num::NonZeroU64;
 use std::ops::Range;
 
 use serde::Serialize;
 
 use crate::error::CompareError;
 
-/// Seeds `first`, `first + 1`, …, `count` of them.
+/// Seeds `first`, `first + 1`, …, `count` of them. Built only by `new`,
+/// which checks them, so a `Seeds` is never empty and its end is a `u64`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Seeds {
-    /// The first seed.
-    pub first: u64,
-    /// How many.
-    pub count: u64,
+    first: u64,
+    count: u64,
 }
 
 impl Seeds {
@@ -30,17 +30,28 @@ impl Seeds {
         Ok(Self { first, count })
     }
 
+    /// The first seed.
+    pub fn first(self) -> u64 {
+        self.first
+    }
+
+    /// How many (at least one).
+    pub fn count(self) -> u64 {
+        self.count
+    }
+
     /// The seeds, in order.
     pub fn range(self) -> Range<u64> {
         // `new` made sure the end fits.
         self.first..self.first + self.count
     }
 
-    /// The first `cap` of them (all when there is no cap).
-    pub fn capped(self, cap: Option<u64>) -> Self {
+    /// The first `cap` of them (all when there is no cap; a cap is at
+    /// least one, so some are left).
+    pub fn capped(self, cap: Option<NonZeroU64>) -> Self {
         Self {
             first: self.first,
-            count: cap.map_or(self.count, |c| self.count.min(c)),
+            count: cap.map_or(self.count, |c| self.count.min(c.get())),
         }
     }
 }
@@ -63,8 +74,10 @@ mod tests {
         let s = Seeds::new(100, 20).unwrap();
         assert_eq!(s.range(), 100..120);
         assert_eq!(s.to_string(), "20 seeds, 100–119");
-        assert_eq!(s.capped(Some(5)).range(), 100..105);
-        assert_eq!(s.capped(Some(50)), s);
+        let cap = |c| NonZeroU64::new(c);
+        assert_eq!(s.capped(cap(5)).range(), 100..105);
+        assert_eq!(s.capped(cap(50)), s);
+        assert_eq!((s.first(), s.count()), (100, 20));
         assert_eq!(s.capped(None), s);
         assert_eq!(Seeds::new(7, 1).unwrap().to_string(), "seed 7");
         assert!(matches!(Seeds::new(0, 0), Err(CompareError::NoSeeds)));

@@ -3,6 +3,8 @@
 //! evaluations, each judged on data it never trained on (held-out
 //! episodes; the test split).
 
+use std::num::NonZeroU64;
+
 use ene_cli::TaskId;
 use plan_fixtures::{Fixture, HeartSplit};
 
@@ -70,8 +72,8 @@ pub enum Kind {
         /// Further arguments of `ene train`.
         extra: &'static [&'static str],
         /// At most this many seeds, if any cap (HalfCheetah's runs take
-        /// most of an hour each).
-        seed_cap: Option<u64>,
+        /// 4–9 minutes each).
+        seed_cap: Option<NonZeroU64>,
     },
 }
 
@@ -230,7 +232,7 @@ pub const TASKS: [Task; 14] = [
             episodes: 1,
             steps: 10_000_000,
             extra: &["--action-map", "max-abs", "--normalize", "false"],
-            seed_cap: Some(5),
+            seed_cap: NonZeroU64::new(5),
         },
     },
 ];
