@@ -73,8 +73,10 @@ pub fn line_panels(
 }
 
 /// An axis label that reads at a glance: `2M`, `1.5M`, `250k`, `500`
-/// (whole numbers without `.0`), `0.85`.
-fn tick(v: f64) -> String {
+/// (whole numbers without `.0`), `0.85`. `span` is the axis's range: a
+/// fraction gets the places its neighbours need to differ (an axis of a
+/// few milliseconds reads `0.0015`, `0.002`, not `0.002`, `0.002`).
+fn tick(v: f64, span: f64) -> String {
     let trim = |s: String| {
         if s.contains('.') {
             s.trim_end_matches('0').trim_end_matches('.').to_owned()
@@ -92,7 +94,12 @@ fn tick(v: f64) -> String {
     } else if v == v.round() {
         format!("{v:.0}")
     } else {
-        trim(format!("{v:.3}"))
+        // plotters puts at most about 10 labels on an axis, at a step of
+        // 1, 2 or 5 times a power of ten: a twentieth of the span is
+        // finer than any step it picks.
+        let finest = (span.abs() / 20.0).max(f64::MIN_POSITIVE);
+        let places = (-finest.log10().floor()).clamp(3.0, 12.0) as usize;
+        trim(format!("{v:.places$}"))
     }
 }
 
@@ -145,8 +152,8 @@ where
     chart
         .configure_mesh()
         .x_desc(panel.x_label.as_str())
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
+        .x_label_formatter(&|v| tick(*v, x1 - x0))
+        .y_label_formatter(&|v| tick(*v, y1 - y0 + 2.0 * pad))
         .label_style(("sans-serif", 12))
         .draw()
         .map_err(|e| plot_err(path, e))?;
@@ -265,7 +272,20 @@ mod tests {
             (-0.0, "0"),
         ];
         for (v, want) in cases {
-            assert_eq!(tick(v), want, "{v}");
+            assert_eq!(tick(v, 1.0), want, "{v}");
         }
+    }
+
+    #[test]
+    fn neighbouring_ticks_of_a_narrow_axis_differ() {
+        // The CartPole panel of reproduce-paper's control figure: seconds
+        // from 0.0007 to 0.005, labelled every 0.0005.
+        let labels: Vec<String> = (1..=10).map(|k| tick(k as f64 * 5e-4, 0.0043)).collect();
+        assert_eq!(labels[..4], ["0.0005", "0.001", "0.0015", "0.002"]);
+        let distinct: std::collections::HashSet<_> = labels.iter().collect();
+        assert_eq!(distinct.len(), labels.len(), "{labels:?}");
+        // A wide axis keeps its short labels.
+        assert_eq!(tick(0.85, 1.0), "0.85");
+        assert_eq!(tick(2.5, 100.0), "2.5");
     }
 }
