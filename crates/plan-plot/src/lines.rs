@@ -142,18 +142,20 @@ where
     };
     let (y0, y1) = if y0.is_finite() { (y0, y1) } else { (0.0, 1.0) };
     let pad = ((y1 - y0) * 0.1).max(1e-3);
+    let y_axis = (y0 - pad)..(y1 + pad);
+    let y_span = y_axis.end - y_axis.start;
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.caption, ("sans-serif", 15))
         .margin(12)
         .x_label_area_size(32)
         .y_label_area_size(56)
-        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
+        .build_cartesian_2d(x0..x1, y_axis)
         .map_err(|e| plot_err(path, e))?;
     chart
         .configure_mesh()
         .x_desc(panel.x_label.as_str())
         .x_label_formatter(&|v| tick(*v, x1 - x0))
-        .y_label_formatter(&|v| tick(*v, y1 - y0 + 2.0 * pad))
+        .y_label_formatter(&|v| tick(*v, y_span))
         .label_style(("sans-serif", 12))
         .draw()
         .map_err(|e| plot_err(path, e))?;
