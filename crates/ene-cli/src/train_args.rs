@@ -71,8 +71,9 @@ pub enum Selection {
 pub enum SearchKind {
     /// ENE as this project ships it (docs/ENE.md): fitness by rank,
     /// children of the good half's weighted mean in mirrored pairs,
-    /// mutants of the good half, Gaussian steps adapted over the run
-    /// (DEVIATIONS.md #16–#19; `EvolverParams::builder().recombine()`);
+    /// mutants of the good half, Gaussian steps adapted over the run down
+    /// to a floor, potentiations of bounded length (DEVIATIONS.md #16–#19,
+    /// #21, #22; `EvolverParams::builder().recombine()`);
     /// the evolver's flags override its parts. `ene-recombine` is its
     /// name from before it became the default.
     #[value(name = "ene", alias = "ene-recombine")]
@@ -134,6 +135,18 @@ impl SearchKind {
 /// builds that wrote it had no mirrored steps (or pairwise selection).
 fn off_in_older_builds() -> Option<bool> {
     Some(false)
+}
+
+/// What a `command.json` without `min_step` ran: the builds that wrote
+/// it let the adapted step fall to 10⁻³ of its first size.
+fn floor_of_older_builds() -> Option<f64> {
+    Some(1e-3)
+}
+
+/// What a `command.json` without `max_activations` ran: the builds that
+/// wrote it let potentiations grow without bound (0).
+fn unbounded_in_older_builds() -> Option<usize> {
+    Some(0)
 }
 
 /// The flags of `ene train`.
@@ -255,6 +268,20 @@ pub struct TrainArgs {
     #[arg(long, num_args = 0..=1, default_missing_value = "true")]
     #[serde(default = "off_in_older_builds")]
     pub pairwise: Option<bool>,
+    /// The least the adapted step may fall to, as a fraction of its first
+    /// size (docs/DEVIATIONS.md #21; default 0.1 for `--strategy ene`,
+    /// 0.001 otherwise). A run directory written before the flag reads
+    /// as it ran: 0.001.
+    #[arg(long)]
+    #[serde(default = "floor_of_older_builds")]
+    pub min_step: Option<f64>,
+    /// The most activations a PLAN policy's potentiation may grow to
+    /// (docs/DEVIATIONS.md #22; 0: no bound, the paper's; default 25 for
+    /// `--strategy ene`, 0 otherwise). A run directory written before the
+    /// flag reads as it ran: 0.
+    #[arg(long)]
+    #[serde(default = "unbounded_in_older_builds")]
+    pub max_activations: Option<usize>,
     /// Normalise fitness by rank (`FitnessShaping::Ranks`) instead of the
     /// paper's `(f + M) / 2M`.
     #[arg(long)]
@@ -400,6 +427,12 @@ impl TrainArgs {
         }
         if let Some(pairwise) = self.pairwise {
             evolver = evolver.pairwise_selection(pairwise);
+        }
+        if let Some(floor) = self.min_step {
+            evolver = evolver.min_step_scale(floor);
+        }
+        if let Some(cap) = self.max_activations {
+            evolver = evolver.max_activations((cap > 0).then_some(cap));
         }
         let evolver = evolver.build()?;
         builder

@@ -20,6 +20,15 @@ fn args(extra: &[&str]) -> TrainArgs {
     Flags::parse_from(base.chain(extra.iter().copied())).train
 }
 
+/// The evolver parameters a run of these flags uses.
+fn evolver(extra: &[&str]) -> ene_evolve::EvolverParams {
+    args(extra)
+        .params(0, Default::default())
+        .unwrap()
+        .evolver()
+        .clone()
+}
+
 #[test]
 fn the_test_return_is_the_best_controllers_mean_on_fresh_seeds() {
     let env = CartPole::new();
@@ -112,13 +121,6 @@ fn a_time_or_step_budget_lifts_the_default_generation_budget() {
 
 #[test]
 fn enes_default_is_the_recombine_preset_and_flags_override_it() {
-    let evolver = |extra: &[&str]| {
-        args(extra)
-            .params(0, Default::default())
-            .unwrap()
-            .evolver()
-            .clone()
-    };
     let ours = evolver(&[]);
     let spelled = evolver(&[
         "--strategy",
@@ -132,6 +134,10 @@ fn enes_default_is_the_recombine_preset_and_flags_override_it() {
         "--recombine",
         "0.5",
         "--mirrored",
+        "--min-step",
+        "0.1",
+        "--max-activations",
+        "25",
     ]);
     assert_eq!(ours, spelled);
     // Its name from before it was the default still runs it.
@@ -217,4 +223,41 @@ fn a_run_directory_of_an_earlier_build_resumes_unmirrored_as_it_ran() {
     assert!(mirrored(&|m| {
         m.insert("mirrored".into(), true.into());
     }));
+}
+
+#[test]
+fn the_step_floor_and_the_potentiation_bound_are_flags_and_older_runs_resume_without_them() {
+    // As the flags' help says: the default's floor and bound, and the
+    // paper's ENE's none.
+    let ours = evolver(&[]);
+    assert_eq!(
+        (ours.min_step_scale(), ours.max_activations()),
+        (0.1, Some(25))
+    );
+    let paper = evolver(&["--strategy", "ene-paper"]);
+    assert_eq!(
+        (paper.min_step_scale(), paper.max_activations()),
+        (1e-3, None)
+    );
+    assert_eq!(evolver(&["--min-step", "0.2"]).min_step_scale(), 0.2);
+    assert_eq!(
+        evolver(&["--max-activations", "9"]).max_activations(),
+        Some(9)
+    );
+    assert_eq!(evolver(&["--max-activations", "0"]).max_activations(), None);
+    let refused = args(&["--min-step", "0"])
+        .params(0, Default::default())
+        .unwrap_err()
+        .to_string();
+    assert!(refused.contains("min_step_scale"), "{refused}");
+    // A command.json from before the flags: the floor and the unbounded
+    // potentiations those builds ran with, whatever the default now is.
+    let mut json = serde_json::to_value(args(&[])).unwrap();
+    let fields = json.as_object_mut().unwrap();
+    fields.remove("min_step");
+    fields.remove("max_activations");
+    let read: TrainArgs = serde_json::from_value(json).unwrap();
+    let older = read.params(0, Default::default()).unwrap();
+    assert_eq!(older.evolver().min_step_scale(), 1e-3);
+    assert_eq!(older.evolver().max_activations(), None);
 }

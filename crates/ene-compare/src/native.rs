@@ -128,4 +128,27 @@ mod tests {
         assert_eq!(flags(Strategy::EnePairwise), "--strategy ene --pairwise");
         assert_eq!(flags(Strategy::Ene), "--strategy ene");
     }
+
+    /// Every ENE strategy that runs natively is, through `ene train`'s
+    /// flags, the evolver it is in process.
+    #[test]
+    fn the_flags_of_a_strategy_make_its_evolver() {
+        use clap::Parser;
+        #[derive(Parser)]
+        struct Flags {
+            #[command(flatten)]
+            train: ene_cli::TrainArgs,
+        }
+        let mut checked = 0;
+        for s in Strategy::all(false) {
+            let (Some(flags), Ok(ours)) = (s.train_flags(), s.evolver_params()) else {
+                continue;
+            };
+            let parsed = Flags::parse_from(std::iter::once("train".to_owned()).chain(flags));
+            let params = parsed.train.params(0, Default::default()).unwrap();
+            assert_eq!(params.evolver(), &ours, "{}", s.id());
+            checked += 1;
+        }
+        assert!(checked >= 6, "{checked} strategies checked");
+    }
 }

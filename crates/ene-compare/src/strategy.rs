@@ -3,8 +3,8 @@
 
 use ene_cli::SearchKind;
 use ene_evolve::{
-    AskTell, BlockScale, Deviations, EvolverParams, FitnessShaping, Genome, RECOMBINE_SIGMA,
-    Search, WeightMutation,
+    AskTell, BlockScale, Deviations, EvolverParams, FitnessShaping, Genome, MIN_STEP_SCALE,
+    RECOMBINE_MAX_ACTIVATIONS, RECOMBINE_MIN_STEP, RECOMBINE_SIGMA, Search, WeightMutation,
 };
 
 use crate::error::CompareError;
@@ -38,8 +38,11 @@ pub enum Strategy {
     /// the comparison chose them.
     EneUnmirrored,
     /// `Ene` with pairwise selection (DEVIATIONS #20): only the better
-    /// child of a mirrored pair in the mean and the path. The candidate.
+    /// child of a mirrored pair in the mean and the path.
     EnePairwise,
+    /// `Ene` with the step's floor at 10⁻³ and potentiations unbounded
+    /// (DEVIATIONS #21, #22 off): the default before them.
+    EneUnbounded,
     /// CMA-ES from zero weights, σ₀ = 0.5, Hansen's default λ.
     Cmaes,
     /// ARS V1-t (V2-t on control, whose observations are normalised), from
@@ -106,6 +109,7 @@ impl Strategy {
             v.extend([
                 Strategy::EneUnmirrored,
                 Strategy::EnePairwise,
+                Strategy::EneUnbounded,
                 Strategy::EneRelative,
                 Strategy::EneRanks,
                 Strategy::EnePerturb,
@@ -126,6 +130,7 @@ impl Strategy {
             Strategy::EnePerturb => "ene-perturb".into(),
             Strategy::EneUnmirrored => "ene-unmirrored".into(),
             Strategy::EnePairwise => "ene-pairwise".into(),
+            Strategy::EneUnbounded => "ene-unbounded".into(),
             Strategy::Cmaes => "cmaes".into(),
             Strategy::Ars => "ars".into(),
         }
@@ -135,7 +140,7 @@ impl Strategy {
     pub fn describe(self) -> String {
         match self {
             Strategy::Ene => format!(
-                "ENE (our default): ranks, children of the good half's weighted mean in mirrored pairs and mutants of the good half, Gaussian steps from σ {RECOMBINE_SIGMA}, adapted"
+                "ENE (our default): ranks, children of the good half's weighted mean in mirrored pairs and mutants of the good half, Gaussian steps from σ {RECOMBINE_SIGMA}, adapted down to {RECOMBINE_MIN_STEP} of it, at most {RECOMBINE_MAX_ACTIVATIONS} activations"
             ),
             Strategy::EnePaper => "the paper's ENE, with our deviations".into(),
             Strategy::EneReference => "the paper's ENE, the reference's operator semantics".into(),
@@ -152,6 +157,10 @@ impl Strategy {
             }
             Strategy::EnePairwise => {
                 "ENE's default with pairwise selection: the better child of a mirrored pair in the mean"
+                    .into()
+            }
+            Strategy::EneUnbounded => {
+                "ENE's default with its step's floor at 0.001 and unbounded potentiations (the default before them)"
                     .into()
             }
             Strategy::Cmaes => "CMA-ES (σ₀ 0.5, default λ, from 0)".into(),
@@ -173,7 +182,8 @@ impl Strategy {
             | Strategy::EneRanks
             | Strategy::EnePerturb
             | Strategy::EneUnmirrored
-            | Strategy::EnePairwise => None,
+            | Strategy::EnePairwise
+            | Strategy::EneUnbounded => None,
         }
     }
 
@@ -184,6 +194,7 @@ impl Strategy {
         let default_with: &[&str] = match self {
             Strategy::EneUnmirrored => &["--mirrored", "false"],
             Strategy::EnePairwise => &["--pairwise"],
+            Strategy::EneUnbounded => &["--min-step", "0.001", "--max-activations", "0"],
             _ => &[],
         };
         if !default_with.is_empty() {
@@ -206,7 +217,7 @@ impl Strategy {
 
     /// ENE's parameters (ENE searches activations too, from a random
     /// population); an error for a weight-vector strategy.
-    fn evolver_params(self) -> Result<EvolverParams, CompareError> {
+    pub(crate) fn evolver_params(self) -> Result<EvolverParams, CompareError> {
         let err = |e: &dyn std::fmt::Display| CompareError::run(self.id(), e);
         let deviations = match self {
             Strategy::Ene
@@ -215,7 +226,8 @@ impl Strategy {
             | Strategy::EneRanks
             | Strategy::EnePerturb
             | Strategy::EneUnmirrored
-            | Strategy::EnePairwise => Deviations::OURS,
+            | Strategy::EnePairwise
+            | Strategy::EneUnbounded => Deviations::OURS,
             Strategy::EneReference => Deviations::REFERENCE,
             Strategy::EneWithout(d) => Deviations::OURS.without(d.id().0).map_err(|e| err(&e))?,
             Strategy::Cmaes | Strategy::Ars => return Err(err(&"not ENE")),
@@ -226,6 +238,12 @@ impl Strategy {
             Strategy::Ene => b = b.recombine(),
             Strategy::EneUnmirrored => b = b.recombine().mirrored_steps(false),
             Strategy::EnePairwise => b = b.recombine().pairwise_selection(true),
+            Strategy::EneUnbounded => {
+                b = b
+                    .recombine()
+                    .min_step_scale(MIN_STEP_SCALE)
+                    .max_activations(None)
+            }
             Strategy::EnePerturb => {
                 b = b
                     .fitness_shaping(FitnessShaping::Ranks)

@@ -256,6 +256,9 @@ fn take_activations(
     let uniform = params.deviations.uniform_indices;
     if genes.can_grow() && random::chance(rng, params.activation_selection_add_prob) {
         for _ in 0..k {
+            if !genes.has_room(params.max_activations) {
+                break;
+            }
             genes.push(donor[random::pick(rng, donor.len(), uniform)]);
         }
     }

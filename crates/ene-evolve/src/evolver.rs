@@ -58,16 +58,18 @@ impl Default for StepScale {
 
 /// The success rate the rule keeps the steps at (Rechenberg's fifth).
 const TARGET_SUCCESS: f64 = 0.2;
-/// How far the factor may drift from 1, so that a run of noise or of
-/// ties can neither freeze the search nor blow its steps up.
-const SCALE_RANGE: (f64, f64) = (1e-3, 1e2);
+/// How far the factor may grow from 1, so that a run of noise or of ties
+/// cannot blow its steps up; how far it may fall is a parameter
+/// ([`EvolverParams::min_step_scale`]).
+const MAX_SCALE: f64 = 1e2;
 
 impl StepScale {
     /// The factor after a generation whose mutants (`mutant_fitness`, in
     /// mutant order) were made from genomes of `self.sources`' fitness:
-    /// `× e^(rate − 1/5)`, within [`SCALE_RANGE`]. Unchanged when the
-    /// counts differ (the first generation, a population of other size).
-    fn update(&mut self, mutant_fitness: &[f64]) {
+    /// `× e^(rate − 1/5)`, within [`StepScale::rescale`]'s range.
+    /// Unchanged when the counts differ (the first generation, a
+    /// population of other size).
+    fn update(&mut self, mutant_fitness: &[f64], floor: f64) {
         if self.sources.len() != mutant_fitness.len() || mutant_fitness.is_empty() {
             return;
         }
@@ -77,12 +79,13 @@ impl StepScale {
             .filter(|(m, s)| m > s)
             .count();
         let rate = wins as f64 / mutant_fitness.len() as f64;
-        self.rescale((rate - TARGET_SUCCESS).exp());
+        self.rescale((rate - TARGET_SUCCESS).exp(), floor);
     }
 
-    /// Multiplies the factor by `by`, within [`SCALE_RANGE`].
-    pub(crate) fn rescale(&mut self, by: f64) {
-        self.scale = (self.scale * by).clamp(SCALE_RANGE.0, SCALE_RANGE.1);
+    /// Multiplies the factor by `by`, kept between `floor` and
+    /// [`MAX_SCALE`].
+    pub(crate) fn rescale(&mut self, by: f64, floor: f64) {
+        self.scale = (self.scale * by).clamp(floor, MAX_SCALE);
     }
 }
 
@@ -134,7 +137,8 @@ impl Evolver {
             WeightMutation::Perturb { adaptive: true, .. }
         );
         if adaptive {
-            self.step.update(&fitness[half..2 * half]);
+            self.step
+                .update(&fitness[half..2 * half], self.params.min_step_scale);
         }
         // Weighted recombination: the step adapts to the children the good
         // half kept, then the next children's mean is the good half's.
@@ -160,6 +164,7 @@ impl Evolver {
                 &weights,
                 sigma,
                 children,
+                self.params.min_step_scale,
             );
             self.step.mean = recombination::weighted_mean(population, &ranked, &weights);
         }

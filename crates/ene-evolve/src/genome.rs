@@ -37,6 +37,11 @@ impl ActivationGenes {
         matches!(self, ActivationGenes::Potentiation(_))
     }
 
+    /// Whether one more gene fits under `cap` (`None`: no bound).
+    pub fn has_room(&self, cap: Option<usize>) -> bool {
+        cap.is_none_or(|cap| self.len() < cap)
+    }
+
     /// Number of genes.
     pub fn len(&self) -> usize {
         self.as_slice().len()

@@ -102,8 +102,9 @@ pub use mutation::{
 };
 pub use normalize::{normalize_fitness, rank_fitness};
 pub use params::{
-    BlockScale, Deviations, EvolverParams, EvolverParamsBuilder, FitnessShaping, ParentPolicy,
-    RECOMBINE_SIGMA, Recombination, Strategy, WeightMutation,
+    BlockScale, Deviations, EvolverParams, EvolverParamsBuilder, FitnessShaping, MIN_STEP_SCALE,
+    ParentPolicy, RECOMBINE_MAX_ACTIVATIONS, RECOMBINE_MIN_STEP, RECOMBINE_SIGMA, Recombination,
+    Strategy, WeightMutation,
 };
 pub use random::{activation as random_activation, weight as random_weight};
 pub use recombination::{StepSizeConstants, keep_better_siblings, recombination_weights};

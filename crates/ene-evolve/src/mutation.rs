@@ -68,7 +68,8 @@ pub fn perturb_weights(matrix: &mut Matrix, sigma: f64, rng: &mut impl Rng) {
 
 /// `max(1, ⌈len / (threshold / (nf + ε))⌉)` rounds; in each, with their
 /// probabilities: delete a random activation (never the last), append a
-/// random pool activation, change a random one (the picks as
+/// random pool activation (unless at
+/// [`EvolverParams::max_activations`]), change a random one (the picks as
 /// [`Deviations::uniform_indices`](crate::Deviations) says). Per-layer genes (MLP) are
 /// only changed.
 pub fn mutate_activations(
@@ -90,7 +91,9 @@ pub fn mutate_activations(
                 let at = random::index(rng, genes.len());
                 genes.remove(at);
             }
-            if random::chance(rng, params.activation_add_prob) {
+            if random::chance(rng, params.activation_add_prob)
+                && genes.has_room(params.max_activations)
+            {
                 genes.push(random::pool_activation(rng, uniform));
             }
         }

@@ -1,6 +1,7 @@
 //! The evolver's hyper-parameters: a builder with the paper's defaults,
 //! validated when built.
 
+use plan_activations::Activation;
 use serde::{Deserialize, Serialize};
 
 use crate::error::EvolveError;
@@ -368,6 +369,8 @@ pub struct EvolverParams {
     pub(crate) recombination: Recombination,
     pub(crate) mirrored_steps: bool,
     pub(crate) pairwise_selection: bool,
+    pub(crate) min_step_scale: f64,
+    pub(crate) max_activations: Option<usize>,
 }
 
 impl Default for EvolverParams {
@@ -397,6 +400,8 @@ impl Default for EvolverParams {
             recombination: Recombination::Pairs,
             mirrored_steps: false,
             pairwise_selection: false,
+            min_step_scale: MIN_STEP_SCALE,
+            max_activations: None,
         }
     }
 }
@@ -484,6 +489,19 @@ fields! {
     /// even under random selection, so the step shrinks whatever the
     /// fitness says. Needs mirrored steps.
     pairwise_selection: bool;
+    /// The least the adapted step's factor may fall to, relative to its
+    /// first value 1 (default [`MIN_STEP_SCALE`]; docs/DEVIATIONS.md
+    /// #21). A floor near 1 keeps the steps near their first size; a low
+    /// one lets a long run shrink them until the search stops moving.
+    /// In (0, 1].
+    min_step_scale: f64;
+    /// The most activations a PLAN potentiation may grow to through
+    /// crossover's and mutation's appends (default `None`: no bound, the
+    /// paper's; docs/DEVIATIONS.md #22). Crossover appends a number of
+    /// the donor's activations proportional to the child's length, so
+    /// unbounded potentiations can grow geometrically over a long run,
+    /// and with them the cost of every step. At least 1.
+    max_activations: Option<usize>;
 }
 
 impl EvolverParams {
@@ -539,6 +557,22 @@ pub struct EvolverParamsBuilder {
 /// different (docs/ENE.md).
 pub const RECOMBINE_SIGMA: f64 = 0.5;
 
+/// The default least factor of an adapted step
+/// ([`EvolverParams::min_step_scale`]): low enough to be met only by a
+/// stalled search.
+pub const MIN_STEP_SCALE: f64 = 1e-3;
+
+/// The least factor of the [`recombine`](EvolverParamsBuilder::recombine)
+/// preset's adapted step (docs/DEVIATIONS.md #21): a tenth of its first
+/// size, the step at which a long HalfCheetah run still climbed.
+pub const RECOMBINE_MIN_STEP: f64 = 0.1;
+
+/// The most activations a potentiation of the
+/// [`recombine`](EvolverParamsBuilder::recombine) preset grows to
+/// (docs/DEVIATIONS.md #22): the pool's size, room for every activation
+/// once.
+pub const RECOMBINE_MAX_ACTIVATIONS: usize = Activation::ALL.len();
+
 impl EvolverParamsBuilder {
     plan_core::setters! {
         /// Sets both selection probabilities from a preset (default
@@ -555,9 +589,11 @@ impl EvolverParamsBuilder {
     /// ENE as `ene train` ships it (docs/ENE.md): fitness by rank
     /// (DEVIATIONS.md #17), every child the good half's rank-weighted mean
     /// moved by a Gaussian step of first size [`RECOMBINE_SIGMA`], adapted
-    /// over the run (#18), the children in mirrored pairs (#19), and
-    /// mutants of the good half moved by Gaussian steps scaled alike
-    /// (#16); the rest of the paper's operators stay. Setters called
+    /// over the run (#18) but never below [`RECOMBINE_MIN_STEP`] of its
+    /// first size (#21), the children in mirrored pairs (#19), mutants of
+    /// the good half moved by Gaussian steps scaled alike (#16), and
+    /// potentiations of at most [`RECOMBINE_MAX_ACTIVATIONS`] activations
+    /// (#22); the rest of the paper's operators stay. Setters called
     /// after this one override its parts (the paper's crossover of
     /// parent pairs needs `mirrored_steps(false)` too: it has no step to
     /// mirror).
@@ -569,6 +605,7 @@ impl EvolverParamsBuilder {
     /// assert_eq!(p.recombination(), Recombination::Weighted { sigma: RECOMBINE_SIGMA });
     /// assert!(p.mirrored_steps());
     /// assert_eq!(p.bad_mutation_prob(), 0.0);
+    /// assert_eq!((p.min_step_scale(), p.max_activations()), (0.1, Some(25)));
     /// # Ok::<(), ene_evolve::EvolveError>(())
     /// ```
     pub fn recombine(self) -> Self {
@@ -582,6 +619,8 @@ impl EvolverParamsBuilder {
                 sigma: RECOMBINE_SIGMA,
             })
             .mirrored_steps(true)
+            .min_step_scale(RECOMBINE_MIN_STEP)
+            .max_activations(Some(RECOMBINE_MAX_ACTIVATIONS))
     }
 
     /// Validates and returns the parameters: every probability in [0, 1],
@@ -629,6 +668,18 @@ impl EvolverParamsBuilder {
                     reason: format!("must be finite and positive, found {value}"),
                 });
             }
+        }
+        if p.max_activations == Some(0) {
+            return Err(EvolveError::InvalidParameter {
+                name: "max_activations",
+                reason: "a potentiation holds at least one activation; give 1 or more".into(),
+            });
+        }
+        if !(p.min_step_scale > 0.0 && p.min_step_scale <= 1.0) {
+            return Err(EvolveError::InvalidParameter {
+                name: "min_step_scale",
+                reason: format!("must be in (0, 1], found {}", p.min_step_scale),
+            });
         }
         if let WeightMutation::Perturb { sigma, .. } = p.weight_mutation
             && !(sigma.is_finite() && sigma > 0.0)

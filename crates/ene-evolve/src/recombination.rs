@@ -123,8 +123,9 @@ pub(crate) fn step_from<G: Genome>(child: &mut G, mean: &[f64], sigma: f64, rng:
 /// weighted standardised steps are added to an evolution path. A path
 /// longer than a random walk's means the steps keep going one way, so the
 /// scale grows; a shorter one, that they cancel, so it shrinks (Hansen's
-/// constants, with `μ_eff` of the whole good half). Nothing changes
-/// before any child was made from a mean of these genomes' size.
+/// constants, with `μ_eff` of the whole good half), never below `floor`.
+/// Nothing changes before any child was made from a mean of these
+/// genomes' size.
 pub(crate) fn adapt<G: Genome>(
     step: &mut StepScale,
     population: &[G],
@@ -132,6 +133,7 @@ pub(crate) fn adapt<G: Genome>(
     weights: &[f64],
     sigma: f64,
     children: Range<usize>,
+    floor: f64,
 ) {
     let n = step.mean.len();
     if n == 0 || n != population[ranked[0]].chromosomes().n_weights() {
@@ -169,5 +171,5 @@ pub(crate) fn adapt<G: Genome>(
         *p = (1.0 - c) * *p + gain * y;
     }
     let length = step.path.iter().map(|p| p * p).sum::<f64>().sqrt();
-    step.rescale((c / ds * (length / chi_n - 1.0)).exp());
+    step.rescale((c / ds * (length / chi_n - 1.0)).exp(), floor);
 }

@@ -113,6 +113,35 @@ proptest! {
     }
 
     #[test]
+    fn no_operator_grows_a_potentiation_past_its_bound(
+        cap in 1usize..12,
+        first in prop::collection::vec(prop::sample::select(Activation::ALL.to_vec()), 1..12),
+        second in prop::collection::vec(prop::sample::select(Activation::ALL.to_vec()), 1..12),
+        nf in 0.0f64..=1.0, seed in any::<u64>(),
+    ) {
+        // Appends always, deletes never: without the bound both operators
+        // only grow a potentiation.
+        let p = EvolverParams::builder()
+            .activation_add_prob(1.0).activation_delete_prob(0.0)
+            .activation_selection_add_prob(1.0).activation_selection_threshold(1.0)
+            .max_activations(Some(cap)).build().unwrap();
+        let (la, lb) = (first.len(), second.len());
+        let a = Chromosomes::new(vec![tagged(2, 3, 1.0)], ActivationGenes::Potentiation(first)).unwrap();
+        let b = Chromosomes::new(vec![tagged(2, 3, -1.0)], ActivationGenes::Potentiation(second)).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let child = crossover(Parents { first: &a, second: &b, nf_first: nf, nf_second: nf, nf_best: 1.0 }, &p, &mut rng).unwrap();
+        // A parent already past the bound is not cut, only not grown.
+        prop_assert!(child.genes().len() <= cap.max(la).max(lb));
+        let mut genes = ActivationGenes::Potentiation(child.genes().to_vec());
+        let before = genes.len();
+        mutate_activations(&mut genes, nf, &p, &mut rng);
+        prop_assert!(genes.len() <= cap.max(before));
+        if before < cap {
+            prop_assert!(genes.len() > before, "appends always, so below the bound it grows");
+        }
+    }
+
+    #[test]
     fn activation_mutation_never_empties_a_potentiation(
         start in prop::collection::vec(prop::sample::select(Activation::ALL.to_vec()), 1..4),
         nf in 0.0f64..=1.0, seed in any::<u64>(),

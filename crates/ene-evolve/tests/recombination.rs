@@ -270,20 +270,61 @@ fn mirrored_children_step_both_ways_from_the_mean() {
 /// (mirrored pairs) on 102 weights told fitness that ignores the genomes:
 /// selection at random, where the step should neither grow nor shrink.
 fn drift_under_random_selection(pairwise: bool, seed: u64) -> f64 {
-    use rand::Rng;
     let params = EvolverParams::builder()
         .recombine()
         .pairwise_selection(pairwise)
         .build()
         .unwrap();
+    scales_under_random_selection(params, seed)
+        .last()
+        .unwrap()
+        .ln()
+}
+
+/// The step's scale after each of 100 generations of `params` on 102
+/// weights told fitness that ignores the genomes.
+fn scales_under_random_selection(params: EvolverParams, seed: u64) -> Vec<f64> {
+    use rand::Rng;
     let mut pop = population(50, 6, 17, seed);
     let mut ev = Evolver::new(params, seed);
     let mut luck = ChaCha8Rng::seed_from_u64(seed + 1000);
-    for _ in 0..100 {
-        let fit: Vec<f64> = (0..pop.len()).map(|_| luck.random::<f64>()).collect();
-        pop = ev.next_generation(&pop, &fit).unwrap();
+    (0..100)
+        .map(|_| {
+            let fit: Vec<f64> = (0..pop.len()).map(|_| luck.random::<f64>()).collect();
+            pop = ev.next_generation(&pop, &fit).unwrap();
+            ev.step_scale().scale
+        })
+        .collect()
+}
+
+/// The mirrored pairs' shrinking step stops at `min_step_scale` and
+/// never goes below it; every seed's step meets the floor (at random
+/// selection it falls to about 0.19 in 100 generations).
+#[test]
+fn the_step_stops_at_its_floor() {
+    let floor = 0.5;
+    for seed in 0..4 {
+        let params = EvolverParams::builder()
+            .recombine()
+            .min_step_scale(floor)
+            .build()
+            .unwrap();
+        let scales = scales_under_random_selection(params, seed);
+        assert!(
+            scales.iter().all(|&s| s >= floor),
+            "seed {seed}: {scales:?}"
+        );
+        assert!(scales.contains(&floor), "seed {seed} never met the floor");
     }
-    ev.step_scale().scale.ln()
+    for bad in [0.0, -0.1, 1.5, f64::NAN] {
+        let e = EvolverParams::builder().min_step_scale(bad).build();
+        assert!(
+            e.unwrap_err().to_string().contains("min_step_scale"),
+            "{bad}"
+        );
+    }
+    let e = EvolverParams::builder().max_activations(Some(0)).build();
+    assert!(e.unwrap_err().to_string().contains("max_activations"));
 }
 
 /// Both children of a mirrored pair in the mean cancel each other's step,

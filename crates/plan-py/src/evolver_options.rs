@@ -11,7 +11,7 @@ use pyo3::types::PyDict;
 use crate::error::{PlanError, to_py};
 
 /// The keys a dict of evolver parameters may hold.
-pub(crate) const KEYS: [&str; 25] = [
+pub(crate) const KEYS: [&str; 27] = [
     "policy",
     "strategy",
     "bad_selection_prob",
@@ -37,6 +37,8 @@ pub(crate) const KEYS: [&str; 25] = [
     "recombine_sigma",
     "mirrored_steps",
     "pairwise_selection",
+    "min_step_scale",
+    "max_activations",
 ];
 
 /// Checked evolver parameters from `options` (`None`: the defaults).
@@ -103,6 +105,10 @@ pub(crate) fn evolver_params(options: Option<&Bound<'_, PyDict>>) -> PyResult<Ev
             "mirrored_steps" => b.mirrored_steps(on()?),
             // Only the better child of a mirrored pair in the mean.
             "pairwise_selection" => b.pairwise_selection(on()?),
+            // The least the adapted step may fall to, of its first size.
+            "min_step_scale" => b.min_step_scale(f()?),
+            // The longest a potentiation may grow; None: no bound.
+            "max_activations" => b.max_activations(value.extract::<Option<usize>>()?),
             "bad_selection_prob" => b.bad_selection_prob(f()?),
             "bad_mutation_prob" => b.bad_mutation_prob(f()?),
             "fitness_bias" => b.fitness_bias(f()?),

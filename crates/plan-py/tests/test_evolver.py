@@ -84,6 +84,12 @@ def test_evolver_options_are_checked():
     )
     with pytest.raises(PlanError, match="pairwise_selection"):
         Evolver.flat(dim=3, population=4, seed=0, recombine_sigma=0.2, pairwise_selection=True)
+    Evolver.flat(dim=3, population=4, seed=0, min_step_scale=0.1, max_activations=25)
+    Evolver.flat(dim=3, population=4, seed=0, max_activations=None)
+    with pytest.raises(PlanError, match=r"min_step_scale.*\(0, 1\]"):
+        Evolver.flat(dim=3, population=4, seed=0, min_step_scale=0.0)
+    with pytest.raises(PlanError, match="max_activations"):
+        Evolver.flat(dim=3, population=4, seed=0, max_activations=0)
     with pytest.raises(PlanError, match="Weighted's sigma must be finite and positive"):
         Evolver.flat(dim=3, population=4, seed=0, recombine_sigma=float("nan"))
     with pytest.raises(PlanError, match="success rule"):
